@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.20)
+project(Coons VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(COONS_TESTS "Build the GoogleTest suites" ON)
+option(COONS_BENCH "Build the Google Benchmark programs" OFF)
+option(COONS_STRICT "Treat warnings as errors" OFF)
+option(COONS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(COONS_CROSSCHECK "Build the OpenCASCADE cross-check tests" OFF)
+
+# --- Dependencies: Debian packages only (see Makefile for the package list).
+find_package(glm REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenSubdiv REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Flags shared by every Coons target.
+add_library(coons_options INTERFACE)
+target_compile_options(coons_options INTERFACE -Wall -Wextra -Wpedantic)
+if(COONS_STRICT)
+  target_compile_options(coons_options INTERFACE -Werror)
+endif()
+if(COONS_SANITIZE)
+  target_compile_options(coons_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(coons_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+include(cmake/CoonsModule.cmake)
+
+add_subdirectory(kernel)
+add_subdirectory(curves)
+add_subdirectory(surfaces)
+add_subdirectory(tessellate)
+add_subdirectory(csg)
+add_subdirectory(render)
+add_subdirectory(io)
+add_subdirectory(apps/coons)
+
+if(COONS_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(COONS_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# --- Install and package config so that find_package(Coons) works.
+include(CMakePackageConfigHelpers)
+install(TARGETS coons_options EXPORT CoonsTargets)
+install(EXPORT CoonsTargets NAMESPACE Coons:: DESTINATION lib/cmake/Coons)
+configure_package_config_file(cmake/CoonsConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/CoonsConfig.cmake INSTALL_DESTINATION lib/cmake/Coons)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CoonsConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CoonsConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/CoonsConfigVersion.cmake DESTINATION lib/cmake/Coons)

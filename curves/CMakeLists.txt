@@ -1,0 +1,1 @@
+coons_module(curves PUBLIC_DEPS coons_kernel)

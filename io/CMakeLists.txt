@@ -1,0 +1,1 @@
+coons_module(io PUBLIC_DEPS coons_csg coons_kernel PRIVATE_DEPS PNG::PNG nlohmann_json::nlohmann_json)

@@ -1,0 +1,92 @@
+// Exact self-intersection test. CGAL stays in this translation unit.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+
+#include "coons/kernel/mesh_checks.h"
+
+namespace coons::kernel {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+
+// Do triangles t and u (of the same mesh) intersect anywhere other than in the vertices
+// and edges they share? Shared vertices are recognized by index.
+bool Intersect(const std::vector<Point>& p, const Triangle& t, const Triangle& u) {
+  int shared = 0;
+  int ti[3], ui[3];  // for each vertex of t: index in u or -1
+  for (int i = 0; i < 3; ++i) {
+    ti[i] = -1;
+    ui[i] = -1;
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (t[i] == u[j]) {
+        ti[i] = j;
+        ui[j] = i;
+      }
+  for (int i = 0; i < 3; ++i) shared += ti[i] >= 0;
+  K::Triangle_3 T(p[t[0]], p[t[1]], p[t[2]]), U(p[u[0]], p[u[1]], p[u[2]]);
+  if (shared == 0) return CGAL::do_intersect(T, U);
+  if (shared == 3) return true;  // the same triangle twice
+  if (shared == 2) {
+    // They meet only on the shared edge unless coplanar and folded onto each other.
+    int a = -1, b = -1, pt = -1, qu = -1;
+    for (int i = 0; i < 3; ++i) {
+      if (ti[i] >= 0) (a < 0 ? a : b) = static_cast<int>(t[i]);
+      else pt = static_cast<int>(t[i]);
+      if (ui[i] < 0) qu = static_cast<int>(u[i]);
+    }
+    if (CGAL::orientation(p[a], p[b], p[pt], p[qu]) != CGAL::COPLANAR) return false;
+    return CGAL::coplanar_orientation(p[a], p[b], p[pt], p[qu]) == CGAL::POSITIVE;
+  }
+  // One shared vertex v: the triangles overlap beyond v exactly when the edge opposite v in
+  // either triangle meets the other triangle (the intersection is convex and contains v, so
+  // any further point leads to a vertex of it on one of those two edges).
+  int vt = 0, vu = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (ti[i] >= 0) vt = i;
+    if (ui[i] >= 0) vu = i;
+  }
+  K::Segment_3 st(p[t[(vt + 1) % 3]], p[t[(vt + 2) % 3]]);
+  K::Segment_3 su(p[u[(vu + 1) % 3]], p[u[(vu + 2) % 3]]);
+  return CGAL::do_intersect(st, U) || CGAL::do_intersect(su, T);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(const Mesh& mesh,
+                                                                       std::size_t maxPairs,
+                                                                       std::size_t* countOut) {
+  std::vector<Point> pts;
+  pts.reserve(mesh.positions.size());
+  for (const Vec3& v : mesh.positions) pts.emplace_back(v.x, v.y, v.z);
+
+  std::vector<Box> boxes;
+  boxes.reserve(mesh.triangles.size());
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const Triangle& t = mesh.triangles[i];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    if (CGAL::collinear(pts[t[0]], pts[t[1]], pts[t[2]])) continue;  // reported as degenerate
+    auto bb = pts[t[0]].bbox() + pts[t[1]].bbox() + pts[t[2]].bbox();
+    boxes.emplace_back(bb, i);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> all;
+  auto callback = [&](const Box& a, const Box& b) {
+    std::size_t i = a.info(), j = b.info();
+    if (Intersect(pts, mesh.triangles[i], mesh.triangles[j]))
+      all.emplace_back(std::min(i, j), std::max(i, j));
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), callback);
+  // The box sweep's order depends on its internal partitioning; sort for a stable answer.
+  std::sort(all.begin(), all.end());
+  if (countOut) *countOut = all.size();
+  if (all.size() > maxPairs) all.resize(maxPairs);
+  return all;
+}
+
+}  // namespace coons::kernel

@@ -1,0 +1,1 @@
+coons_module(surfaces PUBLIC_DEPS coons_curves coons_kernel)

@@ -1,0 +1,1 @@
+coons_module(tessellate PUBLIC_DEPS coons_surfaces coons_curves coons_kernel)

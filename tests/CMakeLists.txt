@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where tests find the repository and the read-only ../shared material (may be absent:
+# tests that need it skip).
+get_filename_component(COONS_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+
+# coons_test_suite(MODULE DEPS ...): one executable per module from tests/<module>/*_test.cpp.
+function(coons_test_suite module)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(coons_${module}_tests ${sources})
+  target_link_libraries(coons_${module}_tests PRIVATE coons_options coons_${module} ${ARG_DEPS}
+    GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(coons_${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(coons_${module}_tests PRIVATE
+    COONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    COONS_SHARED_DIR="${COONS_SHARED_DIR}"
+    COONS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(coons_${module}_tests DISCOVERY_TIMEOUT 120
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS ${module})
+endfunction()
+
+coons_test_suite(kernel)
+coons_test_suite(curves)
+coons_test_suite(surfaces)
+coons_test_suite(tessellate)
+coons_test_suite(csg)
+coons_test_suite(render)
+coons_test_suite(io DEPS coons_render)
+coons_test_suite(apps DEPS coons_io coons_render)
+
+# Optional suites with their own CMakeLists (e.g. the OpenCASCADE cross-checks).
+file(GLOB extra_suites CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+foreach(f ${extra_suites})
+  get_filename_component(d ${f} DIRECTORY)
+  add_subdirectory(${d})
+endforeach()
