@@ -17,8 +17,9 @@ const char* ToString(ErrorCode code) {
 std::string FileLoc::ToString() const {
   std::string s = file.empty() ? std::string("<input>") : file;
   if (line > 0) {
-    s += ":" + std::to_string(line);
-    if (column > 0) s += ":" + std::to_string(column);
+    // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on `":" + std::to_string(...)`.
+    s.append(":").append(std::to_string(line));
+    if (column > 0) s.append(":").append(std::to_string(column));
   }
   return s;
 }
