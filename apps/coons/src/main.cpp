@@ -1,0 +1,31 @@
+// The `coons` command-line tool.
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  using namespace coons::app;
+  CLI::App app{
+      "coons: a solid-modeling kernel. Reads OpenSCAD-style scenes (.scad, .csg) and meshes\n"
+      "(.obj, .stl, .off), evaluates CSG exactly, exports OBJ/STL and renders PNG images.\n"
+      "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal error.",
+      "coons"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "coons 0.1.0");
+  int exitCode = kExitOk;
+  AddExportCommand(app, exitCode);
+  AddRenderCommand(app, exitCode);
+  AddInfoCommand(app, exitCode);
+  AddVoxelizeCommand(app, exitCode);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? kExitOk : kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "coons: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return exitCode;
+}

@@ -1,0 +1,36 @@
+#pragma once
+// Loading any input the CLI accepts (.scad/.csg scene, .obj/.stl/.off mesh) into one mesh.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coons/kernel/error.h"
+#include "coons/kernel/math.h"
+#include "coons/kernel/mesh.h"
+#include "coons/kernel/result.h"
+
+namespace coons::app {
+
+struct LoadOptions {
+  /// Boolean engine for scenes: "exact" (CGAL corefinement) or "bsp".
+  std::string engine = "exact";
+  /// Print progress to stderr when it is a terminal.
+  bool progress = true;
+};
+
+/// An evaluated model: the final mesh and, per source id, the colour the scene gave that leaf
+/// (RGBA in 0..1), if any.
+struct LoadedModel {
+  kernel::Mesh mesh;
+  std::vector<std::optional<kernel::Vec4>> sourceColors;
+};
+
+/// Reads `path` and evaluates it to a mesh. The format comes from the extension.
+/// Errors carry file:line:col where the input has one.
+Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& options = {});
+
+/// Prints `error` as "file:line:col: message" to stderr and returns the exit code for it.
+int ReportError(const Error& error);
+
+}  // namespace coons::app
