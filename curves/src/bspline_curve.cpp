@@ -1,0 +1,359 @@
+#include "coons/curves/bspline_curve.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "format.h"
+
+namespace coons::curves {
+
+using detail::Finite;
+using detail::Fmt;
+using detail::Invalid;
+
+namespace {
+
+Status ValidatePointsAndWeights(const std::vector<Vec3>& points, const std::vector<double>& w) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!Finite(points[i]))
+      return Invalid("controlPoint[" + std::to_string(i) + "] is " + Fmt(points[i]));
+  }
+  if (!w.empty()) {
+    if (w.size() != points.size()) {
+      return Invalid("weight count (" + std::to_string(w.size()) +
+                     ") != number of control points (" + std::to_string(points.size()) + ")");
+    }
+    for (size_t i = 0; i < w.size(); ++i) {
+      if (!std::isfinite(w[i])) return Invalid("weight[" + std::to_string(i) + "] is " + Fmt(w[i]));
+      if (!(w[i] > 0.0))
+        return Invalid("weight[" + std::to_string(i) + "] (" + Fmt(w[i]) + ") is not > 0");
+    }
+  }
+  return {};
+}
+
+double Binomial(int n, int k) {
+  double r = 1.0;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+// One span of a curve as a polynomial in the local parameter s = (t - a) * invH, s in [0, 1]:
+// homogeneous coefficients c[j] of s^j (Taylor expansion at the span start).
+struct SpanPoly {
+  double a = 0, b = 0, invH = 1;
+  int degree = 0;
+  double c[4][kMaxDegree + 1];
+};
+
+void BuildSpanPoly(const BSplineCurve& curve, int span, SpanPoly& poly) {
+  const auto& U = curve.Knots();
+  const int p = curve.Degree();
+  poly.degree = p;
+  poly.a = U[span];
+  poly.b = U[span + 1];
+  const double h = poly.b - poly.a;
+  poly.invH = 1.0 / h;
+  double ders[(kMaxDegree + 1) * (kMaxDegree + 1)];
+  DersBasisFuns(span, poly.a, p, p, U, ders);
+  double scale = 1.0;  // h^j / j!
+  for (int j = 0; j <= p; ++j) {
+    Vec4 acc(0.0);
+    for (int r = 0; r <= p; ++r) {
+      const int i = span - p + r;
+      const double w = curve.Weight(i);
+      acc += ders[j * (p + 1) + r] * Vec4(curve.ControlPoints()[i] * w, w);
+    }
+    for (int d = 0; d < 4; ++d) poly.c[d][j] = acc[d] * scale;
+    scale *= h / (j + 1);
+  }
+}
+
+}  // namespace
+
+Result<BSplineCurve> BSplineCurve::Create(int degree, std::vector<double> knots,
+                                          std::vector<Vec3> controlPoints,
+                                          std::vector<double> weights) {
+  COONS_RETURN_IF_ERROR(ValidateKnots(degree, knots, static_cast<int>(controlPoints.size())));
+  COONS_RETURN_IF_ERROR(ValidatePointsAndWeights(controlPoints, weights));
+  BSplineCurve c;
+  c.degree_ = degree;
+  c.knots_ = std::move(knots);
+  c.points_ = std::move(controlPoints);
+  c.weights_ = std::move(weights);
+  c.homog_.resize(c.points_.size());
+  for (size_t i = 0; i < c.points_.size(); ++i) {
+    const double w = c.Weight(static_cast<int>(i));
+    c.homog_[i] = Vec4(c.points_[i] * w, w);
+  }
+  return c;
+}
+
+Result<BSplineCurve> BSplineCurve::Create2D(int degree, std::vector<double> knots,
+                                            const std::vector<Vec2>& controlPoints,
+                                            std::vector<double> weights) {
+  std::vector<Vec3> p(controlPoints.size());
+  for (size_t i = 0; i < p.size(); ++i) p[i] = Vec3(controlPoints[i], 0.0);
+  return Create(degree, std::move(knots), std::move(p), std::move(weights));
+}
+
+Result<BSplineCurve> BSplineCurve::CreateClampedUniform(int degree, std::vector<Vec3> controlPoints,
+                                                        std::vector<double> weights, double t0,
+                                                        double t1) {
+  if (!(t0 < t1) || !std::isfinite(t0) || !std::isfinite(t1))
+    return Invalid("t0 (" + Fmt(t0) + ") >= t1 (" + Fmt(t1) + ") or not finite");
+  if (degree < 1 || degree > kMaxDegree || static_cast<int>(controlPoints.size()) <= degree) {
+    return Create(degree, {}, std::move(controlPoints), std::move(weights));  // reports the rule
+  }
+  auto knots = ClampedUniformKnots(degree, static_cast<int>(controlPoints.size()), t0, t1);
+  return Create(degree, std::move(knots), std::move(controlPoints), std::move(weights));
+}
+
+Result<BSplineCurve> BSplineCurve::CreateUniform(int degree, std::vector<Vec3> controlPoints,
+                                                 std::vector<double> weights) {
+  if (degree < 1 || degree > kMaxDegree || static_cast<int>(controlPoints.size()) <= degree) {
+    return Create(degree, {}, std::move(controlPoints), std::move(weights));
+  }
+  auto knots = UniformKnots(degree, static_cast<int>(controlPoints.size()));
+  return Create(degree, std::move(knots), std::move(controlPoints), std::move(weights));
+}
+
+Result<BSplineCurve> BSplineCurve::CreatePeriodic(int degree, std::vector<Vec3> controlPoints,
+                                                  std::vector<double> weights) {
+  const int n = static_cast<int>(controlPoints.size());
+  if (degree < 1 || degree > kMaxDegree) {
+    return Invalid("degree (" + std::to_string(degree) + ") outside [1, " +
+                   std::to_string(kMaxDegree) + "]");
+  }
+  if (n <= degree) {
+    return Invalid("periodic curve needs more than degree (" + std::to_string(degree) +
+                   ") control points (" + std::to_string(n) + ")");
+  }
+  COONS_RETURN_IF_ERROR(ValidatePointsAndWeights(controlPoints, weights));
+  for (int i = 0; i < degree; ++i) controlPoints.push_back(controlPoints[i]);
+  if (!weights.empty())
+    for (int i = 0; i < degree; ++i) weights.push_back(weights[i]);
+  std::vector<double> knots(n + 2 * degree + 1);
+  for (size_t i = 0; i < knots.size(); ++i) knots[i] = static_cast<double>(i) - degree;
+  COONS_ASSIGN_OR_RETURN(BSplineCurve c,
+                         Create(degree, std::move(knots), std::move(controlPoints),
+                                std::move(weights)));
+  c.periodic_ = true;
+  return c;
+}
+
+kernel::AABB BSplineCurve::ControlBox() const {
+  kernel::AABB box;
+  for (const auto& p : points_) box.Extend(p);
+  return box;
+}
+
+Result<double> BSplineCurve::CheckParameter(double t, DomainPolicy policy) const {
+  if (!std::isfinite(t)) return Invalid("parameter is " + Fmt(t));
+  const Interval d = Domain();
+  if (d.Contains(t)) return t;
+  if (policy == DomainPolicy::kError) {
+    return Invalid("parameter " + Fmt(t) + " outside the domain [" + Fmt(d.t0) + ", " +
+                   Fmt(d.t1) + "]");
+  }
+  if (periodic_) {
+    double r = std::fmod(t - d.t0, d.Length());
+    if (r < 0) r += d.Length();
+    return d.t0 + r;
+  }
+  return std::clamp(t, d.t0, d.t1);
+}
+
+Vec3 BSplineCurve::PointAt(double t) const {
+  const Interval d = Domain();
+  t = std::clamp(t, d.t0, d.t1);
+  const int n = NumControlPoints();
+  const int span = FindSpan(degree_, knots_, n, t);
+  double N[kMaxDegree + 1];
+  BasisFuns(span, t, degree_, knots_, N);
+  Vec4 acc(0.0);
+  for (int r = 0; r <= degree_; ++r) acc += N[r] * homog_[span - degree_ + r];
+  return Vec3(acc) / acc.w;
+}
+
+void BSplineCurve::DerivativesAt(double t, int order, std::span<Vec3> out, bool leftLimit) const {
+  const Interval d = Domain();
+  t = std::clamp(t, d.t0, d.t1);
+  const int n = NumControlPoints();
+  const int span = leftLimit ? FindSpanLeft(degree_, knots_, n, t) : FindSpan(degree_, knots_, n, t);
+  const int p = degree_;
+  std::vector<double> ders((order + 1) * (p + 1));
+  DersBasisFuns(span, t, p, order, knots_, ders);
+  std::vector<Vec4> A(order + 1, Vec4(0.0));
+  for (int k = 0; k <= order; ++k)
+    for (int r = 0; r <= p; ++r) A[k] += ders[k * (p + 1) + r] * homog_[span - p + r];
+  // Quotient rule for the rational case (A4.2); with w = 1 it reduces to A.
+  for (int k = 0; k <= order; ++k) {
+    Vec3 v(A[k]);
+    for (int i = 1; i <= k; ++i) v -= Binomial(k, i) * A[i].w * out[k - i];
+    out[k] = v / A[0].w;
+  }
+}
+
+Result<Vec3> BSplineCurve::Point(double t, DomainPolicy policy) const {
+  COONS_ASSIGN_OR_RETURN(double u, CheckParameter(t, policy));
+  return PointAt(u);
+}
+
+Result<std::vector<Vec3>> BSplineCurve::Derivatives(double t, int order,
+                                                    DomainPolicy policy) const {
+  if (order < 0 || order > kMaxDerivativeOrder) {
+    return Invalid("derivative order (" + std::to_string(order) + ") outside [0, " +
+                   std::to_string(kMaxDerivativeOrder) + "]");
+  }
+  COONS_ASSIGN_OR_RETURN(double u, CheckParameter(t, policy));
+  std::vector<Vec3> out(order + 1);
+  DerivativesAt(u, order, out);
+  return out;
+}
+
+namespace {
+
+// Evaluates the polynomial span at s; `rational` divides by the homogeneous coordinate.
+template <int P>
+inline Vec3 EvalPoly(const SpanPoly& q, double s, bool rational) {
+  const int p = P > 0 ? P : q.degree;
+  double x = q.c[0][p], y = q.c[1][p], z = q.c[2][p];
+  if (!rational) {
+    for (int j = p - 1; j >= 0; --j) {
+      x = x * s + q.c[0][j];
+      y = y * s + q.c[1][j];
+      z = z * s + q.c[2][j];
+    }
+    return {x, y, z};
+  }
+  double w = q.c[3][p];
+  for (int j = p - 1; j >= 0; --j) {
+    x = x * s + q.c[0][j];
+    y = y * s + q.c[1][j];
+    z = z * s + q.c[2][j];
+    w = w * s + q.c[3][j];
+  }
+  const double iw = 1.0 / w;
+  return {x * iw, y * iw, z * iw};
+}
+
+template <int P>
+inline void EvalPolyD1(const SpanPoly& q, double s, bool rational, Vec3& pt, Vec3& d1) {
+  const int p = P > 0 ? P : q.degree;
+  Vec4 v(q.c[0][p], q.c[1][p], q.c[2][p], q.c[3][p]);
+  Vec4 dv(0.0);
+  for (int j = p - 1; j >= 0; --j) {
+    dv = dv * s + v;
+    v = v * s + Vec4(q.c[0][j], q.c[1][j], q.c[2][j], q.c[3][j]);
+  }
+  dv *= q.invH;
+  if (!rational) {
+    pt = Vec3(v);
+    d1 = Vec3(dv);
+    return;
+  }
+  const double iw = 1.0 / v.w;
+  pt = Vec3(v) * iw;
+  d1 = (Vec3(dv) - dv.w * pt) * iw;
+}
+
+template <int P, bool kD1>
+Status BatchImpl(const BSplineCurve& c, std::span<const double> ts, Vec3* out, Vec3* d1,
+                 DomainPolicy policy, Result<double> (BSplineCurve::*check)(double, DomainPolicy)
+                                          const) {
+  SpanPoly q;
+  const bool rational = c.IsRational();
+  const int n = c.NumControlPoints();
+  const double domainEnd = c.Domain().t1;
+  size_t i = 0;
+  while (i < ts.size()) {
+    COONS_ASSIGN_OR_RETURN(double t, (c.*check)(ts[i], policy));
+    const int span = FindSpan(c.Degree(), c.Knots(), n, t);
+    BuildSpanPoly(c, span, q);
+    // The last span also owns its closed right end.
+    const double hi = q.b == domainEnd ? std::nextafter(q.b, q.b + 1.0) : q.b;
+    const double a = q.a, invH = q.invH;
+    if constexpr (kD1) {
+      EvalPolyD1<P>(q, (t - a) * invH, rational, out[i], d1[i]);
+    } else {
+      out[i] = EvalPoly<P>(q, (t - a) * invH, rational);
+    }
+    for (++i; i < ts.size(); ++i) {
+      const double u = ts[i];
+      if (!(u >= a && u < hi)) break;
+      if constexpr (kD1) {
+        EvalPolyD1<P>(q, (u - a) * invH, rational, out[i], d1[i]);
+      } else {
+        out[i] = EvalPoly<P>(q, (u - a) * invH, rational);
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Status BSplineCurve::Points(std::span<const double> ts, std::span<Vec3> out,
+                            DomainPolicy policy) const {
+  if (out.size() != ts.size()) {
+    return Invalid("output size (" + std::to_string(out.size()) + ") != parameter count (" +
+                   std::to_string(ts.size()) + ")");
+  }
+  switch (degree_) {
+    case 1: return BatchImpl<1, false>(*this, ts, out.data(), nullptr, policy, &BSplineCurve::CheckParameter);
+    case 2: return BatchImpl<2, false>(*this, ts, out.data(), nullptr, policy, &BSplineCurve::CheckParameter);
+    case 3: return BatchImpl<3, false>(*this, ts, out.data(), nullptr, policy, &BSplineCurve::CheckParameter);
+    default: return BatchImpl<0, false>(*this, ts, out.data(), nullptr, policy, &BSplineCurve::CheckParameter);
+  }
+}
+
+Status BSplineCurve::PointsD1(std::span<const double> ts, std::span<Vec3> points,
+                              std::span<Vec3> d1, DomainPolicy policy) const {
+  if (points.size() != ts.size() || d1.size() != ts.size()) {
+    return Invalid("output sizes (" + std::to_string(points.size()) + ", " +
+                   std::to_string(d1.size()) + ") != parameter count (" +
+                   std::to_string(ts.size()) + ")");
+  }
+  switch (degree_) {
+    case 3: return BatchImpl<3, true>(*this, ts, points.data(), d1.data(), policy, &BSplineCurve::CheckParameter);
+    default: return BatchImpl<0, true>(*this, ts, points.data(), d1.data(), policy, &BSplineCurve::CheckParameter);
+  }
+}
+
+std::vector<Vec4> BSplineCurve::HomogeneousControlPoints() const { return homog_; }
+
+Result<BSplineCurve> BSplineCurve::FromHomogeneous(int degree, std::vector<double> knots,
+                                                   const std::vector<Vec4>& homogeneous,
+                                                   bool rational) {
+  std::vector<Vec3> pts(homogeneous.size());
+  std::vector<double> w;
+  if (rational) w.resize(homogeneous.size());
+  for (size_t i = 0; i < homogeneous.size(); ++i) {
+    const double wi = homogeneous[i].w;
+    if (!(wi > 0.0) || !std::isfinite(wi))
+      return Invalid("weight[" + std::to_string(i) + "] (" + Fmt(wi) + ") is not > 0");
+    pts[i] = Vec3(homogeneous[i]) / wi;
+    if (rational) w[i] = wi;
+  }
+  return Create(degree, std::move(knots), std::move(pts), std::move(w));
+}
+
+BSplineCurve BSplineCurve::Shifted(double offset) const {
+  BSplineCurve c = *this;
+  for (double& k : c.knots_) k += offset;
+  return c;
+}
+
+BSplineCurve BSplineCurve::Reversed() const {
+  BSplineCurve c = *this;
+  const double s = knots_[degree_] + knots_[points_.size()];
+  const size_t m = knots_.size();
+  for (size_t i = 0; i < m; ++i) c.knots_[i] = s - knots_[m - 1 - i];
+  std::reverse(c.points_.begin(), c.points_.end());
+  std::reverse(c.weights_.begin(), c.weights_.end());
+  std::reverse(c.homog_.begin(), c.homog_.end());
+  return c;
+}
+
+}  // namespace coons::curves

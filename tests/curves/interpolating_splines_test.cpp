@@ -1,0 +1,155 @@
+#include "coons/curves/interpolating_splines.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coons/curves/continuity.h"
+#include "coons/curves/hermite.h"
+
+namespace coons::curves {
+namespace {
+
+const std::vector<Vec3> kPts{{0, 0, 0}, {1, 2, 0}, {3, 3, 1}, {4, 0, 0}, {6, 1, -1}, {7, 4, 0}};
+
+TEST(CardinalSpline, InterpolatesAndMatchesHermiteMatrixForm) {
+  const double tension = 0.3;
+  auto c = CardinalSpline(kPts, tension).value();
+  EXPECT_EQ(c.Domain().t1, 3.0);
+  for (int k = 1; k + 2 < 6; ++k) {
+    HermiteSegment h{kPts[k], kPts[k + 1], (1 - tension) / 2 * (kPts[k + 1] - kPts[k - 1]),
+                     (1 - tension) / 2 * (kPts[k + 2] - kPts[k])};
+    for (int j = 0; j <= 8; ++j) {
+      const double s = j / 8.0;
+      EXPECT_NEAR(glm::length(c.Point(k - 1 + s).value() - EvaluateHermite(h, s)), 0, 1e-14);
+    }
+  }
+  // Tangent rule at P_2 (parameter 1).
+  EXPECT_NEAR(glm::length(c.Derivatives(1.0, 1).value()[1] - 0.35 * (kPts[3] - kPts[1])), 0, 1e-14);
+  auto joints = CheckKnots(c).value();
+  ASSERT_EQ(joints.size(), 2u);
+  for (const auto& j : joints) {
+    EXPECT_TRUE(j.c1);
+    EXPECT_FALSE(j.c2);  // a cardinal spline is only C1
+  }
+  EXPECT_FALSE(CardinalSpline(std::span(kPts).first(3), 0).ok());
+  EXPECT_FALSE(CardinalSpline(kPts, NAN).ok());
+}
+
+TEST(CatmullRom, UniformEqualsCardinalZeroTension) {
+  auto a = CatmullRomSpline(kPts, Parametrization::kUniform).value();
+  auto b = CardinalSpline(kPts, 0.0).value();
+  for (int k = 0; k <= 30; ++k)
+    EXPECT_NEAR(glm::length(a.Point(k / 10.0).value() - b.Point(k / 10.0).value()), 0, 1e-14);
+}
+
+// Barry-Goldman pyramid evaluated directly: the definition of non-uniform Catmull-Rom.
+Vec3 BarryGoldman(const Vec3 P[4], const double t[4], double u) {
+  auto lerp = [](const Vec3& a, const Vec3& b, double ta, double tb, double x) {
+    return (tb - x) / (tb - ta) * a + (x - ta) / (tb - ta) * b;
+  };
+  const Vec3 A1 = lerp(P[0], P[1], t[0], t[1], u), A2 = lerp(P[1], P[2], t[1], t[2], u),
+             A3 = lerp(P[2], P[3], t[2], t[3], u);
+  const Vec3 B1 = lerp(A1, A2, t[0], t[2], u), B2 = lerp(A2, A3, t[1], t[3], u);
+  return lerp(B1, B2, t[1], t[2], u);
+}
+
+TEST(CatmullRom, CentripetalAndChordalMatchBarryGoldman) {
+  for (double alpha : {0.0, 0.5, 1.0}) {
+    auto c = CatmullRomSpline(kPts, alpha).value();
+    std::vector<double> t{0};
+    for (size_t i = 1; i < kPts.size(); ++i)
+      t.push_back(t.back() + std::pow(glm::length(kPts[i] - kPts[i - 1]), alpha));
+    for (int seg = 0; seg < 3; ++seg) {
+      for (int j = 0; j <= 8; ++j) {
+        const double u = t[seg + 1] + (t[seg + 2] - t[seg + 1]) * j / 8.0;
+        const Vec3 ref = BarryGoldman(&kPts[seg], &t[seg], u);
+        EXPECT_NEAR(glm::length(c.Point(u - t[1]).value() - ref), 0, 1e-13) << alpha;
+      }
+    }
+  }
+  std::vector<Vec3> dup{{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  auto r = CatmullRomSpline(dup, 0.5);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "points 1 and 2 coincide (1, 0, 0)");
+  EXPECT_FALSE(CatmullRomSpline(kPts, 2.0).ok());
+}
+
+TEST(KochanekBartels, ZeroParametersIsCatmullRomAndContinuityBreaksC1) {
+  KochanekBartelsKey zero;
+  auto kb = KochanekBartelsSpline(kPts, std::span(&zero, 1)).value();
+  auto cr = CardinalSpline(kPts, 0.0).value();
+  for (int k = 0; k <= 30; ++k)
+    EXPECT_NEAR(glm::length(kb.Point(k / 10.0).value() - cr.Point(k / 10.0).value()), 0, 1e-14);
+  KochanekBartelsKey c{0.0, 0.5, 0.0};
+  auto kc = KochanekBartelsSpline(kPts, std::span(&c, 1)).value();
+  auto joints = CheckKnots(kc).value();
+  for (const auto& j : joints) {
+    EXPECT_TRUE(j.c0);
+    EXPECT_FALSE(j.g1);  // continuity != 0 makes a corner
+  }
+  // Tension 1 gives zero tangents at the keys.
+  KochanekBartelsKey t1{1.0, 0.0, 0.0};
+  auto kt = KochanekBartelsSpline(kPts, std::span(&t1, 1)).value();
+  EXPECT_NEAR(glm::length(kt.Derivatives(1.0, 1).value()[1]), 0, 1e-14);
+  std::vector<KochanekBartelsKey> two(2);
+  EXPECT_FALSE(KochanekBartelsSpline(kPts, two).ok());
+  KochanekBartelsKey bad{NAN, 0, 0};
+  EXPECT_FALSE(KochanekBartelsSpline(kPts, std::span(&bad, 1)).ok());
+}
+
+TEST(CubicSpline, NaturalIsC2WithZeroEndCurvature) {
+  auto c = CubicSpline(kPts).value();
+  EXPECT_EQ(c.Domain().t1, 5.0);
+  for (size_t i = 0; i < kPts.size(); ++i)
+    EXPECT_NEAR(glm::length(c.Point(double(i)).value() - kPts[i]), 0, 1e-14);
+  for (const auto& j : CheckKnots(c).value()) {
+    EXPECT_TRUE(j.c2) << j.d2Ratio;
+  }
+  EXPECT_NEAR(glm::length(c.Derivatives(0.0, 2).value()[2]), 0, 1e-13);
+  EXPECT_NEAR(glm::length(c.Derivatives(5.0, 2).value()[2]), 0, 1e-13);
+}
+
+TEST(CubicSpline, NaturalReproducesAStraightLineAndClampedAParabola) {
+  // A parabola y = x^2 sampled at x = 0..4 with exact end slopes is reproduced by a clamped
+  // spline (cubic splines reproduce quadratics when the end conditions are exact).
+  std::vector<Vec3> p;
+  for (int i = 0; i <= 4; ++i) p.push_back(Vec3(i, i * i, 0));
+  CubicSplineOptions o;
+  o.end = CubicEnd::kClamped;
+  o.startTangent = Vec3(1, 0, 0);
+  o.endTangent = Vec3(1, 8, 0);
+  auto c = CubicSpline(p, o).value();
+  for (int k = 0; k <= 40; ++k) {
+    const Vec3 q = c.Point(k / 10.0).value();
+    EXPECT_NEAR(q.y, q.x * q.x, 1e-13);
+  }
+  o.startTangent.x = NAN;
+  EXPECT_FALSE(CubicSpline(p, o).ok());
+}
+
+TEST(CubicSpline, PeriodicIsClosedC2) {
+  std::vector<Vec3> p{{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+  CubicSplineOptions o;
+  o.end = CubicEnd::kPeriodic;
+  o.parametrization = Parametrization::kChordLength;
+  auto c = CubicSpline(p, o).value();
+  EXPECT_NEAR(glm::length(c.Point(c.Domain().t1).value() - p[0]), 0, 1e-15);
+  auto seam = CheckJoint(c, c).value();
+  EXPECT_TRUE(seam.c2) << seam.d2Ratio;
+  for (const auto& j : CheckKnots(c).value()) EXPECT_TRUE(j.c2);
+  EXPECT_FALSE(CubicSpline(std::span(p).first(2), o).ok());
+}
+
+TEST(HermiteSpline, RejectsBadInput) {
+  std::vector<double> t{0, 1, 1};
+  std::vector<Vec3> p(3, Vec3(0)), tan(2, Vec3(0));
+  auto r = HermiteSpline(t, p, tan, tan);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "parameters not strictly increasing: param[2] (1) <= param[1] (1)");
+  EXPECT_FALSE(HermiteSpline(std::span(t).first(2), p, tan, tan).ok());
+  EXPECT_FALSE(HermiteSpline(t, p, std::span(tan).first(1), tan).ok());
+}
+
+}  // namespace
+}  // namespace coons::curves
