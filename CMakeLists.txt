@@ -29,6 +29,11 @@ find_package(CLI11 REQUIRED)
 # Flags shared by every Coons target.
 add_library(coons_options INTERFACE)
 target_compile_options(coons_options INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict positives inside std::string concatenation at -O2
+# (GCC bug 105329); they would make COONS_STRICT unusable.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(coons_options INTERFACE -Wno-restrict)
+endif()
 if(COONS_STRICT)
   target_compile_options(coons_options INTERFACE -Werror)
 endif()
