@@ -1,0 +1,42 @@
+// coons export IN -o OUT
+#include <memory>
+
+#include "coons/io/mesh_writers.h"
+#include "commands.h"
+#include "model_loader.h"
+
+namespace coons::app {
+
+void AddExportCommand(CLI::App& app, int& exitCode) {
+  struct Opts {
+    std::string input, output, engine = "exact";
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand(
+      "export",
+      "Evaluate a scene (.scad/.csg) or read a mesh (.obj/.stl/.off) and write it as a mesh.\n"
+      "The output format comes from the extension of -o: .obj (with an .mtl beside it when\n"
+      "the scene has colours) or .stl (binary). The file is written atomically: on any error\n"
+      "no partial output is left behind.");
+  cmd->add_option("input", o->input, "Input scene or mesh file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "Output mesh file (.obj or .stl)")->required();
+  cmd->add_option("--engine", o->engine, "Boolean engine: exact (CGAL, default) or bsp")
+      ->check(CLI::IsMember({"exact", "bsp"}));
+  cmd->callback([o, &exitCode]() {
+    LoadOptions load;
+    load.engine = o->engine;
+    auto model = LoadModel(o->input, load);
+    if (!model.ok()) {
+      exitCode = ReportError(model.error());
+      return;
+    }
+    io::ObjOptions obj;
+    bool anyColor = false;
+    for (const auto& c : model->sourceColors) anyColor |= c.has_value();
+    if (anyColor) obj.sourceColors = model->sourceColors;
+    Status s = io::WriteMesh(o->output, model->mesh, obj);
+    exitCode = s.ok() ? kExitOk : ReportError(s.error());
+  });
+}
+
+}  // namespace coons::app

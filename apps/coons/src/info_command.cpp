@@ -1,0 +1,70 @@
+// coons info IN
+#include <cstdio>
+#include <memory>
+
+#include "coons/kernel/mesh_checks.h"
+#include "coons/kernel/mesh_measures.h"
+#include "commands.h"
+#include "model_loader.h"
+
+namespace coons::app {
+
+void AddInfoCommand(CLI::App& app, int& exitCode) {
+  struct Opts {
+    std::string input, engine = "exact";
+    bool noSelfIntersections = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand(
+      "info",
+      "Evaluate a scene or read a mesh and print its measures and validity: vertex and\n"
+      "triangle counts, volume, surface area, bounding box, components, Euler characteristic,\n"
+      "genus, and whether it is closed, manifold, oriented, outward and free of degenerate\n"
+      "and self-intersecting triangles.");
+  cmd->add_option("input", o->input, "Input scene or mesh file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--engine", o->engine, "Boolean engine: exact (CGAL, default) or bsp")
+      ->check(CLI::IsMember({"exact", "bsp"}));
+  cmd->add_flag("--no-self-intersections", o->noSelfIntersections,
+                "Skip the self-intersection test (it is the slowest check)");
+  cmd->callback([o, &exitCode]() {
+    LoadOptions load;
+    load.engine = o->engine;
+    auto model = LoadModel(o->input, load);
+    if (!model.ok()) {
+      exitCode = ReportError(model.error());
+      return;
+    }
+    const kernel::Mesh& mesh = model->mesh;
+    kernel::MeshMeasures m = kernel::Measure(mesh);
+    kernel::MeshCheckOptions checkOptions;
+    checkOptions.selfIntersections = !o->noSelfIntersections;
+    kernel::MeshReport r = kernel::CheckMesh(mesh, checkOptions);
+    auto yes = [](bool b) { return b ? "yes" : "no"; };
+    std::printf("file:           %s\n", o->input.c_str());
+    std::printf("vertices:       %zu\n", m.vertices);
+    std::printf("triangles:      %zu\n", m.triangles);
+    std::printf("volume:         %.10g\n", m.volume);
+    std::printf("area:           %.10g\n", m.area);
+    if (m.bounds.Empty()) {
+      std::printf("bbox:           empty\n");
+    } else {
+      std::printf("bbox:           [%.10g, %.10g, %.10g] .. [%.10g, %.10g, %.10g]\n",
+                  m.bounds.min.x, m.bounds.min.y, m.bounds.min.z, m.bounds.max.x,
+                  m.bounds.max.y, m.bounds.max.z);
+    }
+    std::printf("components:     %zu\n", m.components);
+    std::printf("euler:          %ld\n", m.euler);
+    std::printf("genus:          %ld\n", m.genus);
+    std::printf("closed:         %s\n", yes(r.Closed()));
+    std::printf("manifold:       %s\n", yes(r.EdgeManifold() && r.VertexManifold()));
+    std::printf("oriented:       %s\n", yes(r.Oriented()));
+    std::printf("outward:        %s\n", yes(r.Closed() && r.Outward()));
+    std::printf("degenerate:     %zu\n", r.degenerateCount);
+    if (r.selfIntersectionsChecked)
+      std::printf("self-intersect: %zu\n", r.selfIntersectionCount);
+    std::printf("valid:          %s\n", r.selfIntersectionsChecked ? yes(r.Valid()) : "not fully checked");
+    exitCode = kExitOk;
+  });
+}
+
+}  // namespace coons::app

@@ -1,0 +1,50 @@
+#pragma once
+// The interface every boolean engine implements, so that engines can replace each other and
+// be cross-checked on the same inputs.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coons/kernel/boolean_op.h"
+#include "coons/kernel/mesh.h"
+#include "coons/kernel/result.h"
+#include "coons/kernel/transform.h"
+
+namespace coons::csg {
+
+/// A solid in an engine's own representation (exact for the exact engine). Immutable.
+class Solid {
+ public:
+  virtual ~Solid() = default;
+  /// Number of triangles (for progress and statistics).
+  virtual std::size_t TriangleCount() const = 0;
+};
+using SolidPtr = std::shared_ptr<const Solid>;
+
+/// A boolean engine. Engines are stateless apart from caches and may be shared across
+/// threads only where they say so.
+class BooleanEngine {
+ public:
+  virtual ~BooleanEngine() = default;
+  /// Short name: "exact", "bsp".
+  virtual std::string Name() const = 0;
+
+  /// Converts a closed, oriented mesh (with per-triangle source ids) into a solid.
+  /// Errors: kGeometry if the mesh is not closed or not 2-manifold.
+  virtual Result<SolidPtr> FromMesh(const kernel::Mesh& mesh) = 0;
+  /// Applies `op` to the operands in order (difference: first minus the rest).
+  /// Errors: kGeometry when the operation cannot be carried out on these operands.
+  virtual Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands) = 0;
+  /// Applies an affine transform (exactly, for the exact engine); orientation-reversing
+  /// transforms keep the solid outward. Errors: kInvalidArgument for a singular transform.
+  virtual Result<SolidPtr> Transform(const SolidPtr& solid, const kernel::Transform& xf) = 0;
+  /// Rounds the solid to a double-precision mesh (the only rounding step of the pipeline).
+  virtual Result<kernel::Mesh> ToMesh(const SolidPtr& solid) = 0;
+};
+
+/// The exact engine: CGAL corefinement on an exact kernel (Epeck); source ids are carried
+/// onto every sub-triangle and cut face.
+std::unique_ptr<BooleanEngine> MakeExactEngine();
+
+}  // namespace coons::csg

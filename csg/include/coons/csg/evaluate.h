@@ -1,0 +1,52 @@
+#pragma once
+// Evaluation of a CSG tree to a mesh.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coons/csg/boolean_engine.h"
+#include "coons/csg/node.h"
+#include "coons/kernel/error.h"
+#include "coons/kernel/mesh.h"
+#include "coons/kernel/result.h"
+
+namespace coons::csg {
+
+/// Which boolean engine evaluates the tree.
+enum class Engine { kExact, kBsp };
+
+struct EvaluateOptions {
+  Engine engine = Engine::kExact;
+  /// Called after each leaf and each boolean with (steps done, steps total). Optional.
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+/// Where each output triangle came from: one entry per leaf of the tree, indexed by the
+/// triangle's source id.
+struct SourceInfo {
+  std::string kind;                    ///< "cube", "sphere", ..., "mesh"
+  FileLoc loc;                         ///< where the leaf was written
+  std::optional<kernel::Vec4> color;   ///< from the innermost enclosing color()
+  std::vector<std::string> nodePath;   ///< from the root, e.g. {"difference", "[1] sphere"}
+};
+
+/// An evaluated model: a closed, outward mesh whose source ids index `sources`.
+struct Model {
+  kernel::Mesh mesh;
+  std::vector<SourceInfo> sources;
+};
+
+/// Evaluates the tree. Leaves are tessellated with their transforms applied, booleans run
+/// exactly (with the exact engine) and the result is rounded once at the end.
+/// Errors: kInvalidArgument for invalid primitive parameters; kGeometry for an operand that
+/// is not closed, or a boolean the engine cannot carry out. Every error carries the source
+/// location and the node path of the offending node.
+Result<Model> Evaluate(const NodePtr& root, const EvaluateOptions& options = {});
+
+/// Evaluates with a caller-supplied engine (e.g. to cross-check engines).
+Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine,
+                       const EvaluateOptions& options = {});
+
+}  // namespace coons::csg

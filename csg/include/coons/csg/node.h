@@ -1,0 +1,96 @@
+#pragma once
+// The immutable CSG tree. Nodes are shared (std::shared_ptr<const Node>), so identical
+// subtrees can be reused freely and trees can be edited by rebuilding only the changed path.
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "coons/kernel/boolean_op.h"
+#include "coons/kernel/error.h"
+#include "coons/kernel/math.h"
+#include "coons/kernel/mesh.h"
+#include "coons/kernel/transform.h"
+#include "coons/tessellate/primitives.h"
+
+namespace coons::csg {
+
+class Node;
+using NodePtr = std::shared_ptr<const Node>;
+using kernel::BooleanOp;
+
+/// A closed mesh used as a leaf (an imported file, a polyhedron built elsewhere).
+struct MeshLeaf {
+  std::shared_ptr<const kernel::Mesh> mesh;
+  std::string name;  ///< e.g. the file it came from, for messages
+};
+
+/// Applies a transform to its children (their union).
+struct TransformNode {
+  kernel::Transform transform;
+  std::vector<NodePtr> children;
+};
+
+/// union / difference / intersection of any number of children. A difference subtracts every
+/// later child from the first. An empty list gives an empty solid.
+struct BooleanNode {
+  BooleanOp op = BooleanOp::kUnion;
+  std::vector<NodePtr> children;
+};
+
+/// Gives the leaves below it a colour (RGBA, 0..1); an inner colour node wins.
+struct ColorNode {
+  kernel::Vec4 rgba{1.0};
+  std::vector<NodePtr> children;
+};
+
+using NodeKind = std::variant<tessellate::CubeSpec, tessellate::SphereSpec,
+                              tessellate::CylinderSpec, tessellate::PolyhedronSpec, MeshLeaf,
+                              TransformNode, BooleanNode, ColorNode>;
+
+/// A CSG node: what it is, and where in a source file it was written.
+class Node {
+ public:
+  Node(NodeKind kind, FileLoc loc) : kind_(std::move(kind)), loc_(std::move(loc)) {}
+
+  const NodeKind& kind() const { return kind_; }
+  const FileLoc& loc() const { return loc_; }
+  /// The OpenSCAD-style name: "cube", "sphere", "cylinder", "polyhedron", "mesh",
+  /// "multmatrix", "union", "difference", "intersection", "color".
+  std::string Name() const;
+  /// Children of an inner node; empty for leaves.
+  const std::vector<NodePtr>& children() const;
+  bool IsLeaf() const;
+
+ private:
+  NodeKind kind_;
+  FileLoc loc_;
+};
+
+/// Builders (the C++ modeling API). Each returns a new immutable node.
+NodePtr MakeNode(NodeKind kind, FileLoc loc = {});
+NodePtr Cube(const kernel::Vec3& size, bool center = false, FileLoc loc = {});
+NodePtr Sphere(double radius, tessellate::Fragments fragments = {}, FileLoc loc = {});
+NodePtr Cylinder(double height, double r1, double r2, bool center = false,
+                 tessellate::Fragments fragments = {}, FileLoc loc = {});
+NodePtr Polyhedron(std::vector<kernel::Vec3> points,
+                   std::vector<std::vector<std::uint32_t>> faces, FileLoc loc = {});
+NodePtr FromMesh(std::shared_ptr<const kernel::Mesh> mesh, std::string name, FileLoc loc = {});
+NodePtr Transformed(const kernel::Transform& xf, std::vector<NodePtr> children, FileLoc loc = {});
+NodePtr Translate(const kernel::Vec3& t, std::vector<NodePtr> children, FileLoc loc = {});
+NodePtr Rotate(const kernel::Vec3& degrees, std::vector<NodePtr> children, FileLoc loc = {});
+NodePtr Scale(const kernel::Vec3& s, std::vector<NodePtr> children, FileLoc loc = {});
+NodePtr Mirror(const kernel::Vec3& normal, std::vector<NodePtr> children, FileLoc loc = {});
+NodePtr Union(std::vector<NodePtr> children, FileLoc loc = {});
+NodePtr Difference(std::vector<NodePtr> children, FileLoc loc = {});
+NodePtr Intersection(std::vector<NodePtr> children, FileLoc loc = {});
+NodePtr Color(const kernel::Vec4& rgba, std::vector<NodePtr> children, FileLoc loc = {});
+
+/// Number of nodes in the tree (shared subtrees counted each time they appear).
+std::size_t CountNodes(const NodePtr& root);
+/// A readable dump of the tree, one node per line, indented by depth (for tests and
+/// debugging).
+std::string DumpTree(const NodePtr& root);
+
+}  // namespace coons::csg

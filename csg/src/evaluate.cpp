@@ -1,0 +1,200 @@
+#include "coons/csg/evaluate.h"
+
+#include <sstream>
+
+#include "coons/kernel/mesh_checks.h"
+#include "coons/tessellate/primitives.h"
+
+namespace coons::csg {
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+// A subtree's value: a plain mesh as long as no boolean has combined it with anything (so a
+// lone open surface can still be exported), or an engine solid once one has.
+struct Value {
+  kernel::Mesh mesh;
+  SolidPtr solid;
+  bool IsSolid() const { return solid != nullptr; }
+  bool Empty() const { return solid ? solid->TriangleCount() == 0 : mesh.Empty(); }
+};
+
+std::size_t CountSteps(const NodePtr& node) {
+  std::size_t n = 1;
+  for (const NodePtr& c : node->children()) n += CountSteps(c);
+  return n;
+}
+
+class Evaluator {
+ public:
+  Evaluator(BooleanEngine& engine, const EvaluateOptions& options, std::size_t totalSteps)
+      : engine_(engine), options_(options), total_(totalSteps) {}
+
+  Result<Value> Eval(const NodePtr& node, const std::string& label, const kernel::Transform& xf,
+                     const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
+    path.push_back(label);
+    Result<Value> r = EvalKind(node, xf, color, path);
+    path.pop_back();
+    Step();
+    if (!r.ok()) return std::move(r).error().At(node->loc()).WithParent(label);
+    return r;
+  }
+
+  std::vector<SourceInfo> TakeSources() { return std::move(sources_); }
+
+  Result<kernel::Mesh> Finish(Value v) {
+    if (!v.IsSolid()) return std::move(v.mesh);
+    return engine_.ToMesh(v.solid);
+  }
+
+ private:
+  void Step() {
+    ++done_;
+    if (options_.progress) options_.progress(done_, total_);
+  }
+
+  Result<Value> Leaf(const NodePtr& node, Result<kernel::Mesh> mesh, const kernel::Transform& xf,
+                     const std::optional<kernel::Vec4>& color, const std::vector<std::string>& path) {
+    if (!mesh.ok()) return std::move(mesh).error();
+    auto id = static_cast<std::uint32_t>(sources_.size());
+    sources_.push_back(SourceInfo{node->Name(), node->loc(), color, path});
+    Value v;
+    v.mesh = xf.IsIdentity() ? std::move(mesh).value() : mesh->Transformed(xf);
+    v.mesh.SetSourceId(id);
+    return v;
+  }
+
+  Result<Value> EvalKind(const NodePtr& node, const kernel::Transform& xf,
+                         const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
+    return std::visit(
+        Overloaded{
+            [&](const tessellate::CubeSpec& s) {
+              return Leaf(node, tessellate::CubeMesh(s), xf, color, path);
+            },
+            [&](const tessellate::SphereSpec& s) {
+              return Leaf(node, tessellate::SphereMesh(s), xf, color, path);
+            },
+            [&](const tessellate::CylinderSpec& s) {
+              return Leaf(node, tessellate::CylinderMesh(s), xf, color, path);
+            },
+            [&](const tessellate::PolyhedronSpec& s) {
+              return Leaf(node, tessellate::PolyhedronMesh(s), xf, color, path);
+            },
+            [&](const MeshLeaf& m) -> Result<Value> {
+              if (!m.mesh) return MakeError(ErrorCode::kInvalidArgument, "mesh leaf has no mesh");
+              return Leaf(node, *m.mesh, xf, color, path);
+            },
+            [&](const TransformNode& t) -> Result<Value> {
+              if (!t.transform.IsFinite())
+                return MakeError(ErrorCode::kInvalidArgument,
+                                 "transform matrix has a non-finite entry");
+              return Combine(kernel::BooleanOp::kUnion, node, xf * t.transform, color, path);
+            },
+            [&](const BooleanNode& b) { return Combine(b.op, node, xf, color, path); },
+            [&](const ColorNode& c) {
+              // The innermost colour wins, so an outer one only fills in where none is set.
+              return Combine(kernel::BooleanOp::kUnion, node, xf, color ? color : c.rgba, path);
+            }},
+        node->kind());
+  }
+
+  Result<SolidPtr> ToSolid(Value& v, const NodePtr& child, std::size_t index,
+                           const char* opName) {
+    if (v.IsSolid()) return v.solid;
+    kernel::MeshCheckOptions checks;
+    checks.selfIntersections = false;
+    kernel::MeshReport report = kernel::CheckMesh(v.mesh, checks);
+    auto fail = [&](const std::string& why) {
+      return MakeError(ErrorCode::kGeometry, "operand " + std::to_string(index) + " (" +
+                                                 child->Name() + ") of " + opName + " " + why)
+          .At(child->loc())
+          .WithParent("[" + std::to_string(index) + "] " + child->Name());
+    };
+    if (!report.Closed()) {
+      return fail("is not closed: " + std::to_string(report.boundaryEdgeCount) +
+                  " boundary edges, " + std::to_string(report.nonManifoldEdgeCount) +
+                  " non-manifold edges");
+    }
+    if (!report.Oriented())
+      return fail("is not consistently oriented: " + std::to_string(report.misorientedEdgeCount) +
+                  " edges");
+    auto solid = engine_.FromMesh(v.mesh);
+    if (!solid.ok()) return fail(std::move(solid).error().message().substr(8));  // drop "operand "
+    return solid;
+  }
+
+  Result<Value> Combine(kernel::BooleanOp op, const NodePtr& node, const kernel::Transform& xf,
+                        const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
+    const auto& children = node->children();
+    std::vector<Value> values;
+    std::vector<std::size_t> indices;
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      const std::string label = "[" + std::to_string(i) + "] " + children[i]->Name();
+      COONS_ASSIGN_OR_RETURN(Value v, Eval(children[i], label, xf, color, path));
+      values.push_back(std::move(v));
+      indices.push_back(i);
+    }
+    if (values.empty()) return Value{};
+    // A difference's empty first operand, or any empty operand of an intersection, empties
+    // the result; empty operands of a union or subtrahends of a difference drop out.
+    if (op == kernel::BooleanOp::kIntersection) {
+      for (const Value& v : values)
+        if (v.Empty()) return Value{};
+    } else if (values[0].Empty() && op == kernel::BooleanOp::kDifference) {
+      return Value{};
+    }
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!values[i].Empty()) keep.push_back(i);
+    if (keep.empty()) return Value{};
+    if (keep.size() == 1) return std::move(values[keep[0]]);
+    std::vector<SolidPtr> solids;
+    for (std::size_t k : keep) {
+      COONS_ASSIGN_OR_RETURN(SolidPtr s,
+                             ToSolid(values[k], children[indices[k]], indices[k], kernel::ToString(op)));
+      solids.push_back(std::move(s));
+    }
+    COONS_ASSIGN_OR_RETURN(SolidPtr result, engine_.Boolean(op, solids));
+    Value out;
+    out.solid = std::move(result);
+    return out;
+  }
+
+  BooleanEngine& engine_;
+  const EvaluateOptions& options_;
+  std::size_t total_;
+  std::size_t done_ = 0;
+  std::vector<SourceInfo> sources_;
+};
+
+}  // namespace
+
+Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const EvaluateOptions& options) {
+  Model model;
+  if (!root) return model;
+  Evaluator ev(engine, options, CountSteps(root));
+  std::vector<std::string> path;
+  COONS_ASSIGN_OR_RETURN(Value v, ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));
+  COONS_ASSIGN_OR_RETURN(model.mesh, ev.Finish(std::move(v)));
+  model.sources = ev.TakeSources();
+  return model;
+}
+
+Result<Model> Evaluate(const NodePtr& root, const EvaluateOptions& options) {
+  switch (options.engine) {
+    case Engine::kExact: {
+      auto engine = MakeExactEngine();
+      return Evaluate(root, *engine, options);
+    }
+    case Engine::kBsp:
+      break;
+  }
+  return MakeError(ErrorCode::kUnsupported, "the bsp engine is not available yet");
+}
+
+}  // namespace coons::csg

@@ -1,0 +1,165 @@
+#include "coons/csg/node.h"
+
+#include <sstream>
+
+namespace coons::csg {
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+const std::vector<NodePtr> kNoChildren;
+
+}  // namespace
+
+std::string Node::Name() const {
+  return std::visit(
+      Overloaded{[](const tessellate::CubeSpec&) -> std::string { return "cube"; },
+                 [](const tessellate::SphereSpec&) -> std::string { return "sphere"; },
+                 [](const tessellate::CylinderSpec&) -> std::string { return "cylinder"; },
+                 [](const tessellate::PolyhedronSpec&) -> std::string { return "polyhedron"; },
+                 [](const MeshLeaf&) -> std::string { return "mesh"; },
+                 [](const TransformNode&) -> std::string { return "multmatrix"; },
+                 [](const BooleanNode& b) -> std::string { return kernel::ToString(b.op); },
+                 [](const ColorNode&) -> std::string { return "color"; }},
+      kind_);
+}
+
+const std::vector<NodePtr>& Node::children() const {
+  if (auto* t = std::get_if<TransformNode>(&kind_)) return t->children;
+  if (auto* b = std::get_if<BooleanNode>(&kind_)) return b->children;
+  if (auto* c = std::get_if<ColorNode>(&kind_)) return c->children;
+  return kNoChildren;
+}
+
+bool Node::IsLeaf() const {
+  return !std::holds_alternative<TransformNode>(kind_) &&
+         !std::holds_alternative<BooleanNode>(kind_) && !std::holds_alternative<ColorNode>(kind_);
+}
+
+NodePtr MakeNode(NodeKind kind, FileLoc loc) {
+  return std::make_shared<const Node>(std::move(kind), std::move(loc));
+}
+
+NodePtr Cube(const kernel::Vec3& size, bool center, FileLoc loc) {
+  return MakeNode(tessellate::CubeSpec{size, center}, std::move(loc));
+}
+
+NodePtr Sphere(double radius, tessellate::Fragments fragments, FileLoc loc) {
+  return MakeNode(tessellate::SphereSpec{radius, fragments}, std::move(loc));
+}
+
+NodePtr Cylinder(double height, double r1, double r2, bool center,
+                 tessellate::Fragments fragments, FileLoc loc) {
+  return MakeNode(tessellate::CylinderSpec{height, r1, r2, center, fragments}, std::move(loc));
+}
+
+NodePtr Polyhedron(std::vector<kernel::Vec3> points, std::vector<std::vector<std::uint32_t>> faces,
+                   FileLoc loc) {
+  return MakeNode(tessellate::PolyhedronSpec{std::move(points), std::move(faces)}, std::move(loc));
+}
+
+NodePtr FromMesh(std::shared_ptr<const kernel::Mesh> mesh, std::string name, FileLoc loc) {
+  return MakeNode(MeshLeaf{std::move(mesh), std::move(name)}, std::move(loc));
+}
+
+NodePtr Transformed(const kernel::Transform& xf, std::vector<NodePtr> children, FileLoc loc) {
+  return MakeNode(TransformNode{xf, std::move(children)}, std::move(loc));
+}
+
+NodePtr Translate(const kernel::Vec3& t, std::vector<NodePtr> children, FileLoc loc) {
+  return Transformed(kernel::Transform::Translate(t), std::move(children), std::move(loc));
+}
+
+NodePtr Rotate(const kernel::Vec3& degrees, std::vector<NodePtr> children, FileLoc loc) {
+  return Transformed(kernel::Transform::RotateEuler(degrees), std::move(children), std::move(loc));
+}
+
+NodePtr Scale(const kernel::Vec3& s, std::vector<NodePtr> children, FileLoc loc) {
+  return Transformed(kernel::Transform::Scale(s), std::move(children), std::move(loc));
+}
+
+NodePtr Mirror(const kernel::Vec3& normal, std::vector<NodePtr> children, FileLoc loc) {
+  return Transformed(kernel::Transform::Mirror(normal), std::move(children), std::move(loc));
+}
+
+NodePtr Union(std::vector<NodePtr> children, FileLoc loc) {
+  return MakeNode(BooleanNode{BooleanOp::kUnion, std::move(children)}, std::move(loc));
+}
+
+NodePtr Difference(std::vector<NodePtr> children, FileLoc loc) {
+  return MakeNode(BooleanNode{BooleanOp::kDifference, std::move(children)}, std::move(loc));
+}
+
+NodePtr Intersection(std::vector<NodePtr> children, FileLoc loc) {
+  return MakeNode(BooleanNode{BooleanOp::kIntersection, std::move(children)}, std::move(loc));
+}
+
+NodePtr Color(const kernel::Vec4& rgba, std::vector<NodePtr> children, FileLoc loc) {
+  return MakeNode(ColorNode{rgba, std::move(children)}, std::move(loc));
+}
+
+std::size_t CountNodes(const NodePtr& root) {
+  if (!root) return 0;
+  std::size_t n = 1;
+  for (const NodePtr& c : root->children()) n += CountNodes(c);
+  return n;
+}
+
+namespace {
+void Dump(const NodePtr& node, int depth, std::ostringstream& out) {
+  out << std::string(2 * depth, ' ') << node->Name();
+  std::visit(Overloaded{[&](const tessellate::CubeSpec& s) {
+                          out << "([" << s.size.x << ", " << s.size.y << ", " << s.size.z
+                              << "], center=" << (s.center ? "true" : "false") << ")";
+                        },
+                        [&](const tessellate::SphereSpec& s) {
+                          out << "(r=" << s.radius << ", $fn=" << s.fragments.fn
+                              << ", $fa=" << s.fragments.fa << ", $fs=" << s.fragments.fs << ")";
+                        },
+                        [&](const tessellate::CylinderSpec& s) {
+                          out << "(h=" << s.height << ", r1=" << s.r1 << ", r2=" << s.r2
+                              << ", center=" << (s.center ? "true" : "false")
+                              << ", $fn=" << s.fragments.fn << ", $fa=" << s.fragments.fa
+                              << ", $fs=" << s.fragments.fs << ")";
+                        },
+                        [&](const tessellate::PolyhedronSpec& s) {
+                          out << "(points=" << s.points.size() << ", faces=" << s.faces.size()
+                              << ")";
+                        },
+                        [&](const MeshLeaf& m) {
+                          out << "(" << m.name << ", triangles="
+                              << (m.mesh ? m.mesh->TriangleCount() : 0) << ")";
+                        },
+                        [&](const TransformNode& t) {
+                          out << "([";
+                          for (int r = 0; r < 4; ++r) {
+                            out << (r ? ", [" : "[");
+                            for (int c = 0; c < 4; ++c)
+                              out << (c ? ", " : "") << t.transform.At(r, c);
+                            out << "]";
+                          }
+                          out << "])";
+                        },
+                        [&](const BooleanNode&) { out << "()"; },
+                        [&](const ColorNode& c) {
+                          out << "([" << c.rgba.r << ", " << c.rgba.g << ", " << c.rgba.b << ", "
+                              << c.rgba.a << "])";
+                        }},
+             node->kind());
+  out << "\n";
+  for (const NodePtr& c : node->children()) Dump(c, depth + 1, out);
+}
+}  // namespace
+
+std::string DumpTree(const NodePtr& root) {
+  std::ostringstream out;
+  if (root) Dump(root, 0, out);
+  return out.str();
+}
+
+}  // namespace coons::csg

@@ -1,0 +1,38 @@
+#pragma once
+// Reading scene files into an immutable CSG tree.
+//
+// The language accepted today is OpenSCAD's flat subset (what `openscad -o x.csg` writes):
+// calls of built-in modules with literal arguments (numbers, booleans, strings, vectors,
+// undef, inf, nan, and constant arithmetic on them), nested with { } blocks, the modifiers
+// `* % # !`, and $fn/$fa/$fs as arguments (inherited by the children of a call that sets
+// them). Modules: cube, sphere, cylinder, polyhedron, translate, rotate, scale, mirror,
+// multmatrix, union, difference, intersection, group, render, color.
+
+#include <string>
+#include <vector>
+
+#include "coons/csg/node.h"
+#include "coons/kernel/error.h"
+#include "coons/kernel/result.h"
+
+namespace coons::io {
+
+/// A parsed scene: the tree (the implicit union of the top-level statements, or the `!`
+/// subtree) and the warnings a reader of OpenSCAD files would expect (e.g. an unknown
+/// argument name, which OpenSCAD ignores).
+struct Scene {
+  csg::NodePtr root;
+  std::vector<Error> warnings;
+};
+
+/// Parses scene text. `fileName` is used in locations.
+/// Errors: kParse with file:line:col for syntax errors (e.g. a missing parenthesis) and
+/// unknown modules; kInvalidArgument with file:line:col for an argument of the wrong type or
+/// an invalid value (e.g. "sphere radius must be finite and >= 0 (got -2.5)");
+/// kUnsupported for OpenSCAD modules Coons does not implement yet.
+Result<Scene> ParseScene(const std::string& text, const std::string& fileName);
+
+/// Reads and parses a file (.scad or .csg). Errors: kIo if unreadable, else as ParseScene.
+Result<Scene> ReadScene(const std::string& path);
+
+}  // namespace coons::io

@@ -1,0 +1,71 @@
+#pragma once
+// The CSG primitives as parameter records, and their meshes, following OpenSCAD's geometry
+// exactly (same vertex positions for the same parameters).
+
+#include <cstdint>
+#include <vector>
+
+#include "coons/kernel/math.h"
+#include "coons/kernel/mesh.h"
+#include "coons/kernel/result.h"
+#include "coons/tessellate/fragments.h"
+
+namespace coons::tessellate {
+
+/// cube(size, center): a box from the origin (or centred on it).
+struct CubeSpec {
+  kernel::Vec3 size{1.0};
+  bool center = false;
+  bool operator==(const CubeSpec&) const = default;
+};
+
+/// sphere(r) with OpenSCAD's fragment rules.
+struct SphereSpec {
+  double radius = 1.0;
+  Fragments fragments;
+  bool operator==(const SphereSpec&) const = default;
+};
+
+/// cylinder(h, r1, r2, center): a frustum along +z; a zero radius makes a cone apex.
+struct CylinderSpec {
+  double height = 1.0;
+  double r1 = 1.0;
+  double r2 = 1.0;
+  bool center = false;
+  Fragments fragments;
+  bool operator==(const CylinderSpec&) const = default;
+};
+
+/// polyhedron(points, faces): faces are index loops, clockwise seen from outside
+/// (OpenSCAD's convention).
+struct PolyhedronSpec {
+  std::vector<kernel::Vec3> points;
+  std::vector<std::vector<std::uint32_t>> faces;
+  bool operator==(const PolyhedronSpec&) const = default;
+};
+
+/// Checks the parameters. Sizes must be finite and >= 0 (a zero size gives an empty solid, as
+/// in OpenSCAD); polyhedron indices must be in range and points finite.
+/// Errors: kInvalidArgument naming the rule and the value, e.g.
+/// "sphere radius must be >= 0 (got -2.5)".
+Status Validate(const CubeSpec& s);
+Status Validate(const SphereSpec& s);
+Status Validate(const CylinderSpec& s);
+Status Validate(const PolyhedronSpec& s);
+
+/// The meshes: closed, outward (CCW from outside), vertices shared. Each validates first and
+/// returns its error. Zero-size primitives give an empty mesh.
+/// Cube: 8 vertices, 12 triangles.
+Result<kernel::Mesh> CubeMesh(const CubeSpec& s);
+/// Sphere: n = FragmentCount(r) vertices on each of (n+1)/2 rings at polar angles
+/// 180(i+0.5)/rings, flat n-gon caps, no pole vertices.
+Result<kernel::Mesh> SphereMesh(const SphereSpec& s);
+/// Cylinder: n = FragmentCount(max(r1, r2)); 2n vertices, or n+1 with one radius zero.
+Result<kernel::Mesh> CylinderMesh(const CylinderSpec& s);
+/// Polyhedron: faces reversed to CCW and triangulated (concave and non-planar faces by ear
+/// clipping). If the face windings of a closed input disagree they are made consistent from
+/// the first face, and a closed result with negative volume is turned inside out, as OpenSCAD
+/// repairs such input. Coincident points are not merged.
+Result<kernel::Mesh> PolyhedronMesh(const PolyhedronSpec& s);
+
+}  // namespace coons::tessellate
