@@ -29,7 +29,7 @@ coons_test_suite(curves)
 coons_test_suite(surfaces)
 coons_test_suite(tessellate)
 coons_test_suite(csg)
-coons_test_suite(render)
+coons_test_suite(render DEPS coons_io)
 coons_test_suite(io DEPS coons_render)
 coons_test_suite(apps DEPS coons_io coons_render)
 

@@ -1,0 +1,266 @@
+// coons render IN -o OUT.png
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "coons/io/png.h"
+#include "coons/render/renderer.h"
+#include "commands.h"
+#include "model_loader.h"
+
+namespace coons::app {
+namespace {
+
+// Splits "a,b,c" into numbers; false if any part is not a finite number.
+bool ParseNumbers(const std::string& text, std::vector<double>& out) {
+  out.clear();
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(part, &used);
+      if (used != part.size() || !std::isfinite(v)) return false;
+      out.push_back(v);
+    } catch (...) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool ParseSize(const std::string& s, int& w, int& h) {
+  const auto x = s.find_first_of("xX");
+  if (x == std::string::npos) return false;
+  try {
+    std::size_t a = 0, b = 0;
+    w = std::stoi(s.substr(0, x), &a);
+    h = std::stoi(s.substr(x + 1), &b);
+    return a == x && b == s.size() - x - 1 && w >= 1 && h >= 1 && w <= 16384 && h <= 16384;
+  } catch (...) {
+    return false;
+  }
+}
+
+// A colour: #rgb, #rrggbb, #rrggbbaa, a few names, or r,g,b[,a] in [0, 1] (sRGB).
+bool ParseColor(const std::string& s, kernel::Vec4& srgb) {
+  static const struct { const char* name; double r, g, b; } kNames[] = {
+      {"white", 1, 1, 1}, {"black", 0, 0, 0}, {"grey", 0.5, 0.5, 0.5}, {"gray", 0.5, 0.5, 0.5},
+      {"red", 1, 0, 0},   {"green", 0, 0.5, 0}, {"blue", 0, 0, 1},     {"yellow", 1, 1, 0}};
+  for (const auto& n : kNames) {
+    if (s == n.name) {
+      srgb = {n.r, n.g, n.b, 1.0};
+      return true;
+    }
+  }
+  if (s == "transparent") {
+    srgb = {0, 0, 0, 0};
+    return true;
+  }
+  if (!s.empty() && s[0] == '#') {
+    std::string hex = s.substr(1);
+    if (hex.size() == 3) hex = {hex[0], hex[0], hex[1], hex[1], hex[2], hex[2]};
+    if (hex.size() != 6 && hex.size() != 8) return false;
+    if (hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos) return false;
+    double c[4] = {0, 0, 0, 1};
+    for (std::size_t i = 0; i < hex.size() / 2; ++i) c[i] = std::stoi(hex.substr(2 * i, 2), nullptr, 16) / 255.0;
+    srgb = {c[0], c[1], c[2], c[3]};
+    return true;
+  }
+  std::vector<double> v;
+  if (!ParseNumbers(s, v) || (v.size() != 3 && v.size() != 4)) return false;
+  for (double x : v) if (x < 0 || x > 1) return false;
+  srgb = {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0};
+  return true;
+}
+
+CLI::Validator Check(std::string desc, std::function<bool(const std::string&)> ok,
+                     std::string what) {
+  return CLI::Validator(
+      [ok, what](std::string& s) { return ok(s) ? std::string() : what + " (got '" + s + "')"; },
+      std::move(desc));
+}
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app, int& exitCode) {
+  struct Opts {
+    std::string input, output, size = "800x600", camera, shading = "phong", background = "white";
+    std::string filter = "box", aa = "super", engine = "exact";
+    double fov = 30.0, crease = 30.0;
+    int ssaa = 1, threads = 0, depth = 8, shadowMap = 2048;
+    bool shadows = false, wireframe = false, edges = false, ortho = false, painter = false;
+    bool noCull = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Render a scene (.scad/.csg) or a mesh (.obj/.stl/.off) to a PNG image with the built-in\n"
+      "scanline renderer (no GPU). Without --camera the model is framed from the front-left,\n"
+      "above (OpenSCAD's default view direction). Colours from the scene become materials;\n"
+      "uncoloured parts are OpenSCAD yellow. Lighting: a key light (casting shadows with\n"
+      "--shadows), a fill light and ambient. Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal.\n"
+      "Example: coons render examples/demo.scad -o demo.png --size 1024x768 --ssaa 3 --shadows");
+  cmd->add_option("input", o->input, "Input scene or mesh file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "Output PNG file (written atomically)")->required();
+  cmd->add_option("--size", o->size, "Image size WxH in pixels, each in [1, 16384]")
+      ->capture_default_str()
+      ->check(Check("WxH", [](const std::string& s) { int w, h; return ParseSize(s, w, h); },
+                    "size must be WxH with 1 <= W, H <= 16384"));
+  cmd->add_option("--camera", o->camera,
+                  "Camera eye,center,up as 9 comma-separated numbers, e.g. 10,-10,8,0,0,0,0,0,1")
+      ->check(Check("EX,EY,EZ,CX,CY,CZ,UX,UY,UZ",
+                    [](const std::string& s) {
+                      std::vector<double> v;
+                      return ParseNumbers(s, v) && v.size() == 9;
+                    },
+                    "camera needs 9 comma-separated numbers"));
+  cmd->add_option("--fov", o->fov, "Vertical field of view in degrees, in (0, 180)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 179.999));
+  cmd->add_flag("--ortho", o->ortho, "Orthographic projection instead of perspective");
+  cmd->add_option("--shading", o->shading, "Shading: flat, gouraud or phong")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  cmd->add_option("--ssaa", o->ssaa, "Supersampling: N x N samples per pixel, N in [1, 4]")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 4));
+  cmd->add_option("--aa-mode", o->aa,
+                  "super: shade every sample; multi: shade once per pixel, coverage and depth "
+                  "per sample")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"super", "multi"}));
+  cmd->add_option("--filter", o->filter, "Sample filter: box, tent or gaussian")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"box", "tent", "gaussian"}));
+  cmd->add_flag("--shadows", o->shadows, "Shadow z-buffers (PCF soft edges) for the key light");
+  cmd->add_option("--shadow-map", o->shadowMap, "Shadow map size in texels, in [16, 16384]")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 16384));
+  cmd->add_flag("--wireframe", o->wireframe, "Overlay every triangle edge");
+  cmd->add_flag("--edges", o->edges, "Overlay silhouette and feature (crease) edges");
+  cmd->add_option("--crease", o->crease,
+                  "Crease angle in degrees: sharper edges keep two normals, in [0, 180]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
+  cmd->add_flag("--painter", o->painter,
+                "Painter's algorithm (back-to-front, no z-buffer); wrong on cyclic overlap");
+  cmd->add_flag("--no-cull", o->noCull, "Draw back faces too (lit from behind)");
+  cmd->add_option("--threads", o->threads, "Worker threads, 0 = all cores (the image is the same)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--background", o->background,
+                  "Background colour: a name (white, black, grey, transparent...), #rrggbb[aa] "
+                  "or r,g,b[,a] in [0, 1]")
+      ->capture_default_str()
+      ->check(Check("COLOUR", [](const std::string& s) { kernel::Vec4 c; return ParseColor(s, c); },
+                    "background must be a colour name, #rrggbb[aa] or r,g,b[,a] in [0, 1]"));
+  cmd->add_option("--bit-depth", o->depth, "PNG bit depth: 8 or 16")
+      ->capture_default_str()
+      ->check(CLI::IsMember({8, 16}));
+  cmd->add_option("--engine", o->engine, "Boolean engine for scenes: exact (default) or bsp")
+      ->check(CLI::IsMember({"exact", "bsp"}));
+
+  cmd->callback([o, &exitCode]() {
+    const bool tty = isatty(STDERR_FILENO) != 0;
+    LoadOptions load;
+    load.engine = o->engine;
+    load.progress = tty;
+    auto model = LoadModel(o->input, load);
+    if (!model.ok()) {
+      exitCode = ReportError(model.error());
+      return;
+    }
+    render::RenderOptions ro;
+    ParseSize(o->size, ro.width, ro.height);
+    ro.shading = o->shading == "flat"      ? render::Shading::kFlat
+                 : o->shading == "gouraud" ? render::Shading::kGouraud
+                                           : render::Shading::kPhong;
+    ro.ssaa = o->ssaa;
+    ro.antiAliasing = o->aa == "multi" ? render::AntiAliasing::kMultisample
+                                       : render::AntiAliasing::kSupersample;
+    ro.filter = o->filter == "tent"       ? render::ResolveFilter::kTent
+                : o->filter == "gaussian" ? render::ResolveFilter::kGaussian
+                                          : render::ResolveFilter::kBox;
+    ro.visibility = o->painter ? render::Visibility::kPainter : render::Visibility::kZBuffer;
+    ro.threads = o->threads;
+    ro.shadows = o->shadows;
+    ro.shadowMapSize = o->shadowMap;
+    ro.wireframe = o->wireframe;
+    ro.featureEdges = o->edges;
+    ro.creaseAngleDegrees = o->crease;
+    ro.cullBackFaces = !o->noCull;
+    kernel::Vec4 bg;
+    ParseColor(o->background, bg);
+    ro.background = {render::SrgbToLinear(bg.x), render::SrgbToLinear(bg.y),
+                     render::SrgbToLinear(bg.z), bg.w};
+
+    render::Scene scene;
+    render::SceneObject obj;
+    obj.mesh = std::make_shared<const kernel::Mesh>(std::move(model->mesh));
+    // OpenSCAD's default face colour (#f9d72c), slightly glossy.
+    obj.material.baseColor = {render::SrgbToLinear(0xf9 / 255.0), render::SrgbToLinear(0xd7 / 255.0),
+                              render::SrgbToLinear(0x2c / 255.0)};
+    obj.material.specular = 0.25;
+    obj.material.shininess = 40;
+    for (const auto& c : model->sourceColors) {
+      if (!c) {
+        obj.sourceMaterials.emplace_back();
+        continue;
+      }
+      render::Material m = obj.material;
+      m.baseColor = {render::SrgbToLinear(c->x), render::SrgbToLinear(c->y), render::SrgbToLinear(c->z)};
+      m.opacity = std::clamp(c->w, 0.0, 1.0);
+      m.twoSided = m.opacity < 1.0;
+      obj.sourceMaterials.push_back(m);
+    }
+    scene.objects.push_back(std::move(obj));
+    scene.lights = render::DefaultLights();
+    scene.ambientLight = {0.18, 0.18, 0.2};
+    const kernel::AABB box = scene.Bounds();
+    const double aspect = static_cast<double>(ro.width) / ro.height;
+    render::Camera base = render::FromOpenScadViewport({55, 0, 25}, {0, 0, 0}, 10.0, o->fov);
+    base.projection = o->ortho ? render::Projection::kOrthographic : render::Projection::kPerspective;
+    if (o->camera.empty()) {
+      scene.camera = render::FrameBox(box, base, aspect, 0.06);
+    } else {
+      std::vector<double> v;
+      ParseNumbers(o->camera, v);
+      render::Camera c = base;
+      c.eye = {v[0], v[1], v[2]};
+      c.center = {v[3], v[4], v[5]};
+      c.up = {v[6], v[7], v[8]};
+      // Near and far bracket the model as seen from this eye.
+      const double r = std::max(0.5 * box.Diagonal(), 1e-6);
+      const double d = box.Empty() ? 1.0 : glm::length(box.Center() - c.eye);
+      c.nearPlane = o->ortho ? d - 1.5 * r : std::max(d - 1.5 * r, std::max(1e-4 * d, 1e-6));
+      c.farPlane = d + 1.5 * r + 1e-6;
+      // Orthographic height from the fov at the model's distance, so --fov still zooms.
+      c.orthoHeight = 2.0 * d * std::tan(0.5 * o->fov * kernel::kPi / 180.0);
+      scene.camera = c;
+    }
+    if (tty) {
+      ro.progress = [](double f) {
+        std::fprintf(stderr, "\rrendering %3d%%", static_cast<int>(f * 100.0 + 0.5));
+        if (f >= 1.0) std::fprintf(stderr, "\r              \r");
+        std::fflush(stderr);
+      };
+    }
+    auto image = render::RenderLinear(scene, ro);
+    if (!image.ok()) {
+      exitCode = ReportError(Error(image.error()).At(FileLoc{o->input, 0, 0}));
+      return;
+    }
+    Status s = o->depth == 16 ? io::WritePng16(o->output, render::ToSrgb16(*image))
+                              : io::WritePng(o->output, render::ToSrgb8(*image));
+    exitCode = s.ok() ? kExitOk : ReportError(s.error());
+  });
+}
+
+}  // namespace coons::app
