@@ -217,6 +217,17 @@ class Parser {
       Next();
       return children;
     }
+    if (IsPunct("{")) {
+      // A block's statements are the call's children directly (no extra group node).
+      Next();
+      while (!IsPunct("}")) {
+        if (Peek().kind == TokenKind::kEnd) return SyntaxError("expected '}' to close the block");
+        COONS_ASSIGN_OR_RETURN(std::optional<csg::NodePtr> c, ParseStatement(ctx));
+        if (c) children.push_back(*c);
+      }
+      Next();
+      return children;
+    }
     COONS_ASSIGN_OR_RETURN(std::optional<csg::NodePtr> one, ParseStatement(ctx));
     if (one) children.push_back(*one);
     return children;
@@ -342,6 +353,10 @@ class Parser {
     if (m == "polyhedron") return BuildPolyhedron(a);
     if (m == "translate" || m == "scale" || m == "mirror" || m == "rotate" || m == "multmatrix") {
       COONS_ASSIGN_OR_RETURN(kernel::Transform xf, BuildTransform(a));
+      if (!xf.IsFinite()) {
+        const SceneValue* v = a.Get(m == "rotate" ? "a" : m == "multmatrix" ? "m" : "v", 0);
+        return ArgError(*v, m + " must have finite values");
+      }
       return csg::Transformed(xf, std::move(children), a.loc);
     }
     if (m == "union" || m == "group" || m == "render") {

@@ -18,7 +18,7 @@ using kernel::Vec3;
 
 std::string Num(double v) {
   std::ostringstream s;
-  s.precision(17);
+  s.precision(12);
   s << v;
   return s.str();
 }

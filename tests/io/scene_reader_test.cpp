@@ -1,0 +1,141 @@
+#include "coons/io/scene_reader.h"
+
+#include <gtest/gtest.h>
+
+#include "coons/csg/evaluate.h"
+#include "coons/kernel/mesh_measures.h"
+
+namespace coons::io {
+namespace {
+
+csg::NodePtr Parse(const std::string& text) {
+  auto scene = ParseScene(text, "t.scad");
+  EXPECT_TRUE(scene.ok()) << scene.error().ToString();
+  return scene.ok() ? scene->root : nullptr;
+}
+
+Error ParseFails(const std::string& text) {
+  auto scene = ParseScene(text, "part.scad");
+  EXPECT_FALSE(scene.ok()) << "parsed: " << text;
+  return scene.ok() ? MakeError(ErrorCode::kInternal, "") : scene.error();
+}
+
+TEST(SceneReader, FlatCsgGivesTheExpectedTree) {
+  const std::string text = R"(group() {
+  difference() {
+    cube(size = [10, 10, 10], center = false);
+    multmatrix([[1, 0, 0, 5], [0, 1, 0, 5], [0, 0, 1, 5], [0, 0, 0, 1]]) {
+      sphere($fn = 0, $fa = 12, $fs = 2, r = 3);
+    }
+  }
+  color([1, 0, 0, 1]) cylinder($fn = 8, h = 2, r1 = 1, r2 = 0.5, center = true);
+}
+)";
+  csg::NodePtr root = Parse(text);
+  ASSERT_TRUE(root);
+  EXPECT_EQ(csg::DumpTree(root),
+            "union()\n"
+            "  union()\n"
+            "    difference()\n"
+            "      cube([10, 10, 10], center=false)\n"
+            "      multmatrix([[1, 0, 0, 5], [0, 1, 0, 5], [0, 0, 1, 5], [0, 0, 0, 1]])\n"
+            "        sphere(r=3, $fn=0, $fa=12, $fs=2)\n"
+            "    color([1, 0, 0, 1])\n"
+            "      cylinder(h=2, r1=1, r2=0.5, center=true, $fn=8, $fa=12, $fs=2)\n");
+  const csg::NodePtr& sphere = root->children()[0]->children()[0]->children()[1]->children()[0];
+  EXPECT_EQ(sphere->loc(), (FileLoc{"t.scad", 5, 7}));
+}
+
+TEST(SceneReader, OpenScadArgumentForms) {
+  csg::NodePtr root = Parse(
+      "cube(2); cube([1,2,3], true); sphere(d=4); cylinder(5, 1, 2);"
+      "cylinder(h=1, d=6); rotate(90) cube(1); rotate(a=45, v=[0,0,1]) cube(1);"
+      "scale(2) cube(1); translate([1,2]) cube(1); mirror([0,1,0]) cube(1);"
+      "sphere(r = 2 * 3 - -1, $fn = 4 + 4); union($fn = 12) { sphere(1); }");
+  ASSERT_TRUE(root);
+  const auto& c = root->children();
+  ASSERT_EQ(c.size(), 12u);
+  EXPECT_EQ(std::get<tessellate::CubeSpec>(c[0]->kind()).size, kernel::Vec3(2.0));
+  EXPECT_TRUE(std::get<tessellate::CubeSpec>(c[1]->kind()).center);
+  EXPECT_EQ(std::get<tessellate::SphereSpec>(c[2]->kind()).radius, 2.0);
+  const auto& cyl = std::get<tessellate::CylinderSpec>(c[3]->kind());
+  EXPECT_EQ(cyl.height, 5.0);
+  EXPECT_EQ(cyl.r1, 1.0);
+  EXPECT_EQ(cyl.r2, 2.0);
+  EXPECT_EQ(std::get<tessellate::CylinderSpec>(c[4]->kind()).r2, 3.0);
+  const auto& rz = std::get<csg::TransformNode>(c[5]->kind()).transform;
+  EXPECT_EQ(rz.ApplyPoint({1, 0, 0}), kernel::Vec3(0, 1, 0));
+  EXPECT_EQ(std::get<csg::TransformNode>(c[8]->kind()).transform.ApplyPoint({0, 0, 0}),
+            kernel::Vec3(1, 2, 0));
+  const auto& s = std::get<tessellate::SphereSpec>(c[10]->kind());
+  EXPECT_EQ(s.radius, 7.0);
+  EXPECT_EQ(s.fragments.fn, 8.0);
+  // $fn set on a parent call is inherited by its children.
+  EXPECT_EQ(std::get<tessellate::SphereSpec>(c[11]->children()[0]->kind()).fragments.fn, 12.0);
+}
+
+TEST(SceneReader, ModifiersDropOrSelectSubtrees) {
+  csg::NodePtr root = Parse("cube(1); *sphere(1); %cylinder(1); #translate([2,0,0]) cube(1);");
+  ASSERT_TRUE(root);
+  EXPECT_EQ(root->children().size(), 2u);
+  csg::NodePtr only = Parse("cube(1); !translate([5,0,0]) sphere(1); cube(2);");
+  ASSERT_TRUE(only);
+  EXPECT_EQ(only->Name(), "multmatrix");
+}
+
+TEST(SceneReader, InfNanAndColours) {
+  csg::NodePtr root = Parse("color(\"red\", 0.5) cube(1); color(\"#00ff0080\") cube(1);");
+  ASSERT_TRUE(root);
+  EXPECT_EQ(std::get<csg::ColorNode>(root->children()[0]->kind()).rgba, kernel::Vec4(1, 0, 0, 0.5));
+  kernel::Vec4 g = std::get<csg::ColorNode>(root->children()[1]->kind()).rgba;
+  EXPECT_EQ(g.g, 1.0);
+  EXPECT_NEAR(g.a, 128.0 / 255.0, 1e-15);
+  // inf and nan are values; primitives reject them with the argument's location.
+  EXPECT_EQ(ParseFails("cube([inf, 1, 1]);").ToString(),
+            "part.scad:1:1: cube size x must be finite and >= 0 (got inf)");
+  EXPECT_EQ(ParseFails("sphere(r = nan);").ToString(),
+            "part.scad:1:1: sphere radius must be finite and >= 0 (got nan)");
+  EXPECT_EQ(ParseFails("translate([-inf, 0, 0]) cube(1);").code(), ErrorCode::kInvalidArgument);
+}
+
+TEST(SceneReader, MalformedInputGivesFileLineColumn) {
+  EXPECT_EQ(ParseFails("cube(1;\n").ToString(),
+            "part.scad:1:7: expected ',' or ')' in arguments of 'cube', found ';'");
+  EXPECT_EQ(ParseFails("union() {\n  cube(1);\n").ToString(),
+            "part.scad:3:1: expected '}' to close the block, found end of file");
+  EXPECT_EQ(ParseFails("\n  frobnicate(1);").ToString(), "part.scad:2:3: unknown module 'frobnicate'");
+  EXPECT_EQ(ParseFails("cube(size = \"big\");").ToString(),
+            "part.scad:1:13: cube size must be a number or a vector of 1 to 3 numbers (got \"big\")");
+  EXPECT_EQ(ParseFails("sphere(r = -2.5);").ToString(),
+            "part.scad:1:1: sphere radius must be finite and >= 0 (got -2.5)");
+  EXPECT_EQ(ParseFails("cube(1) @").ToString(), "part.scad:1:9: unexpected character '@'");
+  EXPECT_EQ(ParseFails("cube(\"abc);").ToString(), "part.scad:1:6: unterminated string");
+  EXPECT_EQ(ParseFails("/* open").ToString(), "part.scad:1:1: unterminated /* comment");
+  EXPECT_EQ(ParseFails("polyhedron(points=[[0,0,0]], faces=[[0,1,2]]);").code(),
+            ErrorCode::kInvalidArgument);
+  EXPECT_EQ(ParseFails("hull() cube(1);").code(), ErrorCode::kUnsupported);
+  EXPECT_EQ(ParseFails("x = 3;").code(), ErrorCode::kUnsupported);
+  EXPECT_EQ(ParseFails("color(\"nosuchcolour\") cube(1);").code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(ParseFails("cube(1 + \"a\");").ToString(),
+            "part.scad:1:8: operator + is not defined for number and string");
+}
+
+TEST(SceneReader, UnknownArgumentsAreWarnings) {
+  auto scene = ParseScene("cube(size = 1, colour = 3);", "w.scad");
+  ASSERT_TRUE(scene.ok());
+  ASSERT_EQ(scene->warnings.size(), 1u);
+  EXPECT_EQ(scene->warnings[0].ToString(), "w.scad:1:25: cube(): unknown argument 'colour' ignored");
+}
+
+TEST(SceneReader, DemoSceneEvaluatesToAValidSolid) {
+  auto scene = ReadScene(std::string(COONS_SOURCE_DIR) + "/examples/demo.scad");
+  ASSERT_TRUE(scene.ok()) << scene.error().ToString();
+  auto model = csg::Evaluate(scene->root);
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  EXPECT_EQ(kernel::ConnectedComponents(model->mesh), 2u);
+  EXPECT_GT(kernel::SignedVolume(model->mesh), 36.0 * 36.0 * 2.0);
+  EXPECT_EQ(model->sources.size(), 6u);
+}
+
+}  // namespace
+}  // namespace coons::io
