@@ -112,48 +112,78 @@ Result<double> ParameterAtLength(const BSplineCurve& curve, double s, double rel
   return t;
 }
 
+namespace {
+
+double BoxDistance(const kernel::AABB& b, const Vec3& q) {
+  const Vec3 c = glm::clamp(q, b.min, b.max);
+  return glm::length(q - c);
+}
+
+// Newton on f(t) = C'(t).(C(t) - q) inside [lo, hi]; returns the refined parameter.
+double NewtonFoot(const BSplineCurve& curve, const Vec3& q, double t, double lo, double hi) {
+  for (int it = 0; it < 50; ++it) {
+    Vec3 D[3];
+    curve.DerivativesAt(t, 2, D);
+    const Vec3 r = D[0] - q;
+    const double f = glm::dot(D[1], r);
+    const double fp = glm::dot(D[2], r) + glm::dot(D[1], D[1]);
+    if (!(fp > 0)) break;
+    const double next = std::clamp(t - f / fp, lo, hi);
+    if (std::abs(next - t) <= 1e-16 * std::max(1.0, std::abs(t))) return next;
+    t = next;
+  }
+  return t;
+}
+
+}  // namespace
+
 Result<ClosestPoint> ClosestPointOn(const BSplineCurve& curve, const Vec3& q) {
   if (!detail::Finite(q)) return Invalid("query point is " + Fmt(q));
-  const Interval d = curve.Domain();
-  std::vector<double> ts{d.t0};
-  const int per = 4 * (curve.Degree() + 1);
-  const auto& U = curve.Knots();
-  for (int k = curve.Degree(); k < curve.NumControlPoints(); ++k) {
-    if (!(U[k + 1] > U[k])) continue;
-    for (int j = 1; j <= per; ++j) ts.push_back(U[k] + (U[k + 1] - U[k]) * j / per);
-  }
-  std::vector<double> dist(ts.size());
-  for (size_t i = 0; i < ts.size(); ++i) dist[i] = glm::length(curve.PointAt(ts[i]) - q);
-  // Seeds: every local minimum of the sampled distance.
-  std::vector<size_t> seeds;
-  for (size_t i = 0; i < ts.size(); ++i) {
-    const bool l = i == 0 || dist[i] <= dist[i - 1];
-    const bool r = i + 1 == ts.size() || dist[i] <= dist[i + 1];
-    if (l && r) seeds.push_back(i);
-  }
+  const double size = std::max(curve.ControlBox().Diagonal(), 1e-300);
   ClosestPoint best;
   best.distance = INFINITY;
-  for (size_t si : seeds) {
-    double t = ts[si];
-    const double lo = si > 0 ? ts[si - 1] : d.t0, hi = si + 1 < ts.size() ? ts[si + 1] : d.t1;
-    for (int it = 0; it < 50; ++it) {
-      Vec3 D[3];
-      curve.DerivativesAt(t, 2, D);
-      const Vec3 r = D[0] - q;
-      const double f = glm::dot(D[1], r);
-      const double fp = glm::dot(D[2], r) + glm::dot(D[1], D[1]);
-      if (!(fp > 0)) break;
-      double next = std::clamp(t - f / fp, std::max(d.t0, lo - (hi - lo)), std::min(d.t1, hi + (hi - lo)));
-      if (std::abs(next - t) <= 1e-16 * std::max(1.0, std::abs(t))) { t = next; break; }
-      t = next;
-    }
-    // Newton may only improve on the seed.
-    for (double cand : {t, ts[si]}) {
-      const Vec3 p = curve.PointAt(cand);
-      const double dd = glm::length(p - q);
-      if (dd < best.distance) best = {cand, p, dd};
+  auto consider = [&](double t) {
+    const Vec3 p = curve.PointAt(t);
+    const double d = glm::length(p - q);
+    if (d < best.distance) best = {t, p, d};
+  };
+  // Branch and bound over Bezier pieces: a piece whose control box (which contains it) is
+  // farther than the best distance so far cannot hold the answer, so the search is global.
+  struct Item {
+    double lower;  // distance from q to the control box: a lower bound on the piece
+    BezierCurve b;
+    double t0, t1;
+  };
+  auto farther = [](const Item& a, const Item& b) { return a.lower > b.lower; };
+  std::vector<Item> heap;
+  for (auto& piece : DecomposeToBezier(curve)) {
+    consider(piece.t0);
+    consider(piece.t1);
+    const double lb = BoxDistance(piece.curve.ControlBox(), q);
+    heap.push_back({lb, std::move(piece.curve), piece.t0, piece.t1});
+  }
+  std::make_heap(heap.begin(), heap.end(), farther);
+  // Best-first: the most promising piece is refined first, so the bound tightens fast.
+  int budget = 4000;
+  while (!heap.empty() && --budget > 0) {
+    std::pop_heap(heap.begin(), heap.end(), farther);
+    Item it = std::move(heap.back());
+    heap.pop_back();
+    if (it.lower >= best.distance - 1e-13 * size) continue;
+    const double mid = 0.5 * (it.t0 + it.t1);
+    consider(mid);
+    consider(NewtonFoot(curve, q, mid, it.t0, it.t1));
+    if (it.b.ControlBox().Diagonal() <= 1e-7 * size) continue;
+    auto halves = it.b.Split(0.5).value();
+    for (auto* h : {&halves.first, &halves.second}) {
+      const double lb = BoxDistance(h->ControlBox(), q);
+      if (lb >= best.distance - 1e-13 * size) continue;
+      const bool first = h == &halves.first;
+      heap.push_back({lb, std::move(*h), first ? it.t0 : mid, first ? mid : it.t1});
+      std::push_heap(heap.begin(), heap.end(), farther);
     }
   }
+  consider(NewtonFoot(curve, q, best.t, curve.Domain().t0, curve.Domain().t1));
   return best;
 }
 

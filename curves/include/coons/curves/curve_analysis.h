@@ -37,8 +37,9 @@ struct ClosestPoint {
   double distance = 0.0;
 };
 
-/// Closest point: seeds from (4 (p+1)) samples per knot span and the domain ends, then Newton
-/// on C'(t).(C(t) - q) = 0 from the best seeds, clamped to the domain; the best candidate wins.
+/// Closest point, global: branch and bound over the Bezier pieces (a piece whose control box is
+/// farther than the best distance found cannot contain the answer), best-first, with Newton on
+/// C'(t).(C(t) - q) = 0 inside every piece visited; the domain ends are candidates too.
 /// Errors: q not finite.
 Result<ClosestPoint> ClosestPointOn(const BSplineCurve& curve, const Vec3& q);
 
