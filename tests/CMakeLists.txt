@@ -13,7 +13,10 @@ function(coons_test_suite module)
     return()
   endif()
   add_executable(coons_${module}_tests ${sources})
-  target_link_libraries(coons_${module}_tests PRIVATE coons_options coons_${module} ${ARG_DEPS}
+  if(TARGET coons_${module})
+    target_link_libraries(coons_${module}_tests PRIVATE coons_${module})
+  endif()
+  target_link_libraries(coons_${module}_tests PRIVATE coons_options ${ARG_DEPS}
     GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(coons_${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(coons_${module}_tests PRIVATE
@@ -32,6 +35,11 @@ coons_test_suite(csg)
 coons_test_suite(render DEPS coons_io)
 coons_test_suite(io DEPS coons_render)
 coons_test_suite(apps DEPS coons_io coons_render)
+if(TARGET coons_apps_tests)
+  # The CLI tests run the real `coons` binary.
+  add_dependencies(coons_apps_tests coons)
+  target_compile_definitions(coons_apps_tests PRIVATE COONS_CLI="$<TARGET_FILE:coons>")
+endif()
 
 # Optional suites with their own CMakeLists (e.g. the OpenCASCADE cross-checks).
 file(GLOB extra_suites CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
