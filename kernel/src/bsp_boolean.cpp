@@ -243,6 +243,9 @@ Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOpt
   }
   COONS_ASSIGN_OR_RETURN(BspTree ta, BspTree::FromPolygons(MeshToPolygons(a), eps));
   COONS_ASSIGN_OR_RETURN(BspTree tb, BspTree::FromPolygons(MeshToPolygons(b), eps));
+  // csg.js finishes with A.Insert(B.Polygons()) to get one tree for further operations; only
+  // the polygons are wanted here, and inserting would just cut B's polygons by A's planes.
+  bool flip = false;
   switch (op) {
     case BooleanOp::kUnion:
       ta.ClipTo(tb);
@@ -250,7 +253,6 @@ Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOpt
       tb.Invert();
       tb.ClipTo(ta);
       tb.Invert();
-      ta.Insert(tb.Polygons());
       break;
     case BooleanOp::kDifference:
       ta.Invert();
@@ -259,8 +261,7 @@ Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOpt
       tb.Invert();
       tb.ClipTo(ta);
       tb.Invert();
-      ta.Insert(tb.Polygons());
-      ta.Invert();
+      flip = true;
       break;
     case BooleanOp::kIntersection:
       ta.Invert();
@@ -268,11 +269,18 @@ Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOpt
       tb.Invert();
       ta.ClipTo(tb);
       tb.ClipTo(ta);
-      ta.Insert(tb.Polygons());
-      ta.Invert();
+      flip = true;
       break;
   }
-  return PolygonsToMesh(ta.Polygons(), eps, options.fixTJunctions);
+  std::vector<BspPolygon> result = ta.Polygons();
+  for (BspPolygon& p : tb.Polygons()) result.push_back(std::move(p));
+  if (flip) {
+    for (BspPolygon& p : result) {
+      std::reverse(p.vertices.begin(), p.vertices.end());
+      p.plane = p.plane.Flipped();
+    }
+  }
+  return PolygonsToMesh(result, eps, options.fixTJunctions);
 }
 
 }  // namespace coons::kernel

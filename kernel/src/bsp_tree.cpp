@@ -189,24 +189,56 @@ void BspTree::Invert() {
 
 std::vector<BspPolygon> BspTree::Clip(std::vector<BspPolygon> polygons) const {
   if (!nodes_[0].hasPlane) return polygons;
-  std::vector<BspPolygon> out;
-  std::vector<std::pair<std::size_t, std::vector<BspPolygon>>> stack;
-  stack.emplace_back(0, std::move(polygons));
+  // Fragments remember the input polygon they came from. A polygon none of whose fragments
+  // is dropped is returned whole: the planes of a tree extend beyond the solid, and keeping
+  // the cuts they make in polygons that are entirely outside would only fragment the result.
+  struct Item {
+    BspPolygon polygon;
+    std::size_t origin;
+  };
+  const std::size_t n = polygons.size();
+  std::vector<std::vector<BspPolygon>> survivors(n);
+  std::vector<bool> lost(n, false);
+  std::vector<std::pair<std::size_t, std::vector<Item>>> stack;
+  {
+    std::vector<Item> items;
+    items.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) items.push_back({polygons[i], i});
+    stack.emplace_back(0, std::move(items));
+  }
+  std::vector<BspPolygon> f, b;
   while (!stack.empty()) {
     auto [ni, list] = std::move(stack.back());
     stack.pop_back();
     const Node& node = nodes_[ni];
-    std::vector<BspPolygon> front, back;
-    for (BspPolygon& p : list)
-      SplitPolygon(std::move(p), node.plane, epsilon_, front, back, front, back);
+    std::vector<Item> front, back;
+    for (Item& it : list) {
+      f.clear();
+      b.clear();
+      SplitPolygon(std::move(it.polygon), node.plane, epsilon_, f, b, f, b);
+      for (BspPolygon& p : f) front.push_back({std::move(p), it.origin});
+      for (BspPolygon& p : b) back.push_back({std::move(p), it.origin});
+    }
     if (node.front >= 0) {
       if (!front.empty()) stack.emplace_back(static_cast<std::size_t>(node.front), std::move(front));
     } else {
-      for (BspPolygon& p : front) out.push_back(std::move(p));
+      for (Item& it : front) survivors[it.origin].push_back(std::move(it.polygon));
     }
     // Behind a leaf is inside the solid: those parts are dropped.
-    if (node.back >= 0 && !back.empty())
-      stack.emplace_back(static_cast<std::size_t>(node.back), std::move(back));
+    if (node.back >= 0) {
+      if (!back.empty()) stack.emplace_back(static_cast<std::size_t>(node.back), std::move(back));
+    } else {
+      for (const Item& it : back) lost[it.origin] = true;
+    }
+  }
+  std::vector<BspPolygon> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (survivors[i].empty()) continue;
+    if (!lost[i]) {
+      out.push_back(std::move(polygons[i]));
+    } else {
+      for (BspPolygon& p : survivors[i]) out.push_back(std::move(p));
+    }
   }
   return out;
 }

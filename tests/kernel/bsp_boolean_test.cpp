@@ -205,6 +205,9 @@ TEST(BspBooleanTest, TessellatedSpheres) {
   ExpectRel(vd + vn, vs);
   for (const Mesh* m : {&u, &d, &n}) {
     ExpectClosedSolid(*m);
+    MeshReport full = CheckMesh(*m);
+    EXPECT_EQ(full.selfIntersectionCount, 0u) << full.Summary();
+    EXPECT_EQ(full.degenerateCount, 0u) << full.Summary();
     for (std::size_t k = 0; k < m->TriangleCount(); ++k) {
       ASSERT_TRUE(m->SourceId(k) == 7 || m->SourceId(k) == 9) << m->SourceId(k);
     }

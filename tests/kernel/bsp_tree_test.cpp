@@ -167,6 +167,14 @@ TEST(BspTreeTest, ConvexSolidIsAChainAndClipsAnalytically) {
   sq.plane = {Vec3(0, 0, 1), 0.5};
   std::vector<BspPolygon> out = tree->Clip({sq});
   EXPECT_NEAR(TotalArea(out), 9.0 - 1.0, 1e-14);
+  // A polygon entirely outside, though cut by the extensions of several face planes, comes
+  // back whole.
+  BspPolygon far;
+  far.vertices = {Vec3(-1, -1, 3), Vec3(2, -1, 3), Vec3(2, 2, 3), Vec3(-1, 2, 3)};
+  far.plane = {Vec3(0, 0, 1), 3.0};
+  std::vector<BspPolygon> whole = tree->Clip({far});
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_EQ(whole[0].vertices, far.vertices);
   // Inverted, the tree keeps the inside instead.
   BspTree inv = *tree;
   inv.Invert();

@@ -4,8 +4,11 @@
 // engine and as a fast alternative.
 //
 // Method. Each operand becomes a BspTree of its triangles. Union: A.ClipTo(B); B.ClipTo(A);
-// B.Invert(); B.ClipTo(A); B.Invert(); A.Insert(B). Difference and intersection are the same
-// with inversions (A - B = ~(~A u B), A n B = ~(~A u ~B)). The surviving polygons are then
+// B.Invert(); B.ClipTo(A); B.Invert(); the result is A's polygons plus B's (csg.js inserts B
+// into A's tree instead, which only cuts B's polygons further). Difference and intersection
+// are the same with inversions (A - B = ~(~A u B), A n B = ~(~A u ~B)). Clipping returns a
+// polygon uncut when no part of it is removed, so cuts by far-away planes do not fragment
+// the output. The surviving polygons are then
 // cleaned: vertices closer than the plane epsilon are welded, every welded vertex lying on
 // another polygon's edge (within epsilon) is inserted into that edge (T-junction removal), each
 // convex polygon is triangulated (best-shaped ears first; a polygon with such inserted,
