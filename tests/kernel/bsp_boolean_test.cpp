@@ -217,6 +217,36 @@ TEST(BspBooleanTest, TessellatedSpheres) {
   ExpectRel(AreaOfSource(u, 9) + AreaOfSource(n, 9), SurfaceArea(t));
 }
 
+TEST(BspBooleanTest, CoplanarFacesAreResolved) {
+  // Not generic: shared face planes, touching faces, identical operands, a flush face.
+  struct Case {
+    Vec3 alo, ahi, blo, bhi;
+    double vu, vd, vi;
+  };
+  const Case cases[] = {
+      {Vec3(0), Vec3(2), Vec3(1, 0, 0), Vec3(3, 2, 2), 12, 4, 4},
+      {Vec3(0), Vec3(2), Vec3(2, 0, 0), Vec3(4, 2, 2), 16, 8, 0},
+      {Vec3(0), Vec3(2), Vec3(0), Vec3(2), 8, 0, 8},
+      {Vec3(0), Vec3(2), Vec3(0.5, 0.5, 0.5), Vec3(1.5, 1.5, 2), 8, 6.5, 1.5},
+  };
+  for (const Case& c : cases) {
+    Mesh a = BoxMesh(c.alo, c.ahi), b = BoxMesh(c.blo, c.bhi);
+    const BooleanOp ops[3] = {BooleanOp::kUnion, BooleanOp::kDifference,
+                              BooleanOp::kIntersection};
+    const double want[3] = {c.vu, c.vd, c.vi};
+    for (int k = 0; k < 3; ++k) {
+      Mesh m = Bool(a, b, ops[k]);
+      if (want[k] == 0.0) {
+        EXPECT_TRUE(m.Empty()) << ToString(ops[k]) << " has " << m.TriangleCount();
+        continue;
+      }
+      EXPECT_NEAR(SignedVolume(m), want[k], 1e-12) << ToString(ops[k]);
+      MeshReport r = CheckMesh(m);
+      EXPECT_TRUE(r.Valid()) << ToString(ops[k]) << ": " << r.Summary();
+    }
+  }
+}
+
 TEST(BspBooleanTest, Deterministic) {
   Mesh s = SphereMesh(1.0, 20, 10);
   Mesh t = SphereMesh(0.7, 16, 8, Vec3(0.6, 0.2, 0.1));

@@ -159,6 +159,11 @@ TEST(VoxelizeTest, RejectsBadInput) {
   EXPECT_NE(o.error().message().find("3 boundary edges"), std::string::npos)
       << o.error().message();
 
+  auto point = Voxelize(BoxMesh(Vec3(1), Vec3(1)));
+  ASSERT_FALSE(point.ok());
+  EXPECT_NE(point.error().message().find("zero extent"), std::string::npos)
+      << point.error().message();
+
   auto badGrid = VoxelGrid::FromStates(Vec3(0), 1.0, {2, 2, 2}, std::vector<VoxelState>(7));
   ASSERT_FALSE(badGrid.ok());
   EXPECT_NE(badGrid.error().message().find("7 states"), std::string::npos);
@@ -200,6 +205,22 @@ TEST(VoxelizeTest, AlignedBoxesGiveExactCountsAndVolume) {
   ASSERT_TRUE(g.ok());
   EXPECT_EQ(g->Counts(), (VoxelCounts{.full = 64, .empty = 0, .partial = 0}));
   EXPECT_EQ(g->Volume(false), 1.0);
+}
+
+TEST(VoxelizeTest, Deterministic) {
+  Mesh t = TorusMesh(2.0, 0.7, 32, 16);
+  auto a = Voxelize(t, Res(20));
+  auto b = Voxelize(t, Res(20));
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->Nodes().size(), b->Nodes().size());
+  for (std::size_t i = 0; i < a->Nodes().size(); ++i) {
+    EXPECT_EQ(a->Nodes()[i].origin, b->Nodes()[i].origin);
+    EXPECT_EQ(a->Nodes()[i].state, b->Nodes()[i].state);
+    EXPECT_EQ(a->Nodes()[i].firstChild, b->Nodes()[i].firstChild);
+  }
+  auto ma = VoxelsToMesh(*a), mb = VoxelsToMesh(*b);
+  EXPECT_EQ(ma->positions, mb->positions);
+  EXPECT_EQ(ma->triangles, mb->triangles);
 }
 
 TEST(VoxelizeTest, OctreeCollapsesUniformRegions) {

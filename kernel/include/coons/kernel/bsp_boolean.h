@@ -29,9 +29,11 @@
 //    <= epsilon * longest edge) are dropped, which can leave a crack of width below epsilon.
 //    Thin triangles above that are kept (no retriangulation for quality), and a centroid fan
 //    adds one vertex per polygon that needed a T-junction fix.
-//  - Coplanar faces of the two operands (e.g. boxes sharing a face plane) are resolved by
-//    csg.js's orientation rule; equal-and-opposite coincident faces can leave zero-volume
-//    fins on degenerate input.
+//  - Coplanar faces of the two operands are resolved by csg.js's orientation rule (a face
+//    coplanar with a node goes to the front when their normals agree). Boxes sharing face
+//    planes, touching faces, identical operands and flush faces give the exact result (tested);
+//    coplanar faces that differ by less than epsilon are merged, by more than epsilon but
+//    little more, they produce slivers (above).
 //  - The operands must be closed and consistently oriented (outward) for the result to be
 //    meaningful; this is not checked (the engine works on polygon soups), but the result of
 //    a non-closed operand is undefined.
