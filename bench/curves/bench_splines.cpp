@@ -72,7 +72,8 @@ Inputs MakeInputs() {
   in.curveKnots.insert(in.curveKnots.end(), 4, 1.0);
   Lcg h;
   for (int i = 0; i < 20; ++i)
-    for (int j = 0; j < 20; ++j) in.surfPts.push_back(Vec3(-1 + 2 * i / 19.0, -1 + 2 * j / 19.0, 2 * h.Next() - 1));
+    for (int j = 0; j < 20; ++j)
+      in.surfPts.push_back(Vec3(-1 + 2 * i / 19.0, -1 + 2 * j / 19.0, 2 * h.Next() - 1));
   in.surfKnots = {0, 0, 0, 0};
   for (int k = 1; k < 17; ++k) in.surfKnots.push_back(k / 17.0);
   in.surfKnots.insert(in.surfKnots.end(), 4, 1.0);
@@ -117,12 +118,17 @@ void Measure(const std::string& caseName, const std::string& impl, double refere
                caseName.c_str(), impl.c_str(), med, 1e6 / (med * 1e3), checksum, reference);
 }
 
-void Flatten(const std::vector<double>& U, TColStd_Array1OfReal& knots, TColStd_Array1OfInteger& mults) {
+void Flatten(const std::vector<double>& U, TColStd_Array1OfReal& knots,
+             TColStd_Array1OfInteger& mults) {
   std::vector<double> k;
   std::vector<int> m;
   for (double u : U) {
-    if (!k.empty() && k.back() == u) ++m.back();
-    else { k.push_back(u); m.push_back(1); }
+    if (!k.empty() && k.back() == u)
+      ++m.back();
+    else {
+      k.push_back(u);
+      m.push_back(1);
+    }
   }
   knots.Resize(1, static_cast<int>(k.size()), false);
   mults.Resize(1, static_cast<int>(k.size()), false);
@@ -226,22 +232,25 @@ void CurveCases(const Inputs& in, bool rational) {
   std::vector<double> kn = in.curveKnots;
   SISLCurve* sc = newCurve(60, 4, kn.data(), coef.data(), rational ? 2 : 1, 3, 1);
   for (int der = 0; der <= 1; ++der) {
-    Measure(name + (der ? " D1" : " D0"), der ? "SISL s1227 D1" : "SISL s1227 D0", der ? ref1 : ref0, [&] {
-      double s = 0, d[6];
-      int left = 0, stat = 0;
-      for (int i = 0; i < kCurvePoints; ++i) {
-        s1227(sc, der, i / 999999.0, &left, d, &stat);
-        s += der ? d[3] + d[4] + d[5] : d[0] + d[1] + d[2];
-      }
-      return s;
-    });
+    Measure(name + (der ? " D1" : " D0"), der ? "SISL s1227 D1" : "SISL s1227 D0",
+            der ? ref1 : ref0, [&] {
+              double s = 0, d[6];
+              int left = 0, stat = 0;
+              for (int i = 0; i < kCurvePoints; ++i) {
+                s1227(sc, der, i / 999999.0, &left, d, &stat);
+                s += der ? d[3] + d[4] + d[5] : d[0] + d[1] + d[2];
+              }
+              return s;
+            });
   }
   freeCurve(sc);
 }
 
 void SurfaceCases(const Inputs& in) {
   const double ref0 = 20882.1951865276, ref1 = 3673563.46031171;
-  auto surf = coons::surfaces::BSplineSurface::Create(3, 3, in.surfKnots, in.surfKnots, 20, 20, in.surfPts).value();
+  auto surf =
+      coons::surfaces::BSplineSurface::Create(3, 3, in.surfKnots, in.surfKnots, 20, 20, in.surfPts)
+          .value();
   std::vector<Vec3> out(kGrid * kGrid);
   std::vector<coons::surfaces::SurfacePoint> out1(kGrid * kGrid);
   Measure("bspline_surface D0", "Coons grid (EvaluateGrid)", ref0, [&] {
@@ -271,7 +280,8 @@ void SurfaceCases(const Inputs& in) {
   TColStd_Array1OfReal knots(1, 1);
   TColStd_Array1OfInteger mults(1, 1);
   Flatten(in.surfKnots, knots, mults);
-  Handle(Geom_BSplineSurface) occ = new Geom_BSplineSurface(poles, knots, knots, mults, mults, 3, 3);
+  Handle(Geom_BSplineSurface) occ =
+      new Geom_BSplineSurface(poles, knots, knots, mults, mults, 3, 3);
   Measure("bspline_surface D0", "OCCT Geom D0", ref0, [&] {
     double s = 0;
     gp_Pnt p;
@@ -315,8 +325,8 @@ void SurfaceCases(const Inputs& in) {
   std::vector<double> k1 = in.surfKnots, k2 = in.surfKnots;
   SISLSurf* ss = newSurf(20, 20, 4, 4, k1.data(), k2.data(), coef.data(), 1, 3, 1);
   for (int der = 0; der <= 1; ++der) {
-    Measure(std::string("bspline_surface ") + (der ? "D1" : "D0"), der ? "SISL s1421 D1" : "SISL s1421 D0",
-            der ? ref1 : ref0, [&] {
+    Measure(std::string("bspline_surface ") + (der ? "D1" : "D0"),
+            der ? "SISL s1421 D1" : "SISL s1421 D0", der ? ref1 : ref0, [&] {
               double s = 0, d[9], nrm[3], par[2];
               int l1 = 0, l2 = 0, stat = 0;
               for (int a = 0; a < kGrid; ++a)
@@ -407,8 +417,10 @@ void PatchCases(const Inputs& in) {
 
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+      runs = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
+      only = argv[++i];
   }
   const Inputs in = MakeInputs();
   CurveCases(in, false);
@@ -421,10 +433,12 @@ int main(int argc, char** argv) {
   for (const auto& r : rows) {
     double bestPeer = 0;
     for (const auto& o : rows)
-      if (o.caseName == r.caseName && o.impl.rfind("Coons", 0) != 0) bestPeer = std::max(bestPeer, o.mpts);
+      if (o.caseName == r.caseName && o.impl.rfind("Coons", 0) != 0)
+        bestPeer = std::max(bestPeer, o.mpts);
     const bool ok = std::abs(r.checksum - r.reference) <= 1e-9 * std::abs(r.reference);
-    std::printf("| %s | %s | %.2f | %.1f | %.2fx | %s (%.15g) |\n", r.caseName.c_str(), r.impl.c_str(), r.ms,
-                r.mpts, bestPeer > 0 ? r.mpts / bestPeer : 0.0, ok ? "yes" : "NO", r.checksum);
+    std::printf("| %s | %s | %.2f | %.1f | %.2fx | %s (%.15g) |\n", r.caseName.c_str(),
+                r.impl.c_str(), r.ms, r.mpts, bestPeer > 0 ? r.mpts / bestPeer : 0.0,
+                ok ? "yes" : "NO", r.checksum);
   }
   return 0;
 }

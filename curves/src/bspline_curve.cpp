@@ -135,9 +135,8 @@ Result<BSplineCurve> BSplineCurve::CreatePeriodic(int degree, std::vector<Vec3> 
     for (int i = 0; i < degree; ++i) weights.push_back(weights[i]);
   std::vector<double> knots(n + 2 * degree + 1);
   for (size_t i = 0; i < knots.size(); ++i) knots[i] = static_cast<double>(i) - degree;
-  COONS_ASSIGN_OR_RETURN(BSplineCurve c,
-                         Create(degree, std::move(knots), std::move(controlPoints),
-                                std::move(weights)));
+  COONS_ASSIGN_OR_RETURN(BSplineCurve c, Create(degree, std::move(knots), std::move(controlPoints),
+                                                std::move(weights)));
   c.periodic_ = true;
   return c;
 }
@@ -153,8 +152,8 @@ Result<double> BSplineCurve::CheckParameter(double t, DomainPolicy policy) const
   const Interval d = Domain();
   if (d.Contains(t)) return t;
   if (policy == DomainPolicy::kError) {
-    return Invalid("parameter " + Fmt(t) + " outside the domain [" + Fmt(d.t0) + ", " +
-                   Fmt(d.t1) + "]");
+    return Invalid("parameter " + Fmt(t) + " outside the domain [" + Fmt(d.t0) + ", " + Fmt(d.t1) +
+                   "]");
   }
   if (periodic_) {
     double r = std::fmod(t - d.t0, d.Length());
@@ -180,11 +179,14 @@ void BSplineCurve::DerivativesAt(double t, int order, std::span<Vec3> out, bool 
   const Interval d = Domain();
   t = std::clamp(t, d.t0, d.t1);
   const int n = NumControlPoints();
-  const int span = leftLimit ? FindSpanLeft(degree_, knots_, n, t) : FindSpan(degree_, knots_, n, t);
+  const int span =
+      leftLimit ? FindSpanLeft(degree_, knots_, n, t) : FindSpan(degree_, knots_, n, t);
   const int p = degree_;
-  std::vector<double> ders((order + 1) * (p + 1));
-  DersBasisFuns(span, t, p, order, knots_, ders);
-  std::vector<Vec4> A(order + 1, Vec4(0.0));
+  // Stack workspace: order <= kMaxDerivativeOrder and p <= kMaxDegree are preconditions.
+  double ders[(kMaxDerivativeOrder + 1) * (kMaxDegree + 1)];
+  DersBasisFuns(span, t, p, order, knots_, std::span<double>(ders, (order + 1) * (p + 1)));
+  Vec4 A[kMaxDerivativeOrder + 1];
+  for (int k = 0; k <= order; ++k) A[k] = Vec4(0.0);
   for (int k = 0; k <= order; ++k)
     for (int r = 0; r <= p; ++r) A[k] += ders[k * (p + 1) + r] * homog_[span - p + r];
   // Quotient rule for the rational case (A4.2); with w = 1 it reduces to A.
@@ -260,8 +262,8 @@ inline void EvalPolyD1(const SpanPoly& q, double s, bool rational, Vec3& pt, Vec
 
 template <int P, bool kD1>
 Status BatchImpl(const BSplineCurve& c, std::span<const double> ts, Vec3* out, Vec3* d1,
-                 DomainPolicy policy, Result<double> (BSplineCurve::*check)(double, DomainPolicy)
-                                          const) {
+                 DomainPolicy policy,
+                 Result<double> (BSplineCurve::*check)(double, DomainPolicy) const) {
   SpanPoly q;
   const bool rational = c.IsRational();
   const int n = c.NumControlPoints();
@@ -301,10 +303,18 @@ Status BSplineCurve::Points(std::span<const double> ts, std::span<Vec3> out,
                    std::to_string(ts.size()) + ")");
   }
   switch (degree_) {
-    case 1: return BatchImpl<1, false>(*this, ts, out.data(), nullptr, policy, &BSplineCurve::CheckParameter);
-    case 2: return BatchImpl<2, false>(*this, ts, out.data(), nullptr, policy, &BSplineCurve::CheckParameter);
-    case 3: return BatchImpl<3, false>(*this, ts, out.data(), nullptr, policy, &BSplineCurve::CheckParameter);
-    default: return BatchImpl<0, false>(*this, ts, out.data(), nullptr, policy, &BSplineCurve::CheckParameter);
+    case 1:
+      return BatchImpl<1, false>(*this, ts, out.data(), nullptr, policy,
+                                 &BSplineCurve::CheckParameter);
+    case 2:
+      return BatchImpl<2, false>(*this, ts, out.data(), nullptr, policy,
+                                 &BSplineCurve::CheckParameter);
+    case 3:
+      return BatchImpl<3, false>(*this, ts, out.data(), nullptr, policy,
+                                 &BSplineCurve::CheckParameter);
+    default:
+      return BatchImpl<0, false>(*this, ts, out.data(), nullptr, policy,
+                                 &BSplineCurve::CheckParameter);
   }
 }
 
@@ -316,8 +326,12 @@ Status BSplineCurve::PointsD1(std::span<const double> ts, std::span<Vec3> points
                    std::to_string(ts.size()) + ")");
   }
   switch (degree_) {
-    case 3: return BatchImpl<3, true>(*this, ts, points.data(), d1.data(), policy, &BSplineCurve::CheckParameter);
-    default: return BatchImpl<0, true>(*this, ts, points.data(), d1.data(), policy, &BSplineCurve::CheckParameter);
+    case 3:
+      return BatchImpl<3, true>(*this, ts, points.data(), d1.data(), policy,
+                                &BSplineCurve::CheckParameter);
+    default:
+      return BatchImpl<0, true>(*this, ts, points.data(), d1.data(), policy,
+                                &BSplineCurve::CheckParameter);
   }
 }
 

@@ -137,7 +137,8 @@ Result<BSplineCurve> InsertKnot(const BSplineCurve& curve, double u, int times) 
 
 Result<BSplineCurve> RefineKnots(const BSplineCurve& curve, const std::vector<double>& newKnots) {
   std::vector<double> x = newKnots;
-  for (double v : x) if (!std::isfinite(v)) return Invalid("knot to insert is " + Fmt(v));
+  for (double v : x)
+    if (!std::isfinite(v)) return Invalid("knot to insert is " + Fmt(v));
   std::sort(x.begin(), x.end());
   BSplineCurve c = curve;
   for (double v : x) {
@@ -185,7 +186,10 @@ Result<KnotRemoval> RemoveKnot(const BSplineCurve& curve, double u, int times, d
       const double alfj = (u - U[j - t]) / (U[j + ord] - U[j - t]);
       temp[ii] = (Pw[i] - (1.0 - alfi) * temp[ii - 1]) / alfi;
       temp[jj] = (Pw[j] - alfj * temp[jj + 1]) / (1.0 - alfj);
-      ++i; ++ii; --j; --jj;
+      ++i;
+      ++ii;
+      --j;
+      --jj;
     }
     double dev;
     if (j - i < t) {
@@ -202,7 +206,8 @@ Result<KnotRemoval> RemoveKnot(const BSplineCurve& curve, double u, int times, d
     while (j - i > t) {
       Pw[i] = temp[i - off];
       Pw[j] = temp[j - off];
-      ++i; --j;
+      ++i;
+      --j;
     }
     --first;
     ++last;
@@ -212,7 +217,10 @@ Result<KnotRemoval> RemoveKnot(const BSplineCurve& curve, double u, int times, d
     U.resize(m + 1 - t);
     int j = fout, i = j;
     for (int k = 1; k < t; ++k) {
-      if (k % 2 == 1) ++i; else --j;
+      if (k % 2 == 1)
+        ++i;
+      else
+        --j;
     }
     for (int k = i + 1; k <= n; ++k) {
       Pw[j] = Pw[k];
@@ -249,7 +257,8 @@ Result<BSplineCurve> ElevateDegree(const BSplineCurve& curve, int times) {
   for (int i = 1; i <= ph2; ++i) {
     const double inv = 1.0 / Binom(ph, i);
     const int mpi = std::min(p, i);
-    for (int j = std::max(0, i - t); j <= mpi; ++j) bezalfs[i][j] = inv * Binom(p, j) * Binom(t, i - j);
+    for (int j = std::max(0, i - t); j <= mpi; ++j)
+      bezalfs[i][j] = inv * Binom(p, j) * Binom(t, i - j);
   }
   for (int i = ph2 + 1; i <= ph - 1; ++i) {
     const int mpi = std::min(p, i);
@@ -281,7 +290,8 @@ Result<BSplineCurve> ElevateDegree(const BSplineCurve& curve, int times) {
       for (int k = p; k > mul; --k) alfs[k - mul - 1] = numer / (U[a + k] - ua);
       for (int j = 1; j <= r; ++j) {
         const int save = r - j, s = mul + j;
-        for (int k = p; k >= s; --k) bpts[k] = alfs[k - s] * bpts[k] + (1.0 - alfs[k - s]) * bpts[k - 1];
+        for (int k = p; k >= s; --k)
+          bpts[k] = alfs[k - s] * bpts[k] + (1.0 - alfs[k - s]) * bpts[k - 1];
         nextbpts[save] = bpts[p];
       }
     }
@@ -309,7 +319,9 @@ Result<BSplineCurve> ElevateDegree(const BSplineCurve& curve, int times) {
               ebpts[kj] = bet * ebpts[kj] + (1.0 - bet) * ebpts[kj + 1];
             }
           }
-          ++ii; --j; --kj;
+          ++ii;
+          --j;
+          --kj;
         }
         --first;
         ++last;

@@ -12,8 +12,10 @@ using detail::Invalid;
 
 Result<BSplineCurve> CircularArc(const Vec3& center, const Vec3& xAxis, const Vec3& yAxis,
                                  double radius, double start, double end) {
-  if (!std::isfinite(radius) || !(radius > 0)) return Invalid("radius (" + Fmt(radius) + ") is not > 0");
-  if (!Finite(center) || !Finite(xAxis) || !Finite(yAxis)) return Invalid("arc frame is not finite");
+  if (!std::isfinite(radius) || !(radius > 0))
+    return Invalid("radius (" + Fmt(radius) + ") is not > 0");
+  if (!Finite(center) || !Finite(xAxis) || !Finite(yAxis))
+    return Invalid("arc frame is not finite");
   if (!std::isfinite(start) || !std::isfinite(end) || !(end > start))
     return Invalid("arc end angle (" + Fmt(end) + ") is not > start angle (" + Fmt(start) + ")");
   const double sweep = end - start;
@@ -52,7 +54,8 @@ Result<BSplineCurve> CircularArc(const Vec3& center, const Vec3& xAxis, const Ve
 }
 
 Result<BSplineCurve> Circle(const Vec3& center, const Vec3& normal, double radius) {
-  if (!Finite(normal) || glm::length(normal) == 0) return Invalid("circle normal " + Fmt(normal) + " is zero");
+  if (!Finite(normal) || glm::length(normal) == 0)
+    return Invalid("circle normal " + Fmt(normal) + " is zero");
   const Vec3 n = glm::normalize(normal);
   const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
   const Vec3 xx = glm::normalize(helper - glm::dot(helper, n) * n);
@@ -61,10 +64,12 @@ Result<BSplineCurve> Circle(const Vec3& center, const Vec3& normal, double radiu
 
 Result<BSplineCurve> Ellipse(const Vec3& center, const Vec3& a, const Vec3& b) {
   const double la = glm::length(a), lb = glm::length(b);
-  if (!(la > 0) || !(lb > 0) || !Finite(a) || !Finite(b)) return Invalid("ellipse axis is zero or not finite");
+  if (!(la > 0) || !(lb > 0) || !Finite(a) || !Finite(b))
+    return Invalid("ellipse axis is zero or not finite");
   if (std::abs(glm::dot(a, b)) > 1e-12 * la * lb)
     return Invalid("ellipse axes " + Fmt(a) + " and " + Fmt(b) + " are not orthogonal");
-  COONS_ASSIGN_OR_RETURN(BSplineCurve unit, CircularArc(Vec3(0.0), Vec3(1, 0, 0), Vec3(0, 1, 0), 1.0, 0.0, 2 * kernel::kPi));
+  COONS_ASSIGN_OR_RETURN(BSplineCurve unit, CircularArc(Vec3(0.0), Vec3(1, 0, 0), Vec3(0, 1, 0),
+                                                        1.0, 0.0, 2 * kernel::kPi));
   // An affine image of a NURBS circle is the NURBS of the image: map the control points.
   std::vector<Vec3> pts;
   for (const auto& p : unit.ControlPoints()) pts.push_back(center + p.x * a + p.y * b);

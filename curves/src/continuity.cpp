@@ -26,7 +26,8 @@ double Angle(const Vec3& a, const Vec3& b) {
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
-JointReport Measure(const Vec3 l[3], const Vec3 r[3], double size, const ContinuityTolerances& tol) {
+JointReport Measure(const Vec3 l[3], const Vec3 r[3], double size,
+                    const ContinuityTolerances& tol) {
   JointReport j;
   j.size = size;
   j.gap = glm::length(l[0] - r[0]);
@@ -58,7 +59,8 @@ JointReport Measure(const Vec3 l[3], const Vec3 r[3], double size, const Continu
     j.osculatingAngle = Angle(bl, br);
     j.osculatingPlaneMatches = j.osculatingAngle <= tol.angle;
   }
-  j.g2 = j.g1 && (j.c2 || (j.curvatureRelative <= tol.curvatureRelative && j.osculatingPlaneMatches));
+  j.g2 =
+      j.g1 && (j.c2 || (j.curvatureRelative <= tol.curvatureRelative && j.osculatingPlaneMatches));
   return j;
 }
 

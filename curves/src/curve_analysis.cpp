@@ -55,7 +55,8 @@ Status CheckT(const BSplineCurve& c, double t) {
   if (!std::isfinite(t)) return Invalid("parameter is " + Fmt(t));
   const Interval d = c.Domain();
   if (!d.Contains(t))
-    return Invalid("parameter " + Fmt(t) + " outside the domain [" + Fmt(d.t0) + ", " + Fmt(d.t1) + "]");
+    return Invalid("parameter " + Fmt(t) + " outside the domain [" + Fmt(d.t0) + ", " + Fmt(d.t1) +
+                   "]");
   return {};
 }
 
@@ -94,7 +95,8 @@ Result<double> ParameterAtLength(const BSplineCurve& curve, double s, double rel
   COONS_ASSIGN_OR_RETURN(ArcLength total, ArcLengthOf(curve, 1e-14));
   if (!std::isfinite(s) || s < 0 || s > total.length * (1 + 1e-14))
     return Invalid("length " + Fmt(s) + " outside [0, " + Fmt(total.length) + "]");
-  if (!(relativeTolerance > 0)) return Invalid("tolerance (" + Fmt(relativeTolerance) + ") is not > 0");
+  if (!(relativeTolerance > 0))
+    return Invalid("tolerance (" + Fmt(relativeTolerance) + ") is not > 0");
   const Interval d = curve.Domain();
   double lo = d.t0, hi = d.t1;
   double t = d.t0 + d.Length() * (s / std::max(total.length, 1e-300));
@@ -102,7 +104,10 @@ Result<double> ParameterAtLength(const BSplineCurve& curve, double s, double rel
     COONS_ASSIGN_OR_RETURN(ArcLength l, ArcLengthOf(curve, d.t0, t, 1e-14));
     const double f = l.length - s;
     if (std::abs(f) <= relativeTolerance * total.length) return t;
-    if (f > 0) hi = t; else lo = t;
+    if (f > 0)
+      hi = t;
+    else
+      lo = t;
     const double v = Speed(curve, t, false);
     double next = v > 0 ? t - f / v : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
@@ -193,7 +198,8 @@ Result<std::array<Vec3, 4>> Ders3(const BSplineCurve& c, double t) {
   std::array<Vec3, 4> d;
   c.DerivativesAt(t, 3, d);
   if (glm::length(d[1]) == 0)
-    return Error(ErrorCode::kGeometry, "curve is singular at t = " + Fmt(t) + ": zero first derivative");
+    return Error(ErrorCode::kGeometry,
+                 "curve is singular at t = " + Fmt(t) + ": zero first derivative");
   return d;
 }
 }  // namespace
@@ -217,7 +223,8 @@ Result<Frame> FrenetFrame(const BSplineCurve& curve, double t) {
   COONS_ASSIGN_OR_RETURN(auto d, Ders3(curve, t));
   const Vec3 b = glm::cross(d[1], d[2]);
   if (glm::dot(b, b) <= 1e-30 * std::pow(glm::dot(d[1], d[1]), 3))
-    return Error(ErrorCode::kGeometry, "Frenet frame undefined at t = " + Fmt(t) + ": zero curvature");
+    return Error(ErrorCode::kGeometry,
+                 "Frenet frame undefined at t = " + Fmt(t) + ": zero curvature");
   Frame f;
   f.origin = d[0];
   f.tangent = glm::normalize(d[1]);

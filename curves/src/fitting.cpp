@@ -19,9 +19,11 @@ Result<std::vector<double>> NormalizedParams(std::span<const Vec3> points, Param
 }
 }  // namespace
 
-Result<BSplineCurve> InterpolatePoints(std::span<const Vec3> points, int degree, Parametrization p) {
+Result<BSplineCurve> InterpolatePoints(std::span<const Vec3> points, int degree,
+                                       Parametrization p) {
   if (degree < 1 || degree > kMaxDegree)
-    return Invalid("degree (" + std::to_string(degree) + ") outside [1, " + std::to_string(kMaxDegree) + "]");
+    return Invalid("degree (" + std::to_string(degree) + ") outside [1, " +
+                   std::to_string(kMaxDegree) + "]");
   const int n = static_cast<int>(points.size());
   if (n < degree + 1) {
     return Invalid("interpolation of degree " + std::to_string(degree) + " needs at least " +
@@ -51,7 +53,8 @@ Result<BSplineCurve> InterpolatePoints(std::span<const Vec3> points, int degree,
 Result<BSplineCurve> ApproximatePoints(std::span<const Vec3> points, int degree,
                                        int numControlPoints, Parametrization p) {
   if (degree < 1 || degree > kMaxDegree)
-    return Invalid("degree (" + std::to_string(degree) + ") outside [1, " + std::to_string(kMaxDegree) + "]");
+    return Invalid("degree (" + std::to_string(degree) + ") outside [1, " +
+                   std::to_string(kMaxDegree) + "]");
   const int m = static_cast<int>(points.size()) - 1;
   const int nc = numControlPoints;
   if (nc <= degree) {
@@ -107,7 +110,8 @@ Result<BSplineCurve> ApproximatePoints(std::span<const Vec3> points, int degree,
   ctrl[n] = points[m];
   if (k > 0) {
     if (!detail::SolveDense(std::move(NtN), R, k))
-      return Error(ErrorCode::kGeometry, "least-squares system is singular (too few points per span)");
+      return Error(ErrorCode::kGeometry,
+                   "least-squares system is singular (too few points per span)");
     for (int i = 0; i < k; ++i) ctrl[i + 1] = R[i];
   }
   return BSplineCurve::Create(degree, std::move(U), std::move(ctrl));

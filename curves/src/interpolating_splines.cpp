@@ -13,15 +13,19 @@ using detail::Invalid;
 
 double Alpha(Parametrization p) {
   switch (p) {
-    case Parametrization::kUniform: return 0.0;
-    case Parametrization::kCentripetal: return 0.5;
-    case Parametrization::kChordLength: return 1.0;
+    case Parametrization::kUniform:
+      return 0.0;
+    case Parametrization::kCentripetal:
+      return 0.5;
+    case Parametrization::kChordLength:
+      return 1.0;
   }
   return 0.0;
 }
 
 Result<std::vector<double>> ParametersFor(std::span<const Vec3> points, double alpha, bool closed) {
-  if (points.size() < 2) return Invalid("need at least 2 points (" + std::to_string(points.size()) + ")");
+  if (points.size() < 2)
+    return Invalid("need at least 2 points (" + std::to_string(points.size()) + ")");
   if (!std::isfinite(alpha) || alpha < 0.0 || alpha > 1.0)
     return Invalid("alpha (" + Fmt(alpha) + ") outside [0, 1]");
   for (size_t i = 0; i < points.size(); ++i)
@@ -55,7 +59,8 @@ Result<BSplineCurve> HermiteSpline(std::span<const double> params, std::span<con
                    std::to_string(n - 1) + ")");
   }
   for (size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(params[i])) return Invalid("param[" + std::to_string(i) + "] is " + Fmt(params[i]));
+    if (!std::isfinite(params[i]))
+      return Invalid("param[" + std::to_string(i) + "] is " + Fmt(params[i]));
     if (i > 0 && !(params[i] > params[i - 1])) {
       return Invalid("parameters not strictly increasing: param[" + std::to_string(i) + "] (" +
                      Fmt(params[i]) + ") <= param[" + std::to_string(i - 1) + "] (" +
@@ -83,8 +88,8 @@ Result<BSplineCurve> HermiteSpline(std::span<const double> params, std::span<con
 namespace {
 Status CheckPoints(std::span<const Vec3> points, size_t minCount, const char* what) {
   if (points.size() < minCount) {
-    return Invalid(std::string(what) + " needs at least " + std::to_string(minCount) +
-                   " points (" + std::to_string(points.size()) + ")");
+    return Invalid(std::string(what) + " needs at least " + std::to_string(minCount) + " points (" +
+                   std::to_string(points.size()) + ")");
   }
   for (size_t i = 0; i < points.size(); ++i)
     if (!Finite(points[i])) return Invalid("point[" + std::to_string(i) + "] is " + Fmt(points[i]));
@@ -135,8 +140,8 @@ Result<BSplineCurve> KochanekBartelsSpline(std::span<const Vec3> points,
   COONS_RETURN_IF_ERROR(CheckPoints(points, 4, "Kochanek-Bartels spline"));
   const size_t n = points.size();
   if (keys.size() != 1 && keys.size() != n) {
-    return Invalid("key count (" + std::to_string(keys.size()) + ") is neither 1 nor the point count (" +
-                   std::to_string(n) + ")");
+    return Invalid("key count (" + std::to_string(keys.size()) +
+                   ") is neither 1 nor the point count (" + std::to_string(n) + ")");
   }
   for (size_t i = 0; i < keys.size(); ++i) {
     if (!std::isfinite(keys[i].tension) || !std::isfinite(keys[i].continuity) ||

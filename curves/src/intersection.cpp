@@ -66,13 +66,22 @@ Result<std::vector<PlaneHit>> IntersectPlane(const BSplineCurve& curve, const Ve
         for (int it = 0; it < 100; ++it) {
           const double ft = f(t);
           if (ft == 0) break;
-          if ((ft < 0) == (fa < 0)) { a = t; fa = ft; } else { b = t; fb = ft; }
+          if ((ft < 0) == (fa < 0)) {
+            a = t;
+            fa = ft;
+          } else {
+            b = t;
+            fb = ft;
+          }
           Vec3 D[2];
           curve.DerivativesAt(t, 1, D);
           const double fp = glm::dot(n, D[1]);
           double next = fp != 0 ? t - ft / fp : 0.5 * (a + b);
           if (!(next > a && next < b)) next = 0.5 * (a + b);
-          if (std::abs(next - t) <= 1e-16 * std::max(1.0, std::abs(t)) || b - a <= 1e-16) { t = next; break; }
+          if (std::abs(next - t) <= 1e-16 * std::max(1.0, std::abs(t)) || b - a <= 1e-16) {
+            t = next;
+            break;
+          }
           t = next;
         }
         roots.push_back(t);
@@ -87,7 +96,8 @@ Result<std::vector<PlaneHit>> IntersectPlane(const BSplineCurve& curve, const Ve
   std::sort(roots.begin(), roots.end());
   std::vector<PlaneHit> hits;
   for (double t : roots) {
-    if (!hits.empty() && std::abs(t - hits.back().t) <= 1e-12 * std::max(1.0, std::abs(t))) continue;
+    if (!hits.empty() && std::abs(t - hits.back().t) <= 1e-12 * std::max(1.0, std::abs(t)))
+      continue;
     hits.push_back({t, curve.PointAt(t)});
   }
   return hits;
@@ -142,7 +152,8 @@ Result<std::vector<CurveHit>> IntersectCurves(const BSplineCurve& a, const BSpli
       a.DerivativesAt(s, 1, A);
       b.DerivativesAt(t, 1, B);
       const Vec3 r = A[0] - B[0];
-      const double j11 = glm::dot(A[1], A[1]), j12 = -glm::dot(A[1], B[1]), j22 = glm::dot(B[1], B[1]);
+      const double j11 = glm::dot(A[1], A[1]), j12 = -glm::dot(A[1], B[1]),
+                   j22 = glm::dot(B[1], B[1]);
       const double g1 = glm::dot(A[1], r), g2 = -glm::dot(B[1], r);
       const double det = j11 * j22 - j12 * j12;
       if (!(std::abs(det) > 1e-300)) break;
@@ -159,7 +170,8 @@ Result<std::vector<CurveHit>> IntersectCurves(const BSplineCurve& a, const BSpli
       if (glm::length(h.point - pa2) <= std::max(10 * tol, 1e-12 * size)) dup = true;
     if (!dup) hits.push_back({s, t, 0.5 * (pa2 + pb2), dist});
   }
-  std::sort(hits.begin(), hits.end(), [](const CurveHit& x, const CurveHit& y) { return x.s < y.s; });
+  std::sort(hits.begin(), hits.end(),
+            [](const CurveHit& x, const CurveHit& y) { return x.s < y.s; });
   return hits;
 }
 

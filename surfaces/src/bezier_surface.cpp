@@ -40,11 +40,13 @@ Result<double> CheckUnit(double t, const char* name, DomainPolicy policy) {
 
 }  // namespace
 
-Result<BezierSurface> BezierSurface::Create(int degreeU, int degreeV, std::vector<Vec3> controlPoints,
+Result<BezierSurface> BezierSurface::Create(int degreeU, int degreeV,
+                                            std::vector<Vec3> controlPoints,
                                             std::vector<double> weights) {
   if (degreeU < 1 || degreeU > curves::kMaxDegree || degreeV < 1 || degreeV > curves::kMaxDegree) {
-    return Invalid("Bezier patch degrees (" + std::to_string(degreeU) + ", " + std::to_string(degreeV) +
-                   ") outside [1, " + std::to_string(curves::kMaxDegree) + "]");
+    return Invalid("Bezier patch degrees (" + std::to_string(degreeU) + ", " +
+                   std::to_string(degreeV) + ") outside [1, " + std::to_string(curves::kMaxDegree) +
+                   "]");
   }
   const size_t count = static_cast<size_t>(degreeU + 1) * (degreeV + 1);
   if (controlPoints.size() != count) {
@@ -77,7 +79,7 @@ Result<Vec3> BezierSurface::Point(double u, double v, DomainPolicy policy) const
   COONS_ASSIGN_OR_RETURN(double uu, CheckUnit(u, "u", policy));
   COONS_ASSIGN_OR_RETURN(double vv, CheckUnit(v, "v", policy));
   const int p = degreeU_, q = degreeV_;
-  std::vector<Vec4> rows(p + 1), col(q + 1);
+  Vec4 rows[curves::kMaxDegree + 1], col[curves::kMaxDegree + 1];
   for (int i = 0; i <= p; ++i) {
     for (int j = 0; j <= q; ++j) {
       const double w = weights_.empty() ? 1.0 : weights_[i * (q + 1) + j];
@@ -96,7 +98,8 @@ BSplineSurface BezierSurface::ToBSpline() const {
   std::vector<double> ku(2 * (degreeU_ + 1), 0.0), kv(2 * (degreeV_ + 1), 0.0);
   std::fill(ku.begin() + degreeU_ + 1, ku.end(), 1.0);
   std::fill(kv.begin() + degreeV_ + 1, kv.end(), 1.0);
-  return BSplineSurface::Create(degreeU_, degreeV_, ku, kv, degreeU_ + 1, degreeV_ + 1, points_, weights_)
+  return BSplineSurface::Create(degreeU_, degreeV_, ku, kv, degreeU_ + 1, degreeV_ + 1, points_,
+                                weights_)
       .value();
 }
 
@@ -112,8 +115,8 @@ Result<SurfacePoint> BezierSurface::PointD1(double u, double v, DomainPolicy pol
 Status BezierSurface::EvaluateGrid(std::span<const double> us, std::span<const double> vs,
                                    std::span<Vec3> out, DomainPolicy policy) const {
   if (out.size() != us.size() * vs.size()) {
-    return Invalid("output size (" + std::to_string(out.size()) + ") != " +
-                   std::to_string(us.size()) + " x " + std::to_string(vs.size()));
+    return Invalid("output size (" + std::to_string(out.size()) +
+                   ") != " + std::to_string(us.size()) + " x " + std::to_string(vs.size()));
   }
   const int p = degreeU_, q = degreeV_, wq = q + 1;
   std::vector<double> Bv(vs.size() * wq);

@@ -16,7 +16,9 @@ std::string Fmt(double v) {
   return buf;
 }
 Error Invalid(std::string m) { return Error(ErrorCode::kInvalidArgument, std::move(m)); }
-bool Finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+bool Finite(const Vec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
 
 double Binom(int n, int k) {
   double r = 1.0;
@@ -50,12 +52,12 @@ Result<BSplineSurface> BSplineSurface::Create(int degreeU, int degreeV, std::vec
   }
   if (!weights.empty()) {
     if (weights.size() != count)
-      return Invalid("weight count (" + std::to_string(weights.size()) + ") != control point count (" +
-                     std::to_string(count) + ")");
+      return Invalid("weight count (" + std::to_string(weights.size()) +
+                     ") != control point count (" + std::to_string(count) + ")");
     for (size_t i = 0; i < count; ++i) {
       if (!std::isfinite(weights[i]) || !(weights[i] > 0))
-        return Invalid("weight[" + std::to_string(i / numV) + "][" + std::to_string(i % numV) + "] (" +
-                       Fmt(weights[i]) + ") is not > 0");
+        return Invalid("weight[" + std::to_string(i / numV) + "][" + std::to_string(i % numV) +
+                       "] (" + Fmt(weights[i]) + ") is not > 0");
     }
   }
   BSplineSurface s;
@@ -76,10 +78,12 @@ Result<BSplineSurface> BSplineSurface::Create(int degreeU, int degreeV, std::vec
 }
 
 Result<BSplineSurface> BSplineSurface::CreateClampedUniform(int degreeU, int degreeV, int numU,
-                                                            int numV, std::vector<Vec3> controlPoints,
+                                                            int numV,
+                                                            std::vector<Vec3> controlPoints,
                                                             std::vector<double> weights) {
   if (numU <= degreeU || degreeU < 1 || degreeU > kMaxDegree)
-    return Create(degreeU, degreeV, {}, {}, numU, numV, std::move(controlPoints), std::move(weights));
+    return Create(degreeU, degreeV, {}, {}, numU, numV, std::move(controlPoints),
+                  std::move(weights));
   if (numV <= degreeV || degreeV < 1 || degreeV > kMaxDegree)
     return Create(degreeU, degreeV, curves::ClampedUniformKnots(degreeU, numU), {}, numU, numV,
                   std::move(controlPoints), std::move(weights));
@@ -176,7 +180,8 @@ Result<Vec3> BSplineSurface::Normal(double u, double v, DomainPolicy policy) con
   const Vec3 n = glm::cross(sp.du, sp.dv);
   const double l = glm::length(n);
   if (!(l > 0))
-    return Error(ErrorCode::kGeometry, "surface normal undefined at (" + Fmt(u) + ", " + Fmt(v) + ")");
+    return Error(ErrorCode::kGeometry,
+                 "surface normal undefined at (" + Fmt(u) + ", " + Fmt(v) + ")");
   return n / l;
 }
 
@@ -184,9 +189,9 @@ namespace {
 
 // Per-parameter span and basis values along one direction, for grid evaluation.
 struct AxisBasis {
-  std::vector<int> first;     // index of the first non-zero basis function
-  std::vector<double> N;      // (degree+1) values per parameter
-  std::vector<double> dN;     // derivatives (only when requested)
+  std::vector<int> first;  // index of the first non-zero basis function
+  std::vector<double> N;   // (degree+1) values per parameter
+  std::vector<double> dN;  // derivatives (only when requested)
 };
 
 Status BuildAxis(std::span<const double> ts, int degree, const std::vector<double>& knots, int num,
@@ -267,8 +272,8 @@ void GridRows(const AxisBasis& ua, const AxisBasis& va, int p, int qRuntime, int
 Status BSplineSurface::EvaluateGrid(std::span<const double> us, std::span<const double> vs,
                                     std::span<Vec3> out, DomainPolicy policy) const {
   if (out.size() != us.size() * vs.size()) {
-    return Invalid("output size (" + std::to_string(out.size()) + ") != " +
-                   std::to_string(us.size()) + " x " + std::to_string(vs.size()));
+    return Invalid("output size (" + std::to_string(out.size()) +
+                   ") != " + std::to_string(us.size()) + " x " + std::to_string(vs.size()));
   }
   AxisBasis ua, va;
   COONS_RETURN_IF_ERROR(BuildAxis(us, degreeU_, knotsU_, numU_, DomainU(), "u", policy, false, ua));
@@ -276,7 +281,8 @@ Status BSplineSurface::EvaluateGrid(std::span<const double> us, std::span<const 
   if (degreeV_ == 3) {
     GridRows<3>(ua, va, degreeU_, 3, numV_, homog_, IsRational(), us.size(), vs.size(), out.data());
   } else {
-    GridRows<0>(ua, va, degreeU_, degreeV_, numV_, homog_, IsRational(), us.size(), vs.size(), out.data());
+    GridRows<0>(ua, va, degreeU_, degreeV_, numV_, homog_, IsRational(), us.size(), vs.size(),
+                out.data());
   }
   return {};
 }
@@ -284,8 +290,8 @@ Status BSplineSurface::EvaluateGrid(std::span<const double> us, std::span<const 
 Status BSplineSurface::EvaluateGridD1(std::span<const double> us, std::span<const double> vs,
                                       std::span<SurfacePoint> out, DomainPolicy policy) const {
   if (out.size() != us.size() * vs.size()) {
-    return Invalid("output size (" + std::to_string(out.size()) + ") != " +
-                   std::to_string(us.size()) + " x " + std::to_string(vs.size()));
+    return Invalid("output size (" + std::to_string(out.size()) +
+                   ") != " + std::to_string(us.size()) + " x " + std::to_string(vs.size()));
   }
   AxisBasis ua, va;
   COONS_RETURN_IF_ERROR(BuildAxis(us, degreeU_, knotsU_, numU_, DomainU(), "u", policy, true, ua));

@@ -30,12 +30,17 @@ using testing::RandomCurve;
 Vec3 V(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
 Vec3 V(const gp_Vec& p) { return {p.X(), p.Y(), p.Z()}; }
 
-void Flatten(const std::vector<double>& U, TColStd_Array1OfReal& knots, TColStd_Array1OfInteger& mults) {
+void Flatten(const std::vector<double>& U, TColStd_Array1OfReal& knots,
+             TColStd_Array1OfInteger& mults) {
   std::vector<double> k;
   std::vector<int> m;
   for (double u : U) {
-    if (!k.empty() && k.back() == u) ++m.back();
-    else { k.push_back(u); m.push_back(1); }
+    if (!k.empty() && k.back() == u)
+      ++m.back();
+    else {
+      k.push_back(u);
+      m.push_back(1);
+    }
   }
   knots.Resize(1, static_cast<int>(k.size()), false);
   mults.Resize(1, static_cast<int>(k.size()), false);
@@ -62,7 +67,7 @@ Handle(Geom_BSplineCurve) ToOcct(const BSplineCurve& c) {
 }
 
 // Checks that control points (and weights) agree with OCCT's poles.
-void ExpectSamePoles(const BSplineCurve& c, const Handle(Geom_BSplineCurve)& o, double size) {
+void ExpectSamePoles(const BSplineCurve& c, const Handle(Geom_BSplineCurve) & o, double size) {
   ASSERT_EQ(c.NumControlPoints(), o->NbPoles());
   ASSERT_EQ(c.Degree(), o->Degree());
   for (int i = 0; i < c.NumControlPoints(); ++i) {
@@ -109,8 +114,10 @@ TEST(OcctCrossCheck, PointsAndDerivatives) {
       const auto d = cs.curve.Derivatives(t, 2).value();
       EXPECT_LE(glm::length(d[0] - V(p)), 1e-12 * size) << cs.curve.Degree() << " t=" << t;
       EXPECT_LE(glm::length(d[1] - V(d1)), 1e-10 * glm::length(V(d1)) + 1e-13) << cs.curve.Degree();
-      if (cs.curve.Degree() >= 2 || cs.curve.IsRational())
-        EXPECT_LE(glm::length(d[2] - V(d2)), 1e-10 * glm::length(V(d2)) + 1e-12) << cs.curve.Degree();
+      if (cs.curve.Degree() >= 2 || cs.curve.IsRational()) {
+        EXPECT_LE(glm::length(d[2] - V(d2)), 1e-10 * glm::length(V(d2)) + 1e-12)
+            << cs.curve.Degree();
+      }
       ++checked;
     }
     // The batch path agrees too.
@@ -176,11 +183,15 @@ TEST(OcctCrossCheck, ArcLengthMatchesAbscissaPoint) {
     GeomAdaptor_Curve adaptor(cs.occt);
     for (int rep = 0; rep < 3; ++rep) {
       double a = g.Next(), b = g.Next();
-      if (rep == 0) { a = 0; b = 1; }
+      if (rep == 0) {
+        a = 0;
+        b = 1;
+      }
       if (a > b) std::swap(a, b);
       const double ref = GCPnts_AbscissaPoint::Length(adaptor, a, b, 1e-13);
       const auto mine = ArcLengthOf(cs.curve, a, b).value();
-      EXPECT_NEAR(mine.length, ref, 1e-9 * ref) << cs.curve.Degree() << " [" << a << ", " << b << "]";
+      EXPECT_NEAR(mine.length, ref, 1e-9 * ref)
+          << cs.curve.Degree() << " [" << a << ", " << b << "]";
       EXPECT_LE(mine.errorBound, 1e-9 * ref);
     }
   }
@@ -195,14 +206,17 @@ TEST(OcctCrossCheck, ClosestPointIsNeverWorseThanOcct) {
       GeomAPI_ProjectPointOnCurve proj(gp_Pnt(q.x, q.y, q.z), cs.occt);
       const auto mine = ClosestPointOn(cs.curve, q).value();
       // OCCT only reports interior extrema; the end points are candidates too.
-      double ref = std::min(glm::length(cs.curve.PointAt(0) - q), glm::length(cs.curve.PointAt(1) - q));
+      double ref =
+          std::min(glm::length(cs.curve.PointAt(0) - q), glm::length(cs.curve.PointAt(1) - q));
       if (proj.NbPoints() > 0) ref = std::min(ref, proj.LowerDistance());
       EXPECT_LE(mine.distance, ref + 1e-12 * cs.size)
           << "degree " << cs.curve.Degree() << " occt t "
           << (proj.NbPoints() > 0 ? proj.LowerDistanceParameter() : -1.0) << " mine t " << mine.t
           << " coons distance at occt t "
-          << (proj.NbPoints() > 0 ? glm::length(cs.curve.PointAt(proj.LowerDistanceParameter()) - q) : -1.0);
-      EXPECT_NEAR(glm::length(cs.curve.PointAt(mine.t) - q), mine.distance, 1e-15 + 1e-15 * mine.distance);
+          << (proj.NbPoints() > 0 ? glm::length(cs.curve.PointAt(proj.LowerDistanceParameter()) - q)
+                                  : -1.0);
+      EXPECT_NEAR(glm::length(cs.curve.PointAt(mine.t) - q), mine.distance,
+                  1e-15 + 1e-15 * mine.distance);
     }
   }
 }

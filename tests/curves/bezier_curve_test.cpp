@@ -45,7 +45,8 @@ TEST(Bezier, CubicMatchesBezierMatrixForm) {
   auto c = BezierCurve::Create({g.begin(), g.end()}).value();
   for (int k = 0; k <= 20; ++k) {
     const double t = k / 20.0;
-    EXPECT_NEAR(glm::length(c.Point(t).value() - EvaluateMatrixForm(kBezierMatrix, g, t)), 0, 1e-14);
+    EXPECT_NEAR(glm::length(c.Point(t).value() - EvaluateMatrixForm(kBezierMatrix, g, t)), 0,
+                1e-14);
   }
 }
 

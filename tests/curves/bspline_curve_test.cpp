@@ -44,7 +44,8 @@ TEST(BSplineCurve, CreateRejectsBadInput) {
   r = BSplineCurve::Create(2, {0, 0, 0, 1, 1, 1}, pts);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(), "controlPoint[1] is (1, nan, 0)");
-  EXPECT_FALSE(BSplineCurve::CreateClampedUniform(2, {{0, 0, 0}, {1, 1, 1}, {2, 0, 0}}, {}, 1, 0).ok());
+  EXPECT_FALSE(
+      BSplineCurve::CreateClampedUniform(2, {{0, 0, 0}, {1, 1, 1}, {2, 0, 0}}, {}, 1, 0).ok());
   EXPECT_FALSE(BSplineCurve::CreateUniform(3, {{0, 0, 0}}).ok());
   EXPECT_FALSE(BSplineCurve::CreatePeriodic(3, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}).ok());
   EXPECT_FALSE(BSplineCurve::Create2D(1, {0, 0, 1}, {{0, 0}, {1, 1}}).ok());
@@ -79,7 +80,8 @@ TEST(BSplineCurve, DerivativesMatchFiniteDifferences) {
       const auto d = c.Derivatives(t, 2).value();
       const double h = 1e-5;
       const Vec3 fd1 = (c.Point(t + h).value() - c.Point(t - h).value()) / (2 * h);
-      const Vec3 fd2 = (c.Derivatives(t + h, 1).value()[1] - c.Derivatives(t - h, 1).value()[1]) / (2 * h);
+      const Vec3 fd2 =
+          (c.Derivatives(t + h, 1).value()[1] - c.Derivatives(t - h, 1).value()[1]) / (2 * h);
       EXPECT_NEAR(glm::length(d[1] - fd1) / glm::length(d[1]), 0.0, 1e-6);
       EXPECT_NEAR(glm::length(d[2] - fd2) / (1 + glm::length(d[2])), 0.0, 1e-5);
     }
@@ -87,7 +89,8 @@ TEST(BSplineCurve, DerivativesMatchFiniteDifferences) {
 }
 
 TEST(BSplineCurve, PolynomialDerivativesAboveDegreeVanish) {
-  auto c = BSplineCurve::CreateClampedUniform(2, {{0, 0, 0}, {1, 2, 0}, {2, 0, 0}, {3, 1, 0}}).value();
+  auto c =
+      BSplineCurve::CreateClampedUniform(2, {{0, 0, 0}, {1, 2, 0}, {2, 0, 0}, {3, 1, 0}}).value();
   auto d = c.Derivatives(0.3, 4).value();
   EXPECT_EQ(glm::length(d[3]), 0.0);
   EXPECT_EQ(glm::length(d[4]), 0.0);
@@ -139,8 +142,10 @@ TEST(BSplineCurve, CircleIsExact) {
 
 TEST(BSplineCurve, ArcAndEllipseAreExact) {
   auto arc = CircularArc(Vec3(0), Vec3(1, 0, 0), Vec3(0, 1, 0), 3.0, 0.25, 2.0).value();
-  EXPECT_NEAR(glm::length(arc.Point(0).value() - 3.0 * Vec3(std::cos(0.25), std::sin(0.25), 0)), 0, 1e-14);
-  EXPECT_NEAR(glm::length(arc.Point(1).value() - 3.0 * Vec3(std::cos(2.0), std::sin(2.0), 0)), 0, 1e-14);
+  EXPECT_NEAR(glm::length(arc.Point(0).value() - 3.0 * Vec3(std::cos(0.25), std::sin(0.25), 0)), 0,
+              1e-14);
+  EXPECT_NEAR(glm::length(arc.Point(1).value() - 3.0 * Vec3(std::cos(2.0), std::sin(2.0), 0)), 0,
+              1e-14);
   for (int k = 0; k <= 50; ++k) EXPECT_NEAR(glm::length(arc.Point(k / 50.0).value()), 3.0, 1e-14);
   auto e = Ellipse(Vec3(0), Vec3(4, 0, 0), Vec3(0, 1, 0)).value();
   for (int k = 0; k <= 50; ++k) {
@@ -201,7 +206,8 @@ TEST(BSplineCurve, PeriodicIsClosedAndSmooth) {
   const auto b = c.Derivatives(5.0, 2).value();
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(glm::length(a[k] - b[k]), 0.0, 1e-13);
   // kClamp wraps periodic parameters.
-  EXPECT_NEAR(glm::length(c.Point(6.25, DomainPolicy::kClamp).value() - c.Point(1.25).value()), 0, 1e-14);
+  EXPECT_NEAR(glm::length(c.Point(6.25, DomainPolicy::kClamp).value() - c.Point(1.25).value()), 0,
+              1e-14);
 }
 
 TEST(BSplineCurve, UnclampedUniformStartsAtAverage) {

@@ -39,7 +39,9 @@ TEST(BSplineOps, InsertKnotKeepsCurveAndMatchesNurbsBookCount) {
 }
 
 TEST(BSplineOps, InsertKnotRejectsBadInput) {
-  auto c = BSplineCurve::CreateClampedUniform(3, {{0, 0, 0}, {1, 1, 0}, {2, 0, 0}, {3, 1, 0}, {4, 0, 0}}).value();
+  auto c =
+      BSplineCurve::CreateClampedUniform(3, {{0, 0, 0}, {1, 1, 0}, {2, 0, 0}, {3, 1, 0}, {4, 0, 0}})
+          .value();
   auto r = InsertKnot(c, 0.5, 3);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(), "cannot insert knot 0.5 3 times: multiplicity 1 + 3 > degree 3");
@@ -78,7 +80,8 @@ TEST(BSplineOps, ElevateDegreeKeepsCurve) {
         ASSERT_TRUE(e.ok()) << e.error().message();
         EXPECT_EQ(e->Degree(), p + t);
         // Each distinct interior knot gains t copies; the end knots too.
-        const int distinct = static_cast<int>(InteriorBreakpoints(p, c.Knots(), c.NumControlPoints()).size());
+        const int distinct =
+            static_cast<int>(InteriorBreakpoints(p, c.Knots(), c.NumControlPoints()).size());
         EXPECT_EQ(e->NumControlPoints(), c.NumControlPoints() + t * (distinct + 1));
         EXPECT_LT(MaxDeviation(c, *e), 1e-13) << p << " " << t;
       }
@@ -93,13 +96,16 @@ TEST(BSplineOps, DecomposeAndSplit) {
   Lcg g;
   const BSplineCurve c = RandomCurve(g, 4, 11, true);
   auto pieces = DecomposeToBezier(c);
-  const int spans = static_cast<int>(InteriorBreakpoints(4, c.Knots(), c.NumControlPoints()).size()) + 1;
+  const int spans =
+      static_cast<int>(InteriorBreakpoints(4, c.Knots(), c.NumControlPoints()).size()) + 1;
   ASSERT_EQ(static_cast<int>(pieces.size()), spans);
   for (const auto& piece : pieces) {
     for (int k = 0; k <= 8; ++k) {
       const double s = k / 8.0;
       const double t = piece.t0 + (piece.t1 - piece.t0) * s;
-      EXPECT_NEAR(glm::length(piece.curve.Point(s).value() - c.Point(t, DomainPolicy::kClamp).value()), 0, 1e-13);
+      EXPECT_NEAR(
+          glm::length(piece.curve.Point(s).value() - c.Point(t, DomainPolicy::kClamp).value()), 0,
+          1e-13);
     }
   }
   auto [a, b] = Split(c, 0.42).value();
@@ -107,8 +113,11 @@ TEST(BSplineOps, DecomposeAndSplit) {
   EXPECT_EQ(b.Domain().t0, 0.42);
   for (int k = 0; k <= 20; ++k) {
     const double ta = 0.42 * k / 20.0, tb = 0.42 + 0.58 * k / 20.0;
-    EXPECT_NEAR(glm::length(a.Point(ta, DomainPolicy::kClamp).value() - c.Point(ta).value()), 0, 1e-13);
-    EXPECT_NEAR(glm::length(b.Point(tb, DomainPolicy::kClamp).value() - c.Point(tb, DomainPolicy::kClamp).value()), 0, 1e-13);
+    EXPECT_NEAR(glm::length(a.Point(ta, DomainPolicy::kClamp).value() - c.Point(ta).value()), 0,
+                1e-13);
+    EXPECT_NEAR(glm::length(b.Point(tb, DomainPolicy::kClamp).value() -
+                            c.Point(tb, DomainPolicy::kClamp).value()),
+                0, 1e-13);
   }
   EXPECT_FALSE(Split(c, 0.0).ok());
   EXPECT_FALSE(Split(c, NAN).ok());

@@ -101,7 +101,8 @@ TEST(Continuity, RejectsBadTolerancesAndPiecewiseErrors) {
   EXPECT_EQ(r.error().message(), "tolerance angle (-1) is not >= 0");
   EXPECT_FALSE(CheckKnots(a, tol).ok());
   EXPECT_FALSE(PiecewiseCurve::Create({}).ok());
-  auto pc = PiecewiseCurve::FromBezier({B({{0, 0, 0}, {1, 0, 0}}), B({{1, 0, 0}, {1, 1, 0}})}).value();
+  auto pc =
+      PiecewiseCurve::FromBezier({B({{0, 0, 0}, {1, 0, 0}}), B({{1, 0, 0}, {1, 1, 0}})}).value();
   EXPECT_FALSE(CheckJoints(pc, false, tol).ok());
   EXPECT_EQ(pc.Point(1.5).value(), Vec3(1, 0.5, 0));
   EXPECT_EQ(pc.SegmentAt(1.0), 1);

@@ -22,7 +22,8 @@ TEST(ArcLength, CircleAndParabola) {
   auto p = BSplineCurve::Create2D(2, {0, 0, 0, 1, 1, 1}, {{-1, 1}, {0, -1}, {1, 1}}).value();
   EXPECT_NEAR(ArcLengthOf(p).value().length, std::sqrt(5.0) + std::asinh(2.0) / 2, 1e-13);
   // Partial: x in [0, 1] is half.
-  EXPECT_NEAR(ArcLengthOf(p, 0.5, 1.0).value().length, (std::sqrt(5.0) + std::asinh(2.0) / 2) / 2, 1e-13);
+  EXPECT_NEAR(ArcLengthOf(p, 0.5, 1.0).value().length, (std::sqrt(5.0) + std::asinh(2.0) / 2) / 2,
+              1e-13);
   EXPECT_FALSE(ArcLengthOf(p, 0.6, 0.5).ok());
   EXPECT_FALSE(ArcLengthOf(p, 0.0, 1.5).ok());
   EXPECT_FALSE(ArcLengthOf(p, 0.0).ok());

@@ -24,14 +24,16 @@ std::vector<Vec3> Sine(int n) {
 
 TEST(Fitting, InterpolationPassesThroughPointsForEveryParametrization) {
   const auto pts = Sine(12);
-  for (auto par : {Parametrization::kUniform, Parametrization::kChordLength, Parametrization::kCentripetal}) {
+  for (auto par :
+       {Parametrization::kUniform, Parametrization::kChordLength, Parametrization::kCentripetal}) {
     for (int degree : {1, 2, 3, 5}) {
       auto c = InterpolatePoints(pts, degree, par).value();
       ASSERT_EQ(c.NumControlPoints(), 12);
       // Recompute the parameters and check interpolation.
       auto t = ParametersFor(pts, Alpha(par)).value();
       for (size_t i = 0; i < pts.size(); ++i)
-        EXPECT_NEAR(glm::length(c.Point(std::min(1.0, t[i] / t.back())).value() - pts[i]), 0, 1e-12);
+        EXPECT_NEAR(glm::length(c.Point(std::min(1.0, t[i] / t.back())).value() - pts[i]), 0,
+                    1e-12);
     }
   }
   // A cubic reproduces a cubic polynomial curve exactly (uniform params, x linear in t).
@@ -61,7 +63,8 @@ TEST(Fitting, LeastSquaresApproximatesAndInterpolatesEnds) {
   auto t = ParametersFor(pts, 1.0).value();
   double maxErr = 0;
   for (size_t i = 0; i < pts.size(); ++i)
-    maxErr = std::max(maxErr, glm::length(c.Point(std::min(1.0, t[i] / t.back())).value() - pts[i]));
+    maxErr =
+        std::max(maxErr, glm::length(c.Point(std::min(1.0, t[i] / t.back())).value() - pts[i]));
   EXPECT_LT(maxErr, 1e-2);
   EXPECT_FALSE(ApproximatePoints(pts, 3, 3).ok());
   EXPECT_FALSE(ApproximatePoints(std::span(pts).first(5), 3, 6).ok());

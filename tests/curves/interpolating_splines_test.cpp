@@ -103,7 +103,8 @@ TEST(CubicSpline, NaturalIsC2WithZeroEndCurvature) {
   EXPECT_EQ(c.Domain().t1, 5.0);
   for (size_t i = 0; i < kPts.size(); ++i)
     EXPECT_NEAR(glm::length(c.Point(double(i)).value() - kPts[i]), 0, 1e-14);
-  for (const auto& j : CheckKnots(c).value()) {
+  const auto knots = CheckKnots(c).value();
+  for (const auto& j : knots) {
     EXPECT_TRUE(j.c2) << j.d2Ratio;
   }
   EXPECT_NEAR(glm::length(c.Derivatives(0.0, 2).value()[2]), 0, 1e-13);
@@ -137,7 +138,8 @@ TEST(CubicSpline, PeriodicIsClosedC2) {
   EXPECT_NEAR(glm::length(c.Point(c.Domain().t1).value() - p[0]), 0, 1e-15);
   auto seam = CheckJoint(c, c).value();
   EXPECT_TRUE(seam.c2) << seam.d2Ratio;
-  for (const auto& j : CheckKnots(c).value()) EXPECT_TRUE(j.c2);
+  const auto knots = CheckKnots(c).value();
+  for (const auto& j : knots) EXPECT_TRUE(j.c2);
   EXPECT_FALSE(CubicSpline(std::span(p).first(2), o).ok());
 }
 
@@ -146,7 +148,8 @@ TEST(HermiteSpline, RejectsBadInput) {
   std::vector<Vec3> p(3, Vec3(0)), tan(2, Vec3(0));
   auto r = HermiteSpline(t, p, tan, tan);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().message(), "parameters not strictly increasing: param[2] (1) <= param[1] (1)");
+  EXPECT_EQ(r.error().message(),
+            "parameters not strictly increasing: param[2] (1) <= param[1] (1)");
   EXPECT_FALSE(HermiteSpline(std::span(t).first(2), p, tan, tan).ok());
   EXPECT_FALSE(HermiteSpline(t, p, std::span(tan).first(1), tan).ok());
 }

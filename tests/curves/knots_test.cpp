@@ -61,7 +61,8 @@ TEST(Knots, BasisFunsMatchNurbsBookExample) {
   EXPECT_DOUBLE_EQ(N[2], 1.0 / 8);
   double D[9];
   DersBasisFuns(4, 2.5, 2, 2, U, D);
-  // N'_{2,2} = -(3-u) = -0.5, N'_{3,2} = 0 at 2.5... derivative of 6/8 part: -2u+5 = 0; N'_{4,2} = u-2 = .5
+  // N'_{2,2} = -(3-u) = -0.5, N'_{3,2} = 0 at 2.5... derivative of 6/8 part: -2u+5 = 0; N'_{4,2} =
+  // u-2 = .5
   EXPECT_NEAR(D[3], -0.5, 1e-15);
   EXPECT_NEAR(D[4], 0.0, 1e-15);
   EXPECT_NEAR(D[5], 0.5, 1e-15);

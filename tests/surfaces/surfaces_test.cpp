@@ -28,7 +28,8 @@ BSplineSurface RandomSurface(Lcg& g, int p, int q, int nu, int nv, bool rational
     pts.push_back(Vec3(2 * g.Next() - 1, 2 * g.Next() - 1, 2 * g.Next() - 1));
     if (rational) w.push_back(0.2 + 4.8 * g.Next());
   }
-  std::vector<double> ku = curves::ClampedUniformKnots(p, nu), kv = curves::ClampedUniformKnots(q, nv);
+  std::vector<double> ku = curves::ClampedUniformKnots(p, nu),
+                      kv = curves::ClampedUniformKnots(q, nv);
   // A repeated interior knot in u when there is room.
   if (nu - p >= 3 && p >= 2) ku[p + 2] = ku[p + 1];
   return BSplineSurface::Create(p, q, ku, kv, nu, nv, pts, w).value();
@@ -39,7 +40,8 @@ TEST(BSplineSurface, BilinearPatchIsBilinearInterpolation) {
   auto s = BSplineSurface::CreateClampedUniform(1, 1, 2, 2, {P00, P01, P10, P11}).value();
   for (double u : {0.0, 0.25, 0.6, 1.0}) {
     for (double v : {0.0, 0.3, 1.0}) {
-      const Vec3 ref = (1 - u) * (1 - v) * P00 + (1 - u) * v * P01 + u * (1 - v) * P10 + u * v * P11;
+      const Vec3 ref =
+          (1 - u) * (1 - v) * P00 + (1 - u) * v * P01 + u * (1 - v) * P10 + u * v * P11;
       EXPECT_NEAR(glm::length(s.Point(u, v).value() - ref), 0, 1e-15);
       auto d = s.PointD1(u, v).value();
       EXPECT_NEAR(glm::length(d.du - ((1 - v) * (P10 - P00) + v * (P11 - P01))), 0, 1e-14);
@@ -79,7 +81,8 @@ TEST(BSplineSurface, RationalCylinderIsExact) {
       pts.push_back(circle.ControlPoints()[i] + Vec3(0, 0, 3.0 * j));
       w.push_back(circle.Weights()[i]);
     }
-  auto s = BSplineSurface::Create(2, 1, circle.Knots(), {0, 0, 1, 1}, circle.NumControlPoints(), 2, pts, w)
+  auto s = BSplineSurface::Create(2, 1, circle.Knots(), {0, 0, 1, 1}, circle.NumControlPoints(), 2,
+                                  pts, w)
                .value();
   for (int a = 0; a <= 20; ++a)
     for (double v : {0.0, 0.5, 1.0}) {
@@ -103,7 +106,8 @@ TEST(BSplineSurface, DerivativesMatchFiniteDifferences) {
       const double h = 1e-5;
       const Vec3 fu = (s.Point(u + h, v).value() - s.Point(u - h, v).value()) / (2 * h);
       const Vec3 fv = (s.Point(u, v + h).value() - s.Point(u, v - h).value()) / (2 * h);
-      const Vec3 fuv = (s.Derivatives(u, v + h, 1).value()[2] - s.Derivatives(u, v - h, 1).value()[2]) / (2 * h);
+      const Vec3 fuv =
+          (s.Derivatives(u, v + h, 1).value()[2] - s.Derivatives(u, v - h, 1).value()[2]) / (2 * h);
       EXPECT_NEAR(glm::length(d[3] - fu) / glm::length(fu), 0, 1e-7);  // [1][0]
       EXPECT_NEAR(glm::length(d[1] - fv) / glm::length(fv), 0, 1e-7);  // [0][1]
       EXPECT_NEAR(glm::length(d[4] - fuv) / (1 + glm::length(fuv)), 0, 1e-5);
@@ -191,7 +195,8 @@ TEST(BezierSurface, MatchesBSplineFormAndGrid) {
         EXPECT_NEAR(glm::length(p - bs.Point(us[a], vs[c]).value()), 0, 1e-14);
         EXPECT_NEAR(glm::length(p - grid[a * vs.size() + c]), 0, 1e-14);
       }
-    EXPECT_NEAR(glm::length(b.PointD1(0.3, 0.4).value().du - bs.PointD1(0.3, 0.4).value().du), 0, 1e-13);
+    EXPECT_NEAR(glm::length(b.PointD1(0.3, 0.4).value().du - bs.PointD1(0.3, 0.4).value().du), 0,
+                1e-13);
   }
   EXPECT_FALSE(BezierSurface::Create(3, 3, std::vector<Vec3>(15, Vec3(0))).ok());
   EXPECT_FALSE(BezierSurface::Create(0, 3, std::vector<Vec3>(4, Vec3(0))).ok());

@@ -114,8 +114,7 @@ class BSplineCurve {
   /// Builds from homogeneous control points, dropping the weights if all are 1 and `rational`
   /// is false. Errors as Create.
   static Result<BSplineCurve> FromHomogeneous(int degree, std::vector<double> knots,
-                                              const std::vector<Vec4>& homogeneous,
-                                              bool rational);
+                                              const std::vector<Vec4>& homogeneous, bool rational);
   /// The same curve with its parameter shifted by `offset` (knots + offset).
   BSplineCurve Shifted(double offset) const;
   /// The same geometry traversed backwards: parameter t maps to t0 + t1 - t.

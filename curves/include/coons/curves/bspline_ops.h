@@ -23,8 +23,8 @@ Result<BSplineCurve> RefineKnots(const BSplineCurve& curve, const std::vector<do
 
 /// Outcome of RemoveKnot.
 struct KnotRemoval {
-  BSplineCurve curve;  ///< The curve with `removed` fewer copies of the knot.
-  int removed = 0;     ///< How many copies could be removed within the tolerance (0..times).
+  BSplineCurve curve;         ///< The curve with `removed` fewer copies of the knot.
+  int removed = 0;            ///< How many copies could be removed within the tolerance (0..times).
   double maxDeviation = 0.0;  ///< Bound on the geometric change measured on the control points.
 };
 

@@ -12,10 +12,11 @@ namespace coons::curves {
 /// Tolerances of the continuity verdicts. `size` is the diagonal of the control boxes of the
 /// curves involved.
 struct ContinuityTolerances {
-  double pointRelative = 1e-9;       ///< C0: gap <= pointRelative * size.
-  double derivativeRelative = 1e-9;  ///< C1/C2: |D_left - D_right| <= this * max(|D_left|, |D_right|).
-  double angle = 1e-6;               ///< G1: tangent angle (rad); G2: osculating-plane angle.
-  double curvatureRelative = 1e-6;   ///< G2: |k_l - k_r| <= this * max(k_l, k_r).
+  double pointRelative = 1e-9;  ///< C0: gap <= pointRelative * size.
+  double derivativeRelative =
+      1e-9;             ///< C1/C2: |D_left - D_right| <= this * max(|D_left|, |D_right|).
+  double angle = 1e-6;  ///< G1: tangent angle (rad); G2: osculating-plane angle.
+  double curvatureRelative = 1e-6;  ///< G2: |k_l - k_r| <= this * max(k_l, k_r).
 };
 
 /// Measured quantities and verdicts at one joint (left = end of the first curve, right =
@@ -26,11 +27,11 @@ struct JointReport {
   double size = 0.0;            ///< Reference size (control boxes diagonal).
   double gap = 0.0;             ///< |C_l - C_r|.
   Vec3 d1Left{0.0}, d1Right{0.0}, d2Left{0.0}, d2Right{0.0};
-  double d1Difference = 0.0;    ///< |D1_l - D1_r|.
-  double d1Ratio = 0.0;         ///< d1Difference / max(|D1_l|, |D1_r|) (0 if both vanish).
+  double d1Difference = 0.0;  ///< |D1_l - D1_r|.
+  double d1Ratio = 0.0;       ///< d1Difference / max(|D1_l|, |D1_r|) (0 if both vanish).
   double d2Difference = 0.0;
   double d2Ratio = 0.0;
-  double tangentAngle = 0.0;    ///< Angle between D1_l and D1_r (rad); pi if one vanishes.
+  double tangentAngle = 0.0;  ///< Angle between D1_l and D1_r (rad); pi if one vanishes.
   double curvatureLeft = 0.0, curvatureRight = 0.0;
   double curvatureRelative = 0.0;  ///< |k_l - k_r| / max(k_l, k_r) (0 if both ~0).
   double osculatingAngle = 0.0;    ///< Angle between the binormals, 0 when a curvature is ~0.

@@ -28,7 +28,8 @@ Result<ArcLength> ArcLengthOf(const BSplineCurve& curve, double relativeToleranc
 /// The parameter t with length(t0, t) = s (Newton on the arc-length function, safeguarded by
 /// bisection), to |length(t) - s| <= tolerance * total length. Errors: s < 0 or > total length
 /// (quoted), tolerance not > 0.
-Result<double> ParameterAtLength(const BSplineCurve& curve, double s, double relativeTolerance = 1e-12);
+Result<double> ParameterAtLength(const BSplineCurve& curve, double s,
+                                 double relativeTolerance = 1e-12);
 
 /// A point on a curve nearest to a query point.
 struct ClosestPoint {

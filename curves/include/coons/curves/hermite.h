@@ -13,9 +13,11 @@ namespace coons::curves {
 using Matrix4 = std::array<std::array<double, 4>, 4>;
 
 /// Hermite basis matrix M_H for G = [P0, P1, T0, T1].
-inline constexpr Matrix4 kHermiteMatrix = {{{2, -2, 1, 1}, {-3, 3, -2, -1}, {0, 0, 1, 0}, {1, 0, 0, 0}}};
+inline constexpr Matrix4 kHermiteMatrix = {
+    {{2, -2, 1, 1}, {-3, 3, -2, -1}, {0, 0, 1, 0}, {1, 0, 0, 0}}};
 /// Cubic Bezier basis matrix M_B for G = [B0, B1, B2, B3].
-inline constexpr Matrix4 kBezierMatrix = {{{-1, 3, -3, 1}, {3, -6, 3, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}}};
+inline constexpr Matrix4 kBezierMatrix = {
+    {{-1, 3, -3, 1}, {3, -6, 3, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}}};
 
 /// [t^3 t^2 t 1] * m * g. No preconditions (extrapolates outside [0, 1]).
 Vec3 EvaluateMatrixForm(const Matrix4& m, const std::array<Vec3, 4>& g, double t);

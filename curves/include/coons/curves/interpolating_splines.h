@@ -67,6 +67,7 @@ struct CubicSplineOptions {
 /// The C2 cubic spline through all points (moment method). Periodic splines add the closing
 /// segment P_{N-1} -> P_0 (do not repeat P_0). Errors: N < 2 (N < 3 periodic), non-finite
 /// values, coincident consecutive points with a non-uniform parametrization.
-Result<BSplineCurve> CubicSpline(std::span<const Vec3> points, const CubicSplineOptions& options = {});
+Result<BSplineCurve> CubicSpline(std::span<const Vec3> points,
+                                 const CubicSplineOptions& options = {});
 
 }  // namespace coons::curves

@@ -34,7 +34,8 @@ int FindSpanLeft(int degree, std::span<const double> knots, int numControlPoints
 
 /// The degree+1 non-zero basis functions N_{span-p..span, p}(t) into `out` (A2.2).
 /// Precondition: valid span (from FindSpan), out.size() >= degree+1.
-void BasisFuns(int span, double t, int degree, std::span<const double> knots, std::span<double> out);
+void BasisFuns(int span, double t, int degree, std::span<const double> knots,
+               std::span<double> out);
 
 /// Basis functions and their derivatives up to order `n` (A2.3): ders[k*(degree+1)+j] is the k-th
 /// derivative of N_{span-p+j, p} at t. Orders above `degree` are zero.

@@ -34,7 +34,8 @@ class BezierSurface {
   Result<std::vector<Vec3>> Derivatives(double u, double v, int order,
                                         DomainPolicy policy = DomainPolicy::kError) const;
   /// S, S_u, S_v. Errors as Point.
-  Result<SurfacePoint> PointD1(double u, double v, DomainPolicy policy = DomainPolicy::kError) const;
+  Result<SurfacePoint> PointD1(double u, double v,
+                               DomainPolicy policy = DomainPolicy::kError) const;
   /// Grid evaluation, out[a * vs.size() + b] = S(us[a], vs[b]), with Bernstein values computed
   /// once per parameter. Errors: out size mismatch and the first bad parameter.
   Status EvaluateGrid(std::span<const double> us, std::span<const double> vs, std::span<Vec3> out,

@@ -67,7 +67,8 @@ class BSplineSurface {
   Result<std::vector<Vec3>> Derivatives(double u, double v, int order,
                                         DomainPolicy policy = DomainPolicy::kError) const;
   /// S, S_u, S_v. Errors as Point.
-  Result<SurfacePoint> PointD1(double u, double v, DomainPolicy policy = DomainPolicy::kError) const;
+  Result<SurfacePoint> PointD1(double u, double v,
+                               DomainPolicy policy = DomainPolicy::kError) const;
   /// Unit normal S_u x S_v / |S_u x S_v|. Errors as Point; kGeometry where S_u x S_v = 0.
   Result<Vec3> Normal(double u, double v, DomainPolicy policy = DomainPolicy::kError) const;
 
@@ -78,7 +79,8 @@ class BSplineSurface {
                       DomainPolicy policy = DomainPolicy::kError) const;
   /// Grid of points and first partials (same layout). Errors as EvaluateGrid.
   Status EvaluateGridD1(std::span<const double> us, std::span<const double> vs,
-                        std::span<SurfacePoint> out, DomainPolicy policy = DomainPolicy::kError) const;
+                        std::span<SurfacePoint> out,
+                        DomainPolicy policy = DomainPolicy::kError) const;
 
   /// The isoparametric curve at fixed u (a B-spline in v). Errors as Point for u.
   Result<curves::BSplineCurve> IsoCurveU(double u) const;
