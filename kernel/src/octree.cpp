@@ -222,7 +222,77 @@ Result<TriangleOctree> TriangleOctree::Build(const Mesh& mesh, const OctreeOptio
     // node order, which keeps the layout independent of anything but the input).
     for (int c = 7; c >= 0; --c) stack.push_back({first + c, w.depth + 1, std::move(childTris[c])});
   }
+  tree.BuildPatches();
   return tree;
+}
+
+void TriangleOctree::BuildPatches() {
+  // Each triangle is owned by the leaf that holds its centroid: descend by comparing with
+  // the split points (children halve their parent at its centre).
+  std::vector<std::vector<std::uint32_t>> owned(nodes_.size());
+  for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
+    const Triangle& tri = triangles_[t];
+    const Vec3 c = (positions_[tri[0]] + positions_[tri[1]] + positions_[tri[2]]) / 3.0;
+    std::size_t ni = 0;
+    while (nodes_[ni].firstChild >= 0) {
+      const Vec3 mid = nodes_[ni].box.Center();
+      int child = 0;
+      for (int k = 0; k < 3; ++k)
+        if (c[k] >= mid[k]) child |= 1 << k;
+      ni = static_cast<std::size_t>(nodes_[ni].firstChild) + child;
+    }
+    owned[ni].push_back(t);
+  }
+  patches_.assign(nodes_.size(), Patch{});
+  ownedTriangles_.clear();
+  for (std::size_t ni = 0; ni < nodes_.size(); ++ni) {
+    if (nodes_[ni].firstChild >= 0) continue;
+    patches_[ni].ownBegin = static_cast<std::uint32_t>(ownedTriangles_.size());
+    ownedTriangles_.insert(ownedTriangles_.end(), owned[ni].begin(), owned[ni].end());
+    patches_[ni].ownEnd = static_cast<std::uint32_t>(ownedTriangles_.size());
+  }
+  // Bottom-up (children always have larger indices than their parent): a node's boundary
+  // is the sum of its children's, with opposite edges cancelling.
+  auto normalize = [](std::vector<BoundaryEdge>& edges) {
+    std::sort(edges.begin(), edges.end(), [](const BoundaryEdge& a, const BoundaryEdge& b) {
+      return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi;
+    });
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < edges.size();) {
+      BoundaryEdge e = edges[i];
+      std::size_t j = i + 1;
+      for (; j < edges.size() && edges[j].lo == e.lo && edges[j].hi == e.hi; ++j)
+        e.count += edges[j].count;
+      if (e.count != 0) edges[w++] = e;
+      i = j;
+    }
+    edges.resize(w);
+  };
+  for (std::size_t ni = nodes_.size(); ni-- > 0;) {
+    Patch& patch = patches_[ni];
+    std::vector<BoundaryEdge> edges;
+    if (nodes_[ni].firstChild < 0) {
+      for (std::uint32_t i = patch.ownBegin; i < patch.ownEnd; ++i) {
+        const Triangle& tri = triangles_[ownedTriangles_[i]];
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+          patch.box.Extend(positions_[a]);
+          if (a == b) continue;
+          edges.push_back({std::min(a, b), std::max(a, b), a < b ? 1 : -1});
+        }
+      }
+      patch.triangleCount = patch.ownEnd - patch.ownBegin;
+    } else {
+      for (int c = 0; c < 8; ++c) {
+        const Patch& child = patches_[static_cast<std::size_t>(nodes_[ni].firstChild) + c];
+        patch.box.Extend(child.box);
+        patch.triangleCount += child.triangleCount;
+        edges.insert(edges.end(), child.boundary.begin(), child.boundary.end());
+      }
+    }
+    normalize(edges);
+    patch.boundary = std::move(edges);
+  }
 }
 
 std::size_t TriangleOctree::LeafCount() const {
@@ -327,10 +397,40 @@ ParityResult TriangleOctree::InsideByParity(const Vec3& p) const {
   return r;
 }
 
-double TriangleOctree::WindingNumber(const Vec3& p) const {
+double TriangleOctree::WindingNumberDirect(const Vec3& p) const {
   CompensatedSum s;
   for (const Triangle& t : triangles_)
     s.Add(TriangleSolidAngle(p, positions_[t[0]], positions_[t[1]], positions_[t[2]]));
+  return s.Value() / (4.0 * kPi);
+}
+
+double TriangleOctree::WindingNumber(const Vec3& p) const {
+  CompensatedSum s;
+  // A patch box is only trusted when p is clearly outside it: the fan argument needs p
+  // outside the convex hull of the patch and the fan.
+  const double margin = 1e-9 * std::max(nodes_[0].box.Diagonal(), 1e-300);
+  std::vector<std::size_t> stack{0};
+  while (!stack.empty()) {
+    const std::size_t ni = stack.back();
+    stack.pop_back();
+    const Patch& patch = patches_[ni];
+    if (patch.triangleCount == 0) continue;
+    const bool outside = BoxDistance2(patch.box, p) > margin * margin;
+    if (outside && patch.boundary.size() < patch.triangleCount) {
+      const Vec3 c = patch.box.Center();
+      for (const BoundaryEdge& e : patch.boundary)
+        s.Add(e.count * TriangleSolidAngle(p, c, positions_[e.lo], positions_[e.hi]));
+      continue;
+    }
+    if (nodes_[ni].firstChild < 0) {
+      for (std::uint32_t i = patch.ownBegin; i < patch.ownEnd; ++i) {
+        const Triangle& t = triangles_[ownedTriangles_[i]];
+        s.Add(TriangleSolidAngle(p, positions_[t[0]], positions_[t[1]], positions_[t[2]]));
+      }
+      continue;
+    }
+    for (int c = 7; c >= 0; --c) stack.push_back(static_cast<std::size_t>(nodes_[ni].firstChild) + c);
+  }
   return s.Value() / (4.0 * kPi);
 }
 

@@ -183,6 +183,38 @@ TEST(OctreeTest, WindingNumberOfOpenMeshIsFractional) {
   EXPECT_NEAR(tree->WindingNumber(Vec3(0)), 5.0 / 6.0, 1e-12);
 }
 
+TEST(OctreeTest, AcceleratedWindingNumberMatchesDirectSum) {
+  // Closed, nested, and open inputs: the fan replacement is exact for any patch.
+  Mesh closed = SphereMesh(1.0, 48, 24);
+  closed.Append(BoxMesh(Vec3(1.5, -0.5, -0.5), Vec3(2.5, 0.5, 0.5)));
+  Mesh open = SphereMesh(1.0, 40, 20);
+  open.triangles.erase(open.triangles.begin() + 100, open.triangles.begin() + 180);
+  Mesh nested = BoxMesh(Vec3(-2), Vec3(2));
+  nested.Append(SphereMesh(1.0, 24, 12));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-3, 3);
+  for (const Mesh* m : {&closed, &open, &nested}) {
+    auto tree = TriangleOctree::Build(*m, {.maxDepth = 6, .maxTrianglesPerLeaf = 6});
+    ASSERT_TRUE(tree.ok());
+    for (int i = 0; i < 400; ++i) {
+      Vec3 p(u(rng), u(rng), u(rng));
+      if (i % 4 == 0) p = glm::normalize(p) * 1.001;  // just outside the sphere
+      if (i % 4 == 1) p = glm::normalize(p) * 0.999;  // just inside
+      // Reference: the plain sum over triangles, written out here.
+      double ref = 0.0;
+      for (const Triangle& t : m->triangles)
+        ref += TriangleSolidAngle(p, m->positions[t[0]], m->positions[t[1]], m->positions[t[2]]);
+      ref /= 4 * kPi;
+      EXPECT_NEAR(tree->WindingNumber(p), ref, 1e-10);
+      EXPECT_NEAR(tree->WindingNumberDirect(p), ref, 1e-10);
+    }
+  }
+  // Far outside a closed mesh the root's boundary is empty: exactly zero.
+  auto tree = TriangleOctree::Build(closed);
+  ASSERT_TRUE(tree.ok());
+  EXPECT_EQ(tree->WindingNumber(Vec3(10, 10, 10)), 0.0);
+}
+
 TEST(OctreeTest, NearestMatchesBruteForce) {
   Mesh s = SphereMesh(1.0, 32, 16);
   s.Append(BoxMesh(Vec3(2, -0.5, -0.5), Vec3(3, 0.5, 0.5)));

@@ -60,11 +60,22 @@ class TriangleOctree {
   ParityResult InsideByParity(const Vec3& p) const;
 
   /// Generalized winding number at `p`: the sum over triangles of their signed solid angle
-  /// seen from `p` (Van Oosterom-Strackee formula), divided by 4 pi, summed directly in
-  /// triangle order with compensation. Exactly 1 inside and 0 outside a closed outward mesh
-  /// up to rounding, k inside k nested copies; fractional near holes of an open mesh.
-  /// Triangles degenerate to a point contribute 0; p on a triangle contributes 0 for it.
+  /// seen from `p` (Van Oosterom-Strackee formula), divided by 4 pi. Exactly 1 inside and 0
+  /// outside a closed outward mesh up to rounding, k inside k nested copies; fractional near
+  /// holes of an open mesh. Triangles degenerate to a point contribute 0; p on a triangle
+  /// contributes 0 for it.
+  /// Accelerated without approximation: every triangle is owned by one octree node (the leaf
+  /// holding its centroid); for a node whose owned triangles' bounding box B does not contain
+  /// p, those triangles are replaced by the fan from B's centre over the patch's boundary
+  /// edges, which has the same solid angle (patch minus fan is a closed surface inside B, of
+  /// winding number 0 at p). A closed mesh seen from outside its box costs O(1); elsewhere
+  /// the cost is about the boundary length of the patches. Summed with compensation in a
+  /// fixed order; agrees with WindingNumberDirect to rounding.
   double WindingNumber(const Vec3& p) const;
+
+  /// The same sum, triangle by triangle in index order (O(n)); the reference for
+  /// WindingNumber.
+  double WindingNumberDirect(const Vec3& p) const;
 
   /// WindingNumber(p) >= 0.5.
   bool InsideByWinding(const Vec3& p) const { return WindingNumber(p) >= 0.5; }
@@ -103,6 +114,21 @@ class TriangleOctree {
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> leafTriangles_;
   int depth_ = 0;
+
+  // Winding-number acceleration, one entry per node (see WindingNumber).
+  struct BoundaryEdge {
+    std::uint32_t lo, hi;  // vertex indices, lo < hi
+    std::int32_t count;    // net number of times lo -> hi is a boundary edge (negative: hi -> lo)
+  };
+  struct Patch {
+    AABB box;                         // of the owned triangles in the subtree (empty if none)
+    std::size_t triangleCount = 0;    // owned triangles in the subtree
+    std::vector<BoundaryEdge> boundary;
+    std::uint32_t ownBegin = 0, ownEnd = 0;  // leaves: ownedTriangles_[ownBegin, ownEnd)
+  };
+  void BuildPatches();
+  std::vector<Patch> patches_;
+  std::vector<std::uint32_t> ownedTriangles_;
 };
 
 /// Closest point to `p` on the triangle (a, b, c) (Ericson's region test; works for
