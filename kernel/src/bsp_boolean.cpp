@@ -28,10 +28,10 @@ Status ValidateOperand(const Mesh& m, const char* name) {
   for (std::size_t i = 0; i < m.positions.size(); ++i)
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(m.positions[i][k]))
-        return MakeError(ErrorCode::kInvalidArgument,
-                         std::string("bsp boolean: operand ") + name + " vertex " +
-                             std::to_string(i) + " has a non-finite coordinate (" +
-                             Num(m.positions[i][k]) + ")");
+        return MakeError(ErrorCode::kInvalidArgument, std::string("bsp boolean: operand ") + name +
+                                                          " vertex " + std::to_string(i) +
+                                                          " has a non-finite coordinate (" +
+                                                          Num(m.positions[i][k]) + ")");
   return {};
 }
 
@@ -98,13 +98,12 @@ class Welder {
 // neighbours; clipping around it can leave a zero-area remainder, so such polygons are fanned
 // around their centroid instead, which is strictly inside and never makes a zero-area
 // triangle. Triangles thinner than epsilon are dropped (slivers).
-void Triangulate(const std::vector<std::uint32_t>& poly, std::vector<Vec3>& pts,
-                 const Vec3& normal, double eps, std::uint32_t sourceId, Mesh& out) {
+void Triangulate(const std::vector<std::uint32_t>& poly, std::vector<Vec3>& pts, const Vec3& normal,
+                 double eps, std::uint32_t sourceId, Mesh& out) {
   const std::size_t n0 = poly.size();
   auto thin = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
     const double twiceArea = glm::dot(glm::cross(b - a, c - b), normal);
-    const double longest =
-        std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+    const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
     return !(twiceArea > eps * longest);
   };
   bool collinear = false;
@@ -135,8 +134,8 @@ void Triangulate(const std::vector<std::uint32_t>& poly, std::vector<Vec3>& pts,
       const Vec3& c = pts[p[(i + 1) % n]];
       if (thin(a, b, c)) continue;
       const double twiceArea = glm::dot(glm::cross(b - a, c - b), normal);
-      const double q = twiceArea / (glm::dot(b - a, b - a) + glm::dot(c - b, c - b) +
-                                    glm::dot(a - c, a - c));
+      const double q =
+          twiceArea / (glm::dot(b - a, b - a) + glm::dot(c - b, c - b) + glm::dot(a - c, a - c));
       if (q > bestQ) {
         bestQ = q;
         best = i;
@@ -151,8 +150,7 @@ void Triangulate(const std::vector<std::uint32_t>& poly, std::vector<Vec3>& pts,
 
 }  // namespace
 
-Mesh PolygonsToMesh(const std::vector<BspPolygon>& polygons, double epsilon,
-                    bool fixTJunctions) {
+Mesh PolygonsToMesh(const std::vector<BspPolygon>& polygons, double epsilon, bool fixTJunctions) {
   double maxAbs = 0.0;
   for (const BspPolygon& p : polygons)
     for (const Vec3& v : p.vertices)
@@ -221,9 +219,9 @@ Mesh PolygonsToMesh(const std::vector<BspPolygon>& polygons, double epsilon,
 Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOptions& options) {
   if (!std::isfinite(options.planeEpsilon) || !(options.planeEpsilon > 0.0) ||
       options.planeEpsilon > 1e-3)
-    return MakeError(ErrorCode::kInvalidArgument, "bsp boolean: planeEpsilon (" +
-                                                      Num(options.planeEpsilon) +
-                                                      ") must be in (0, 1e-3]");
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "bsp boolean: planeEpsilon (" + Num(options.planeEpsilon) + ") must be in (0, 1e-3]");
   COONS_RETURN_IF_ERROR(ValidateOperand(a, "A"));
   COONS_RETURN_IF_ERROR(ValidateOperand(b, "B"));
   AABB box = Bounds(a);
@@ -234,9 +232,15 @@ Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOpt
   if (a.Empty() || b.Empty()) {
     const Mesh* keep = nullptr;
     switch (op) {
-      case BooleanOp::kUnion: keep = a.Empty() ? &b : &a; break;
-      case BooleanOp::kDifference: keep = &a; break;
-      case BooleanOp::kIntersection: keep = nullptr; break;
+      case BooleanOp::kUnion:
+        keep = a.Empty() ? &b : &a;
+        break;
+      case BooleanOp::kDifference:
+        keep = &a;
+        break;
+      case BooleanOp::kIntersection:
+        keep = nullptr;
+        break;
     }
     if (keep == nullptr || keep->Empty()) return Mesh{};
     return PolygonsToMesh(MeshToPolygons(*keep), eps, options.fixTJunctions);

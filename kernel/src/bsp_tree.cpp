@@ -69,9 +69,14 @@ void SplitPolygon(BspPolygon polygon, const BspPlane& plane, double epsilon,
       (glm::dot(plane.normal, polygon.plane.normal) > 0.0 ? coplanarFront : coplanarBack)
           .push_back(std::move(polygon));
       return;
-    case kFront: front.push_back(std::move(polygon)); return;
-    case kBack: back.push_back(std::move(polygon)); return;
-    default: break;
+    case kFront:
+      front.push_back(std::move(polygon));
+      return;
+    case kBack:
+      back.push_back(std::move(polygon));
+      return;
+    default:
+      break;
   }
   BspPolygon f, b;
   f.plane = b.plane = polygon.plane;
@@ -112,9 +117,9 @@ Result<BspTree> BspTree::Build(const Mesh& mesh, const BspOptions& options) {
   for (std::size_t i = 0; i < mesh.positions.size(); ++i)
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(mesh.positions[i][k]))
-        return MakeError(ErrorCode::kInvalidArgument,
-                         "bsp: vertex " + std::to_string(i) + " has a non-finite coordinate (" +
-                             Num(mesh.positions[i][k]) + ")");
+        return MakeError(ErrorCode::kInvalidArgument, "bsp: vertex " + std::to_string(i) +
+                                                          " has a non-finite coordinate (" +
+                                                          Num(mesh.positions[i][k]) + ")");
   const double eps = options.planeEpsilon * std::max(Bounds(mesh).Diagonal(), 1e-300);
   return FromPolygons(MeshToPolygons(mesh), eps);
 }
@@ -126,9 +131,9 @@ Result<BspTree> BspTree::FromPolygons(std::vector<BspPolygon> polygons, double e
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     const BspPolygon& p = polygons[i];
     if (p.vertices.size() < 3)
-      return MakeError(ErrorCode::kInvalidArgument,
-                       "bsp: polygon " + std::to_string(i) + " has " +
-                           std::to_string(p.vertices.size()) + " vertices (needs >= 3)");
+      return MakeError(ErrorCode::kInvalidArgument, "bsp: polygon " + std::to_string(i) + " has " +
+                                                        std::to_string(p.vertices.size()) +
+                                                        " vertices (needs >= 3)");
     bool finite = std::isfinite(p.plane.offset);
     for (int k = 0; k < 3; ++k) finite = finite && std::isfinite(p.plane.normal[k]);
     for (const Vec3& v : p.vertices)
@@ -220,7 +225,8 @@ std::vector<BspPolygon> BspTree::Clip(std::vector<BspPolygon> polygons) const {
       for (BspPolygon& p : b) back.push_back({std::move(p), it.origin});
     }
     if (node.front >= 0) {
-      if (!front.empty()) stack.emplace_back(static_cast<std::size_t>(node.front), std::move(front));
+      if (!front.empty())
+        stack.emplace_back(static_cast<std::size_t>(node.front), std::move(front));
     } else {
       for (Item& it : front) survivors[it.origin].push_back(std::move(it.polygon));
     }

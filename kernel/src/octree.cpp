@@ -124,8 +124,7 @@ double TriangleSolidAngle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec
   const Vec3 x = a - p, y = b - p, z = c - p;
   const double lx = glm::length(x), ly = glm::length(y), lz = glm::length(z);
   const double num = glm::dot(x, glm::cross(y, z));
-  const double den = lx * ly * lz + glm::dot(x, y) * lz + glm::dot(x, z) * ly +
-                     glm::dot(y, z) * lx;
+  const double den = lx * ly * lz + glm::dot(x, y) * lz + glm::dot(x, z) * ly + glm::dot(y, z) * lx;
   if (num == 0.0 && den <= 0.0) return 0.0;  // p on the triangle's plane: no solid angle
   return 2.0 * std::atan2(num, den);
 }
@@ -134,9 +133,8 @@ Result<TriangleOctree> TriangleOctree::Build(const Mesh& mesh, const OctreeOptio
   if (mesh.triangles.empty())
     return MakeError(ErrorCode::kInvalidArgument, "octree: mesh has no triangles");
   if (options.maxDepth < 0 || options.maxDepth > 20)
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "octree: maxDepth must be in 0..20 (got " +
-                         std::to_string(options.maxDepth) + ")");
+    return MakeError(ErrorCode::kInvalidArgument, "octree: maxDepth must be in 0..20 (got " +
+                                                      std::to_string(options.maxDepth) + ")");
   if (options.maxTrianglesPerLeaf == 0)
     return MakeError(ErrorCode::kInvalidArgument,
                      "octree: maxTrianglesPerLeaf must be >= 1 (got 0)");
@@ -148,9 +146,9 @@ Result<TriangleOctree> TriangleOctree::Build(const Mesh& mesh, const OctreeOptio
     const Vec3& v = mesh.positions[i];
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(v[k]))
-        return MakeError(ErrorCode::kInvalidArgument,
-                         "octree: vertex " + std::to_string(i) + " has a non-finite coordinate (" +
-                             std::to_string(v[k]) + ")");
+        return MakeError(ErrorCode::kInvalidArgument, "octree: vertex " + std::to_string(i) +
+                                                          " has a non-finite coordinate (" +
+                                                          std::to_string(v[k]) + ")");
   }
 
   TriangleOctree tree;
@@ -160,8 +158,8 @@ Result<TriangleOctree> TriangleOctree::Build(const Mesh& mesh, const OctreeOptio
   AABB root;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Triangle& tri = mesh.triangles[t];
-    triBoxes[t] = TriangleBox(mesh.positions[tri[0]], mesh.positions[tri[1]],
-                              mesh.positions[tri[2]]);
+    triBoxes[t] =
+        TriangleBox(mesh.positions[tri[0]], mesh.positions[tri[1]], mesh.positions[tri[2]]);
     root.Extend(triBoxes[t]);
   }
   // Enlarge so that no triangle sits exactly on the root's faces (box tests are closed, so
@@ -429,7 +427,8 @@ double TriangleOctree::WindingNumber(const Vec3& p) const {
       }
       continue;
     }
-    for (int c = 7; c >= 0; --c) stack.push_back(static_cast<std::size_t>(nodes_[ni].firstChild) + c);
+    for (int c = 7; c >= 0; --c)
+      stack.push_back(static_cast<std::size_t>(nodes_[ni].firstChild) + c);
   }
   return s.Value() / (4.0 * kPi);
 }
@@ -459,8 +458,8 @@ NearestTriangle TriangleOctree::Nearest(const Vec3& p) const {
     for (std::uint32_t i = n.begin; i < n.end; ++i) {
       const std::size_t t = leafTriangles_[i];
       const Triangle& tri = triangles_[t];
-      Vec3 q = ClosestPointOnTriangle(p, positions_[tri[0]], positions_[tri[1]],
-                                      positions_[tri[2]]);
+      Vec3 q =
+          ClosestPointOnTriangle(p, positions_[tri[0]], positions_[tri[1]], positions_[tri[2]]);
       double dd = glm::dot(p - q, p - q);
       if (!found || dd < bestD2 || (dd == bestD2 && t < best.triangle)) {
         found = true;

@@ -11,8 +11,8 @@ namespace {
 
 struct Face {
   std::array<int, 3> voxel;
-  int axis;   // normal axis
-  int sign;   // +1 or -1
+  int axis;                             // normal axis
+  int sign;                             // +1 or -1
   std::array<std::uint64_t, 4> corner;  // lattice point ids, counter-clockwise from outside
 };
 
@@ -30,11 +30,10 @@ std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
 }  // namespace
 
 Result<Mesh> VoxelsToMesh(const VoxelGrid& grid, const VoxelMeshOptions& options) {
-  if (!std::isfinite(options.splitOffset) || options.splitOffset < 0.0 ||
-      options.splitOffset > 0.1)
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "voxel mesh: splitOffset (" + std::to_string(options.splitOffset) +
-                         ") must be in [0, 0.1]");
+  if (!std::isfinite(options.splitOffset) || options.splitOffset < 0.0 || options.splitOffset > 0.1)
+    return MakeError(ErrorCode::kInvalidArgument, "voxel mesh: splitOffset (" +
+                                                      std::to_string(options.splitOffset) +
+                                                      ") must be in [0, 0.1]");
   const auto& dims = grid.Dims();
   auto solid = [&](int i, int j, int k) {
     VoxelState s = grid.At(i, j, k);
@@ -158,15 +157,12 @@ Result<Mesh> VoxelsToMesh(const VoxelGrid& grid, const VoxelMeshOptions& options
   for (std::uint64_t l : vertexLattice) ++copies[l];
   const double h = grid.CellSize();
   const Vec3 origin = grid.Origin();
-  auto pointOf = [&](const std::array<int, 3>& p) {
-    return origin + h * Vec3(p[0], p[1], p[2]);
-  };
+  auto pointOf = [&](const std::array<int, 3>& p) { return origin + h * Vec3(p[0], p[1], p[2]); };
   mesh.positions.resize(vertexLattice.size());
   for (std::size_t v = 0; v < vertexLattice.size(); ++v) {
     Vec3 p = pointOf(latticePoint(vertexLattice[v]));
     const double len = glm::length(pull[v]);
-    if (copies[vertexLattice[v]] > 1 && len > 0.0)
-      p += (options.splitOffset * h / len) * pull[v];
+    if (copies[vertexLattice[v]] > 1 && len > 0.0) p += (options.splitOffset * h / len) * pull[v];
     mesh.positions[v] = p;
   }
 

@@ -25,9 +25,12 @@ constexpr double kShrink = 1e-9;
 
 const char* ToString(VoxelState state) {
   switch (state) {
-    case VoxelState::kEmpty: return "empty";
-    case VoxelState::kPartial: return "partial";
-    case VoxelState::kFull: return "full";
+    case VoxelState::kEmpty:
+      return "empty";
+    case VoxelState::kPartial:
+      return "partial";
+    case VoxelState::kFull:
+      return "full";
   }
   return "?";
 }
@@ -71,9 +74,9 @@ Result<VoxelGrid> VoxelGrid::FromStates(const Vec3& origin, double cellSize,
                        "voxel grid: dim " + std::to_string(k) + " (" + std::to_string(dims[k]) +
                            ") must be in 1.." + std::to_string(kMaxVoxelResolution));
     if (!std::isfinite(origin[k]))
-      return MakeError(ErrorCode::kInvalidArgument,
-                       "voxel grid: origin coordinate " + std::to_string(k) + " is not finite (" +
-                           Num(origin[k]) + ")");
+      return MakeError(ErrorCode::kInvalidArgument, "voxel grid: origin coordinate " +
+                                                        std::to_string(k) + " is not finite (" +
+                                                        Num(origin[k]) + ")");
   }
   if (!std::isfinite(cellSize) || !(cellSize > 0.0))
     return MakeError(ErrorCode::kInvalidArgument,
@@ -126,9 +129,12 @@ double VoxelGrid::Volume(bool includePartial) const {
 void VoxelGrid::BuildOctree() {
   counts_ = {};
   for (VoxelState s : states_) {
-    if (s == VoxelState::kFull) ++counts_.full;
-    else if (s == VoxelState::kPartial) ++counts_.partial;
-    else ++counts_.empty;
+    if (s == VoxelState::kFull)
+      ++counts_.full;
+    else if (s == VoxelState::kPartial)
+      ++counts_.partial;
+    else
+      ++counts_.empty;
   }
   levels_ = 0;
   while ((1 << levels_) < std::max({dims_[0], dims_[1], dims_[2]})) ++levels_;
@@ -150,10 +156,9 @@ void VoxelGrid::BuildOctree() {
     std::array<VoxelOctreeNode, 8> kids;
     bool uniform = true;
     for (int c = 0; c < 8; ++c) {
-      kids[c] = self(self,
-                     {o[0] + (c & 1) * half, o[1] + ((c >> 1) & 1) * half,
-                      o[2] + ((c >> 2) & 1) * half},
-                     half);
+      kids[c] = self(
+          self, {o[0] + (c & 1) * half, o[1] + ((c >> 1) & 1) * half, o[2] + ((c >> 2) & 1) * half},
+          half);
       uniform = uniform && kids[c].Leaf() && kids[c].state != VoxelState::kPartial &&
                 kids[c].state == kids[0].state;
     }
@@ -171,9 +176,12 @@ void VoxelGrid::BuildOctree() {
   for (const VoxelOctreeNode& n : nodes_) {
     if (!n.Leaf()) continue;
     if (n.origin[0] >= dims_[0] || n.origin[1] >= dims_[1] || n.origin[2] >= dims_[2]) continue;
-    if (n.state == VoxelState::kFull) ++cellCounts_.full;
-    else if (n.state == VoxelState::kPartial) ++cellCounts_.partial;
-    else ++cellCounts_.empty;
+    if (n.state == VoxelState::kFull)
+      ++cellCounts_.full;
+    else if (n.state == VoxelState::kPartial)
+      ++cellCounts_.partial;
+    else
+      ++cellCounts_.empty;
   }
 }
 

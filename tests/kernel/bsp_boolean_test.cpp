@@ -231,8 +231,7 @@ TEST(BspBooleanTest, CoplanarFacesAreResolved) {
   };
   for (const Case& c : cases) {
     Mesh a = BoxMesh(c.alo, c.ahi), b = BoxMesh(c.blo, c.bhi);
-    const BooleanOp ops[3] = {BooleanOp::kUnion, BooleanOp::kDifference,
-                              BooleanOp::kIntersection};
+    const BooleanOp ops[3] = {BooleanOp::kUnion, BooleanOp::kDifference, BooleanOp::kIntersection};
     const double want[3] = {c.vu, c.vd, c.vi};
     for (int k = 0; k < 3; ++k) {
       Mesh m = Bool(a, b, ops[k]);

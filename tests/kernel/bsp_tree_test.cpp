@@ -77,8 +77,7 @@ double RayPolygon(const Vec3& o, const Vec3& d, const BspPolygon& p) {
     const Vec3& a = p.vertices[i];
     const Vec3& b = p.vertices[(i + 1) % n];
     // Strictly inside: a ray through a shared edge is a tie, not an overlap.
-    if (glm::dot(glm::cross(b - a, x - a), p.plane.normal) < 1e-9 * glm::length(b - a))
-      return -1;
+    if (glm::dot(glm::cross(b - a, x - a), p.plane.normal) < 1e-9 * glm::length(b - a)) return -1;
   }
   return t;
 }
@@ -232,9 +231,9 @@ TEST(BspTreeTest, BackToFrontIsAPainterOrder) {
       for (int s = 0; s < 3; ++s) {
         double w0 = u(rng) + 0.05, w1 = u(rng) + 0.05, w2 = u(rng) + 0.05;
         std::size_t n = target.vertices.size();
-        Vec3 x = (w0 * target.vertices[0] + w1 * target.vertices[n / 2] +
-                  w2 * target.vertices[n - 1]) /
-                 (w0 + w1 + w2);
+        Vec3 x =
+            (w0 * target.vertices[0] + w1 * target.vertices[n / 2] + w2 * target.vertices[n - 1]) /
+            (w0 + w1 + w2);
         Vec3 d = glm::normalize(x - eye);
         std::vector<std::pair<double, std::size_t>> hits;
         for (std::size_t i = 0; i < polys.size(); ++i) {
@@ -246,10 +245,10 @@ TEST(BspTreeTest, BackToFrontIsAPainterOrder) {
           if (hits[h].first - hits[h - 1].first < 1e-9) continue;  // shared edge: a tie
           // hits[h-1] is nearer: it must be drawn later.
           EXPECT_GT(rank[hits[h - 1].second], rank[hits[h].second])
-              << "eye " << eye.x << " " << eye.y << " " << eye.z << " polys "
-              << hits[h - 1].second << " (t " << hits[h - 1].first << ", src "
-              << polys[hits[h - 1].second].sourceId << ") and " << hits[h].second << " (t "
-              << hits[h].first << ", src " << polys[hits[h].second].sourceId << ")";
+              << "eye " << eye.x << " " << eye.y << " " << eye.z << " polys " << hits[h - 1].second
+              << " (t " << hits[h - 1].first << ", src " << polys[hits[h - 1].second].sourceId
+              << ") and " << hits[h].second << " (t " << hits[h].first << ", src "
+              << polys[hits[h].second].sourceId << ")";
           ++checkedPairs;
         }
       }

@@ -31,8 +31,8 @@ Mesh SphereMesh(double r, int slices, int stacks) {
     double th = kPi * i / stacks;
     for (int j = 0; j < slices; ++j) {
       double ph = 2 * kPi * j / slices;
-      m.positions.push_back({r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph),
-                             r * std::cos(th)});
+      m.positions.push_back(
+          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
     }
   }
   m.positions.push_back({0, 0, -r});
@@ -81,8 +81,7 @@ TEST(OctreeTest, BuildRejectsBadInput) {
   ASSERT_FALSE(depth.ok());
   EXPECT_NE(depth.error().message().find("21"), std::string::npos);
   EXPECT_FALSE(TriangleOctree::Build(BoxMesh(Vec3(0), Vec3(1)), {.maxDepth = -1}).ok());
-  EXPECT_FALSE(
-      TriangleOctree::Build(BoxMesh(Vec3(0), Vec3(1)), {.maxTrianglesPerLeaf = 0}).ok());
+  EXPECT_FALSE(TriangleOctree::Build(BoxMesh(Vec3(0), Vec3(1)), {.maxTrianglesPerLeaf = 0}).ok());
 }
 
 TEST(OctreeTest, SubdividesAndKeepsEveryTriangle) {
@@ -255,10 +254,10 @@ TEST(OctreeTest, ClosestPointRegions) {
 
 TEST(OctreeTest, SolidAngleOfOctant) {
   // The triangle (e1, e2, e3) seen from the origin subtends one octant: 4 pi / 8.
-  EXPECT_NEAR(TriangleSolidAngle(Vec3(0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)),
-              kPi / 2, 1e-14);
-  EXPECT_NEAR(TriangleSolidAngle(Vec3(0), Vec3(1, 0, 0), Vec3(0, 0, 1), Vec3(0, 1, 0)),
-              -kPi / 2, 1e-14);
+  EXPECT_NEAR(TriangleSolidAngle(Vec3(0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)), kPi / 2,
+              1e-14);
+  EXPECT_NEAR(TriangleSolidAngle(Vec3(0), Vec3(1, 0, 0), Vec3(0, 0, 1), Vec3(0, 1, 0)), -kPi / 2,
+              1e-14);
 }
 
 }  // namespace

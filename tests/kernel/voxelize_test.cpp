@@ -32,8 +32,8 @@ Mesh SphereMesh(double r, int slices, int stacks) {
     double th = kPi * i / stacks;
     for (int j = 0; j < slices; ++j) {
       double ph = 2 * kPi * j / slices;
-      m.positions.push_back({r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph),
-                             r * std::cos(th)});
+      m.positions.push_back(
+          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
     }
   }
   m.positions.push_back({0, 0, -r});
@@ -58,9 +58,8 @@ Mesh TorusMesh(double R, double r, int nu, int nv) {
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {
       double u = 2 * kPi * i / nu, v = 2 * kPi * j / nv;
-      m.positions.push_back(
-          {(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
-           r * std::sin(v)});
+      m.positions.push_back({(R + r * std::cos(v)) * std::cos(u),
+                             (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
     }
   auto id = [&](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + (j % nv)); };
   for (int i = 0; i < nu; ++i)
@@ -98,9 +97,12 @@ void ExpectOctreeConsistent(const VoxelGrid& g) {
       EXPECT_EQ(n.size, 1);
     }
     if (!overlaps) continue;
-    if (n.state == VoxelState::kFull) ++leaves.full;
-    else if (n.state == VoxelState::kPartial) ++leaves.partial;
-    else ++leaves.empty;
+    if (n.state == VoxelState::kFull)
+      ++leaves.full;
+    else if (n.state == VoxelState::kPartial)
+      ++leaves.partial;
+    else
+      ++leaves.empty;
   }
   EXPECT_EQ(covered, g.VoxelCount());
   EXPECT_EQ(leaves, g.CellCounts());
@@ -156,8 +158,7 @@ TEST(VoxelizeTest, RejectsBadInput) {
   auto o = Voxelize(open);
   ASSERT_FALSE(o.ok());
   EXPECT_EQ(o.error().code(), ErrorCode::kGeometry);
-  EXPECT_NE(o.error().message().find("3 boundary edges"), std::string::npos)
-      << o.error().message();
+  EXPECT_NE(o.error().message().find("3 boundary edges"), std::string::npos) << o.error().message();
 
   auto point = Voxelize(BoxMesh(Vec3(1), Vec3(1)));
   ASSERT_FALSE(point.ok());

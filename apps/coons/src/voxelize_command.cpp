@@ -3,10 +3,10 @@
 #include <memory>
 #include <string>
 
+#include "commands.h"
 #include "coons/io/mesh_writers.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/voxelize.h"
-#include "commands.h"
 #include "model_loader.h"
 
 namespace coons::app {
@@ -95,9 +95,8 @@ void AddVoxelizeCommand(CLI::App& app, int& exitCode) {
                 grid->Nodes().size(), grid->Levels(), cells.full, cells.empty, cells.partial);
     std::printf("volume:    full %.10g, full+partial %.10g\n", grid->Volume(false),
                 grid->Volume(true));
-    std::printf("output:    %s (%zu vertices, %zu triangles, volume %.10g)\n",
-                o->output.c_str(), mesh->VertexCount(), mesh->TriangleCount(),
-                kernel::SignedVolume(*mesh));
+    std::printf("output:    %s (%zu vertices, %zu triangles, volume %.10g)\n", o->output.c_str(),
+                mesh->VertexCount(), mesh->TriangleCount(), kernel::SignedVolume(*mesh));
     exitCode = kExitOk;
   });
 }

@@ -55,8 +55,7 @@ namespace coons::kernel {
 /// Errors (kInvalidArgument): out-of-range indices or a sourceIds size mismatch (names the
 /// operand); a non-finite coordinate (names operand, vertex and value); planeEpsilon not
 /// finite or outside (0, 1e-3].
-Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op,
-                        const BspOptions& options = {});
+Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOptions& options = {});
 
 /// Turns BSP polygons into a clean triangle mesh: welds vertices within `epsilon`, inserts
 /// vertices lying on edges into them when `fixTJunctions`, triangulates and drops collapsed

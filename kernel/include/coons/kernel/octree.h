@@ -121,8 +121,8 @@ class TriangleOctree {
     std::int32_t count;    // net number of times lo -> hi is a boundary edge (negative: hi -> lo)
   };
   struct Patch {
-    AABB box;                         // of the owned triangles in the subtree (empty if none)
-    std::size_t triangleCount = 0;    // owned triangles in the subtree
+    AABB box;                       // of the owned triangles in the subtree (empty if none)
+    std::size_t triangleCount = 0;  // owned triangles in the subtree
     std::vector<BoundaryEdge> boundary;
     std::uint32_t ownBegin = 0, ownEnd = 0;  // leaves: ownedTriangles_[ownBegin, ownEnd)
   };

@@ -43,8 +43,8 @@ struct VoxelCounts {
 /// Leaves are uniform: full or empty regions of any size, or single partial voxels. Parts of
 /// the cube beyond the grid's dims are empty.
 struct VoxelOctreeNode {
-  std::array<int, 3> origin{0, 0, 0};  ///< Minimum voxel index covered.
-  int size = 1;                        ///< Edge length in voxels (a power of two).
+  std::array<int, 3> origin{0, 0, 0};     ///< Minimum voxel index covered.
+  int size = 1;                           ///< Edge length in voxels (a power of two).
   VoxelState state = VoxelState::kEmpty;  ///< Meaningful for leaves only.
   std::int32_t firstChild = -1;           ///< Eight consecutive children, or -1 for a leaf.
   bool Leaf() const { return firstChild < 0; }
