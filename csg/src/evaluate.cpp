@@ -1,5 +1,6 @@
 #include "coons/csg/evaluate.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "coons/kernel/mesh_checks.h"
@@ -46,6 +47,7 @@ class Evaluator {
   }
 
   std::vector<SourceInfo> TakeSources() { return std::move(sources_); }
+  std::vector<Error> TakeWarnings() { return std::move(warnings_); }
 
   Result<kernel::Mesh> Finish(Value v) {
     if (!v.IsSolid()) return std::move(v.mesh);
@@ -93,6 +95,15 @@ class Evaluator {
               if (!t.transform.IsFinite())
                 return MakeError(ErrorCode::kInvalidArgument,
                                  "transform matrix has a non-finite entry");
+              kernel::Transform composed = xf * t.transform;
+              if (std::abs(composed.LinearDeterminant()) < 1e-300 || !t.transform.Inverse()) {
+                warnings_.push_back(
+                    MakeError(ErrorCode::kGeometry,
+                              "transform is singular (determinant 0): its children flatten to "
+                              "zero volume and are dropped")
+                        .At(node->loc()));
+                return Value{};
+              }
               return Combine(kernel::BooleanOp::kUnion, node, xf * t.transform, color, path);
             },
             [&](const BooleanNode& b) { return Combine(b.op, node, xf, color, path); },
@@ -120,6 +131,9 @@ class Evaluator {
                   " boundary edges, " + std::to_string(report.nonManifoldEdgeCount) +
                   " non-manifold edges");
     }
+    if (report.degenerateCount > 0)
+      return fail("has " + std::to_string(report.degenerateCount) +
+                  " degenerate (zero-area) triangles");
     if (!report.Oriented())
       return fail("is not consistently oriented: " + std::to_string(report.misorientedEdgeCount) +
                   " edges");
@@ -170,6 +184,7 @@ class Evaluator {
   std::size_t total_;
   std::size_t done_ = 0;
   std::vector<SourceInfo> sources_;
+  std::vector<Error> warnings_;
 };
 
 }  // namespace
@@ -182,6 +197,7 @@ Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const Evaluat
   COONS_ASSIGN_OR_RETURN(Value v, ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));
   COONS_ASSIGN_OR_RETURN(model.mesh, ev.Finish(std::move(v)));
   model.sources = ev.TakeSources();
+  model.warnings = ev.TakeWarnings();
   return model;
 }
 

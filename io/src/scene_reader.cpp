@@ -382,6 +382,9 @@ class Parser {
   Result<csg::NodePtr> BuildPolyhedron(Args& a) {
     tessellate::PolyhedronSpec s;
     const SceneValue* pts = a.Get("points", 0);
+    const SceneValue* faces = a.Get("faces", 1);
+    if (!faces) faces = a.Get("triangles");
+    if (!pts && !faces) return Leaf(a, std::move(s));  // polyhedron() is empty, as in OpenSCAD
     if (!pts) return MakeError(ErrorCode::kInvalidArgument, "polyhedron needs points").At(a.loc);
     if (!pts->IsVector()) return ArgError(*pts, "polyhedron points must be a vector of 3-vectors");
     for (const SceneValue& p : pts->items) {
@@ -390,8 +393,6 @@ class Parser {
       s.points.emplace_back(p.items[0].number, p.items[1].number,
                             p.items.size() > 2 ? p.items[2].number : 0.0);
     }
-    const SceneValue* faces = a.Get("faces", 1);
-    if (!faces) faces = a.Get("triangles");
     if (!faces) return MakeError(ErrorCode::kInvalidArgument, "polyhedron needs faces").At(a.loc);
     if (!faces->IsVector()) return ArgError(*faces, "polyhedron faces must be a vector of index lists");
     for (const SceneValue& f : faces->items) {

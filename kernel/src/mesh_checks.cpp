@@ -122,6 +122,7 @@ void CheckDegenerate(const Mesh& mesh, MeshReport& r, const MeshCheckOptions& o)
 
 MeshReport CheckMesh(const Mesh& mesh, const MeshCheckOptions& options) {
   MeshReport r;
+  r.triangleCount = mesh.triangles.size();
   CheckEdges(mesh, r, options.maxListed);
   CheckVertices(mesh, r, options.maxListed);
   CheckDegenerate(mesh, r, options);
@@ -179,7 +180,7 @@ std::string MeshReport::Summary() const {
   if (selfIntersectionCount)
     s << selfIntersectionCount << " self-intersecting triangle pairs (first: "
       << selfIntersections[0].first << "," << selfIntersections[0].second << ")\n";
-  if (Closed() && Oriented() && !(signedVolume > 0.0))
+  if (Closed() && Oriented() && !Outward())
     s << "inward-facing (signed volume " << signedVolume << " <= 0)\n";
   std::string out = s.str();
   return out.empty() ? "valid" : out.substr(0, out.size() - 1);

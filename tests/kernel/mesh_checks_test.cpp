@@ -140,3 +140,15 @@ TEST(MeshChecks, TrianglesSharingOneVertexThatCross) {
 
 }  // namespace
 }  // namespace coons::kernel
+
+namespace coons::kernel {
+namespace {
+
+TEST(MeshChecks, EmptyMeshIsTheValidEmptySolid) {
+  MeshReport r = CheckMesh(Mesh{});
+  EXPECT_TRUE(r.Valid()) << r.Summary();
+  EXPECT_EQ(r.triangleCount, 0u);
+}
+
+}  // namespace
+}  // namespace coons::kernel

@@ -67,6 +67,7 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   Progress progress(options.progress);
   eval.progress = [&](std::size_t done, std::size_t total) { progress.Update(done, total); };
   COONS_ASSIGN_OR_RETURN(csg::Model evaluated, csg::Evaluate(scene.root, eval));
+  for (const Error& w : evaluated.warnings) std::cerr << w.ToString() << " [warning]\n";
   model.mesh = std::move(evaluated.mesh);
   for (const csg::SourceInfo& s : evaluated.sources) model.sourceColors.push_back(s.color);
   return model;

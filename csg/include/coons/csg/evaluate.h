@@ -36,6 +36,9 @@ struct SourceInfo {
 struct Model {
   kernel::Mesh mesh;
   std::vector<SourceInfo> sources;
+  /// Things a user should hear about that did not stop evaluation, e.g. a subtree under a
+  /// singular transform (scale 0), which flattens to nothing and is dropped, as in OpenSCAD.
+  std::vector<Error> warnings;
 };
 
 /// Evaluates the tree. Leaves are tessellated with their transforms applied, booleans run

@@ -50,6 +50,8 @@ struct MeshReport {
   bool selfIntersectionsChecked = false;
   /// Signed volume (divergence theorem); positive for an outward-oriented closed mesh.
   double signedVolume = 0.0;
+  /// Number of triangles checked. An empty mesh is the valid empty solid.
+  std::size_t triangleCount = 0;
   /// Vertices not used by any triangle (not a defect of the surface, reported for hygiene).
   std::size_t unreferencedVertexCount = 0;
 
@@ -57,7 +59,7 @@ struct MeshReport {
   bool EdgeManifold() const { return nonManifoldEdgeCount == 0; }
   bool VertexManifold() const { return nonManifoldVertexCount == 0; }
   bool Oriented() const { return misorientedEdgeCount == 0; }
-  bool Outward() const { return signedVolume > 0.0; }
+  bool Outward() const { return signedVolume > 0.0 || triangleCount == 0; }
   /// Closed, 2-manifold, oriented, outward, without degenerate or self-intersecting triangles.
   bool Valid() const {
     return Closed() && VertexManifold() && Oriented() && Outward() && degenerateCount == 0 &&
