@@ -45,9 +45,40 @@ std::uint8_t Linear8(float v) {
 
 }  // namespace
 
+namespace {
+
+// For each of 4096 equal bins of [0, 1], the code at the bin's lower end; a bin that holds a
+// threshold needs one comparison with it (bins are narrower than the gap between thresholds
+// except where several fall in one bin, handled by the fallback search).
+struct SrgbBins {
+  std::array<std::uint8_t, 4097> code{};
+  std::array<std::uint8_t, 4097> ambiguous{};
+};
+
+const SrgbBins& Bins() {
+  static const SrgbBins b = [] {
+    SrgbBins r;
+    const auto& t = Thresholds();
+    for (int i = 0; i <= 4096; ++i) {
+      const float lo = i / 4096.0f, hi = (i + 1) / 4096.0f;
+      const auto c = std::upper_bound(t.begin(), t.end(), lo) - t.begin();
+      const auto d = std::upper_bound(t.begin(), t.end(), hi) - t.begin();
+      r.code[i] = static_cast<std::uint8_t>(c);
+      r.ambiguous[i] = c != d;
+    }
+    return r;
+  }();
+  return b;
+}
+
+}  // namespace
+
 std::uint8_t EncodeSrgb8(float v) {
   if (!(v > 0.0f)) return 0;
   if (v >= 1.0f) return 255;
+  const SrgbBins& b = Bins();
+  const int i = static_cast<int>(v * 4096.0f);
+  if (!b.ambiguous[i] && i / 4096.0f <= v && v < (i + 1) / 4096.0f) return b.code[i];
   const auto& t = Thresholds();
   return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), v) - t.begin());
 }

@@ -44,7 +44,6 @@ bool Setup(const ScreenVertex in[3], CullMode cull, bool twoSided, const BinPara
   if (e.swapped) std::swap(v[1], v[2]);
   T.x = e.x;
   T.y = e.y;
-  T.edges = e.edges;
   T.minX = e.minX;
   T.minY = e.minY;
   T.maxX = e.maxX;
@@ -115,13 +114,17 @@ void BuildBins(const VertexStream& vs, const std::vector<std::array<std::uint32_
   out.attrs = vs.attrs;
   const std::size_t n = order.size();
   const std::size_t nChunks = (n + kChunkTriangles - 1) / kChunkTriangles;
-  out.chunks.assign(nChunks, Chunk{});
+  // Reuse the previous frame's allocations (a Renderer keeps its bins between frames).
+  out.chunks.resize(nChunks);
   const int tiles = out.tilesX * out.tilesY;
   const int K = vs.attrCount;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nChunks, 1), [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
       Chunk& chunk = out.chunks[c];
-      chunk.bins.assign(tiles, {});
+      chunk.tris.clear();
+      chunk.clippedAttrs.clear();
+      chunk.bins.resize(tiles);
+      for (auto& bin : chunk.bins) bin.clear();
       const std::size_t b = c * kChunkTriangles, e = std::min(n, b + kChunkTriangles);
       chunk.tris.reserve(e - b);
       std::vector<ClipVertex> poly(3);

@@ -19,8 +19,7 @@ inline constexpr int kLocalIdBits = 20;        // Setup triangles per chunk < 2^
 /// A triangle after clipping, projection and orientation, with its interpolation planes
 /// relative to vertex 0 (ox, oy in sample units).
 struct SetupTri {
-  std::array<std::int32_t, 3> x, y;
-  std::array<EdgeFunction, 3> edges;
+  std::array<std::int32_t, 3> x, y;  // Snapped, oriented (edge functions recomputed per tile).
   int minX, minY, maxX, maxY;
   float ox, oy;
   float d0, ddx, ddy;  // Reversed depth plane.
@@ -96,13 +95,13 @@ void ForEachFragment(const TriangleBins& bins, int t, int x0, int y0, int x1, in
       const int by0 = std::max(T.minY, y0), by1 = std::min(T.maxY, y1 - 1);
       if (bx0 > bx1 || by0 > by1) continue;
       const std::int64_t px0 = SampleCenterFixed(bx0);
-      const std::int64_t sa0 = T.edges[0].a * kSubpixelOne, sa1 = T.edges[1].a * kSubpixelOne,
-                         sa2 = T.edges[2].a * kSubpixelOne;
+      const std::array<EdgeFunction, 3> E = EdgeFunctions(T.x, T.y);
+      const std::int64_t sa0 = E[0].a * kSubpixelOne, sa1 = E[1].a * kSubpixelOne,
+                         sa2 = E[2].a * kSubpixelOne;
       const float fx0 = static_cast<float>(bx0) + 0.5f - T.ox;
       for (int sy = by0; sy <= by1; ++sy) {
         const std::int64_t py = SampleCenterFixed(sy);
-        std::int64_t e0 = T.edges[0].At(px0, py), e1 = T.edges[1].At(px0, py),
-                     e2 = T.edges[2].At(px0, py);
+        std::int64_t e0 = E[0].At(px0, py), e1 = E[1].At(px0, py), e2 = E[2].At(px0, py);
         const float fy = static_cast<float>(sy) + 0.5f - T.oy;
         float d = T.d0 + T.ddx * fx0 + T.ddy * fy - T.bias;
         int idx = (sy - y0) * stride + (bx0 - x0);

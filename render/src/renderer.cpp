@@ -40,7 +40,8 @@ struct Frame {
   bool ortho = false;
   std::vector<detail::FastLight> lights;
   std::vector<detail::ShadowMap> shadows;
-  TriangleBins opaque, transparent;
+  TriangleBins* opaque = nullptr;
+  TriangleBins* transparent = nullptr;
 };
 
 glm::vec3 Albedo(const Frame& f, const Material& m, const float* uv, const float* uvDx,
@@ -98,6 +99,11 @@ glm::vec4 ShadeSample(const Frame& f, const TriangleBins& b, std::uint32_t id, f
   float w[3];
   detail::Weights(T, px, py, w);
   float a[kMaxClipAttributes];
+  if (f.o->shading == Shading::kGouraud && !T.backFacing && !m.texture && f.shadows.empty()) {
+    // Plain Gouraud: only the vertex colours are needed.
+    Interp(b, id, T, w, f.layout.gouraud, 3, a);
+    return glm::vec4(a[0], a[1], a[2], static_cast<float>(m.opacity));
+  }
   Interp(b, id, T, w, 0, f.layout.count, a);
   const glm::vec3 p(a[0], a[1], a[2]);
   float uvDx[2] = {0, 0}, uvDy[2] = {0, 0};
@@ -225,6 +231,19 @@ struct TileScratch {
 
 }  // namespace
 
+// Working memory kept between frames by a Renderer.
+struct Renderer::Scratch {
+  std::vector<glm::vec4> clip;
+  std::vector<float> attrs;
+  TriangleBins opaque, transparent;
+  tbb::enumerable_thread_specific<TileScratch> tiles;
+};
+
+Renderer::Renderer() : scratch_(std::make_unique<Scratch>()) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
 Status ValidateOptions(const RenderOptions& o) {
   auto bad = [](const std::string& m) { return MakeError(ErrorCode::kInvalidArgument, m); };
   if (o.width < 1 || o.width > 16384 || o.height < 1 || o.height > 16384) {
@@ -251,7 +270,11 @@ Status ValidateOptions(const RenderOptions& o) {
   return {};
 }
 
-Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOptions& o) {
+namespace {
+
+// Renders into `linear` (when not null) or straight into the 8-bit sRGB `srgb`.
+Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearImage* linearOut,
+                  kernel::Image* srgbOut, Renderer::Scratch& scratchMem) {
   COONS_RETURN_IF_ERROR(ValidateOptions(o));
   const detail::PreparedData& s = *prepared.data();
   COONS_RETURN_IF_ERROR(ValidateCamera(s.scene.camera));
@@ -292,14 +315,24 @@ Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOpti
 
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::task_arena arena(threads);
-  LinearImage image(o.width, o.height);
+  // Every pixel is written below, so a buffer of the right size is reused as is.
+  if (linearOut && (linearOut->width != o.width || linearOut->height != o.height ||
+                    linearOut->rgba.size() != static_cast<std::size_t>(o.width) * o.height * 4)) {
+    *linearOut = LinearImage(o.width, o.height);
+  }
+  if (srgbOut && (srgbOut->width != o.width || srgbOut->height != o.height || srgbOut->channels != 4 ||
+                  srgbOut->pixels.size() != static_cast<std::size_t>(o.width) * o.height * 4)) {
+    *srgbOut = kernel::Image(o.width, o.height, 4);
+  }
+  f.opaque = &scratchMem.opaque;
+  f.transparent = &scratchMem.transparent;
   std::vector<float> pixelDepth;
   arena.execute([&] {
     if (shadowCount > 0) f.shadows = detail::BuildShadowMaps(s, s.scene.lights, f.lights, o);
     const double aspect = static_cast<double>(o.width) / o.height;
     const glm::dmat4 viewProj = ProjectionMatrix(cam, aspect) * ViewMatrix(cam);
-    std::vector<glm::vec4> clip;
-    std::vector<float> attrs;
+    std::vector<glm::vec4>& clip = scratchMem.clip;
+    std::vector<float>& attrs = scratchMem.attrs;
     VertexStage(f, viewProj, clip, attrs);
 
     const std::size_t nt = s.triangles.size();
@@ -342,9 +375,9 @@ Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOpti
     bp.tileSize = kTilePixels * n;
     bp.apron = apronPx * n;
     detail::VertexStream vs{clip.data(), attrs.data(), K};
-    detail::BuildBins(vs, s.triangles, opaque, twoSided, detail::CullMode::kBack, bp, f.opaque);
+    detail::BuildBins(vs, s.triangles, opaque, twoSided, detail::CullMode::kBack, bp, *f.opaque);
     detail::BuildBins(vs, s.triangles, transparent, twoSided, detail::CullMode::kBack, bp,
-                      f.transparent);
+                      *f.transparent);
 
     // Filter weights by sample offset from the pixel's first sample, in [-apron, n + apron).
     const int span = n + 2 * bp.apron;
@@ -356,14 +389,14 @@ Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOpti
     const bool lines = o.wireframe || o.featureEdges;
     if (lines) pixelDepth.assign(static_cast<std::size_t>(o.width) * o.height, -1.0f);
     const glm::vec4 background(o.background);
-    const int tiles = f.opaque.tilesX * f.opaque.tilesY;
+    const int tiles = f.opaque->tilesX * f.opaque->tilesY;
     std::atomic<int> done{0};
     std::mutex progressMutex;
     int reported = 0;
-    tbb::enumerable_thread_specific<TileScratch> scratch;
+    tbb::enumerable_thread_specific<TileScratch>& scratch = scratchMem.tiles;
     tbb::parallel_for(0, tiles, [&](int t) {
       int x0, y0, x1, y1;
-      f.opaque.TileRect(t, x0, y0, x1, y1);
+      f.opaque->TileRect(t, x0, y0, x1, y1);
       const int w = x1 - x0, h = y1 - y0;
       TileScratch& sc = scratch.local();
       sc.depth.assign(static_cast<std::size_t>(w) * h, -1.0f);
@@ -372,12 +405,12 @@ Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOpti
       float* depth = sc.depth.data();
       std::uint32_t* ids = sc.ids.data();
       if (o.visibility == Visibility::kPainter) {
-        detail::ForEachFragment(f.opaque, t, x0, y0, x1, y1, [&](int i, int, int, float d, std::uint32_t id) {
+        detail::ForEachFragment(*f.opaque, t, x0, y0, x1, y1, [&](int i, int, int, float d, std::uint32_t id) {
           depth[i] = d;
           ids[i] = id;
         });
       } else {
-        detail::ForEachFragment(f.opaque, t, x0, y0, x1, y1, [&](int i, int, int, float d, std::uint32_t id) {
+        detail::ForEachFragment(*f.opaque, t, x0, y0, x1, y1, [&](int i, int, int, float d, std::uint32_t id) {
           if (d > depth[i]) {
             depth[i] = d;
             ids[i] = id;
@@ -403,7 +436,7 @@ Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOpti
                 while (k < cached && cacheId[k] != id) ++k;
                 if (k == cached) {
                   cacheId[k] = id;
-                  cacheColor[k] = ShadeSample(f, f.opaque, id, cx, cy);
+                  cacheColor[k] = ShadeSample(f, *f.opaque, id, cx, cy);
                   cacheColor[k].w = 1.0f;
                   ++cached;
                 }
@@ -420,25 +453,25 @@ Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOpti
             if (id == detail::kNoPrimitive) {
               color[i] = background;
             } else {
-              color[i] = ShadeSample(f, f.opaque, id, sx + 0.5f, sy + 0.5f);
+              color[i] = ShadeSample(f, *f.opaque, id, sx + 0.5f, sy + 0.5f);
               color[i].w = 1.0f;
             }
           }
         }
       }
       // Transparent triangles, back to front, over the opaque result (no depth writes).
-      if (!f.transparent.chunks.empty()) {
-        detail::ForEachFragment(f.transparent, t, x0, y0, x1, y1,
+      if (!f.transparent->chunks.empty()) {
+        detail::ForEachFragment(*f.transparent, t, x0, y0, x1, y1,
                                 [&](int i, int sx, int sy, float d, std::uint32_t id) {
           if (o.visibility == Visibility::kZBuffer && !(d > depth[i])) return;
-          const glm::vec4 c = ShadeSample(f, f.transparent, id, sx + 0.5f, sy + 0.5f);
+          const glm::vec4 c = ShadeSample(f, *f.transparent, id, sx + 0.5f, sy + 0.5f);
           const float a = c.w;
           color[i] = glm::vec4(glm::vec3(c) * a + glm::vec3(color[i]) * (1.0f - a),
                                a + color[i].w * (1.0f - a));
         });
       }
       // Resolve the tile's own pixels.
-      const int tx = t % f.opaque.tilesX, ty = t / f.opaque.tilesX;
+      const int tx = t % f.opaque->tilesX, ty = t / f.opaque->tilesX;
       const int pxEnd = std::min(o.width, (tx + 1) * kTilePixels);
       const int pyEnd = std::min(o.height, (ty + 1) * kTilePixels);
       for (int py = ty * kTilePixels; py < pyEnd; ++py) {
@@ -464,9 +497,17 @@ Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOpti
                 dmax = std::max(dmax, depth[(sy - y0) * w + (sx - x0)]);
             pixelDepth[static_cast<std::size_t>(py) * o.width + px] = dmax;
           }
-          float* out = image.At(px, py);
           const glm::vec4 v = wsum > 0.0f ? sum / wsum : background;
-          out[0] = v.x; out[1] = v.y; out[2] = v.z; out[3] = v.w;
+          if (linearOut) {
+            float* out = linearOut->At(px, py);
+            out[0] = v.x; out[1] = v.y; out[2] = v.z; out[3] = v.w;
+          } else {
+            std::uint8_t* out = &srgbOut->pixels[(static_cast<std::size_t>(py) * o.width + px) * 4];
+            out[0] = EncodeSrgb8(v.x);
+            out[1] = EncodeSrgb8(v.y);
+            out[2] = EncodeSrgb8(v.z);
+            out[3] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(static_cast<double>(v.w), 0.0, 1.0)));
+          }
         }
       }
       const int finished = ++done;
@@ -478,8 +519,34 @@ Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOpti
         }
       }
     });
-    if (lines) detail::DrawLines(s, viewProj, o, pixelDepth, image);
+    if (lines) detail::DrawLines(s, viewProj, o, pixelDepth, *linearOut);
   });
+  return {};
+}
+
+}  // namespace
+
+Status Renderer::RenderTo(const PreparedScene& scene, const RenderOptions& options,
+                          kernel::Image& out) {
+  if (options.wireframe || options.featureEdges) {
+    // Lines are blended in linear light after the resolve.
+    LinearImage img;
+    COONS_RETURN_IF_ERROR(RenderInto(scene, options, &img, nullptr, *scratch_));
+    out = ToSrgb8(img);
+    return {};
+  }
+  return RenderInto(scene, options, nullptr, &out, *scratch_);
+}
+
+Status Renderer::RenderLinearTo(const PreparedScene& scene, const RenderOptions& options,
+                                LinearImage& out) {
+  return RenderInto(scene, options, &out, nullptr, *scratch_);
+}
+
+Result<LinearImage> RenderLinear(const PreparedScene& prepared, const RenderOptions& o) {
+  LinearImage image;
+  Renderer r;
+  COONS_RETURN_IF_ERROR(r.RenderLinearTo(prepared, o, image));
   return image;
 }
 
@@ -490,13 +557,16 @@ Result<LinearImage> RenderLinear(const Scene& scene, const RenderOptions& option
 }
 
 Result<kernel::Image> Render(const PreparedScene& scene, const RenderOptions& options) {
-  COONS_ASSIGN_OR_RETURN(LinearImage img, RenderLinear(scene, options));
-  return ToSrgb8(img);
+  kernel::Image out;
+  Renderer r;
+  COONS_RETURN_IF_ERROR(r.RenderTo(scene, options, out));
+  return out;
 }
 
 Result<kernel::Image> Render(const Scene& scene, const RenderOptions& options) {
-  COONS_ASSIGN_OR_RETURN(LinearImage img, RenderLinear(scene, options));
-  return ToSrgb8(img);
+  COONS_RETURN_IF_ERROR(ValidateOptions(options));
+  COONS_ASSIGN_OR_RETURN(PreparedScene p, Prepare(scene, options.creaseAngleDegrees));
+  return Render(p, options);
 }
 
 }  // namespace coons::render

@@ -18,9 +18,11 @@ namespace coons::render {
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
 
-/// Snaps a sample-space coordinate to fixed point (round to nearest).
+/// Snaps a sample-space coordinate to fixed point (round to nearest, halves away from zero).
+/// Precondition: |v| * 256 < 2^31.
 inline std::int32_t SnapToFixed(double v) {
-  return static_cast<std::int32_t>(std::llround(v * static_cast<double>(kSubpixelOne)));
+  const double s = v * static_cast<double>(kSubpixelOne);
+  return static_cast<std::int32_t>(s >= 0.0 ? s + 0.5 : s - 0.5);
 }
 
 /// E(P) = a * Px + b * Py + c for one edge, in fixed point; a sample is inside when E >= 0
@@ -46,6 +48,21 @@ inline bool IsTopLeft(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::in
   return (dy == 0 && dx > 0) || dy < 0;
 }
 
+/// The edge functions of an oriented snapped triangle (inside = all E >= 0); edges[i] is
+/// opposite vertex i, with the top-left bias folded into c.
+inline std::array<EdgeFunction, 3> EdgeFunctions(const std::array<std::int32_t, 3>& x,
+                                                 const std::array<std::int32_t, 3>& y) {
+  std::array<EdgeFunction, 3> edges;
+  for (int i = 0; i < 3; ++i) {
+    const int a = (i + 1) % 3, b = (i + 2) % 3;
+    EdgeFunction& e = edges[i];
+    e.a = std::int64_t{y[a]} - y[b];
+    e.b = std::int64_t{x[b]} - x[a];
+    e.c = -e.a * x[a] - e.b * y[a] - (IsTopLeft(x[a], y[a], x[b], y[b]) ? 0 : 1);
+  }
+  return edges;
+}
+
 /// Floor division for the sample bounds.
 inline std::int64_t FloorDiv(std::int64_t a, std::int64_t b) {
   std::int64_t q = a / b;
@@ -69,13 +86,7 @@ inline bool SetupTriangleEdges(std::array<std::int32_t, 3> x, std::array<std::in
   out.x = x;
   out.y = y;
   out.area2 = area2;
-  for (int i = 0; i < 3; ++i) {
-    const int a = (i + 1) % 3, b = (i + 2) % 3;
-    EdgeFunction& e = out.edges[i];
-    e.a = std::int64_t{y[a]} - y[b];
-    e.b = std::int64_t{x[b]} - x[a];
-    e.c = -e.a * x[a] - e.b * y[a] - (IsTopLeft(x[a], y[a], x[b], y[b]) ? 0 : 1);
-  }
+  out.edges = EdgeFunctions(x, y);
   const std::int64_t half = kSubpixelOne / 2;
   const std::int64_t lox = std::min({x[0], x[1], x[2]});
   const std::int64_t hix = std::max({x[0], x[1], x[2]});

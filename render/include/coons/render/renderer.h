@@ -54,6 +54,28 @@ Result<LinearImage> RenderLinear(const Scene& scene, const RenderOptions& option
 Result<kernel::Image> Render(const Scene& scene, const RenderOptions& options);
 Result<kernel::Image> Render(const PreparedScene& scene, const RenderOptions& options);
 
+/// A renderer that keeps its working memory (vertex buffers, tile bins, tile buffers)
+/// between frames, for drawing many frames. One render at a time per Renderer (not
+/// thread-safe); the images are the same as the free functions'.
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+
+  /// Renders 8-bit sRGB RGBA into `out` (reusing its buffer when the size matches).
+  /// Errors: as Render.
+  Status RenderTo(const PreparedScene& scene, const RenderOptions& options, kernel::Image& out);
+  /// Renders linear float RGBA into `out`. Errors: as RenderLinear.
+  Status RenderLinearTo(const PreparedScene& scene, const RenderOptions& options, LinearImage& out);
+
+  struct Scratch;
+
+ private:
+  std::unique_ptr<Scratch> scratch_;
+};
+
 /// Checks every option range. Errors: kInvalidArgument, e.g. "ssaa (5) must be in [1, 4]".
 Status ValidateOptions(const RenderOptions& options);
 
