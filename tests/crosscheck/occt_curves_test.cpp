@@ -221,6 +221,104 @@ TEST(OcctCrossCheck, ClosestPointIsNeverWorseThanOcct) {
   }
 }
 
+TEST(OcctCrossCheck, KnotRemovalAfterInsertionMatchesOcct) {
+  Lcg g;
+  g.s = 5150;
+  for (const auto& cs : Cases()) {
+    if (cs.curve.Degree() < 2) continue;
+    const double u = 0.1 + 0.8 * g.Next();
+    auto inserted = InsertKnot(cs.curve, u, 1).value();
+    auto removal = RemoveKnot(inserted, u, 1, 1e-9).value();
+    EXPECT_EQ(removal.removed, 1);
+    Handle(Geom_BSplineCurve) o = ToOcct(inserted);
+    int index = 0;
+    for (int i = 1; i <= o->NbKnots(); ++i)
+      if (o->Knot(i) == u) index = i;
+    ASSERT_GT(index, 0);
+    ASSERT_TRUE(o->RemoveKnot(index, 0, 1e-9));
+    ExpectSamePoles(removal.curve, o, cs.size);
+    // A knot of the original random curve is essential: neither library removes it.
+    const auto breaks =
+        InteriorBreakpoints(cs.curve.Degree(), cs.curve.Knots(), cs.curve.NumControlPoints());
+    if (breaks.empty()) continue;
+    const double k = breaks[0];
+    const int mult = KnotMultiplicity(cs.curve.Knots(), k);
+    auto keep = RemoveKnot(cs.curve, k, 1, 1e-9).value();
+    Handle(Geom_BSplineCurve) o2 = ToOcct(cs.curve);
+    int idx2 = 0;
+    for (int i = 1; i <= o2->NbKnots(); ++i)
+      if (o2->Knot(i) == k) idx2 = i;
+    EXPECT_EQ(keep.removed == 1, o2->RemoveKnot(idx2, mult - 1, 1e-9));
+  }
+}
+
+TEST(OcctCrossCheck, SplitMatchesOcctSegment) {
+  Lcg g;
+  g.s = 8080;
+  for (const auto& cs : Cases()) {
+    const double t = 0.1 + 0.8 * g.Next();
+    auto halves = Split(cs.curve, t).value();
+    Handle(Geom_BSplineCurve) left = Handle(Geom_BSplineCurve)::DownCast(cs.occt->Copy());
+    Handle(Geom_BSplineCurve) right = Handle(Geom_BSplineCurve)::DownCast(cs.occt->Copy());
+    left->Segment(0.0, t);
+    right->Segment(t, 1.0);
+    ExpectSamePoles(halves.first, left, cs.size);
+    ExpectSamePoles(halves.second, right, cs.size);
+  }
+}
+
+TEST(OcctCrossCheck, PeriodicCurvesMatchOcctPeriodic) {
+  Lcg g;
+  g.s = 6060;
+  for (int degree = 1; degree <= 7; ++degree) {
+    const int n = degree + 3;
+    std::vector<Vec3> pts(n);
+    std::vector<double> w(n);
+    for (int i = 0; i < n; ++i) {
+      pts[i] = Vec3(2 * g.Next() - 1, 2 * g.Next() - 1, 2 * g.Next() - 1);
+      w[i] = 0.2 + 4.8 * g.Next();
+    }
+    auto c = BSplineCurve::CreatePeriodic(degree, pts, w).value();
+    // OCCT periodic form: n poles, n+1 distinct uniform knots of multiplicity 1 on [0, n].
+    TColgp_Array1OfPnt poles(1, n);
+    TColStd_Array1OfReal weights(1, n), knots(1, n + 1);
+    TColStd_Array1OfInteger mults(1, n + 1);
+    for (int i = 0; i < n; ++i) {
+      // The pole numbering of the two periodic forms may differ by a rotation; the parameter
+      // shift found below aligns them.
+      poles(i + 1) = gp_Pnt(pts[i].x, pts[i].y, pts[i].z);
+      weights(i + 1) = w[i];
+    }
+    for (int i = 0; i <= n; ++i) {
+      knots(i + 1) = i;
+      mults(i + 1) = 1;
+    }
+    Handle(Geom_BSplineCurve) o = new Geom_BSplineCurve(poles, weights, knots, mults, degree, true);
+    const double size = c.ControlBox().Diagonal();
+    // Find the integer shift between the two parametrizations on the first sample, then check
+    // every sample with it.
+    int shift = -1;
+    for (int s = 0; s < n && shift < 0; ++s) {
+      gp_Pnt p;
+      o->D0(0.37 + s, p);
+      if (glm::length(c.PointAt(0.37) - V(p)) < 1e-10 * size) shift = s;
+    }
+    ASSERT_GE(shift, 0) << "degree " << degree;
+    for (int k = 0; k <= 100; ++k) {
+      const double t = n * k / 100.0;
+      gp_Pnt p;
+      gp_Vec d1;
+      o->D1(std::fmod(t + shift, double(n)), p, d1);
+      const auto d = c.Derivatives(t, 1).value();
+      EXPECT_LE(glm::length(d[0] - V(p)), 1e-12 * size) << degree;
+      // A degree-1 curve has corners at the knots: one-sided derivatives may differ there.
+      if (degree > 1 || t != std::floor(t)) {
+        EXPECT_LE(glm::length(d[1] - V(d1)), 1e-10 * glm::length(V(d1)) + 1e-13) << degree;
+      }
+    }
+  }
+}
+
 TEST(OcctCrossCheck, SurfacePointsAndPartials) {
   Lcg g;
   g.s = 2024;
