@@ -52,6 +52,7 @@ add_subdirectory(csg)
 add_subdirectory(render)
 add_subdirectory(io)
 add_subdirectory(apps/coons)
+add_subdirectory(examples)
 
 if(COONS_TESTS)
   enable_testing()
