@@ -83,11 +83,29 @@ std::uint8_t EncodeSrgb8(float v) {
   return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), v) - t.begin());
 }
 
+SrgbEncoder::SrgbEncoder() {
+  const auto& t = Thresholds();
+  for (int i = 0; i <= 4096; ++i) {
+    // Bin i holds the floats v with static_cast<int>(v * 4096) == i; its code is constant
+    // unless a threshold lies inside it (then the slow search decides).
+    float lo = i / 4096.0f;
+    while (lo > 0.0f && static_cast<int>(std::nextafter(lo, 0.0f) * 4096.0f) == i) lo = std::nextafter(lo, 0.0f);
+    const float hi = (i + 1) / 4096.0f;
+    const auto c = std::upper_bound(t.begin(), t.end(), lo) - t.begin();
+    const auto d = std::upper_bound(t.begin(), t.end(), hi) - t.begin();
+    code_[i] = static_cast<std::uint8_t>(c);
+    ambiguous_[i] = c != d;
+  }
+}
+
+std::uint8_t SrgbEncoder::Slow(float v) const { return EncodeSrgb8(v); }
+
 kernel::Image ToSrgb8(const LinearImage& in) {
   kernel::Image out(in.width, in.height, 4);
+  const SrgbEncoder enc;
   const std::size_t n = static_cast<std::size_t>(in.width) * in.height;
   for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) out.pixels[i * 4 + c] = EncodeSrgb8(in.rgba[i * 4 + c]);
+    for (int c = 0; c < 3; ++c) out.pixels[i * 4 + c] = enc(in.rgba[i * 4 + c]);
     out.pixels[i * 4 + 3] = Linear8(in.rgba[i * 4 + 3]);
   }
   return out;

@@ -236,6 +236,8 @@ struct Renderer::Scratch {
   std::vector<glm::vec4> clip;
   std::vector<float> attrs;
   TriangleBins opaque, transparent;
+  std::vector<std::uint8_t> twoSided;
+  std::vector<std::uint32_t> opaqueOrder, transparentOrder;
   tbb::enumerable_thread_specific<TileScratch> tiles;
 };
 
@@ -336,8 +338,12 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
     VertexStage(f, viewProj, clip, attrs);
 
     const std::size_t nt = s.triangles.size();
-    std::vector<std::uint8_t> twoSided(nt);
-    std::vector<std::uint32_t> opaque, transparent;
+    std::vector<std::uint8_t>& twoSided = scratchMem.twoSided;
+    std::vector<std::uint32_t>& opaque = scratchMem.opaqueOrder;
+    std::vector<std::uint32_t>& transparent = scratchMem.transparentOrder;
+    twoSided.resize(nt);
+    opaque.clear();
+    transparent.clear();
     for (std::uint32_t t = 0; t < nt; ++t) {
       const Material& m = s.materials[s.triMaterial[t]];
       twoSided[t] = (m.twoSided || !o.cullBackFaces) ? 1 : 0;
@@ -389,6 +395,7 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
     const bool lines = o.wireframe || o.featureEdges;
     if (lines) pixelDepth.assign(static_cast<std::size_t>(o.width) * o.height, -1.0f);
     const glm::vec4 background(o.background);
+    const SrgbEncoder encode;
     const int tiles = f.opaque->tilesX * f.opaque->tilesY;
     std::atomic<int> done{0};
     std::mutex progressMutex;
@@ -474,39 +481,46 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
       const int tx = t % f.opaque->tilesX, ty = t / f.opaque->tilesX;
       const int pxEnd = std::min(o.width, (tx + 1) * kTilePixels);
       const int pyEnd = std::min(o.height, (ty + 1) * kTilePixels);
+      const bool direct = n == 1 && bp.apron == 0;  // One sample per pixel: no filtering.
       for (int py = ty * kTilePixels; py < pyEnd; ++py) {
         for (int px = tx * kTilePixels; px < pxEnd; ++px) {
-          glm::vec4 sum(0.0f);
-          float wsum = 0.0f;
-          float dmax = -1.0f;
-          const int sy0 = std::max(y0, py * n - bp.apron), sy1 = std::min(y1, py * n + n + bp.apron);
-          const int sx0 = std::max(x0, px * n - bp.apron), sx1 = std::min(x1, px * n + n + bp.apron);
-          for (int sy = sy0; sy < sy1; ++sy) {
-            const float wy = w1[sy - (py * n - bp.apron)];
-            if (wy == 0.0f) continue;
-            for (int sx = sx0; sx < sx1; ++sx) {
-              const float ww = wy * w1[sx - (px * n - bp.apron)];
-              const int i = (sy - y0) * w + (sx - x0);
-              sum += ww * color[i];
-              wsum += ww;
+          glm::vec4 v;
+          if (direct) {
+            v = color[(py - y0) * w + (px - x0)];
+          } else {
+            glm::vec4 sum(0.0f);
+            float wsum = 0.0f;
+            const int sy0 = std::max(y0, py * n - bp.apron), sy1 = std::min(y1, py * n + n + bp.apron);
+            const int sx0 = std::max(x0, px * n - bp.apron), sx1 = std::min(x1, px * n + n + bp.apron);
+            for (int sy = sy0; sy < sy1; ++sy) {
+              const float wy = w1[sy - (py * n - bp.apron)];
+              if (wy == 0.0f) continue;
+              for (int sx = sx0; sx < sx1; ++sx) {
+                const float ww = wy * w1[sx - (px * n - bp.apron)];
+                sum += ww * color[(sy - y0) * w + (sx - x0)];
+                wsum += ww;
+              }
             }
+            v = wsum > 0.0f ? sum / wsum : background;
           }
           if (lines) {
+            float dmax = -1.0f;
             for (int sy = py * n; sy < py * n + n; ++sy)
               for (int sx = px * n; sx < px * n + n; ++sx)
                 dmax = std::max(dmax, depth[(sy - y0) * w + (sx - x0)]);
             pixelDepth[static_cast<std::size_t>(py) * o.width + px] = dmax;
           }
-          const glm::vec4 v = wsum > 0.0f ? sum / wsum : background;
           if (linearOut) {
             float* out = linearOut->At(px, py);
             out[0] = v.x; out[1] = v.y; out[2] = v.z; out[3] = v.w;
           } else {
             std::uint8_t* out = &srgbOut->pixels[(static_cast<std::size_t>(py) * o.width + px) * 4];
-            out[0] = EncodeSrgb8(v.x);
-            out[1] = EncodeSrgb8(v.y);
-            out[2] = EncodeSrgb8(v.z);
-            out[3] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(static_cast<double>(v.w), 0.0, 1.0)));
+            out[0] = encode(v.x);
+            out[1] = encode(v.y);
+            out[2] = encode(v.z);
+            out[3] = v.w >= 1.0f ? 255
+                                 : static_cast<std::uint8_t>(std::lround(
+                                       255.0 * std::clamp(static_cast<double>(v.w), 0.0, 1.0)));
           }
         }
       }

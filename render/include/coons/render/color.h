@@ -30,6 +30,23 @@ double SrgbToLinear(double encoded);
 /// The 8-bit sRGB code of a linear value: round(255 * LinearToSrgb(clamp(v))) exactly.
 std::uint8_t EncodeSrgb8(float linear);
 
+/// A table-driven encoder that returns exactly EncodeSrgb8(v), for inner loops.
+class SrgbEncoder {
+ public:
+  SrgbEncoder();
+  std::uint8_t operator()(float v) const {
+    if (!(v > 0.0f)) return 0;
+    if (v >= 1.0f) return 255;
+    const int i = static_cast<int>(v * 4096.0f);
+    return ambiguous_[i] ? Slow(v) : code_[i];
+  }
+
+ private:
+  std::uint8_t Slow(float v) const;
+  std::uint8_t code_[4097];
+  bool ambiguous_[4097];
+};
+
 /// 8-bit sRGB RGBA image (alpha is linear, as PNG expects).
 kernel::Image ToSrgb8(const LinearImage& image);
 /// 16-bit sRGB RGBA image.
