@@ -222,6 +222,10 @@ Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOpt
     return MakeError(
         ErrorCode::kInvalidArgument,
         "bsp boolean: planeEpsilon (" + Num(options.planeEpsilon) + ") must be in (0, 1e-3]");
+  if (options.splitCandidates < 1 || options.splitCandidates > 64)
+    return MakeError(ErrorCode::kInvalidArgument, "bsp boolean: splitCandidates (" +
+                                                      std::to_string(options.splitCandidates) +
+                                                      ") must be in 1..64");
   COONS_RETURN_IF_ERROR(ValidateOperand(a, "A"));
   COONS_RETURN_IF_ERROR(ValidateOperand(b, "B"));
   AABB box = Bounds(a);
@@ -245,8 +249,16 @@ Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOpt
     if (keep == nullptr || keep->Empty()) return Mesh{};
     return PolygonsToMesh(MeshToPolygons(*keep), eps, options.fixTJunctions);
   }
-  COONS_ASSIGN_OR_RETURN(BspTree ta, BspTree::FromPolygons(MeshToPolygons(a), eps));
-  COONS_ASSIGN_OR_RETURN(BspTree tb, BspTree::FromPolygons(MeshToPolygons(b), eps));
+  COONS_ASSIGN_OR_RETURN(BspTree ta,
+                         BspTree::FromPolygons(MeshToPolygons(a), eps, options.splitCandidates));
+  COONS_ASSIGN_OR_RETURN(BspTree tb,
+                         BspTree::FromPolygons(MeshToPolygons(b), eps, options.splitCandidates));
+  // Operands are closed surfaces (the method's precondition), so each solid lies in its
+  // operand's bounding box: polygons far from the other operand skip the descent.
+  if (options.useBounds) {
+    ta.SetSolidBounds(Bounds(a));
+    tb.SetSolidBounds(Bounds(b));
+  }
   // csg.js finishes with A.Insert(B.Polygons()) to get one tree for further operations; only
   // the polygons are wanted here, and inserting would just cut B's polygons by A's planes.
   bool flip = false;

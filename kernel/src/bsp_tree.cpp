@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -121,10 +122,15 @@ Result<BspTree> BspTree::Build(const Mesh& mesh, const BspOptions& options) {
                                                           " has a non-finite coordinate (" +
                                                           Num(mesh.positions[i][k]) + ")");
   const double eps = options.planeEpsilon * std::max(Bounds(mesh).Diagonal(), 1e-300);
-  return FromPolygons(MeshToPolygons(mesh), eps);
+  return FromPolygons(MeshToPolygons(mesh), eps, options.splitCandidates);
 }
 
-Result<BspTree> BspTree::FromPolygons(std::vector<BspPolygon> polygons, double epsilon) {
+Result<BspTree> BspTree::FromPolygons(std::vector<BspPolygon> polygons, double epsilon,
+                                      int splitCandidates) {
+  if (splitCandidates < 1 || splitCandidates > 64)
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "bsp: splitCandidates (" + std::to_string(splitCandidates) + ") must be in 1..64");
   if (!std::isfinite(epsilon) || !(epsilon > 0.0))
     return MakeError(ErrorCode::kInvalidArgument,
                      "bsp: epsilon (" + Num(epsilon) + ") must be finite and > 0");
@@ -144,6 +150,7 @@ Result<BspTree> BspTree::FromPolygons(std::vector<BspPolygon> polygons, double e
   }
   BspTree tree;
   tree.epsilon_ = epsilon;
+  tree.splitCandidates_ = splitCandidates;
   tree.Insert(std::move(polygons));
   return tree;
 }
@@ -156,7 +163,7 @@ void BspTree::Insert(std::vector<BspPolygon> polygons) {
     stack.pop_back();
     if (list.empty()) continue;
     if (!nodes_[ni].hasPlane) {
-      nodes_[ni].plane = list.front().plane;
+      nodes_[ni].plane = ChoosePlane(list);
       nodes_[ni].hasPlane = true;
     }
     std::vector<BspPolygon> front, back;
@@ -181,7 +188,44 @@ void BspTree::Insert(std::vector<BspPolygon> polygons) {
   }
 }
 
+BspPlane BspTree::ChoosePlane(const std::vector<BspPolygon>& list) const {
+  const std::size_t n = list.size();
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(splitCandidates_), n);
+  if (k <= 1) return list.front().plane;
+  const std::size_t samples = std::min<std::size_t>(n, 256);
+  BspPlane best = list.front().plane;
+  double bestScore = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < k; ++c) {
+    const BspPlane& plane = list[c * n / k].plane;
+    long cuts = 0, front = 0, back = 0;
+    for (std::size_t si = 0; si < samples; ++si) {
+      const BspPolygon& p = list[si * n / samples];
+      bool f = false, b = false;
+      for (const Vec3& v : p.vertices) {
+        const double d = plane.Distance(v);
+        f = f || d > epsilon_;
+        b = b || d < -epsilon_;
+      }
+      cuts += f && b;
+      front += f && !b;
+      back += b && !f;
+    }
+    const double score = 8.0 * static_cast<double>(cuts) + std::abs(double(front - back));
+    if (score < bestScore) {
+      bestScore = score;
+      best = plane;
+    }
+  }
+  return best;
+}
+
+void BspTree::SetSolidBounds(const AABB& box) {
+  solidBounds_ = box;
+  boundsHoldComplement_ = false;
+}
+
 void BspTree::Invert() {
+  boundsHoldComplement_ = !boundsHoldComplement_;
   for (Node& n : nodes_) {
     for (BspPolygon& p : n.polygons) {
       std::reverse(p.vertices.begin(), p.vertices.end());
@@ -204,11 +248,28 @@ std::vector<BspPolygon> BspTree::Clip(std::vector<BspPolygon> polygons) const {
   const std::size_t n = polygons.size();
   std::vector<std::vector<BspPolygon>> survivors(n);
   std::vector<bool> lost(n, false);
+  std::vector<bool> decided(n, false);  // settled by the bounds declaration
   std::vector<std::pair<std::size_t, std::vector<Item>>> stack;
   {
     std::vector<Item> items;
     items.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) items.push_back({polygons[i], i});
+    AABB grown = solidBounds_;
+    if (!grown.Empty()) {
+      grown.min -= Vec3(2.0 * epsilon_);
+      grown.max += Vec3(2.0 * epsilon_);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!grown.Empty()) {
+        AABB pb;
+        for (const Vec3& v : polygons[i].vertices) pb.Extend(v);
+        if (!pb.Overlaps(grown)) {
+          decided[i] = true;
+          lost[i] = boundsHoldComplement_;
+          continue;
+        }
+      }
+      items.push_back({polygons[i], i});
+    }
     stack.emplace_back(0, std::move(items));
   }
   std::vector<BspPolygon> f, b;
@@ -239,6 +300,10 @@ std::vector<BspPolygon> BspTree::Clip(std::vector<BspPolygon> polygons) const {
   }
   std::vector<BspPolygon> out;
   for (std::size_t i = 0; i < n; ++i) {
+    if (decided[i]) {
+      if (!lost[i]) out.push_back(std::move(polygons[i]));
+      continue;
+    }
     if (survivors[i].empty()) continue;
     if (!lost[i]) {
       out.push_back(std::move(polygons[i]));

@@ -246,6 +246,23 @@ TEST(BspBooleanTest, CoplanarFacesAreResolved) {
   }
 }
 
+TEST(BspBooleanTest, BoundsShortcutChangesNothing) {
+  Mesh s = SphereMesh(1.0, 24, 12);
+  Mesh t = SphereMesh(0.6, 16, 8, Vec3(0.9, 0.3, 0.2));
+  Mesh box = BoxMesh(Vec3(0.5, -0.2, -0.3), Vec3(2.5, 0.4, 0.35));
+  BspOptions plain;
+  plain.useBounds = false;
+  for (const Mesh* other : {&t, &box})
+    for (BooleanOp op : {BooleanOp::kUnion, BooleanOp::kDifference, BooleanOp::kIntersection}) {
+      auto fast = BspBoolean(s, *other, op);
+      auto slow = BspBoolean(s, *other, op, plain);
+      ASSERT_TRUE(fast.ok() && slow.ok());
+      EXPECT_EQ(fast->positions, slow->positions) << ToString(op);
+      EXPECT_EQ(fast->triangles, slow->triangles) << ToString(op);
+      EXPECT_EQ(fast->sourceIds, slow->sourceIds) << ToString(op);
+    }
+}
+
 TEST(BspBooleanTest, Deterministic) {
   Mesh s = SphereMesh(1.0, 20, 10);
   Mesh t = SphereMesh(0.7, 16, 8, Vec3(0.6, 0.2, 0.1));

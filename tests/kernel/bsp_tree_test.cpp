@@ -174,6 +174,20 @@ TEST(BspTreeTest, ConvexSolidIsAChainAndClipsAnalytically) {
   std::vector<BspPolygon> whole = tree->Clip({far});
   ASSERT_EQ(whole.size(), 1u);
   EXPECT_EQ(whole[0].vertices, far.vertices);
+  // Declared bounds settle it without descending, with the same answer; inverted, the far
+  // polygon is inside the complement and dropped.
+  BspTree bounded = *tree;
+  AABB unit;
+  unit.Extend(Vec3(0));
+  unit.Extend(Vec3(1));
+  bounded.SetSolidBounds(unit);
+  std::vector<BspPolygon> viaBounds = bounded.Clip({far});
+  ASSERT_EQ(viaBounds.size(), 1u);
+  EXPECT_EQ(viaBounds[0].vertices, far.vertices);
+  EXPECT_NEAR(TotalArea(bounded.Clip({sq})), 8.0, 1e-14);  // overlapping: clipped as before
+  bounded.Invert();
+  EXPECT_TRUE(bounded.Clip({far}).empty());
+  EXPECT_NEAR(TotalArea(bounded.Clip({sq})), 1.0, 1e-14);
   // Inverted, the tree keeps the inside instead.
   BspTree inv = *tree;
   inv.Invert();
@@ -192,7 +206,7 @@ TEST(BspTreeTest, DeepTreesDoNotOverflowTheStack) {
 
 // A scene of separate solids; for several eyes, the order must be a permutation in which,
 // along every sampled ray, nearer hits come later.
-TEST(BspTreeTest, BackToFrontIsAPainterOrder) {
+Mesh PainterScene() {
   Mesh scene = BoxMesh(Vec3(0), Vec3(1));
   scene.SetSourceId(1);
   Mesh b2 = BoxMesh(Vec3(1.5, 0.2, -0.3), Vec3(2.5, 1.1, 0.9));
@@ -204,14 +218,37 @@ TEST(BspTreeTest, BackToFrontIsAPainterOrder) {
   scene.Append(b2);
   scene.Append(s3);
   scene.Append(b4);
-  auto tree = BspTree::Build(scene);
-  ASSERT_TRUE(tree.ok());
+  return scene;
+}
+
+// Torus around z (major R, minor r), a non-convex shape whose faces occlude each other.
+Mesh TorusMesh(double R, double r, int nu, int nv) {
+  Mesh m;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      double a = 2 * kPi * i / nu, b = 2 * kPi * j / nv;
+      m.positions.push_back({(R + r * std::cos(b)) * std::cos(a),
+                             (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)});
+    }
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + (j % nv)); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+// For several eyes, the order must be a permutation in which, along every sampled ray,
+// nearer hits come later; the painter's mesh keeps area and source ids.
+void ExpectPainterOrder(const Mesh& scene, const BspTree& treeRef, std::uint32_t sources,
+                        const std::vector<Vec3>& eyes) {
+  const BspTree* tree = &treeRef;
   const std::vector<BspPolygon> polys = tree->Polygons();
   EXPECT_NEAR(TotalArea(polys), SurfaceArea(scene), 1e-9);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (const Vec3& eye : {Vec3(6, -4, 5), Vec3(-3, 1, 0.5), Vec3(1, 1, 10), Vec3(1.2, 0.5, 1.3),
-                          Vec3(0.7, 2.0, -5)}) {
+  for (const Vec3& eye : eyes) {
     std::vector<std::size_t> order = tree->BackToFront(eye);
     ASSERT_EQ(order.size(), polys.size());
     std::vector<std::size_t> rank(polys.size());
@@ -258,7 +295,7 @@ TEST(BspTreeTest, BackToFrontIsAPainterOrder) {
     Mesh m = tree->BackToFrontMesh(eye);
     EXPECT_NEAR(SurfaceArea(m), SurfaceArea(scene), 1e-9);
     ASSERT_EQ(m.sourceIds.size(), m.triangles.size());
-    for (int id = 1; id <= 4; ++id) {
+    for (std::uint32_t id = 1; id <= sources; ++id) {
       double want = 0, got = 0;
       for (std::size_t t = 0; t < scene.TriangleCount(); ++t)
         if (scene.SourceId(t) == std::uint32_t(id)) {
@@ -274,6 +311,39 @@ TEST(BspTreeTest, BackToFrontIsAPainterOrder) {
         }
       EXPECT_NEAR(got, want, 1e-9) << "source " << id;
     }
+  }
+}
+
+TEST(BspTreeTest, BackToFrontIsAPainterOrder) {
+  const Mesh scene = PainterScene();
+  auto tree = BspTree::Build(scene);
+  ASSERT_TRUE(tree.ok());
+  ExpectPainterOrder(
+      scene, *tree, 4,
+      {Vec3(6, -4, 5), Vec3(-3, 1, 0.5), Vec3(1, 1, 10), Vec3(1.2, 0.5, 1.3), Vec3(0.7, 2.0, -5)});
+}
+
+TEST(BspTreeTest, ChosenSplitPlanesCutLessAndKeepThePainterOrder) {
+  Mesh torus = TorusMesh(2.0, 0.6, 24, 12);
+  torus.SetSourceId(1);
+  Mesh scene = torus;
+  Mesh s = SphereMesh(0.5, 12, 6, Vec3(0, 0, 0.2));  // in the hole
+  s.SetSourceId(2);
+  scene.Append(s);
+  auto first = BspTree::Build(scene);
+  BspOptions o;
+  o.splitCandidates = 16;
+  auto chosen = BspTree::Build(scene, o);
+  ASSERT_TRUE(first.ok() && chosen.ok());
+  EXPECT_LT(chosen->PolygonCount(), first->PolygonCount());
+  EXPECT_LT(chosen->Depth(), first->Depth());
+  for (const BspTree* t : {&*first, &*chosen})
+    ExpectPainterOrder(scene, *t, 2, {Vec3(5, -4, 3), Vec3(0.1, 0.2, 4), Vec3(-6, 0.5, -0.2)});
+  for (int bad : {0, 65}) {
+    o.splitCandidates = bad;
+    auto e = BspTree::Build(scene, o);
+    ASSERT_FALSE(e.ok());
+    EXPECT_NE(e.error().message().find("(" + std::to_string(bad) + ")"), std::string::npos);
   }
 }
 

@@ -37,8 +37,9 @@
 //  - The operands must be closed and consistently oriented (outward) for the result to be
 //    meaningful; this is not checked (the engine works on polygon soups), but the result of
 //    a non-closed operand is undefined.
-//  - Splitting planes are chosen in input order (not balanced); cost is up to quadratic in
-//    the triangle count for convex inputs.
+//  - Splitting planes are chosen in input order by default (BspOptions::splitCandidates); the
+//    tree of a convex operand is a chain whatever the choice, so the cost is up to quadratic
+//    in the triangle count.
 //  - Source ids travel with the polygons; no other attributes are interpolated.
 
 #include "coons/kernel/boolean_op.h"
@@ -54,7 +55,7 @@ namespace coons::kernel {
 /// operand carries none).
 /// Errors (kInvalidArgument): out-of-range indices or a sourceIds size mismatch (names the
 /// operand); a non-finite coordinate (names operand, vertex and value); planeEpsilon not
-/// finite or outside (0, 1e-3].
+/// finite or outside (0, 1e-3]; splitCandidates outside 1..64.
 Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOptions& options = {});
 
 /// Turns BSP polygons into a clean triangle mesh: welds vertices within `epsilon`, inserts

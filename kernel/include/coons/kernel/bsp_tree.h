@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "coons/kernel/aabb.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
@@ -39,6 +40,18 @@ struct BspOptions {
   /// BspBoolean only: insert the vertices that lie on a polygon's edge into that edge before
   /// triangulating (removes T-junctions), so that the output is closed where possible.
   bool fixTJunctions = true;
+  /// How a new node chooses its splitting plane: among this many candidate polygons, evenly
+  /// spaced in the list reaching the node, the plane with the lowest score
+  /// 8 * (polygons it cuts) + |front - back| (counted over at most 256 evenly spaced
+  /// polygons of the list) wins; ties go to the earlier candidate. 1 takes the first
+  /// polygon's plane, as csg.js does (the cheapest build). Larger values give fewer cuts and
+  /// shallower trees for painter's-order use. Range 1..64.
+  int splitCandidates = 1;
+  /// BspBoolean only: declare each operand's bounding box as its solid's bounds
+  /// (BspTree::SetSolidBounds), so that polygons far from the other operand are not pushed
+  /// through its tree. Exact for closed operands (the method's precondition); off reproduces
+  /// the plain csg.js clipping.
+  bool useBounds = true;
 };
 
 /// The polygons of a mesh's triangles, in triangle order, skipping triangles whose area is
@@ -47,9 +60,9 @@ std::vector<BspPolygon> MeshToPolygons(const Mesh& mesh);
 
 /// A BSP tree. Nodes are stored in a vector (no pointers) and every operation is iterative,
 /// so the depth of the tree (up to the number of polygons for a convex solid, whose faces
-/// all lie behind each other) never threatens the stack. The splitting plane of a node is
-/// the plane of the first polygon that reaches it (in input order): deterministic, not
-/// balanced.
+/// all lie behind each other) never threatens the stack. The splitting plane of a new node
+/// is chosen by BspOptions::splitCandidates (default: the first polygon that reaches it);
+/// either way the tree depends only on the input order.
 class BspTree {
  public:
   /// An empty tree (no polygons; as a solid, the empty set).
@@ -57,13 +70,17 @@ class BspTree {
 
   /// The tree of a mesh's triangles, with plane epsilon planeEpsilon * bbox diagonal.
   /// Errors (kInvalidArgument): out-of-range indices; a non-finite coordinate (names the
-  /// vertex and value); planeEpsilon not finite or outside (0, 1e-3].
+  /// vertex and value); planeEpsilon not finite or outside (0, 1e-3]; splitCandidates
+  /// outside 1..64.
   static Result<BspTree> Build(const Mesh& mesh, const BspOptions& options = {});
 
   /// The tree of `polygons` with the absolute plane thickness `epsilon` (> 0).
   /// Errors (kInvalidArgument): epsilon not finite or <= 0; a polygon with fewer than 3
   /// vertices or a non-finite coordinate (names the polygon).
-  static Result<BspTree> FromPolygons(std::vector<BspPolygon> polygons, double epsilon);
+  /// `splitCandidates` as in BspOptions (1..64).
+  /// Errors (kInvalidArgument) also: splitCandidates outside 1..64.
+  static Result<BspTree> FromPolygons(std::vector<BspPolygon> polygons, double epsilon,
+                                      int splitCandidates = 1);
 
   /// Absolute plane thickness.
   double Epsilon() const { return epsilon_; }
@@ -83,6 +100,12 @@ class BspTree {
   /// The parts of `polygons` outside this tree's solid (in front of it); parts on its
   /// boundary are kept when they face the same way as the boundary polygon, as in csg.js.
   std::vector<BspPolygon> Clip(std::vector<BspPolygon> polygons) const;
+  /// Declares that this tree's solid lies inside `box` (true for a tree built from a closed,
+  /// outward surface: its bounding box). Invert then turns the declaration into "the
+  /// complement lies inside `box`". Clip uses it to skip the descent for polygons more than
+  /// epsilon away from `box`: they are kept whole (outside the solid) or, for an inverted
+  /// tree, dropped. A pure optimization when the declaration is true; an empty box clears it.
+  void SetSolidBounds(const AABB& box);
   /// Removes from this tree every polygon part inside `other`'s solid (csg.js `clipTo`).
   /// Precondition: both trees were built with the same epsilon.
   void ClipTo(const BspTree& other);
@@ -107,8 +130,13 @@ class BspTree {
   };
   std::vector<std::size_t> PolygonOffsets() const;
 
+  BspPlane ChoosePlane(const std::vector<BspPolygon>& list) const;
+
   std::vector<Node> nodes_;  ///< nodes_[0] is the root; it has no plane iff the tree is empty.
   double epsilon_ = 1e-9;
+  int splitCandidates_ = 1;
+  AABB solidBounds_;                   ///< Empty: no declaration (see SetSolidBounds).
+  bool boundsHoldComplement_ = false;  ///< Toggled by Invert.
 };
 
 /// Splits `polygon` by `plane` (thickness `epsilon`) into the four csg.js classes, appending

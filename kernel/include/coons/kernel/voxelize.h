@@ -120,7 +120,7 @@ struct VoxelizeOptions {
 /// shrunk by 1e-9 cell sizes, so a face lying in a grid plane does not make its neighbours
 /// partial: a mesh aligned with the grid gives only full and empty voxels); otherwise it is
 /// full or empty by the inside test at its centre. Works top-down on the octree cube:
-/// triangles are filtered per cell by an exact-in-double separating-axis test, and a cell no
+/// triangles are filtered per cell by a separating-axis test (double precision), and a cell no
 /// triangle meets is classified with a single point query.
 /// Errors: kInvalidArgument for an empty mesh, a non-finite coordinate (names vertex and
 /// value), bad indices, resolution outside 1..kMaxVoxelResolution (names the value), a mesh
