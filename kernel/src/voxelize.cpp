@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <string>
 
-#include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 
 namespace coons::kernel {
@@ -195,14 +194,37 @@ Result<VoxelGrid> Voxelize(const Mesh& mesh, const VoxelizeOptions& options) {
   // Builds the octree, which validates indices and coordinates.
   COONS_ASSIGN_OR_RETURN(TriangleOctree tree, TriangleOctree::Build(mesh, options.octree));
   if (options.requireClosed) {
-    MeshCheckOptions co;
-    co.selfIntersections = false;
-    MeshReport rep = CheckMesh(mesh, co);
-    if (!rep.Closed())
+    // Point-in-solid needs a closed oriented 2-cycle: every edge used as often in one
+    // direction as in the other. This admits solids that touch along an edge (four
+    // triangles on it), which a manifold check would reject.
+    struct Use {
+      std::uint32_t lo, hi;
+      int dir;
+    };
+    std::vector<Use> uses;
+    uses.reserve(mesh.triangles.size() * 3);
+    for (const Triangle& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+        if (a != b) uses.push_back({std::min(a, b), std::max(a, b), a < b ? 1 : -1});
+      }
+    std::sort(uses.begin(), uses.end(),
+              [](const Use& x, const Use& y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
+    std::size_t unmatched = 0;
+    std::pair<std::uint32_t, std::uint32_t> first{0, 0};
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i;
+      int net = 0;
+      for (; j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi; ++j)
+        net += uses[j].dir;
+      if (net != 0 && unmatched++ == 0) first = {uses[i].lo, uses[i].hi};
+      i = j;
+    }
+    if (unmatched > 0)
       return MakeError(ErrorCode::kGeometry,
-                       "voxelize: mesh is not closed (" + std::to_string(rep.boundaryEdgeCount) +
-                           " boundary edges, " + std::to_string(rep.nonManifoldEdgeCount) +
-                           " non-manifold edges)");
+                       "voxelize: mesh is not closed: " + std::to_string(unmatched) +
+                           " edges are not matched by an edge in the opposite direction (first: " +
+                           std::to_string(first.first) + "-" + std::to_string(first.second) + ")");
   }
   const AABB bounds = Bounds(mesh);
   const Vec3 ext = bounds.Size();

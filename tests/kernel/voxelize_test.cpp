@@ -158,7 +158,8 @@ TEST(VoxelizeTest, RejectsBadInput) {
   auto o = Voxelize(open);
   ASSERT_FALSE(o.ok());
   EXPECT_EQ(o.error().code(), ErrorCode::kGeometry);
-  EXPECT_NE(o.error().message().find("3 boundary edges"), std::string::npos) << o.error().message();
+  EXPECT_NE(o.error().message().find("3 edges are not matched"), std::string::npos)
+      << o.error().message();
 
   auto point = Voxelize(BoxMesh(Vec3(1), Vec3(1)));
   ASSERT_FALSE(point.ok());
@@ -222,6 +223,27 @@ TEST(VoxelizeTest, Deterministic) {
   auto ma = VoxelsToMesh(*a), mb = VoxelsToMesh(*b);
   EXPECT_EQ(ma->positions, mb->positions);
   EXPECT_EQ(ma->triangles, mb->triangles);
+}
+
+TEST(VoxelizeTest, SolidsTouchingAlongAnEdgeAreAccepted) {
+  // Two unit cubes sharing only the edge x = 1, y = 1: a closed but non-manifold input.
+  Mesh m = BoxMesh(Vec3(0), Vec3(1));
+  m.Append(BoxMesh(Vec3(1, 1, 0), Vec3(2, 2, 1)));
+  auto welded = m;  // share the edge's vertices, as a welded mesh would
+  for (auto& t : welded.triangles)
+    for (auto& v : t)
+      for (std::uint32_t w = 0; w < v; ++w)
+        if (welded.positions[w] == welded.positions[v]) {
+          v = w;
+          break;
+        }
+  auto g = Voxelize(welded, Res(4));
+  ASSERT_TRUE(g.ok()) << g.error().message();
+  EXPECT_EQ(g->Counts(), (VoxelCounts{.full = 16, .empty = 16, .partial = 0}));
+  auto mesh = VoxelsToMesh(*g);
+  ASSERT_TRUE(mesh.ok());
+  ExpectValidMesh(*mesh, 0, 2);
+  EXPECT_NEAR(SignedVolume(*mesh), 2.0, 1e-2);
 }
 
 TEST(VoxelizeTest, OctreeCollapsesUniformRegions) {

@@ -109,8 +109,9 @@ struct VoxelizeOptions {
   /// meshes).
   enum class InsideTest { kParity, kWinding };
   InsideTest insideTest = InsideTest::kParity;
-  /// Reject meshes with boundary or non-manifold edges (point-in-solid is meaningless for
-  /// them). Turn off only for meshes known to be closed up to duplicated vertices.
+  /// Reject meshes that are not closed: some edge is not used as often in one direction as in
+  /// the other (point-in-solid is meaningless then). Solids touching along an edge pass.
+  /// Turn off only for meshes known to be closed up to duplicated vertices.
   bool requireClosed = true;
   /// Acceleration structure for the inside tests.
   OctreeOptions octree;
@@ -125,7 +126,7 @@ struct VoxelizeOptions {
 /// Errors: kInvalidArgument for an empty mesh, a non-finite coordinate (names vertex and
 /// value), bad indices, resolution outside 1..kMaxVoxelResolution (names the value), a mesh
 /// whose bounding box has zero extent; kGeometry for an open mesh when requireClosed (names
-/// the boundary and non-manifold edge counts).
+/// the number of unmatched edges and the first one).
 Result<VoxelGrid> Voxelize(const Mesh& mesh, const VoxelizeOptions& options = {});
 
 /// Options of VoxelsToMesh.
