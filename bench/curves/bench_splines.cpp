@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "coons/curves/bspline_curve.h"
+#include "coons/curves/curve_evaluator.h"
 #include "coons/surfaces/bezier_surface.h"
 #include "coons/surfaces/bspline_surface.h"
 
@@ -159,6 +160,12 @@ void CurveCases(const Inputs& in, bool rational) {
   Measure(name + " D0", "Coons pointwise (PointAt)", ref0, [&] {
     double s = 0;
     for (int i = 0; i < kCurvePoints; ++i) s += Sum(curve.PointAt(i / 999999.0));
+    return s;
+  });
+  Measure(name + " D0", "Coons pointwise (CurveEvaluator)", ref0, [&] {
+    coons::curves::CurveEvaluator ev(curve);
+    double s = 0;
+    for (int i = 0; i < kCurvePoints; ++i) s += Sum(ev.PointAt(i / 999999.0));
     return s;
   });
   Measure(name + " D1", "Coons batch (PointsD1)", ref1, [&] {

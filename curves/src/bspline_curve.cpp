@@ -4,8 +4,14 @@
 #include <cmath>
 
 #include "format.h"
+#include "span_poly.h"
 
 namespace coons::curves {
+
+using detail::BuildSpanPoly;
+using detail::EvalPoly;
+using detail::EvalPolyD1;
+using detail::SpanPoly;
 
 using detail::Finite;
 using detail::Fmt;
@@ -36,37 +42,6 @@ double Binomial(int n, int k) {
   double r = 1.0;
   for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
   return r;
-}
-
-// One span of a curve as a polynomial in the local parameter s = (t - a) * invH, s in [0, 1]:
-// homogeneous coefficients c[j] of s^j (Taylor expansion at the span start).
-struct SpanPoly {
-  double a = 0, b = 0, invH = 1;
-  int degree = 0;
-  double c[4][kMaxDegree + 1];
-};
-
-void BuildSpanPoly(const BSplineCurve& curve, int span, SpanPoly& poly) {
-  const auto& U = curve.Knots();
-  const int p = curve.Degree();
-  poly.degree = p;
-  poly.a = U[span];
-  poly.b = U[span + 1];
-  const double h = poly.b - poly.a;
-  poly.invH = 1.0 / h;
-  double ders[(kMaxDegree + 1) * (kMaxDegree + 1)];
-  DersBasisFuns(span, poly.a, p, p, U, ders);
-  double scale = 1.0;  // h^j / j!
-  for (int j = 0; j <= p; ++j) {
-    Vec4 acc(0.0);
-    for (int r = 0; r <= p; ++r) {
-      const int i = span - p + r;
-      const double w = curve.Weight(i);
-      acc += ders[j * (p + 1) + r] * Vec4(curve.ControlPoints()[i] * w, w);
-    }
-    for (int d = 0; d < 4; ++d) poly.c[d][j] = acc[d] * scale;
-    scale *= h / (j + 1);
-  }
 }
 
 }  // namespace
@@ -147,7 +122,7 @@ kernel::AABB BSplineCurve::ControlBox() const {
   return box;
 }
 
-Result<double> BSplineCurve::CheckParameter(double t, DomainPolicy policy) const {
+Result<double> BSplineCurve::ResolveParameter(double t, DomainPolicy policy) const {
   if (!std::isfinite(t)) return Invalid("parameter is " + Fmt(t));
   const Interval d = Domain();
   if (d.Contains(t)) return t;
@@ -198,7 +173,7 @@ void BSplineCurve::DerivativesAt(double t, int order, std::span<Vec3> out, bool 
 }
 
 Result<Vec3> BSplineCurve::Point(double t, DomainPolicy policy) const {
-  COONS_ASSIGN_OR_RETURN(double u, CheckParameter(t, policy));
+  COONS_ASSIGN_OR_RETURN(double u, ResolveParameter(t, policy));
   return PointAt(u);
 }
 
@@ -208,57 +183,13 @@ Result<std::vector<Vec3>> BSplineCurve::Derivatives(double t, int order,
     return Invalid("derivative order (" + std::to_string(order) + ") outside [0, " +
                    std::to_string(kMaxDerivativeOrder) + "]");
   }
-  COONS_ASSIGN_OR_RETURN(double u, CheckParameter(t, policy));
+  COONS_ASSIGN_OR_RETURN(double u, ResolveParameter(t, policy));
   std::vector<Vec3> out(order + 1);
   DerivativesAt(u, order, out);
   return out;
 }
 
 namespace {
-
-// Evaluates the polynomial span at s; `rational` divides by the homogeneous coordinate.
-template <int P>
-inline Vec3 EvalPoly(const SpanPoly& q, double s, bool rational) {
-  const int p = P > 0 ? P : q.degree;
-  double x = q.c[0][p], y = q.c[1][p], z = q.c[2][p];
-  if (!rational) {
-    for (int j = p - 1; j >= 0; --j) {
-      x = x * s + q.c[0][j];
-      y = y * s + q.c[1][j];
-      z = z * s + q.c[2][j];
-    }
-    return {x, y, z};
-  }
-  double w = q.c[3][p];
-  for (int j = p - 1; j >= 0; --j) {
-    x = x * s + q.c[0][j];
-    y = y * s + q.c[1][j];
-    z = z * s + q.c[2][j];
-    w = w * s + q.c[3][j];
-  }
-  const double iw = 1.0 / w;
-  return {x * iw, y * iw, z * iw};
-}
-
-template <int P>
-inline void EvalPolyD1(const SpanPoly& q, double s, bool rational, Vec3& pt, Vec3& d1) {
-  const int p = P > 0 ? P : q.degree;
-  Vec4 v(q.c[0][p], q.c[1][p], q.c[2][p], q.c[3][p]);
-  Vec4 dv(0.0);
-  for (int j = p - 1; j >= 0; --j) {
-    dv = dv * s + v;
-    v = v * s + Vec4(q.c[0][j], q.c[1][j], q.c[2][j], q.c[3][j]);
-  }
-  dv *= q.invH;
-  if (!rational) {
-    pt = Vec3(v);
-    d1 = Vec3(dv);
-    return;
-  }
-  const double iw = 1.0 / v.w;
-  pt = Vec3(v) * iw;
-  d1 = (Vec3(dv) - dv.w * pt) * iw;
-}
 
 template <int P, bool kD1>
 Status BatchImpl(const BSplineCurve& c, std::span<const double> ts, Vec3* out, Vec3* d1,
@@ -275,19 +206,19 @@ Status BatchImpl(const BSplineCurve& c, std::span<const double> ts, Vec3* out, V
     BuildSpanPoly(c, span, q);
     // The last span also owns its closed right end.
     const double hi = q.b == domainEnd ? std::nextafter(q.b, q.b + 1.0) : q.b;
-    const double a = q.a, invH = q.invH;
+    const double a = q.a, mid = q.mid, invH = q.invH;
     if constexpr (kD1) {
-      EvalPolyD1<P>(q, (t - a) * invH, rational, out[i], d1[i]);
+      EvalPolyD1<P>(q, (t - mid) * invH, rational, out[i], d1[i]);
     } else {
-      out[i] = EvalPoly<P>(q, (t - a) * invH, rational);
+      out[i] = EvalPoly<P>(q, (t - mid) * invH, rational);
     }
     for (++i; i < ts.size(); ++i) {
       const double u = ts[i];
       if (!(u >= a && u < hi)) break;
       if constexpr (kD1) {
-        EvalPolyD1<P>(q, (u - a) * invH, rational, out[i], d1[i]);
+        EvalPolyD1<P>(q, (u - mid) * invH, rational, out[i], d1[i]);
       } else {
-        out[i] = EvalPoly<P>(q, (u - a) * invH, rational);
+        out[i] = EvalPoly<P>(q, (u - mid) * invH, rational);
       }
     }
   }
@@ -305,16 +236,16 @@ Status BSplineCurve::Points(std::span<const double> ts, std::span<Vec3> out,
   switch (degree_) {
     case 1:
       return BatchImpl<1, false>(*this, ts, out.data(), nullptr, policy,
-                                 &BSplineCurve::CheckParameter);
+                                 &BSplineCurve::ResolveParameter);
     case 2:
       return BatchImpl<2, false>(*this, ts, out.data(), nullptr, policy,
-                                 &BSplineCurve::CheckParameter);
+                                 &BSplineCurve::ResolveParameter);
     case 3:
       return BatchImpl<3, false>(*this, ts, out.data(), nullptr, policy,
-                                 &BSplineCurve::CheckParameter);
+                                 &BSplineCurve::ResolveParameter);
     default:
       return BatchImpl<0, false>(*this, ts, out.data(), nullptr, policy,
-                                 &BSplineCurve::CheckParameter);
+                                 &BSplineCurve::ResolveParameter);
   }
 }
 
@@ -328,10 +259,10 @@ Status BSplineCurve::PointsD1(std::span<const double> ts, std::span<Vec3> points
   switch (degree_) {
     case 3:
       return BatchImpl<3, true>(*this, ts, points.data(), d1.data(), policy,
-                                &BSplineCurve::CheckParameter);
+                                &BSplineCurve::ResolveParameter);
     default:
       return BatchImpl<0, true>(*this, ts, points.data(), d1.data(), policy,
-                                &BSplineCurve::CheckParameter);
+                                &BSplineCurve::ResolveParameter);
   }
 }
 

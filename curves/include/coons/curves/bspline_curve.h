@@ -109,6 +109,10 @@ class BSplineCurve {
   /// out.size() > order.
   void DerivativesAt(double t, int order, std::span<Vec3> out, bool leftLimit = false) const;
 
+  /// The parameter that evaluation at t uses under `policy`: t itself inside the domain, clamped
+  /// (or wrapped, for periodic curves) with kClamp. Errors exactly as Point.
+  Result<double> ResolveParameter(double t, DomainPolicy policy) const;
+
   /// Homogeneous control points (w*P, w); for polynomial curves w = 1.
   std::vector<Vec4> HomogeneousControlPoints() const;
   /// Builds from homogeneous control points, dropping the weights if all are 1 and `rational`
@@ -122,8 +126,6 @@ class BSplineCurve {
 
  private:
   BSplineCurve() = default;
-  /// Resolves the policy: returns the parameter to use or an error.
-  Result<double> CheckParameter(double t, DomainPolicy policy) const;
 
   int degree_ = 0;
   bool periodic_ = false;
