@@ -401,10 +401,45 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
     std::mutex progressMutex;
     int reported = 0;
     tbb::enumerable_thread_specific<TileScratch>& scratch = scratchMem.tiles;
+    std::uint8_t backgroundBytes[4] = {
+        encode(background.x), encode(background.y), encode(background.z),
+        static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(o.background.w, 0.0, 1.0)))};
+    auto ReportProgress = [&] {
+        const int finished = ++done;
+        if (o.progress) {
+          std::lock_guard<std::mutex> lock(progressMutex);
+          if (finished > reported) {
+            reported = finished;
+            o.progress(static_cast<double>(reported) / tiles);
+          }
+        }
+    };
     tbb::parallel_for(0, tiles, [&](int t) {
       int x0, y0, x1, y1;
       f.opaque->TileRect(t, x0, y0, x1, y1);
       const int w = x1 - x0, h = y1 - y0;
+      const int tx = t % f.opaque->tilesX, ty = t / f.opaque->tilesX;
+      const int pxEnd = std::min(o.width, (tx + 1) * kTilePixels);
+      const int pyEnd = std::min(o.height, (ty + 1) * kTilePixels);
+      bool anything = false;
+      for (const auto& c : f.opaque->chunks) anything = anything || !c.bins[t].empty();
+      for (const auto& c : f.transparent->chunks) anything = anything || !c.bins[t].empty();
+      if (!anything) {
+        // Nothing reaches this tile (or its apron): background only.
+        for (int py = ty * kTilePixels; py < pyEnd; ++py) {
+          for (int px = tx * kTilePixels; px < pxEnd; ++px) {
+            if (lines) pixelDepth[static_cast<std::size_t>(py) * o.width + px] = -1.0f;
+            if (linearOut) {
+              float* out = linearOut->At(px, py);
+              out[0] = background.x; out[1] = background.y; out[2] = background.z; out[3] = background.w;
+            } else {
+              std::copy_n(backgroundBytes, 4, &srgbOut->pixels[(static_cast<std::size_t>(py) * o.width + px) * 4]);
+            }
+          }
+        }
+        ReportProgress();
+        return;
+      }
       TileScratch& sc = scratch.local();
       sc.depth.assign(static_cast<std::size_t>(w) * h, -1.0f);
       sc.ids.assign(static_cast<std::size_t>(w) * h, detail::kNoPrimitive);
@@ -478,15 +513,21 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
         });
       }
       // Resolve the tile's own pixels.
-      const int tx = t % f.opaque->tilesX, ty = t / f.opaque->tilesX;
-      const int pxEnd = std::min(o.width, (tx + 1) * kTilePixels);
-      const int pyEnd = std::min(o.height, (ty + 1) * kTilePixels);
       const bool direct = n == 1 && bp.apron == 0;  // One sample per pixel: no filtering.
+      const float invSamples = 1.0f / static_cast<float>(n * n);
       for (int py = ty * kTilePixels; py < pyEnd; ++py) {
         for (int px = tx * kTilePixels; px < pxEnd; ++px) {
           glm::vec4 v;
           if (direct) {
             v = color[(py - y0) * w + (px - x0)];
+          } else if (bp.apron == 0) {
+            // Box filter: the pixel's own n x n samples, all inside the tile.
+            glm::vec4 sum(0.0f);
+            for (int sy = py * n; sy < py * n + n; ++sy) {
+              const glm::vec4* row = &color[(sy - y0) * w + (px * n - x0)];
+              for (int k = 0; k < n; ++k) sum += row[k];
+            }
+            v = sum * invSamples;
           } else {
             glm::vec4 sum(0.0f);
             float wsum = 0.0f;
@@ -524,14 +565,7 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
           }
         }
       }
-      const int finished = ++done;
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(progressMutex);
-        if (finished > reported) {
-          reported = finished;
-          o.progress(static_cast<double>(reported) / tiles);
-        }
-      }
+      ReportProgress();
     });
     if (lines) detail::DrawLines(s, viewProj, o, pixelDepth, *linearOut);
   });
