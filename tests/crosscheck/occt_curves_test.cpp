@@ -365,6 +365,14 @@ TEST(OcctCrossCheck, SurfacePointsAndPartials) {
           EXPECT_LE(glm::length(m.point - V(P)), 1e-12 * size);
           EXPECT_LE(glm::length(m.du - V(Du)), 1e-10 * glm::length(V(Du)) + 1e-12);
           EXPECT_LE(glm::length(m.dv - V(Dv)), 1e-10 * glm::length(V(Dv)) + 1e-12);
+          if ((a + b) % 7 != 0) continue;
+          // Second partials through the general (A4.4) path.
+          gp_Vec Duu, Dvv, Duv;
+          o->D2(us[a], vs[b], P, Du, Dv, Duu, Dvv, Duv);
+          const auto d = s.Derivatives(us[a], vs[b], 2).value();
+          EXPECT_LE(glm::length(d[2 * 3 + 0] - V(Duu)), 1e-10 * glm::length(V(Duu)) + 1e-11);
+          EXPECT_LE(glm::length(d[0 * 3 + 2] - V(Dvv)), 1e-10 * glm::length(V(Dvv)) + 1e-11);
+          EXPECT_LE(glm::length(d[1 * 3 + 1] - V(Duv)), 1e-10 * glm::length(V(Duv)) + 1e-11);
         }
     }
   }
