@@ -31,9 +31,16 @@ Result<PiecewiseCurve> PiecewiseCurve::FromBezier(const std::vector<BezierCurve>
 }
 
 int PiecewiseCurve::SegmentAt(double t) const {
-  int i = 0;
-  while (i + 1 < NumSegments() && t >= segments_[i].Domain().t1) ++i;
-  return i;
+  // Binary search on the segment ends: the first segment whose end is > t.
+  int lo = 0, hi = NumSegments() - 1;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (t >= segments_[mid].Domain().t1)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
 }
 
 Result<Vec3> PiecewiseCurve::Point(double t, DomainPolicy policy) const {

@@ -156,3 +156,39 @@ TEST(HermiteSpline, RejectsBadInput) {
 
 }  // namespace
 }  // namespace coons::curves
+
+namespace coons::curves {
+namespace {
+
+TEST(CubicSpline, TwoPointsGiveTheSegment) {
+  std::vector<Vec3> p{{0, 0, 0}, {2, 4, 6}};
+  auto c = CubicSpline(p).value();
+  for (int k = 0; k <= 10; ++k) {
+    const double t = k / 10.0;
+    EXPECT_NEAR(glm::length(c.Point(t).value() - t * p[1]), 0, 1e-14);
+  }
+}
+
+TEST(KochanekBartels, BiasTiltsTheTangentTowardsTheIncomingChord) {
+  std::vector<Vec3> p{{0, 0, 0}, {1, 0, 0}, {2, 2, 0}, {3, 2, 0}};
+  KochanekBartelsKey b{0, 0, 1};  // full bias: tangent = incoming chord
+  auto c = KochanekBartelsSpline(p, std::span(&b, 1)).value();
+  EXPECT_NEAR(glm::length(c.Derivatives(0.0, 1).value()[1] - (p[1] - p[0])), 0, 1e-14);
+  KochanekBartelsKey a{0, 0, -1};  // tangent = outgoing chord
+  auto d = KochanekBartelsSpline(p, std::span(&a, 1)).value();
+  EXPECT_NEAR(glm::length(d.Derivatives(0.0, 1).value()[1] - (p[2] - p[1])), 0, 1e-14);
+}
+
+TEST(PiecewiseCurve, SegmentLookupOnManySegments) {
+  std::vector<BezierCurve> pieces;
+  for (int i = 0; i < 50; ++i)
+    pieces.push_back(BezierCurve::Create({Vec3(i, 0, 0), Vec3(i + 1, 0, 0)}).value());
+  auto pc = PiecewiseCurve::FromBezier(pieces).value();
+  for (double t : {0.0, 0.5, 1.0, 17.25, 49.0, 50.0}) {
+    EXPECT_EQ(pc.SegmentAt(t), std::min(49, static_cast<int>(t)));
+    EXPECT_NEAR(pc.Point(t).value().x, t, 1e-14);
+  }
+}
+
+}  // namespace
+}  // namespace coons::curves

@@ -14,10 +14,12 @@ struct PlaneHit {
   Vec3 point{0.0};
 };
 
-/// Every transversal or touching crossing of the curve with the plane through `origin` with
-/// normal `normal`, in increasing t (duplicates at shared knots merged). Pieces are pruned when
-/// all control points are on one side (variation diminishing), isolated by subdivision until
-/// the distance polygon has one sign change, then refined by safeguarded Newton.
+/// Every crossing of the curve with the plane through `origin` with normal `normal`, in
+/// increasing t (duplicates at shared knots merged). Pieces are pruned when all control points
+/// are strictly on one side (variation diminishing), isolated by subdivision until the distance
+/// polygon has at most one sign change, then refined by safeguarded Newton (bisection fallback).
+/// Tangential touches without a sign change are found only where the distance is zero (to
+/// 1e-14 * size) at a subdivision end; a curve that merely grazes the plane is not reported.
 /// Errors: zero or non-finite normal/origin; kGeometry when a curve piece lies in the plane
 /// ("curve lies in the plane on [0.25, 0.5]").
 Result<std::vector<PlaneHit>> IntersectPlane(const BSplineCurve& curve, const Vec3& origin,
