@@ -197,6 +197,26 @@ TEST(OcctCrossCheck, ArcLengthMatchesAbscissaPoint) {
   }
 }
 
+TEST(OcctCrossCheck, ParameterAtLengthMatchesAbscissaPoint) {
+  Lcg g;
+  g.s = 1717;
+  for (const auto& cs : Cases()) {
+    GeomAdaptor_Curve adaptor(cs.occt);
+    const double total = GCPnts_AbscissaPoint::Length(adaptor, 0.0, 1.0, 1e-13);
+    for (int rep = 0; rep < 3; ++rep) {
+      const double s = total * (0.05 + 0.9 * g.Next());
+      GCPnts_AbscissaPoint ap(1e-13, adaptor, s, 0.0);
+      ASSERT_TRUE(ap.IsDone());
+      const double mine = ParameterAtLength(cs.curve, s).value();
+      // Compare where the two parameters land by arc length (robust where the speed is tiny).
+      const double lm = GCPnts_AbscissaPoint::Length(adaptor, 0.0, mine, 1e-13);
+      EXPECT_NEAR(lm, s, 1e-9 * total) << cs.curve.Degree();
+      const double speed = glm::length(cs.curve.Derivatives(mine, 1).value()[1]);
+      EXPECT_NEAR(mine, ap.Parameter(), 1e-9 * total / std::max(speed, 1e-3)) << cs.curve.Degree();
+    }
+  }
+}
+
 TEST(OcctCrossCheck, ClosestPointIsNeverWorseThanOcct) {
   Lcg g;
   g.s = 31337;
