@@ -15,6 +15,11 @@ Vec3 EvaluateMatrixForm(const Matrix4& m, const std::array<Vec3, 4>& g, double t
   return r;
 }
 
+Matrix4 CardinalMatrix(double tension) {
+  const double s = (1.0 - tension) / 2.0;
+  return {{{-s, 2 - s, s - 2, s}, {2 * s, s - 3, 3 - 2 * s, -s}, {-s, 0, s, 0}, {0, 1, 0, 0}}};
+}
+
 Result<BezierCurve> HermiteToBezier(const HermiteSegment& h) {
   const char* names[4] = {"p0", "p1", "t0", "t1"};
   const Vec3 v[4] = {h.p0, h.p1, h.t0, h.t1};

@@ -6,6 +6,7 @@
 
 #include "coons/curves/conics.h"
 #include "coons/curves/hermite.h"
+#include "coons/curves/interpolating_splines.h"
 #include "test_util.h"
 
 namespace coons::curves {
@@ -105,6 +106,45 @@ TEST(Hermite, MatrixFormMatchesBezierConversion) {
   auto r = HermiteToBezier(h);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(), "Hermite t1 is (nan, -2, 2)");
+}
+
+}  // namespace
+}  // namespace coons::curves
+
+namespace coons::curves {
+namespace {
+
+const std::vector<Vec3> kG{{0, 0, 0}, {1, 2, 0}, {3, 3, 1}, {4, 0, 0}, {6, 1, -1}};
+
+TEST(MatrixForms, CatmullRomAndCardinalSplinesMatchTheirMatrices) {
+  for (double tension : {0.0, 0.5, -0.3}) {
+    auto c = CardinalSpline(kG, tension).value();
+    const Matrix4 m = tension == 0.0 ? kCatmullRomMatrix : CardinalMatrix(tension);
+    for (int seg = 0; seg < 2; ++seg) {
+      const std::array<Vec3, 4> g{kG[seg], kG[seg + 1], kG[seg + 2], kG[seg + 3]};
+      for (int j = 0; j <= 10; ++j) {
+        const double s = j / 10.0;
+        EXPECT_NEAR(glm::length(c.Point(seg + s).value() - EvaluateMatrixForm(m, g, s)), 0, 1e-14);
+      }
+    }
+  }
+  // CardinalMatrix(0) is the Catmull-Rom matrix.
+  const Matrix4 m0 = CardinalMatrix(0.0);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) EXPECT_DOUBLE_EQ(m0[i][j], kCatmullRomMatrix[i][j]);
+}
+
+TEST(MatrixForms, UniformCubicBSplineMatchesItsMatrix) {
+  auto c = BSplineCurve::CreateUniform(3, kG).value();
+  for (int seg = 0; seg < 2; ++seg) {
+    const std::array<Vec3, 4> g{kG[seg], kG[seg + 1], kG[seg + 2], kG[seg + 3]};
+    for (int j = 0; j <= 10; ++j) {
+      const double s = j / 10.0;
+      EXPECT_NEAR(glm::length(c.Point(3 + seg + s).value() -
+                              EvaluateMatrixForm(kUniformBSplineMatrix, g, s)),
+                  0, 1e-14);
+    }
+  }
 }
 
 }  // namespace

@@ -19,6 +19,19 @@ inline constexpr Matrix4 kHermiteMatrix = {
 inline constexpr Matrix4 kBezierMatrix = {
     {{-1, 3, -3, 1}, {3, -6, 3, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}}};
 
+/// Uniform Catmull-Rom matrix for G = [P_{k-1}, P_k, P_{k+1}, P_{k+2}] (segment P_k -> P_{k+1}).
+inline constexpr Matrix4 kCatmullRomMatrix = {
+    {{-0.5, 1.5, -1.5, 0.5}, {1, -2.5, 2, -0.5}, {-0.5, 0, 0.5, 0}, {0, 1, 0, 0}}};
+/// Uniform cubic B-spline matrix for G = [P_{k-1}, P_k, P_{k+1}, P_{k+2}].
+inline constexpr Matrix4 kUniformBSplineMatrix = {{{-1.0 / 6, 3.0 / 6, -3.0 / 6, 1.0 / 6},
+                                                   {3.0 / 6, -6.0 / 6, 3.0 / 6, 0},
+                                                   {-3.0 / 6, 0, 3.0 / 6, 0},
+                                                   {1.0 / 6, 4.0 / 6, 1.0 / 6, 0}}};
+
+/// Cardinal matrix with tension t (s = (1-t)/2) for G = [P_{k-1}, P_k, P_{k+1}, P_{k+2}];
+/// t = 0 gives kCatmullRomMatrix.
+Matrix4 CardinalMatrix(double tension);
+
 /// [t^3 t^2 t 1] * m * g. No preconditions (extrapolates outside [0, 1]).
 Vec3 EvaluateMatrixForm(const Matrix4& m, const std::array<Vec3, 4>& g, double t);
 
