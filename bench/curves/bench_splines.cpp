@@ -310,6 +310,17 @@ void SurfaceCases(const Inputs& in) {
       }
     return s;
   });
+  Measure("bspline_surface D1", "OCCT Geom D1", ref1, [&] {
+    double s = 0;
+    gp_Pnt p;
+    gp_Vec du, dv;
+    for (int a = 0; a < kGrid; ++a)
+      for (int b = 0; b < kGrid; ++b) {
+        occ->D1(a / 999.0, b / 999.0, p, du, dv);
+        s += Sum(du) + Sum(dv);
+      }
+    return s;
+  });
   Measure("bspline_surface D1", "OCCT GeomAdaptor D1", ref1, [&] {
     GeomAdaptor_Surface ad(occ);
     double s = 0;
