@@ -267,6 +267,78 @@ void GridRows(const AxisBasis& ua, const AxisBasis& va, int p, int qRuntime, int
   }
 }
 
+// Isocurve of S and of S_u at one u, structure of arrays (x, y, z, w) per control column.
+struct IsoSoA {
+  std::vector<double> v[8];
+  explicit IsoSoA(int n) {
+    for (auto& a : v) a.assign(n, 0.0);
+  }
+};
+
+template <int Q>
+void GridRowsD1(const AxisBasis& ua, const AxisBasis& va, int p, int qRuntime, int numV,
+                const std::vector<Vec4>& homog, bool rational, size_t nu, size_t nv,
+                SurfacePoint* out) {
+  const int q = Q > 0 ? Q : qRuntime;
+  const int wq = q + 1;
+  IsoSoA iso(numV);
+  double* X = iso.v[0].data();
+  double* Y = iso.v[1].data();
+  double* Z = iso.v[2].data();
+  double* W = iso.v[3].data();
+  double* DX = iso.v[4].data();
+  double* DY = iso.v[5].data();
+  double* DZ = iso.v[6].data();
+  double* DW = iso.v[7].data();
+  for (size_t a = 0; a < nu; ++a) {
+    const double* Nu = &ua.N[a * (p + 1)];
+    const double* dNu = &ua.dN[a * (p + 1)];
+    const int iu = ua.first[a];
+    for (int j = 0; j < numV; ++j) {
+      Vec4 acc(0.0), dacc(0.0);
+      for (int r = 0; r <= p; ++r) {
+        const Vec4& h = homog[(iu + r) * numV + j];
+        acc += Nu[r] * h;
+        dacc += dNu[r] * h;
+      }
+      X[j] = acc.x, Y[j] = acc.y, Z[j] = acc.z, W[j] = acc.w;
+      DX[j] = dacc.x, DY[j] = dacc.y, DZ[j] = dacc.z, DW[j] = dacc.w;
+    }
+    SurfacePoint* row = out + a * nv;
+    for (size_t b = 0; b < nv; ++b) {
+      const double* Nv = &va.N[b * wq];
+      const double* dNv = &va.dN[b * wq];
+      const int j0 = va.first[b];
+      double x = 0, y = 0, z = 0, ux = 0, uy = 0, uz = 0, vx = 0, vy = 0, vz = 0;
+      for (int s = 0; s < wq; ++s) {
+        const int j = j0 + s;
+        x += Nv[s] * X[j], y += Nv[s] * Y[j], z += Nv[s] * Z[j];
+        ux += Nv[s] * DX[j], uy += Nv[s] * DY[j], uz += Nv[s] * DZ[j];
+        vx += dNv[s] * X[j], vy += dNv[s] * Y[j], vz += dNv[s] * Z[j];
+      }
+      SurfacePoint& o = row[b];
+      if (!rational) {
+        o.point = Vec3(x, y, z);
+        o.du = Vec3(ux, uy, uz);
+        o.dv = Vec3(vx, vy, vz);
+        continue;
+      }
+      double w = 0, uw = 0, vw = 0;
+      for (int s = 0; s < wq; ++s) {
+        const int j = j0 + s;
+        w += Nv[s] * W[j];
+        uw += Nv[s] * DW[j];
+        vw += dNv[s] * W[j];
+      }
+      const double iw = 1.0 / w;
+      o.point = Vec3(x, y, z) * iw;
+      // Quotient rule: (A' - w' S) / w.
+      o.du = (Vec3(ux, uy, uz) - uw * o.point) * iw;
+      o.dv = (Vec3(vx, vy, vz) - vw * o.point) * iw;
+    }
+  }
+}
+
 }  // namespace
 
 Status BSplineSurface::EvaluateGrid(std::span<const double> us, std::span<const double> vs,
@@ -296,39 +368,12 @@ Status BSplineSurface::EvaluateGridD1(std::span<const double> us, std::span<cons
   AxisBasis ua, va;
   COONS_RETURN_IF_ERROR(BuildAxis(us, degreeU_, knotsU_, numU_, DomainU(), "u", policy, true, ua));
   COONS_RETURN_IF_ERROR(BuildAxis(vs, degreeV_, knotsV_, numV_, DomainV(), "v", policy, true, va));
-  const int p = degreeU_, q = degreeV_;
-  std::vector<Vec4> iso(numV_), isoDu(numV_);
-  for (size_t a = 0; a < us.size(); ++a) {
-    const double* Nu = &ua.N[a * (p + 1)];
-    const double* dNu = &ua.dN[a * (p + 1)];
-    const int iu = ua.first[a];
-    for (int j = 0; j < numV_; ++j) {
-      Vec4 acc(0.0), dacc(0.0);
-      for (int r = 0; r <= p; ++r) {
-        const Vec4& h = homog_[(iu + r) * numV_ + j];
-        acc += Nu[r] * h;
-        dacc += dNu[r] * h;
-      }
-      iso[j] = acc;
-      isoDu[j] = dacc;
-    }
-    for (size_t b = 0; b < vs.size(); ++b) {
-      const double* Nv = &va.N[b * (q + 1)];
-      const double* dNv = &va.dN[b * (q + 1)];
-      const int j0 = va.first[b];
-      Vec4 S(0.0), Su(0.0), Sv(0.0);
-      for (int s = 0; s <= q; ++s) {
-        S += Nv[s] * iso[j0 + s];
-        Su += Nv[s] * isoDu[j0 + s];
-        Sv += dNv[s] * iso[j0 + s];
-      }
-      SurfacePoint& o = out[a * vs.size() + b];
-      const double iw = 1.0 / S.w;
-      o.point = Vec3(S) * iw;
-      // Quotient rule: (A' - w' S) / w.
-      o.du = (Vec3(Su) - Su.w * o.point) * iw;
-      o.dv = (Vec3(Sv) - Sv.w * o.point) * iw;
-    }
+  if (degreeV_ == 3) {
+    GridRowsD1<3>(ua, va, degreeU_, 3, numV_, homog_, IsRational(), us.size(), vs.size(),
+                  out.data());
+  } else {
+    GridRowsD1<0>(ua, va, degreeU_, degreeV_, numV_, homog_, IsRational(), us.size(), vs.size(),
+                  out.data());
   }
   return {};
 }
