@@ -255,28 +255,32 @@ Result<VoxelGrid> Voxelize(const Mesh& mesh, const VoxelizeOptions& options) {
   int levels = 0;
   while ((1 << levels) < std::max({dims[0], dims[1], dims[2]})) ++levels;
 
+  // Cells are tested in coordinates relative to the grid corner: differences of nearby
+  // doubles are exact, so a face lying in a grid plane stays exactly in it even far from the
+  // origin, where the 1e-9 cell shrink would otherwise drown in rounding.
+  std::vector<Vec3> local(mesh.positions.size());
+  for (std::size_t i = 0; i < local.size(); ++i) local[i] = mesh.positions[i] - origin;
   std::vector<std::uint32_t> all(mesh.triangles.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
   auto classify = [&](auto&& self, std::array<int, 3> o, int size,
                       const std::vector<std::uint32_t>& candidates) -> void {
     if (o[0] >= dims[0] || o[1] >= dims[1] || o[2] >= dims[2]) return;
-    AABB box;
-    box.min = origin + h * Vec3(o[0], o[1], o[2]);
-    box.max = origin + h * Vec3(o[0] + size, o[1] + size, o[2] + size);
+    AABB box;  // local coordinates
+    box.min = h * Vec3(o[0], o[1], o[2]);
+    box.max = h * Vec3(o[0] + size, o[1] + size, o[2] + size);
     AABB shrunk = box;
     shrunk.min += Vec3(kShrink * h);
     shrunk.max -= Vec3(kShrink * h);
     std::vector<std::uint32_t> hits;
     for (std::uint32_t t : candidates) {
       const Triangle& tri = mesh.triangles[t];
-      if (TriangleOverlapsBox(mesh.positions[tri[0]], mesh.positions[tri[1]],
-                              mesh.positions[tri[2]], shrunk))
+      if (TriangleOverlapsBox(local[tri[0]], local[tri[1]], local[tri[2]], shrunk))
         hits.push_back(t);
     }
     const int hi[3] = {std::min(o[0] + size, dims[0]), std::min(o[1] + size, dims[1]),
                        std::min(o[2] + size, dims[2])};
     if (hits.empty()) {
-      const VoxelState s = inside(box.Center()) ? VoxelState::kFull : VoxelState::kEmpty;
+      const VoxelState s = inside(origin + box.Center()) ? VoxelState::kFull : VoxelState::kEmpty;
       if (s == VoxelState::kEmpty) return;  // already empty
       for (int k = o[2]; k < hi[2]; ++k)
         for (int j = o[1]; j < hi[1]; ++j)

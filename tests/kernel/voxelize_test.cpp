@@ -8,6 +8,7 @@
 
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
+#include "coons/kernel/transform.h"
 
 namespace coons::kernel {
 namespace {
@@ -201,6 +202,14 @@ TEST(VoxelizeTest, AlignedBoxesGiveExactCountsAndVolume) {
     EXPECT_EQ(SignedVolume(*mesh), 2.0);
     // 2 cubes of 2x2x2 voxels: 6 faces x 4 squares x 2 triangles each.
     EXPECT_EQ(mesh->TriangleCount(), 2u * 6 * 4 * 2);
+  }
+  // Far from the origin the classification is the same (cells are tested in coordinates
+  // relative to the grid corner).
+  {
+    Mesh far = m.Transformed(Transform::Translate(Vec3(1e8 + 0.1, -3e7 - 0.3, 7e6 + 0.7)));
+    auto g = Voxelize(far, Res(8));
+    ASSERT_TRUE(g.ok());
+    EXPECT_EQ(g->Counts(), (VoxelCounts{.full = 16, .empty = 16, .partial = 0}));
   }
   // A box 2 x 1 x 0.5 at resolution 8: 8 x 4 x 2 = 64 full voxels, volume 1.
   auto g = Voxelize(BoxMesh(Vec3(-1, 3, 7), Vec3(1, 4, 7.5)), Res(8));
