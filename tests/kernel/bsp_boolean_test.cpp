@@ -263,6 +263,25 @@ TEST(BspBooleanTest, BoundsShortcutChangesNothing) {
     }
 }
 
+TEST(BspBooleanTest, ScoredSplitPlanesGiveTheSameSolids) {
+  Mesh s = SphereMesh(1.0, 24, 12);
+  Mesh t = SphereMesh(0.7, 20, 10, Vec3(0.6, 0.35, -0.2));
+  BspOptions scored;
+  scored.splitCandidates = 12;
+  for (BooleanOp op : {BooleanOp::kUnion, BooleanOp::kDifference, BooleanOp::kIntersection}) {
+    auto a = BspBoolean(s, t, op);
+    auto b = BspBoolean(s, t, op, scored);
+    ASSERT_TRUE(a.ok() && b.ok());
+    ExpectRel(SignedVolume(*b), SignedVolume(*a), 1e-12);
+    ExpectRel(SurfaceArea(*b), SurfaceArea(*a), 1e-12);
+    ExpectClosedSolid(*b);
+  }
+  scored.splitCandidates = 0;
+  auto e = BspBoolean(s, t, BooleanOp::kUnion, scored);
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error().message().find("splitCandidates (0)"), std::string::npos);
+}
+
 TEST(BspBooleanTest, Deterministic) {
   Mesh s = SphereMesh(1.0, 20, 10);
   Mesh t = SphereMesh(0.7, 16, 8, Vec3(0.6, 0.2, 0.1));
