@@ -19,21 +19,13 @@ void TriangleBins::TileRect(int t, int& x0, int& y0, int& x1, int& y1) const {
 
 namespace {
 
-struct ScreenVertex {
-  double sx, sy, d, invW;
-  std::uint32_t ref;
-};
-
 // Builds one setup triangle from three projected vertices; returns false when culled or
 // empty. `frontIsNegative`: a front face has negative screen area (y down) for CCW input.
 bool Setup(const ScreenVertex in[3], CullMode cull, bool twoSided, const BinParams& p,
            std::uint32_t triIndex, SetupTri& T) {
   TriangleEdges e;
-  std::array<std::int32_t, 3> x{}, y{};
-  for (int i = 0; i < 3; ++i) {
-    x[i] = SnapToFixed(in[i].sx);
-    y[i] = SnapToFixed(in[i].sy);
-  }
+  const std::array<std::int32_t, 3> x = {in[0].x, in[1].x, in[2].x};
+  const std::array<std::int32_t, 3> y = {in[0].y, in[1].y, in[2].y};
   if (!SetupTriangleEdges(x, y, p.width, p.height, e)) return false;
   // CCW seen from outside becomes clockwise on a y-down screen, i.e. negative area, which
   // SetupTriangleEdges reorients and reports as `swapped`.
@@ -75,10 +67,10 @@ bool Setup(const ScreenVertex in[3], CullMode cull, bool twoSided, const BinPara
 ScreenVertex Project(const glm::dvec4& c, std::uint32_t ref, const BinParams& p) {
   const double invW = 1.0 / c.w;
   ScreenVertex s;
-  s.sx = (c.x * invW * 0.5 + 0.5) * p.width;
-  s.sy = (0.5 - c.y * invW * 0.5) * p.height;
-  s.d = c.z * invW;
-  s.invW = invW;
+  s.x = SnapToFixed((c.x * invW * 0.5 + 0.5) * p.width);
+  s.y = SnapToFixed((0.5 - c.y * invW * 0.5) * p.height);
+  s.d = static_cast<float>(c.z * invW);
+  s.invW = static_cast<float>(invW);
   s.ref = ref;
   return s;
 }
@@ -118,6 +110,18 @@ void BuildBins(const VertexStream& vs, const std::vector<std::array<std::uint32_
   out.chunks.resize(nChunks);
   const int tiles = out.tilesX * out.tilesY;
   const int K = vs.attrCount;
+  // Project every vertex once (triangles share them); the projection of a vertex outside
+  // the frustum is never used, its triangles go through the clipper.
+  std::vector<ScreenVertex>& screen = out.projected;
+  std::vector<std::uint8_t>& outcode = out.outcodes;
+  screen.resize(vs.vertexCount);
+  outcode.resize(vs.vertexCount);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vs.vertexCount, 4096), [&](const auto& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      outcode[v] = static_cast<std::uint8_t>(OutCodeF(vs.clip[v]));
+      if (outcode[v] == 0) screen[v] = Project(glm::dvec4(vs.clip[v]), static_cast<std::uint32_t>(v), params);
+    }
+  });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nChunks, 1), [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
       Chunk& chunk = out.chunks[c];
@@ -132,13 +136,11 @@ void BuildBins(const VertexStream& vs, const std::vector<std::array<std::uint32_
         const std::uint32_t t = order[i];
         const auto& tri = tris[t];
         const bool two = !twoSided.empty() && twoSided[t] != 0;
-        const glm::vec4 c0 = vs.clip[tri[0]], c1 = vs.clip[tri[1]], c2 = vs.clip[tri[2]];
-        const unsigned o0 = OutCodeF(c0), o1 = OutCodeF(c1), o2 = OutCodeF(c2);
+        const unsigned o0 = outcode[tri[0]], o1 = outcode[tri[1]], o2 = outcode[tri[2]];
         if (o0 & o1 & o2) continue;  // Entirely outside one plane.
         SetupTri T;
         if ((o0 | o1 | o2) == 0) {
-          const ScreenVertex sv[3] = {Project(c0, tri[0], params), Project(c1, tri[1], params),
-                                      Project(c2, tri[2], params)};
+          const ScreenVertex sv[3] = {screen[tri[0]], screen[tri[1]], screen[tri[2]]};
           if (Setup(sv, cull, two, params, t, T)) {
             chunk.tris.push_back(T);
             Bin(chunk, static_cast<std::uint32_t>(chunk.tris.size() - 1), T, out);

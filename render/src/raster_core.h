@@ -30,6 +30,13 @@ struct SetupTri {
   bool backFacing;
 };
 
+/// A vertex projected and snapped to fixed point.
+struct ScreenVertex {
+  std::int32_t x, y;  // Snapped sample-space position.
+  float d, invW;
+  std::uint32_t ref;
+};
+
 struct Chunk {
   std::vector<SetupTri> tris;
   std::vector<float> clippedAttrs;  // attrCount floats per clipped vertex.
@@ -38,6 +45,7 @@ struct Chunk {
 
 /// Vertex data of one pass: clip-space positions and attributes.
 struct VertexStream {
+  std::size_t vertexCount = 0;
   const glm::vec4* clip = nullptr;
   const float* attrs = nullptr;
   int attrCount = 0;
@@ -57,6 +65,8 @@ struct TriangleBins {
   BinParams params;
   int tilesX = 0, tilesY = 0;
   std::vector<Chunk> chunks;
+  std::vector<ScreenVertex> projected;  // Per input vertex (reused between frames).
+  std::vector<std::uint8_t> outcodes;
   int attrCount = 0;
   const float* attrs = nullptr;
 

@@ -15,6 +15,7 @@
 
 #include "coons/render/clipping.h"
 #include "lines.h"
+#include "painter.h"
 #include "prepared.h"
 #include "raster_core.h"
 #include "shading.h"
@@ -278,7 +279,12 @@ namespace {
 Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearImage* linearOut,
                   kernel::Image* srgbOut, Renderer::Scratch& scratchMem) {
   COONS_RETURN_IF_ERROR(ValidateOptions(o));
-  const detail::PreparedData& s = *prepared.data();
+  std::shared_ptr<const detail::PreparedData> painterData;
+  if (o.visibility == Visibility::kPainter) {
+    COONS_ASSIGN_OR_RETURN(painterData, detail::PainterData(*prepared.data()));
+  }
+  // In painter's mode the triangles are already in back-to-front order.
+  const detail::PreparedData& s = painterData ? *painterData : *prepared.data();
   COONS_RETURN_IF_ERROR(ValidateCamera(s.scene.camera));
   if (s.triangles.size() >= (std::size_t{4095} * detail::kChunkTriangles)) {
     return MakeError(ErrorCode::kUnsupported,
@@ -349,21 +355,12 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
       twoSided[t] = (m.twoSided || !o.cullBackFaces) ? 1 : 0;
       (m.opacity < 1.0 ? transparent : opaque).push_back(t);
     }
-    // Back-to-front orders: the farthest vertex (painter) or the centroid (transparency),
-    // by reversed depth z/w (smaller is farther); ties keep the triangle order.
+    // Transparent triangles back to front by centroid reversed depth z/w (smaller is
+    // farther); ties keep the triangle order.
     auto depthOf = [&](std::uint32_t v) {
       const glm::vec4& c = clip[v];
       return c.w != 0.0f ? c.z / c.w : 0.0f;
     };
-    if (o.visibility == Visibility::kPainter) {
-      std::vector<float> key(nt);
-      for (std::uint32_t t : opaque) {
-        const auto& tri = s.triangles[t];
-        key[t] = std::min({depthOf(tri[0]), depthOf(tri[1]), depthOf(tri[2])});
-      }
-      std::stable_sort(opaque.begin(), opaque.end(),
-                       [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-    }
     if (!transparent.empty()) {
       std::vector<float> key(nt);
       for (std::uint32_t t : transparent) {
@@ -380,7 +377,7 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
     bp.height = o.height * n;
     bp.tileSize = kTilePixels * n;
     bp.apron = apronPx * n;
-    detail::VertexStream vs{clip.data(), attrs.data(), K};
+    detail::VertexStream vs{clip.size(), clip.data(), attrs.data(), K};
     detail::BuildBins(vs, s.triangles, opaque, twoSided, detail::CullMode::kBack, bp, *f.opaque);
     detail::BuildBins(vs, s.triangles, transparent, twoSided, detail::CullMode::kBack, bp,
                       *f.transparent);

@@ -74,7 +74,7 @@ void RenderDepthView(const PreparedData& s, const Camera& camera, const RenderOp
   p.tileSize = 64;
   p.slopeBias = static_cast<float>(o.shadowSlopeBias);
   p.constantBias = static_cast<float>(o.shadowConstantBias);
-  VertexStream vs{clip.data(), nullptr, 0};
+  VertexStream vs{clip.size(), clip.data(), nullptr, 0};
   TriangleBins bins;
   BuildBins(vs, s.triangles, order, {}, CullMode::kNone, p, bins);
   view.depth.assign(static_cast<std::size_t>(p.width) * p.height, -1.0f);

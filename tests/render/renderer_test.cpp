@@ -240,6 +240,83 @@ TEST(Render, PainterMatchesZBufferWithoutCyclicOverlap) {
   EXPECT_EQ(z->pixels, r->pixels);
 }
 
+// Three sticks, each passing over the next: no back-to-front order of whole triangles
+// exists, so painter's mode must split them (the kernel's BSP tree does).
+TEST(Render, PainterHandlesCyclicOverlapThroughTheBspTree) {
+  Scene s;
+  const double r = 1.0;
+  kernel::Vec3 P[3];
+  for (int i = 0; i < 3; ++i) {
+    const double a = kernel::kPi / 2 + 2 * kernel::kPi * i / 3;
+    P[i] = {r * std::cos(a), r * std::sin(a), 0};
+  }
+  const kernel::Vec3 colors[3] = {{0.9, 0.1, 0.1}, {0.1, 0.8, 0.1}, {0.1, 0.2, 0.9}};
+  for (int i = 0; i < 3; ++i) {
+    const kernel::Vec3 a = P[i], b = P[(i + 1) % 3];
+    const kernel::Vec3 d = glm::normalize(b - a), side(-d.y, d.x, 0);
+    const kernel::Vec3 s0 = a - 0.6 * d, s1 = b + 0.6 * d;
+    kernel::Mesh m;
+    m.positions = {s0 - 0.15 * side, s1 - 0.15 * side + kernel::Vec3(0, 0, 1),
+                   s1 + 0.15 * side + kernel::Vec3(0, 0, 1), s0 + 0.15 * side};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    Material mat;
+    mat.baseColor = colors[i];
+    mat.twoSided = true;
+    s.objects.push_back(Object(m, mat));
+  }
+  s.lights = {DirectionalLight({0, 0, -1})};
+  s.camera = TopOrtho(0, 0, 4);
+  RenderOptions o;
+  o.width = o.height = 120;
+  o.shading = Shading::kFlat;
+  auto z = Render(s, o);
+  o.visibility = Visibility::kPainter;
+  auto p = Render(s, o);
+  ASSERT_TRUE(z.ok() && p.ok());
+  int differ = 0;
+  for (std::size_t i = 0; i < z->pixels.size(); i += 4) {
+    differ += z->pixels[i] != p->pixels[i] || z->pixels[i + 1] != p->pixels[i + 1] ||
+              z->pixels[i + 2] != p->pixels[i + 2];
+  }
+  EXPECT_LE(differ, 3);  // At most a T-junction sample or two.
+  // The overlap is cyclic: at triangle corner P[i + 1], stick i (near its high end) is on
+  // top of stick i + 1 (near its low end).
+  for (int i = 0; i < 3; ++i) {
+    const kernel::Vec3 c = P[(i + 1) % 3];
+    const int px = static_cast<int>((c.x + 2) * 30), py = static_cast<int>((2 - c.y) * 30);
+    int best = 0;
+    for (int ch = 1; ch < 3; ++ch) if (p->At(px, py, ch) > p->At(px, py, best)) best = ch;
+    const int expected = i == 0 ? 0 : (i == 1 ? 1 : 2);
+    EXPECT_EQ(best, expected) << "corner " << i;
+  }
+}
+
+// Bump mapping perturbs the normal by the height map's gradient (P'u = Pu + Bu N): a checker
+// height map leaves the normal alone inside its cells and tilts it at cell borders.
+TEST(Render, BumpMapTiltsNormalsOnlyWhereHeightChanges) {
+  Scene s = QuadScene(0);
+  auto checker = Texture::Checker(64, 2, {0, 0, 0}, {1, 1, 1});
+  ASSERT_TRUE(checker.ok());
+  Material m;
+  m.bumpMap = std::make_shared<const Texture>(std::move(checker).value());
+  m.bumpScale = 0.05;
+  m.uvMapping.surface = UvSurface::kPlanar;
+  m.uvMapping.origin = {0.05, 0, 0};  // u = (x - 0.05) / 2: a cell border at x = 0.05, the
+  m.uvMapping.uAxis = {2, 0, 0};      // centre of pixel column 20.
+  m.uvMapping.vAxis = {0, 2, 0};
+  s.objects[0].material = m;
+  RenderOptions o;
+  o.width = o.height = 40;
+  o.shading = Shading::kPhong;
+  auto img = RenderLinear(s, o);
+  ASSERT_TRUE(img.ok()) << img.error().ToString();
+  EXPECT_NEAR(img->At(15, 15)[0], 0.8f, 1e-5f);  // u = -0.225: inside a cell.
+  EXPECT_NEAR(img->At(25, 25)[0], 0.8f, 1e-5f);
+  const float border = img->At(20, 15)[0];
+  EXPECT_LT(border, 0.75f);  // Tilted by the step at x = 0.
+  EXPECT_GT(border, 0.0f);   // Still facing the light.
+}
+
 TEST(Render, SpotLightConeAndPointLight) {
   Scene s;
   s.objects.push_back(Object(Quad(-10, -10, 10, 10, 0)));

@@ -28,8 +28,9 @@ enum class ResolveFilter {
 /// Visibility method.
 enum class Visibility {
   kZBuffer,  ///< Tiled z-buffer.
-  kPainter,  ///< Back-to-front triangle order (by farthest depth), no depth test; correct
-             ///< only for scenes without cyclic or interpenetrating overlap.
+  kPainter,  ///< No depth test: triangles drawn back to front in the order of the kernel's
+             ///< BSP tree (which splits cyclic overlaps), built per render (slow on big
+             ///< meshes).
 };
 
 struct RenderOptions {
