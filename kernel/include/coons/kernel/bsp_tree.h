@@ -74,11 +74,10 @@ class BspTree {
   /// outside 1..64.
   static Result<BspTree> Build(const Mesh& mesh, const BspOptions& options = {});
 
-  /// The tree of `polygons` with the absolute plane thickness `epsilon` (> 0).
-  /// Errors (kInvalidArgument): epsilon not finite or <= 0; a polygon with fewer than 3
-  /// vertices or a non-finite coordinate (names the polygon).
-  /// `splitCandidates` as in BspOptions (1..64).
-  /// Errors (kInvalidArgument) also: splitCandidates outside 1..64.
+  /// The tree of `polygons` (convex, planar, their `plane` set) with the absolute plane
+  /// thickness `epsilon` (> 0) and `splitCandidates` as in BspOptions.
+  /// Errors (kInvalidArgument): epsilon not finite or <= 0; splitCandidates outside 1..64;
+  /// a polygon with fewer than 3 vertices or a non-finite coordinate (names the polygon).
   static Result<BspTree> FromPolygons(std::vector<BspPolygon> polygons, double epsilon,
                                       int splitCandidates = 1);
 
@@ -99,6 +98,9 @@ class BspTree {
   void Invert();
   /// The parts of `polygons` outside this tree's solid (in front of it); parts on its
   /// boundary are kept when they face the same way as the boundary polygon, as in csg.js.
+  /// A polygon of which no part is removed is returned whole (not cut by the planes it
+  /// crosses); the others are returned as their surviving fragments. Output follows input
+  /// order.
   std::vector<BspPolygon> Clip(std::vector<BspPolygon> polygons) const;
   /// Declares that this tree's solid lies inside `box` (true for a tree built from a closed,
   /// outward surface: its bounding box). Invert then turns the declaration into "the
