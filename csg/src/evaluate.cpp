@@ -1,5 +1,6 @@
 #include "coons/csg/evaluate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -63,8 +64,20 @@ class Evaluator {
   Result<Value> Leaf(const NodePtr& node, Result<kernel::Mesh> mesh, const kernel::Transform& xf,
                      const std::optional<kernel::Vec4>& color, const std::vector<std::string>& path) {
     if (!mesh.ok()) return std::move(mesh).error();
-    auto id = static_cast<std::uint32_t>(sources_.size());
-    sources_.push_back(SourceInfo{node->Name(), node->loc(), color, path});
+    // One source per leaf node and colour: every use of a shared leaf (the same NodePtr
+    // under several transforms) is the same surface material, so coplanar faces of its
+    // copies can merge.
+    auto key = std::make_pair(node.get(), color ? std::optional<kernel::Vec4>(*color) : std::nullopt);
+    std::uint32_t id;
+    auto found = std::find_if(sourceKeys_.begin(), sourceKeys_.end(),
+                              [&](const auto& k) { return k == key; });
+    if (found != sourceKeys_.end()) {
+      id = static_cast<std::uint32_t>(found - sourceKeys_.begin());
+    } else {
+      id = static_cast<std::uint32_t>(sources_.size());
+      sources_.push_back(SourceInfo{node->Name(), node->loc(), color, path});
+      sourceKeys_.push_back(key);
+    }
     Value v;
     v.mesh = xf.IsIdentity() ? std::move(mesh).value() : mesh->Transformed(xf);
     v.mesh.SetSourceId(id);
@@ -184,6 +197,7 @@ class Evaluator {
   std::size_t total_;
   std::size_t done_ = 0;
   std::vector<SourceInfo> sources_;
+  std::vector<std::pair<const Node*, std::optional<kernel::Vec4>>> sourceKeys_;
   std::vector<Error> warnings_;
 };
 
@@ -195,7 +209,9 @@ Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const Evaluat
   Evaluator ev(engine, options, CountSteps(root));
   std::vector<std::string> path;
   COONS_ASSIGN_OR_RETURN(Value v, ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));
-  COONS_ASSIGN_OR_RETURN(model.mesh, ev.Finish(std::move(v)));
+  Result<kernel::Mesh> mesh = ev.Finish(std::move(v));
+  if (!mesh.ok()) return std::move(mesh).error().At(root->loc()).WithParent(root->Name());
+  model.mesh = std::move(mesh).value();
   model.sources = ev.TakeSources();
   model.warnings = ev.TakeWarnings();
   return model;

@@ -1,47 +1,54 @@
-// The exact boolean engine: CGAL corefinement on Epeck surface meshes. CGAL stays in this
-// translation unit (it takes about a minute to compile; keep it alone).
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+// The exact boolean engine: CGAL corefinement on Epeck surface meshes, with Nef polyhedra for
+// what corefinement refuses (nef_fallback.cpp) and coplanar merging after every operation
+// (coplanar_merge.cpp). Points stay exact from the leaves to ToMesh, the one rounding step.
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <unordered_map>
 
 #include "coons/csg/boolean_engine.h"
+#include "exact_mesh.h"
 
 namespace coons::csg {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
-using K = CGAL::Epeck;
-using SM = CGAL::Surface_mesh<K::Point_3>;
-using FaceIndex = SM::Face_index;
-using VertexIndex = SM::Vertex_index;
-using SourceMap = SM::Property_map<FaceIndex, std::uint32_t>;
+using exact::FaceIndex;
+using exact::K;
+using exact::NefPtr;
+using exact::SM;
+using exact::SourceMap;
+using exact::Sources;
+using exact::VertexIndex;
 
-constexpr const char* kSourceProperty = "f:coons_source";
-
-SourceMap Sources(const SM& mesh) {
-  // Surface_mesh property maps are handles; looking one up needs a non-const mesh even when
-  // the map already exists.
-  return const_cast<SM&>(mesh).add_property_map<FaceIndex, std::uint32_t>(kSourceProperty, 0).first;
-}
-
+// A solid as a surface mesh (the common case) or, when it is not a 2-manifold, as a Nef
+// polyhedron.
 class ExactSolid final : public Solid {
  public:
   explicit ExactSolid(SM mesh) : mesh_(std::move(mesh)) {
     for (VertexIndex v : mesh_.vertices()) box_ += mesh_.point(v).bbox();
   }
-  std::size_t TriangleCount() const override { return mesh_.number_of_faces(); }
+  explicit ExactSolid(NefPtr nef) : nef_(std::move(nef)), box_(exact::NefBox(*nef_)) {}
+
+  std::size_t TriangleCount() const override {
+    return nef_ ? exact::NefFacetCount(*nef_) : mesh_.number_of_faces();
+  }
+  bool IsNef() const { return nef_ != nullptr; }
   const SM& mesh() const { return mesh_; }
+  const NefPtr& nef() const { return nef_; }
   const CGAL::Bbox_3& box() const { return box_; }
-  bool Empty() const { return mesh_.number_of_faces() == 0; }
+  bool Empty() const { return nef_ ? exact::NefEmpty(*nef_) : mesh_.number_of_faces() == 0; }
+  exact::NefOperand AsNefOperand() const {
+    return nef_ ? exact::NefOperand{nullptr, nef_} : exact::NefOperand{&mesh_, nullptr};
+  }
 
  private:
   SM mesh_;
+  NefPtr nef_;
   CGAL::Bbox_3 box_;
 };
+using ExactPtr = std::shared_ptr<const ExactSolid>;
 
 const ExactSolid& Cast(const SolidPtr& s) { return static_cast<const ExactSolid&>(*s); }
 
@@ -56,8 +63,6 @@ struct SourceVisitor : public PMP::Corefinement::Default_visitor<SM> {
   }
 };
 
-bool BoxesOverlap(const CGAL::Bbox_3& a, const CGAL::Bbox_3& b) { return CGAL::do_overlap(a, b); }
-
 // Appends `src` to `dst` (disjoint solids: no intersection work needed).
 void AppendDisjoint(SM& dst, const SM& src) {
   SourceMap dstSrc = Sources(dst), srcSrc = Sources(src);
@@ -70,6 +75,8 @@ void AppendDisjoint(SM& dst, const SM& src) {
     if (nf != SM::null_face()) dstSrc[nf] = srcSrc[f];
   }
 }
+
+ExactPtr EmptySolid() { return std::make_shared<const ExactSolid>(SM()); }
 
 class ExactEngine final : public BooleanEngine {
  public:
@@ -92,48 +99,65 @@ class ExactEngine final : public BooleanEngine {
       src[f] = mesh.SourceId(t);
     }
     if (!CGAL::is_closed(sm)) return MakeError(ErrorCode::kGeometry, "operand is not closed");
-    return SolidPtr(std::make_shared<ExactSolid>(std::move(sm)));
+    return SolidPtr(std::make_shared<const ExactSolid>(std::move(sm)));
   }
 
   Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands) override {
-    if (operands.empty()) return SolidPtr(std::make_shared<ExactSolid>(SM()));
-    std::shared_ptr<const ExactSolid> acc =
-        std::static_pointer_cast<const ExactSolid>(operands[0]);
-    for (std::size_t i = 1; i < operands.size(); ++i) {
-      auto next = std::static_pointer_cast<const ExactSolid>(operands[i]);
-      COONS_ASSIGN_OR_RETURN(acc, Combine(op, acc, next, i));
+    using kernel::BooleanOp;
+    if (operands.empty()) return SolidPtr(EmptySolid());
+    std::vector<ExactPtr> solids;
+    for (const SolidPtr& s : operands) solids.push_back(std::static_pointer_cast<const ExactSolid>(s));
+    if (op == BooleanOp::kDifference) {
+      // One pass: the first operand minus the union of all the others.
+      if (solids.size() == 1) return SolidPtr(solids[0]);
+      std::vector<ExactPtr> rest(solids.begin() + 1, solids.end());
+      COONS_ASSIGN_OR_RETURN(ExactPtr cutter, Reduce(BooleanOp::kUnion, std::move(rest)));
+      COONS_ASSIGN_OR_RETURN(ExactPtr result, Combine(BooleanOp::kDifference, solids[0], cutter));
+      return SolidPtr(result);
     }
-    return SolidPtr(acc);
+    COONS_ASSIGN_OR_RETURN(ExactPtr result, Reduce(op, std::move(solids)));
+    return SolidPtr(result);
   }
 
   Result<SolidPtr> Transform(const SolidPtr& solid, const kernel::Transform& xf) override {
     if (!xf.IsAffine() || !xf.IsFinite() || xf.LinearDeterminant() == 0.0)
       return MakeError(ErrorCode::kInvalidArgument, "transform is singular or not affine");
-    const auto& m = xf;
-    K::Aff_transformation_3 a(m.At(0, 0), m.At(0, 1), m.At(0, 2), m.At(0, 3), m.At(1, 0),
-                              m.At(1, 1), m.At(1, 2), m.At(1, 3), m.At(2, 0), m.At(2, 1),
-                              m.At(2, 2), m.At(2, 3), 1.0);
-    SM out = Cast(solid).mesh();
+    K::Aff_transformation_3 a(xf.At(0, 0), xf.At(0, 1), xf.At(0, 2), xf.At(0, 3), xf.At(1, 0),
+                              xf.At(1, 1), xf.At(1, 2), xf.At(1, 3), xf.At(2, 0), xf.At(2, 1),
+                              xf.At(2, 2), xf.At(2, 3), 1.0);
+    const ExactSolid& s = Cast(solid);
+    if (s.IsNef()) return SolidPtr(std::make_shared<const ExactSolid>(exact::NefTransform(*s.nef(), a)));
+    SM out = s.mesh();
     for (VertexIndex v : out.vertices()) out.point(v) = a.transform(out.point(v));
     if (xf.ReversesOrientation()) PMP::reverse_face_orientations(out);
-    return SolidPtr(std::make_shared<ExactSolid>(std::move(out)));
+    return SolidPtr(std::make_shared<const ExactSolid>(std::move(out)));
   }
 
   Result<kernel::Mesh> ToMesh(const SolidPtr& solid) override {
-    const SM& sm = Cast(solid).mesh();
+    const ExactSolid& s = Cast(solid);
+    SM converted;
+    if (s.IsNef()) {
+      COONS_ASSIGN_OR_RETURN(converted, exact::NefToMesh(*s.nef()));
+    }
+    const SM& sm = s.IsNef() ? converted : s.mesh();
     SourceMap src = Sources(sm);
     kernel::Mesh out;
+    // Vertices are numbered in order of first use, so isolated vertices (corefinement can
+    // leave some) do not reach the output.
     std::unordered_map<VertexIndex, std::uint32_t> index;
     index.reserve(sm.number_of_vertices());
-    for (VertexIndex v : sm.vertices()) {
-      const K::Point_3& p = sm.point(v);
-      index[v] = static_cast<std::uint32_t>(out.positions.size());
-      out.positions.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()),
-                                 CGAL::to_double(p.z()));
-    }
+    auto vertex = [&](VertexIndex v) {
+      auto [it, inserted] = index.try_emplace(v, static_cast<std::uint32_t>(out.positions.size()));
+      if (inserted) {
+        const K::Point_3& p = sm.point(v);
+        out.positions.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+                                   CGAL::to_double(p.z()));
+      }
+      return it->second;
+    };
     for (FaceIndex f : sm.faces()) {
       std::vector<std::uint32_t> loop;
-      for (VertexIndex v : CGAL::vertices_around_face(sm.halfedge(f), sm)) loop.push_back(index[v]);
+      for (VertexIndex v : CGAL::vertices_around_face(sm.halfedge(f), sm)) loop.push_back(vertex(v));
       for (std::size_t k = 1; k + 1 < loop.size(); ++k) {
         out.triangles.push_back({loop[0], loop[k], loop[k + 1]});
         out.sourceIds.push_back(src[f]);
@@ -143,27 +167,45 @@ class ExactEngine final : public BooleanEngine {
   }
 
  private:
-  Result<std::shared_ptr<const ExactSolid>> Combine(kernel::BooleanOp op,
-                                                    std::shared_ptr<const ExactSolid> a,
-                                                    std::shared_ptr<const ExactSolid> b,
-                                                    std::size_t operandIndex) {
+  // Balanced reduction: operands are combined pairwise, level by level, so that the meshes
+  // that meet stay of similar size (a left fold would corefine a growing result with every
+  // small operand in turn). The pairing depends only on the operand order.
+  Result<ExactPtr> Reduce(kernel::BooleanOp op, std::vector<ExactPtr> level) {
+    while (level.size() > 1) {
+      std::vector<ExactPtr> next;
+      for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
+        COONS_ASSIGN_OR_RETURN(ExactPtr c, Combine(op, level[i], level[i + 1]));
+        next.push_back(std::move(c));
+      }
+      if (level.size() % 2) next.push_back(level.back());
+      level = std::move(next);
+    }
+    return level[0];
+  }
+
+  Result<ExactPtr> ViaNef(kernel::BooleanOp op, const ExactSolid& a, const ExactSolid& b) {
+    COONS_ASSIGN_OR_RETURN(exact::NefResult r, exact::NefBoolean(op, a.AsNefOperand(), b.AsNefOperand()));
+    if (r.nef) return std::make_shared<const ExactSolid>(std::move(r.nef));
+    exact::MergeCoplanarFaces(*r.mesh);
+    return std::make_shared<const ExactSolid>(std::move(*r.mesh));
+  }
+
+  Result<ExactPtr> Combine(kernel::BooleanOp op, ExactPtr a, ExactPtr b) {
     using kernel::BooleanOp;
     // Empty operands and disjoint boxes need no intersection work.
-    if (b->Empty()) {
-      if (op == BooleanOp::kIntersection) return std::make_shared<const ExactSolid>(SM());
-      return a;
-    }
-    if (a->Empty()) {
-      if (op == BooleanOp::kUnion) return b;
-      return a;
-    }
-    if (!BoxesOverlap(a->box(), b->box())) {
+    if (b->Empty()) return op == BooleanOp::kIntersection ? EmptySolid() : a;
+    if (a->Empty()) return op == BooleanOp::kUnion ? b : a;
+    if (!CGAL::do_overlap(a->box(), b->box())) {
       if (op == BooleanOp::kDifference) return a;
-      if (op == BooleanOp::kIntersection) return std::make_shared<const ExactSolid>(SM());
-      SM merged = a->mesh();
-      AppendDisjoint(merged, b->mesh());
-      return std::make_shared<const ExactSolid>(std::move(merged));
+      if (op == BooleanOp::kIntersection) return EmptySolid();
+      if (!a->IsNef() && !b->IsNef()) {
+        SM merged = a->mesh();
+        AppendDisjoint(merged, b->mesh());
+        return std::make_shared<const ExactSolid>(std::move(merged));
+      }
     }
+    // A non-manifold operand stays in the Nef world: corefinement needs 2-manifold input.
+    if (a->IsNef() || b->IsNef()) return ViaNef(op, *a, *b);
     // Corefinement refines both inputs in place; the solids are immutable, so work on copies.
     SM ma = a->mesh(), mb = b->mesh(), out;
     Sources(out);
@@ -181,13 +223,10 @@ class ExactEngine final : public BooleanEngine {
                                                      CGAL::parameters::visitor(visitor));
         break;
     }
-    if (!ok) {
-      return MakeError(ErrorCode::kGeometry,
-                       std::string("exact ") + kernel::ToString(op) + " with operand " +
-                           std::to_string(operandIndex) +
-                           " failed: the result would not be 2-manifold (the operands touch "
-                           "along an edge or at a vertex)");
-    }
+    // Corefinement refuses touching configurations (shared edges or vertices, results that
+    // would not be 2-manifold): do this one operation with Nef polyhedra.
+    if (!ok) return ViaNef(op, *a, *b);
+    exact::MergeCoplanarFaces(out);
     return std::make_shared<const ExactSolid>(std::move(out));
   }
 };

@@ -31,12 +31,13 @@ const std::set<std::string> kValid = {
     "polygon-illegal-winding", "view-options-tests", "issue1000", "issue6456", "issue945",
     "issue945b", "issue945c", "issue945d", "root-modifiers", "cube10", "empty-union",
     "internal-cavity-polyhedron", "internal-cavity", "intersection-prune-test",
-    "rotate-empty-bbox"};
+    "rotate-empty-bbox", "issue1165"};
 
 // Files that must fail, with the error class: modules not implemented yet, values Coons
-// rejects where OpenSCAD only warns (inf/nan sizes), operands that are not closed, and
-// touching operands the exact engine refuses (the Nef fallback belongs to the CSG-engine
-// issue).
+// rejects where OpenSCAD only warns (inf/nan sizes), operands that are not closed, and one
+// known limitation: highlight-modifier2's plates touch along an edge that also bounds a
+// face contact, and the split of that non-manifold Nef result into a 2-manifold mesh fails
+// (reported as an internal error, exit code 3).
 const std::map<std::string, ErrorCode> kFailing = {
     {"nullspace-minkowski-intersection", ErrorCode::kUnsupported},
     {"nullspace-minkowski", ErrorCode::kUnsupported},
@@ -58,9 +59,7 @@ const std::map<std::string, ErrorCode> kFailing = {
     {"primitive-inf-tests", ErrorCode::kInvalidArgument},
     {"issue1246", ErrorCode::kInvalidArgument},
     {"issue802", ErrorCode::kGeometry},
-    {"union-tests", ErrorCode::kGeometry},
-    {"highlight-modifier2", ErrorCode::kGeometry},
-    {"issue584", ErrorCode::kGeometry},
+    {"highlight-modifier2", ErrorCode::kInternal},
 };
 
 std::vector<fs::path> TierOneFiles() {

@@ -23,8 +23,8 @@ struct EvaluateOptions {
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
-/// Where each output triangle came from: one entry per leaf of the tree, indexed by the
-/// triangle's source id.
+/// Where each output triangle came from, indexed by the triangle's source id: one entry per
+/// leaf node and colour (a leaf node shared by several parents is one source).
 struct SourceInfo {
   std::string kind;                    ///< "cube", "sphere", ..., "mesh"
   FileLoc loc;                         ///< where the leaf was written

@@ -1,0 +1,220 @@
+// Coplanar face merging for the exact engine: corefinement leaves every planar face cut into
+// many triangles; regions of one plane and one source become one polygon again and are
+// retriangulated, in exact arithmetic so that nothing moves.
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Projection_traits_xy_3.h>
+#include <CGAL/Projection_traits_xz_3.h>
+#include <CGAL/Projection_traits_yz_3.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <list>
+#include <numeric>
+#include <optional>
+#include <unordered_map>
+
+#include "exact_mesh.h"
+
+namespace coons::csg::exact {
+namespace {
+
+using Tri = std::array<VertexIndex, 3>;
+
+std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// Triangulates the polygon with holes bounded by `loops` (vertex cycles) in the projection
+// given by Traits; returns nullopt if the projection needed new (Steiner) vertices, which
+// would mean the loops cross and the region is not a simple planar polygon.
+template <typename Traits>
+std::optional<std::vector<Tri>> Triangulate(const SM& mesh,
+                                            const std::vector<std::vector<VertexIndex>>& loops) {
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, Traits>;
+  using Fbi = CGAL::Triangulation_face_base_with_info_2<int, Traits>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<Traits, Fbi>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using CDT = CGAL::Constrained_Delaunay_triangulation_2<Traits, Tds, CGAL::Exact_intersections_tag>;
+  CDT cdt;
+  for (const auto& loop : loops) {
+    std::vector<typename CDT::Vertex_handle> vh;
+    for (VertexIndex v : loop) {
+      auto h = cdt.insert(mesh.point(v));
+      h->info() = v;
+      vh.push_back(h);
+    }
+    for (std::size_t i = 0; i < vh.size(); ++i) {
+      if (vh[i] != vh[(i + 1) % vh.size()]) cdt.insert_constraint(vh[i], vh[(i + 1) % vh.size()]);
+    }
+  }
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    if (v->info() == VertexIndex()) return std::nullopt;
+  // Nesting depth across constrained edges: odd depth is inside the region.
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  std::list<typename CDT::Edge> border;
+  auto flood = [&](typename CDT::Face_handle start, int depth) {
+    std::list<typename CDT::Face_handle> queue{start};
+    while (!queue.empty()) {
+      auto fh = queue.front();
+      queue.pop_front();
+      if (fh->info() != -1) continue;
+      fh->info() = depth;
+      for (int i = 0; i < 3; ++i) {
+        auto n = fh->neighbor(i);
+        if (n->info() != -1) continue;
+        if (cdt.is_constrained(typename CDT::Edge(fh, i))) border.emplace_back(fh, i);
+        else queue.push_back(n);
+      }
+    }
+  };
+  flood(cdt.infinite_face(), 0);
+  while (!border.empty()) {
+    auto e = border.front();
+    border.pop_front();
+    auto n = e.first->neighbor(e.second);
+    if (n->info() == -1) flood(n, e.first->info() + 1);
+  }
+  std::vector<Tri> out;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info() % 2 == 1)
+      out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  return out;
+}
+
+}  // namespace
+
+void MergeCoplanarFaces(SM& mesh) {
+  if (mesh.has_garbage()) mesh.collect_garbage();
+  const SourceMap src = Sources(mesh);
+  const std::size_t nf = mesh.number_of_faces();
+  std::vector<std::uint32_t> group(nf);
+  std::iota(group.begin(), group.end(), 0u);
+  auto pt = [&](HalfedgeIndex h) -> const Point& { return mesh.point(mesh.target(h)); };
+  // 1. Regions: faces joined across edges where they are coplanar, not folded, same source.
+  for (auto e : mesh.edges()) {
+    HalfedgeIndex h = mesh.halfedge(e), o = mesh.opposite(h);
+    FaceIndex f = mesh.face(h), g = mesh.face(o);
+    if (f == SM::null_face() || g == SM::null_face() || src[f] != src[g]) continue;
+    const Point& a = mesh.point(mesh.source(h));
+    const Point& b = pt(h);
+    const Point& c = pt(mesh.next(h));
+    const Point& d = pt(mesh.next(o));
+    if (!CGAL::coplanar(a, b, c, d)) continue;
+    if (CGAL::coplanar_orientation(a, b, c, d) != CGAL::NEGATIVE) continue;  // folded
+    std::uint32_t rf = Find(group, static_cast<std::uint32_t>(f)), rg = Find(group, static_cast<std::uint32_t>(g));
+    if (rf != rg) group[rg] = rf;
+  }
+  for (std::uint32_t f = 0; f < nf; ++f) group[f] = Find(group, f);
+  auto groupOf = [&](FaceIndex f) { return f == SM::null_face() ? UINT32_MAX : group[f]; };
+  std::vector<std::uint32_t> groupSize(nf, 0);
+  for (std::uint32_t f = 0; f < nf; ++f) ++groupSize[group[f]];
+
+  // 2. Vertices that can go: inside one region, or where exactly two regions meet along a
+  //    straight line.
+  std::vector<char> removable(mesh.number_of_vertices(), 0);
+  for (VertexIndex v : mesh.vertices()) {
+    std::vector<std::uint32_t> groups;
+    std::vector<VertexIndex> seams;  // far ends of edges between different regions
+    bool border = false;
+    for (HalfedgeIndex h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+      FaceIndex f = mesh.face(h), g = mesh.face(mesh.opposite(h));
+      if (f == SM::null_face() || g == SM::null_face()) {
+        border = true;
+        break;
+      }
+      std::uint32_t gf = group[f], gg = group[g];
+      if (std::find(groups.begin(), groups.end(), gf) == groups.end()) groups.push_back(gf);
+      if (gf != gg) seams.push_back(mesh.source(h));
+    }
+    if (border) continue;
+    if (groups.size() == 1) {
+      removable[v] = 1;
+    } else if (groups.size() == 2 && seams.size() == 2 &&
+               CGAL::collinear(mesh.point(seams[0]), mesh.point(v), mesh.point(seams[1]))) {
+      removable[v] = 1;
+    }
+  }
+
+  // 3. Which regions change: every region of two or more faces, and any region that loses a
+  //    vertex.
+  std::vector<char> redo(nf, 0);
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    if (groupSize[group[f]] > 1) redo[group[f]] = 1;
+  }
+  for (VertexIndex v : mesh.vertices())
+    if (removable[v])
+      for (FaceIndex f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) redo[group[f]] = 1;
+
+  // 4. Boundary loops of each region to redo, without the removable vertices.
+  std::unordered_map<std::uint32_t, std::vector<std::vector<VertexIndex>>> loops;
+  std::vector<char> used(mesh.number_of_halfedges(), 0);
+  for (FaceIndex f : mesh.faces()) {
+    const std::uint32_t gf = group[f];
+    if (!redo[gf]) continue;
+    for (HalfedgeIndex h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      if (used[h] || groupOf(mesh.face(mesh.opposite(h))) == gf) continue;
+      std::vector<VertexIndex> loop;
+      HalfedgeIndex cur = h;
+      std::size_t steps = 0;
+      do {
+        used[cur] = 1;
+        if (!removable[mesh.target(cur)]) loop.push_back(mesh.target(cur));
+        // Next boundary halfedge of the region: turn around the target inside the region.
+        HalfedgeIndex next = mesh.next(cur);
+        while (groupOf(mesh.face(mesh.opposite(next))) == gf) next = mesh.next(mesh.opposite(next));
+        cur = next;
+      } while (cur != h && ++steps <= mesh.number_of_halfedges());
+      if (loop.size() >= 3) loops[gf].push_back(std::move(loop));
+    }
+  }
+
+  // 5. Retriangulate; keep a region as it was if its triangulation fails.
+  std::unordered_map<std::uint32_t, std::vector<Tri>> triangles;
+  for (auto& [g, regionLoops] : loops) {
+    FaceIndex rep(g);
+    HalfedgeIndex h = mesh.halfedge(rep);
+    K::Vector_3 n = CGAL::normal(mesh.point(mesh.source(h)), pt(h), pt(mesh.next(h)));
+    auto ax = CGAL::abs(n.x()), ay = CGAL::abs(n.y()), az = CGAL::abs(n.z());
+    std::optional<std::vector<Tri>> tris;
+    if (az >= ax && az >= ay) tris = Triangulate<CGAL::Projection_traits_xy_3<K>>(mesh, regionLoops);
+    else if (ay >= ax) tris = Triangulate<CGAL::Projection_traits_xz_3<K>>(mesh, regionLoops);
+    else tris = Triangulate<CGAL::Projection_traits_yz_3<K>>(mesh, regionLoops);
+    if (!tris) continue;
+    for (Tri& t : *tris) {
+      K::Vector_3 tn = CGAL::normal(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2]));
+      if (CGAL::is_negative(tn * n)) std::swap(t[1], t[2]);
+    }
+    triangles[g] = std::move(*tris);
+  }
+  if (triangles.empty()) return;
+
+  // 6. Rebuild. A vertex is kept when a kept or new triangle uses it.
+  SM out;
+  SourceMap outSrc = Sources(out);
+  std::vector<VertexIndex> remap(mesh.number_of_vertices(), SM::null_vertex());
+  auto vert = [&](VertexIndex v) {
+    if (remap[v] == SM::null_vertex()) remap[v] = out.add_vertex(mesh.point(v));
+    return remap[v];
+  };
+  for (FaceIndex f : mesh.faces()) {
+    const std::uint32_t gf = group[f];
+    if (triangles.count(gf)) continue;
+    std::vector<VertexIndex> loop;
+    for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) loop.push_back(vert(v));
+    FaceIndex nfce = out.add_face(loop);
+    if (nfce == SM::null_face()) return;  // would break the surface: keep the input as it is
+    outSrc[nfce] = src[f];
+  }
+  for (const auto& [g, tris] : triangles) {
+    for (const Tri& t : tris) {
+      FaceIndex nfce = out.add_face(vert(t[0]), vert(t[1]), vert(t[2]));
+      if (nfce == SM::null_face()) return;
+      outSrc[nfce] = src[FaceIndex(g)];
+    }
+  }
+  if (!CGAL::is_closed(out) && CGAL::is_closed(mesh)) return;
+  mesh = std::move(out);
+}
+
+}  // namespace coons::csg::exact

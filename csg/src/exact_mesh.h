@@ -1,0 +1,81 @@
+#pragma once
+// The exact engine's mesh type, shared by its translation units (private to csg). Including
+// this pulls in CGAL: keep it to the few .cpp files of the exact engine.
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "coons/kernel/boolean_op.h"
+#include "coons/kernel/result.h"
+
+namespace coons::csg::exact {
+
+using K = CGAL::Epeck;
+using Point = K::Point_3;
+using SM = CGAL::Surface_mesh<Point>;
+using FaceIndex = SM::Face_index;
+using VertexIndex = SM::Vertex_index;
+using HalfedgeIndex = SM::Halfedge_index;
+using SourceMap = SM::Property_map<FaceIndex, std::uint32_t>;
+
+inline constexpr const char* kSourceProperty = "f:coons_source";
+
+/// The per-face source-id map of `mesh`, created (filled with 0) if absent. Surface_mesh
+/// property maps are handles, so a const mesh's map is still writable through it.
+inline SourceMap Sources(const SM& mesh) {
+  return const_cast<SM&>(mesh)
+      .add_property_map<FaceIndex, std::uint32_t>(kSourceProperty, 0)
+      .first;
+}
+
+/// A solid held as a Nef polyhedron: the representation for results that are not 2-manifold
+/// (parts touching along an edge or at a vertex), which surface meshes and corefinement cannot
+/// carry. Defined in nef_fallback.cpp, so that only that file compiles Nef polyhedra.
+struct NefSolid;
+using NefPtr = std::shared_ptr<const NefSolid>;
+
+/// An operand of a Nef boolean: exactly one of the two is set.
+struct NefOperand {
+  const SM* mesh = nullptr;
+  NefPtr nef;
+};
+
+/// The result of a Nef boolean: a surface mesh when the result is a 2-manifold (the engine
+/// returns to surface meshes), else the Nef polyhedron.
+struct NefResult {
+  std::optional<SM> mesh;
+  NefPtr nef;
+};
+
+/// Boolean through Nef polyhedra, for the configurations corefinement refuses (operands
+/// touching along edges or at vertices, non-manifold results) and for operands already held
+/// as Nef polyhedra. Source ids follow the faces: every output face takes the id of the input
+/// face whose plane contains it (and whose triangle contains its centroid).
+/// Errors: kGeometry if a mesh operand is not closed.
+Result<NefResult> NefBoolean(kernel::BooleanOp op, const NefOperand& a, const NefOperand& b);
+
+/// Applies an affine transform exactly. Precondition: `xf` is affine and invertible.
+NefPtr NefTransform(const NefSolid& nef, const K::Aff_transformation_3& xf);
+
+/// Converts a Nef solid to a closed 2-manifold surface mesh: non-manifold edges and vertices
+/// are duplicated, so the parts that touch become separate components. Source ids as in
+/// NefBoolean. Errors: kInternal if the conversion does not give a closed surface.
+Result<SM> NefToMesh(const NefSolid& nef);
+
+/// Bounding box and emptiness of a Nef solid.
+CGAL::Bbox_3 NefBox(const NefSolid& nef);
+bool NefEmpty(const NefSolid& nef);
+/// Number of facets (for statistics).
+std::size_t NefFacetCount(const NefSolid& nef);
+
+/// Merges edge-adjacent coplanar triangles of the same source id into planar regions and
+/// retriangulates each region (constrained Delaunay, in exact arithmetic), removing the
+/// region-interior vertices and the vertices where two regions meet along a straight line.
+/// The surface and its topology are unchanged; only the triangulation gets coarser.
+void MergeCoplanarFaces(SM& mesh);
+
+}  // namespace coons::csg::exact

@@ -1,0 +1,178 @@
+// The Nef-polyhedron side of the exact engine. Nef polyhedra handle every touching and
+// non-manifold configuration, at a much higher cost, so the engine uses them only for the
+// operations corefinement refuses and for results that are not 2-manifold, and goes back to
+// surface meshes as soon as a result is a 2-manifold again.
+#include <CGAL/Nef_polyhedron_3.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup_extension.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/boost/graph/convert_nef_polyhedron_to_polygon_mesh.h>
+
+#include <map>
+
+#include "exact_mesh.h"
+
+namespace coons::csg::exact {
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Nef = CGAL::Nef_polyhedron_3<K>;
+using FT = K::FT;
+
+// A plane as exact coefficients scaled so that the first non-zero one is 1: equal keys for
+// the same unoriented plane.
+struct PlaneKey {
+  FT a, b, c, d;
+  bool operator<(const PlaneKey& o) const {
+    if (a != o.a) return a < o.a;
+    if (b != o.b) return b < o.b;
+    if (c != o.c) return c < o.c;
+    return d < o.d;
+  }
+};
+
+PlaneKey KeyOf(const Point& p, const Point& q, const Point& r) {
+  K::Plane_3 pl(p, q, r);
+  FT a = pl.a(), b = pl.b(), c = pl.c(), d = pl.d();
+  FT s = !CGAL::is_zero(a) ? a : !CGAL::is_zero(b) ? b : c;
+  return {a / s, b / s, c / s, d / s};
+}
+
+struct SourceFace {
+  Point p, q, r;
+  std::uint32_t source;
+};
+
+using FaceIndexByPlane = std::map<PlaneKey, std::vector<SourceFace>>;
+
+void IndexFaces(const SM& mesh, FaceIndexByPlane& index) {
+  SourceMap src = Sources(mesh);
+  for (FaceIndex f : mesh.faces()) {
+    std::vector<Point> pts;
+    for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) pts.push_back(mesh.point(v));
+    if (pts.size() < 3 || CGAL::collinear(pts[0], pts[1], pts[2])) continue;
+    index[KeyOf(pts[0], pts[1], pts[2])].push_back({pts[0], pts[1], pts[2], src[f]});
+  }
+}
+
+}  // namespace
+
+// The Nef polyhedron with, for the way back to meshes, the faces of the meshes it was built
+// from, by plane (a Nef polyhedron carries no per-face data of its own).
+struct NefSolid {
+  Nef nef;
+  std::shared_ptr<const FaceIndexByPlane> faces;
+};
+
+namespace {
+
+std::shared_ptr<const FaceIndexByPlane> Merge(const std::shared_ptr<const FaceIndexByPlane>& a,
+                                              const std::shared_ptr<const FaceIndexByPlane>& b) {
+  auto out = std::make_shared<FaceIndexByPlane>(*a);
+  for (const auto& [k, v] : *b) {
+    auto& dst = (*out)[k];
+    dst.insert(dst.end(), v.begin(), v.end());
+  }
+  return out;
+}
+
+Result<NefSolid> ToNef(const NefOperand& o) {
+  if (o.nef) return *o.nef;
+  if (!CGAL::is_closed(*o.mesh))
+    return MakeError(ErrorCode::kGeometry, "Nef fallback needs closed operands");
+  auto index = std::make_shared<FaceIndexByPlane>();
+  IndexFaces(*o.mesh, *index);
+  return NefSolid{Nef(*o.mesh), std::move(index)};
+}
+
+// Nef result -> surface mesh with source ids; `manifoldOnly` refuses (returns nullopt) when
+// the conversion had to duplicate elements.
+Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
+  SM out;
+  SourceMap outSrc = Sources(out);
+  if (solid.nef.is_empty()) return std::optional<SM>(std::move(out));
+  if (manifoldOnly && !solid.nef.is_simple()) return std::optional<SM>();
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  CGAL::convert_nef_polyhedron_to_polygon_soup(solid.nef, points, polygons,
+                                               /*triangulate_all_faces=*/true);
+  if (polygons.empty()) return std::optional<SM>(std::move(out));
+  // Parts that touch share points and edges in the soup: duplicate them, so that each part
+  // becomes its own 2-manifold component.
+  PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+  PMP::duplicate_non_manifold_edges_in_polygon_soup(points, polygons);
+  PMP::orient_polygon_soup(points, polygons);
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
+  if (!CGAL::is_closed(out))
+    return MakeError(ErrorCode::kInternal, "Nef polyhedron converted to an open surface");
+  PMP::orient_to_bound_a_volume(out);
+  outSrc = Sources(out);
+  for (FaceIndex f : out.faces()) {
+    std::vector<Point> pts;
+    for (VertexIndex v : CGAL::vertices_around_face(out.halfedge(f), out)) pts.push_back(out.point(v));
+    if (pts.size() < 3) continue;
+    auto it = solid.faces->find(KeyOf(pts[0], pts[1], pts[2]));
+    if (it == solid.faces->end()) continue;
+    Point centroid = CGAL::centroid(pts[0], pts[1], pts[2]);
+    outSrc[f] = it->second.front().source;
+    for (const SourceFace& s : it->second) {
+      if (K::Triangle_3(s.p, s.q, s.r).has_on(centroid)) {
+        outSrc[f] = s.source;
+        break;
+      }
+    }
+  }
+  return std::optional<SM>(std::move(out));
+}
+
+}  // namespace
+
+Result<NefResult> NefBoolean(kernel::BooleanOp op, const NefOperand& a, const NefOperand& b) {
+  COONS_ASSIGN_OR_RETURN(NefSolid na, ToNef(a));
+  COONS_ASSIGN_OR_RETURN(NefSolid nb, ToNef(b));
+  NefSolid r;
+  switch (op) {
+    case kernel::BooleanOp::kUnion: r.nef = na.nef.join(nb.nef); break;
+    case kernel::BooleanOp::kDifference: r.nef = na.nef.difference(nb.nef); break;
+    case kernel::BooleanOp::kIntersection: r.nef = na.nef.intersection(nb.nef); break;
+  }
+  r.nef = r.nef.regularization();
+  r.faces = Merge(na.faces, nb.faces);
+  COONS_ASSIGN_OR_RETURN(std::optional<SM> mesh, Convert(r, /*manifoldOnly=*/true));
+  NefResult out;
+  if (mesh) out.mesh = std::move(*mesh);
+  else out.nef = std::make_shared<const NefSolid>(std::move(r));
+  return out;
+}
+
+NefPtr NefTransform(const NefSolid& solid, const K::Aff_transformation_3& xf) {
+  NefSolid out = solid;
+  out.nef.transform(xf);
+  auto faces = std::make_shared<FaceIndexByPlane>();
+  for (const auto& [k, v] : *solid.faces)
+    for (const SourceFace& f : v) {
+      Point p = xf.transform(f.p), q = xf.transform(f.q), r = xf.transform(f.r);
+      (*faces)[KeyOf(p, q, r)].push_back({p, q, r, f.source});
+    }
+  out.faces = std::move(faces);
+  return std::make_shared<const NefSolid>(std::move(out));
+}
+
+Result<SM> NefToMesh(const NefSolid& nef) {
+  COONS_ASSIGN_OR_RETURN(std::optional<SM> mesh, Convert(nef, /*manifoldOnly=*/false));
+  return std::move(*mesh);
+}
+
+CGAL::Bbox_3 NefBox(const NefSolid& solid) {
+  CGAL::Bbox_3 box;
+  for (auto v = solid.nef.vertices_begin(); v != solid.nef.vertices_end(); ++v) box += v->point().bbox();
+  return box;
+}
+
+bool NefEmpty(const NefSolid& solid) { return solid.nef.is_empty(); }
+
+std::size_t NefFacetCount(const NefSolid& solid) { return solid.nef.number_of_facets(); }
+
+}  // namespace coons::csg::exact
