@@ -100,6 +100,9 @@ class Evaluator {
             [&](const tessellate::PolyhedronSpec& s) {
               return Leaf(node, tessellate::PolyhedronMesh(s), xf, color, path);
             },
+            [&](const tessellate::TorusSpec& s) {
+              return Leaf(node, tessellate::TorusMesh(s), xf, color, path);
+            },
             [&](const MeshLeaf& m) -> Result<Value> {
               if (!m.mesh) return MakeError(ErrorCode::kInvalidArgument, "mesh leaf has no mesh");
               return Leaf(node, *m.mesh, xf, color, path);

@@ -22,6 +22,7 @@ std::string Node::Name() const {
                  [](const tessellate::SphereSpec&) -> std::string { return "sphere"; },
                  [](const tessellate::CylinderSpec&) -> std::string { return "cylinder"; },
                  [](const tessellate::PolyhedronSpec&) -> std::string { return "polyhedron"; },
+                 [](const tessellate::TorusSpec&) -> std::string { return "torus"; },
                  [](const MeshLeaf&) -> std::string { return "mesh"; },
                  [](const TransformNode&) -> std::string { return "multmatrix"; },
                  [](const BooleanNode& b) -> std::string { return kernel::ToString(b.op); },
@@ -61,6 +62,10 @@ NodePtr Cylinder(double height, double r1, double r2, bool center,
 NodePtr Polyhedron(std::vector<kernel::Vec3> points, std::vector<std::vector<std::uint32_t>> faces,
                    FileLoc loc) {
   return MakeNode(tessellate::PolyhedronSpec{std::move(points), std::move(faces)}, std::move(loc));
+}
+
+NodePtr Torus(double majorRadius, double minorRadius, tessellate::Fragments fragments, FileLoc loc) {
+  return MakeNode(tessellate::TorusSpec{majorRadius, minorRadius, fragments}, std::move(loc));
 }
 
 NodePtr FromMesh(std::shared_ptr<const kernel::Mesh> mesh, std::string name, FileLoc loc) {
@@ -130,6 +135,11 @@ void Dump(const NodePtr& node, int depth, std::ostringstream& out) {
                         [&](const tessellate::PolyhedronSpec& s) {
                           out << "(points=" << s.points.size() << ", faces=" << s.faces.size()
                               << ")";
+                        },
+                        [&](const tessellate::TorusSpec& s) {
+                          out << "(r1=" << s.majorRadius << ", r2=" << s.minorRadius
+                              << ", $fn=" << s.fragments.fn << ", $fa=" << s.fragments.fa
+                              << ", $fs=" << s.fragments.fs << ")";
                         },
                         [&](const MeshLeaf& m) {
                           out << "(" << m.name << ", triangles="

@@ -1,11 +1,13 @@
 #include "coons/io/scene_reader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
 
 #include "coons/io/atomic_file.h"
+#include "coons/io/mesh_readers.h"
 #include "scene_lexer.h"
 #include "scene_value.h"
 #include "color_names.h"
@@ -351,6 +353,16 @@ class Parser {
       return Leaf(a, s);
     }
     if (m == "polyhedron") return BuildPolyhedron(a);
+    if (m == "torus") {
+      tessellate::TorusSpec s;
+      s.fragments = ctx.fragments;
+      COONS_ASSIGN_OR_RETURN(auto r1, OptNumber(a, "r1", 0));
+      COONS_ASSIGN_OR_RETURN(auto r2, OptNumber(a, "r2", 1));
+      s.majorRadius = r1.value_or(2.0);
+      s.minorRadius = r2.value_or(1.0);
+      return Leaf(a, s);
+    }
+    if (m == "import") return BuildImport(a);
     if (m == "translate" || m == "scale" || m == "mirror" || m == "rotate" || m == "multmatrix") {
       COONS_ASSIGN_OR_RETURN(kernel::Transform xf, BuildTransform(a));
       if (!xf.IsFinite()) {
@@ -370,7 +382,7 @@ class Parser {
       return csg::Color(rgba, std::move(children), a.loc);
     }
     static const std::set<std::string> kLater = {
-        "hull", "minkowski", "linear_extrude", "rotate_extrude", "import", "surface", "text",
+        "hull", "minkowski", "linear_extrude", "rotate_extrude", "surface", "text",
         "projection", "resize", "offset", "circle", "square", "polygon", "roof", "fill",
         "children", "echo", "assert", "for", "if", "intersection_for", "let", "module",
         "function", "include", "use"};
@@ -410,6 +422,24 @@ class Parser {
     }
     a.Get("convexity", 2);
     return Leaf(a, std::move(s));
+  }
+
+  // import("part.stl"): a mesh file, relative to the scene file's folder.
+  Result<csg::NodePtr> BuildImport(Args& a) {
+    const SceneValue* f = a.Get("file", 0);
+    if (!f) return MakeError(ErrorCode::kInvalidArgument, "import needs a file name").At(a.loc);
+    if (f->type != Type::kString) return ArgError(*f, "import file must be a string");
+    a.Get("convexity", 1);
+    std::filesystem::path path(f->string);
+    if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
+    auto mesh = ReadMesh(path.string());
+    if (!mesh.ok()) {
+      Error e = std::move(mesh).error();
+      // Keep the mesh file's own location when the error is inside it.
+      return e.loc() ? e : std::move(e).At(f->loc);
+    }
+    return csg::FromMesh(std::make_shared<const kernel::Mesh>(std::move(mesh).value()),
+                         path.string(), a.loc);
   }
 
   Result<kernel::Transform> BuildTransform(Args& a) {

@@ -131,6 +131,40 @@ Status Validate(const PolyhedronSpec& s) {
   return {};
 }
 
+Status Validate(const TorusSpec& s) {
+  COONS_RETURN_IF_ERROR(NonNegative("torus major radius", s.majorRadius));
+  COONS_RETURN_IF_ERROR(NonNegative("torus minor radius", s.minorRadius));
+  if (s.minorRadius > 0.0 && !(s.minorRadius < s.majorRadius))
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "torus minor radius (" + Num(s.minorRadius) + ") must be < major radius (" +
+                         Num(s.majorRadius) + ")");
+  return CheckFragments(s.fragments);
+}
+
+Result<Mesh> TorusMesh(const TorusSpec& s) {
+  COONS_RETURN_IF_ERROR(Validate(s));
+  Mesh m;
+  if (s.minorRadius == 0.0) return m;
+  const int n = FragmentCount(s.majorRadius + s.minorRadius, s.fragments);
+  const int k = FragmentCount(s.minorRadius, s.fragments);
+  for (int i = 0; i < n; ++i) {
+    const double theta = 360.0 * i / n;
+    for (int j = 0; j < k; ++j) {
+      const double phi = 360.0 * j / k;
+      const double rr = s.majorRadius + s.minorRadius * kernel::CosDegrees(phi);
+      m.positions.emplace_back(rr * kernel::CosDegrees(theta), rr * kernel::SinDegrees(theta),
+                               s.minorRadius * kernel::SinDegrees(phi));
+    }
+  }
+  auto at = [n, k](int i, int j) { return static_cast<std::uint32_t>((i % n) * k + (j % k)); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < k; ++j) {
+      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return m;
+}
+
 Result<Mesh> CubeMesh(const CubeSpec& s) {
   COONS_RETURN_IF_ERROR(Validate(s));
   Mesh m;

@@ -1,9 +1,13 @@
 #include "coons/io/scene_reader.h"
 
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "coons/csg/evaluate.h"
 #include "coons/kernel/mesh_measures.h"
+#include "coons/tessellate/primitives.h"
 
 namespace coons::io {
 namespace {
@@ -132,9 +136,46 @@ TEST(SceneReader, DemoSceneEvaluatesToAValidSolid) {
   ASSERT_TRUE(scene.ok()) << scene.error().ToString();
   auto model = csg::Evaluate(scene->root);
   ASSERT_TRUE(model.ok()) << model.error().ToString();
-  EXPECT_EQ(kernel::ConnectedComponents(model->mesh), 2u);
+  // The tetrahedron lies inside the cube: a cavity, so the cube is two shells; plus the torus.
+  EXPECT_EQ(kernel::ConnectedComponents(model->mesh), 3u);
+  auto torus = tessellate::TorusMesh(tessellate::TorusSpec{3, 1, {16, 12, 2}});
+  EXPECT_NEAR(kernel::SignedVolume(model->mesh), 27.0 - 1.0 / 6.0 + kernel::SignedVolume(*torus), 1e-9);
   EXPECT_GT(kernel::SignedVolume(model->mesh), 36.0 * 36.0 * 2.0);
   EXPECT_EQ(model->sources.size(), 6u);
+}
+
+}  // namespace
+}  // namespace coons::io
+
+namespace coons::io {
+namespace {
+
+TEST(SceneReader, ImportAndTorus) {
+  auto dir = std::filesystem::temp_directory_path() / "coons_scene_import_test";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream off(dir / "tet.off");
+    off << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  }
+  const std::string scene = (dir / "s.scad").string();
+  {
+    std::ofstream s(scene);
+    s << "difference() { cube(3, center = true); import(\"tet.off\"); }\n"
+         "translate([10, 0, 0]) torus(r1 = 3, r2 = 1, $fn = 16);\n";
+  }
+  auto parsed = ReadScene(scene);
+  ASSERT_TRUE(parsed.ok()) << parsed.error().ToString();
+  auto model = csg::Evaluate(parsed->root);
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  EXPECT_EQ(kernel::Genus(model->mesh), 1);
+  // The tetrahedron lies inside the cube: a cavity, so the cube is two shells; plus the torus.
+  EXPECT_EQ(kernel::ConnectedComponents(model->mesh), 3u);
+  auto torus = tessellate::TorusMesh(tessellate::TorusSpec{3, 1, {16, 12, 2}});
+  EXPECT_NEAR(kernel::SignedVolume(model->mesh), 27.0 - 1.0 / 6.0 + kernel::SignedVolume(*torus), 1e-9);
+  auto missing = ParseScene("import(\"nope.stl\");", (dir / "m.scad").string());
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().code(), ErrorCode::kIo);
+  EXPECT_EQ(missing.error().loc()->column, 8);
 }
 
 }  // namespace

@@ -230,3 +230,29 @@ TEST(Primitives, PolyhedronWithConcaveFace) {
 
 }  // namespace
 }  // namespace coons::tessellate
+
+namespace coons::tessellate {
+namespace {
+
+TEST(Primitives, TorusIsAValidGenusOneSolid) {
+  auto m = TorusMesh(TorusSpec{3.0, 1.0, {24, 12, 2}});
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(m->VertexCount(), 24u * 24u);
+  kernel::MeshReport r = kernel::CheckMesh(*m);
+  EXPECT_TRUE(r.Valid()) << r.Summary();
+  EXPECT_EQ(kernel::Genus(*m), 1);
+  // The inscribed polyhedral torus is a little smaller than 2 pi^2 R r^2.
+  const double analytic = 2 * kernel::kPi * kernel::kPi * 3.0;
+  EXPECT_LT(kernel::SignedVolume(*m), analytic);
+  EXPECT_GT(kernel::SignedVolume(*m), 0.97 * analytic);
+}
+
+TEST(Primitives, TorusRejectsSelfIntersectingRadii) {
+  auto m = TorusMesh(TorusSpec{1.0, 2.0, {}});
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().message(), "torus minor radius (2) must be < major radius (1)");
+  EXPECT_TRUE(TorusMesh(TorusSpec{1.0, 0.0, {}})->Empty());
+}
+
+}  // namespace
+}  // namespace coons::tessellate

@@ -46,8 +46,9 @@ struct ColorNode {
 };
 
 using NodeKind = std::variant<tessellate::CubeSpec, tessellate::SphereSpec,
-                              tessellate::CylinderSpec, tessellate::PolyhedronSpec, MeshLeaf,
-                              TransformNode, BooleanNode, ColorNode>;
+                              tessellate::CylinderSpec, tessellate::PolyhedronSpec,
+                              tessellate::TorusSpec, MeshLeaf, TransformNode, BooleanNode,
+                              ColorNode>;
 
 /// A CSG node: what it is, and where in a source file it was written.
 class Node {
@@ -56,7 +57,7 @@ class Node {
 
   const NodeKind& kind() const { return kind_; }
   const FileLoc& loc() const { return loc_; }
-  /// The OpenSCAD-style name: "cube", "sphere", "cylinder", "polyhedron", "mesh",
+  /// The OpenSCAD-style name: "cube", "sphere", "cylinder", "polyhedron", "torus", "mesh",
   /// "multmatrix", "union", "difference", "intersection", "color".
   std::string Name() const;
   /// Children of an inner node; empty for leaves.
@@ -76,6 +77,8 @@ NodePtr Cylinder(double height, double r1, double r2, bool center = false,
                  tessellate::Fragments fragments = {}, FileLoc loc = {});
 NodePtr Polyhedron(std::vector<kernel::Vec3> points,
                    std::vector<std::vector<std::uint32_t>> faces, FileLoc loc = {});
+NodePtr Torus(double majorRadius, double minorRadius, tessellate::Fragments fragments = {},
+              FileLoc loc = {});
 NodePtr FromMesh(std::shared_ptr<const kernel::Mesh> mesh, std::string name, FileLoc loc = {});
 NodePtr Transformed(const kernel::Transform& xf, std::vector<NodePtr> children, FileLoc loc = {});
 NodePtr Translate(const kernel::Vec3& t, std::vector<NodePtr> children, FileLoc loc = {});

@@ -6,7 +6,8 @@
 // undef, inf, nan, and constant arithmetic on them), nested with { } blocks, the modifiers
 // `* % # !`, and $fn/$fa/$fs as arguments (inherited by the children of a call that sets
 // them). Modules: cube, sphere, cylinder, polyhedron, translate, rotate, scale, mirror,
-// multmatrix, union, difference, intersection, group, render, color.
+// multmatrix, union, difference, intersection, group, render, color, import (OBJ/STL/OFF,
+// relative to the scene file), and the Coons extension torus(r1, r2).
 
 #include <string>
 #include <vector>

@@ -36,6 +36,16 @@ struct CylinderSpec {
   bool operator==(const CylinderSpec&) const = default;
 };
 
+/// torus(r1 = major radius, r2 = minor radius) around the z axis, centred at the origin
+/// (a Coons extension: OpenSCAD has no torus). The ring count around z comes from
+/// FragmentCount(r1 + r2), the count around the tube from FragmentCount(r2).
+struct TorusSpec {
+  double majorRadius = 2.0;
+  double minorRadius = 1.0;
+  Fragments fragments;
+  bool operator==(const TorusSpec&) const = default;
+};
+
 /// polyhedron(points, faces): faces are index loops, clockwise seen from outside
 /// (OpenSCAD's convention).
 struct PolyhedronSpec {
@@ -52,6 +62,9 @@ Status Validate(const CubeSpec& s);
 Status Validate(const SphereSpec& s);
 Status Validate(const CylinderSpec& s);
 Status Validate(const PolyhedronSpec& s);
+/// Torus: radii finite, minor >= 0, and minor < major (a horn or spindle torus would
+/// intersect itself).
+Status Validate(const TorusSpec& s);
 
 /// The meshes: closed, outward (CCW from outside), vertices shared. Each validates first and
 /// returns its error. Zero-size primitives give an empty mesh.
@@ -62,6 +75,9 @@ Result<kernel::Mesh> CubeMesh(const CubeSpec& s);
 Result<kernel::Mesh> SphereMesh(const SphereSpec& s);
 /// Cylinder: n = FragmentCount(max(r1, r2)); 2n vertices, or n+1 with one radius zero.
 Result<kernel::Mesh> CylinderMesh(const CylinderSpec& s);
+/// Torus: n = FragmentCount(r1 + r2) rings of m = FragmentCount(r2) vertices, n*m quads
+/// split into triangles; genus 1. A zero minor radius gives an empty mesh.
+Result<kernel::Mesh> TorusMesh(const TorusSpec& s);
 /// Polyhedron: faces reversed to CCW and triangulated (concave and non-planar faces by ear
 /// clipping). If the face windings of a closed input disagree they are made consistent from
 /// the first face, and a closed result with negative volume is turned inside out, as OpenSCAD
