@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <random>
+#include <sstream>
 
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
@@ -391,6 +394,59 @@ TEST(VoxelizeTest, RandomVoxelSetsGiveValidMeshes) {
     MeshReport r = CheckMesh(*m);
     EXPECT_TRUE(r.Valid()) << "trial " << trial << ": " << r.Summary();
     EXPECT_NEAR(SignedVolume(*m), g->Volume(true), 0.05 * g->Volume(true));
+  }
+}
+
+// Minimal OBJ reader for the shared test meshes (v and f lines; polygons fanned).
+Mesh ReadObj(const std::string& path) {
+  Mesh m;
+  std::ifstream f(path);
+  std::string line;
+  while (std::getline(f, line)) {
+    std::istringstream ss(line);
+    std::string tag;
+    ss >> tag;
+    if (tag == "v") {
+      Vec3 p;
+      ss >> p.x >> p.y >> p.z;
+      m.positions.push_back(p);
+    } else if (tag == "f") {
+      std::vector<std::uint32_t> ids;
+      std::string w;
+      while (ss >> w) ids.push_back(std::stoul(w.substr(0, w.find('/'))) - 1);
+      for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+        m.triangles.push_back({ids[0], ids[k], ids[k + 1]});
+    }
+  }
+  return m;
+}
+
+TEST(VoxelizeTest, SharedMeshesKeepTheirGenus) {
+  const std::string dir = std::string(COONS_SHARED_DIR) + "/data/meshes/";
+  struct Case {
+    const char* file;
+    long genus;
+  };
+  for (const Case& c : {Case{"spot_triangulated.obj", 0}, Case{"bob_tri.obj", 1}}) {
+    if (!std::filesystem::exists(dir + c.file)) GTEST_SKIP() << "no " << dir << c.file;
+    const Mesh m = ReadObj(dir + c.file);
+    ASSERT_EQ(Genus(m), c.genus) << c.file;
+    auto tree = TriangleOctree::Build(m);
+    ASSERT_TRUE(tree.ok());
+    std::mt19937 rng(9);
+    const AABB b = Bounds(m);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 200; ++i) {
+      Vec3 p = b.min + Vec3(u(rng), u(rng), u(rng)) * b.Size();
+      EXPECT_EQ(tree->InsideByParity(p).inside, tree->InsideByWinding(p)) << c.file;
+    }
+    auto g = Voxelize(m, Res(32));
+    ASSERT_TRUE(g.ok()) << g.error().message();
+    EXPECT_LE(g->Volume(false), SignedVolume(m));
+    EXPECT_GE(g->Volume(true), SignedVolume(m));
+    auto vm = VoxelsToMesh(*g);
+    ASSERT_TRUE(vm.ok());
+    ExpectValidMesh(*vm, c.genus, 1);
   }
 }
 
