@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
@@ -280,6 +283,52 @@ TEST(BspBooleanTest, ScoredSplitPlanesGiveTheSameSolids) {
   auto e = BspBoolean(s, t, BooleanOp::kUnion, scored);
   ASSERT_FALSE(e.ok());
   EXPECT_NE(e.error().message().find("splitCandidates (0)"), std::string::npos);
+}
+
+// Minimal OBJ reader for the shared test meshes (v and f lines; polygons fanned).
+Mesh ReadObj(const std::string& path) {
+  Mesh m;
+  std::ifstream f(path);
+  std::string line;
+  while (std::getline(f, line)) {
+    std::istringstream ss(line);
+    std::string tag;
+    ss >> tag;
+    if (tag == "v") {
+      Vec3 p;
+      ss >> p.x >> p.y >> p.z;
+      m.positions.push_back(p);
+    } else if (tag == "f") {
+      std::vector<std::uint32_t> ids;
+      std::string w;
+      while (ss >> w) ids.push_back(std::stoul(w.substr(0, w.find('/'))) - 1);
+      for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+        m.triangles.push_back({ids[0], ids[k], ids[k + 1]});
+    }
+  }
+  return m;
+}
+
+TEST(BspBooleanTest, NonConvexSharedMesh) {
+  const std::string path = std::string(COONS_SHARED_DIR) + "/data/meshes/spot_triangulated.obj";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+  Mesh a = ReadObj(path);
+  a.SetSourceId(1);
+  Mesh b = a.Transformed(Transform::Translate(Vec3(0.13, 0.07, 0.05)) *
+                         Transform::RotateEuler(Vec3(7, 11, 13)));
+  b.SetSourceId(2);
+  const double va = SignedVolume(a), vb = SignedVolume(b);
+  BspOptions o;
+  o.splitCandidates = 8;
+  auto u = BspBoolean(a, b, BooleanOp::kUnion, o);
+  auto d = BspBoolean(a, b, BooleanOp::kDifference, o);
+  auto i = BspBoolean(a, b, BooleanOp::kIntersection, o);
+  ASSERT_TRUE(u.ok() && d.ok() && i.ok());
+  EXPECT_GT(SignedVolume(*i), 0.5 * va);
+  ExpectRel(SignedVolume(*u) + SignedVolume(*i), va + vb);
+  ExpectRel(SignedVolume(*d) + SignedVolume(*i), va);
+  for (const Mesh* m : {&*u, &*d, &*i}) ExpectClosedSolid(*m);
+  ExpectRel(AreaOfSource(*u, 1) + AreaOfSource(*i, 1), SurfaceArea(a));
 }
 
 TEST(BspBooleanTest, Deterministic) {
