@@ -63,13 +63,14 @@ else
 fi
 (cd "$scratch" && node export-inputs.mjs >&2)
 
-echo "== manifold-3d ($(date -u +%FT%TZ), load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
-(cd "$scratch" && node manifold-bench.mjs --isolate --no-export --only "$only" \
-  --case-timeout-s "$timeout_s") > "$out/manifold.jsonl"
-
-echo "== coons ($(date -u +%FT%TZ), load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
+# One case at a time, manifold-3d then Coons back to back, so that both see the same load on
+# this shared machine (the other processes' load drifts over minutes).
+echo "== $(date -u +%FT%TZ), load $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+: > "$out/manifold.jsonl"
 : > "$out/coons.jsonl"
 for c in $("$bin" --list --only "$only"); do
+  (cd "$scratch" && node manifold-bench.mjs --isolate --no-export --only "^$c\$" \
+    --case-timeout-s "$timeout_s") >> "$out/manifold.jsonl"
   extra=()
   if [[ "$c" =~ $big ]]; then extra=(--warmup 0 --repeats 1); fi
   set +e
@@ -78,10 +79,16 @@ for c in $("$bin" --list --only "$only"); do
   rc=$?
   set -e
   if [[ $rc -eq 137 ]]; then
-    echo "{\"case\":\"$c\",\"status\":\"timeout\",\"timeout_s\":$timeout_s}" >> "$out/coons.jsonl"
-    echo "[coons] $c: > $timeout_s s (killed)" >&2
+    if grep -q "\"case\":\"$c\",\"params\"" "$out/coons.jsonl"; then
+      # the timed run finished; the extra profile run hit the cap
+      echo "{\"case\":\"$c\",\"phases\":{\"error\":\"profile run killed at $timeout_s s\"}}" >> "$out/coons.jsonl"
+    else
+      echo "{\"case\":\"$c\",\"status\":\"timeout\",\"timeout_s\":$timeout_s}" >> "$out/coons.jsonl"
+    fi
+    echo "[coons] $c: killed at $timeout_s s" >&2
   fi
 done
+echo "== done $(date -u +%FT%TZ), load $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 
 # --- join by case: markdown table
 node - "$out/manifold.jsonl" "$out/coons.jsonl" "$timeout_s" > "$out/table.md" <<'EOF'

@@ -31,11 +31,10 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "coons/csg/boolean_engine.h"
 #include "coons/csg/evaluate.h"
@@ -94,14 +93,22 @@ bool ParseArgs(int argc, char** argv, Options& o) {
       }
       return argv[++i];
     };
-    if (a == "--only") o.only = std::regex(value());
-    else if (a == "--repeats") o.repeats = std::max(1, std::atoi(value()));
-    else if (a == "--budget-s") o.budgetMs = 1000.0 * std::atof(value());
-    else if (a == "--warmup") o.warmup = std::max(0, std::atoi(value()));
-    else if (a == "--inputs") o.inputsDir = value();
-    else if (a == "--peer") o.peerFile = value();
-    else if (a == "--profile") o.profile = true;
-    else if (a == "--list") o.list = true;
+    if (a == "--only")
+      o.only = std::regex(value());
+    else if (a == "--repeats")
+      o.repeats = std::max(1, std::atoi(value()));
+    else if (a == "--budget-s")
+      o.budgetMs = 1000.0 * std::atof(value());
+    else if (a == "--warmup")
+      o.warmup = std::max(0, std::atoi(value()));
+    else if (a == "--inputs")
+      o.inputsDir = value();
+    else if (a == "--peer")
+      o.peerFile = value();
+    else if (a == "--profile")
+      o.profile = true;
+    else if (a == "--list")
+      o.list = true;
     else {
       std::cerr << "bench_csg: unknown option " << a << "\n";
       return false;
@@ -132,7 +139,8 @@ Json InputTrisJson(const std::vector<std::size_t>& tris) {
   std::size_t total = 0;
   for (std::size_t t : tris) total += t;
   Json j;
-  const bool same = std::all_of(tris.begin(), tris.end(), [&](std::size_t t) { return t == tris[0]; });
+  const bool same =
+      std::all_of(tris.begin(), tris.end(), [&](std::size_t t) { return t == tris[0]; });
   if (same && !tris.empty()) {
     j["each"] = tris[0];
   } else if (tris.size() <= 4) {

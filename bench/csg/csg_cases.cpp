@@ -179,8 +179,7 @@ void AddManyUnionCases(std::vector<CsgCase>& out) {
     c.params = {{"grid", {g, g, g}}, {"edge", 1.2}, {"pitch", 1.0}, {"rotZdeg", 10}};
     c.build = [g](const std::string&) -> Result<BuiltCase> {
       BuiltCase b;
-      const csg::NodePtr cube =
-          csg::Rotate(Vec3(0, 0, 10), {csg::Cube(Vec3(1.2), true)});
+      const csg::NodePtr cube = csg::Rotate(Vec3(0, 0, 10), {csg::Cube(Vec3(1.2), true)});
       std::vector<csg::NodePtr> children;
       for (int i = 0; i < g; ++i)
         for (int j = 0; j < g; ++j)

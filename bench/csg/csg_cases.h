@@ -13,10 +13,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "coons/csg/node.h"
 #include "coons/kernel/result.h"
@@ -31,7 +30,7 @@ struct BuiltCase {
 
 struct CsgCase {
   std::string name;
-  std::string route;          ///< "api", "exported" or "uv-float32" (see above)
+  std::string route;  ///< "api", "exported" or "uv-float32" (see above)
   nlohmann::ordered_json params;
   /// Exact volume and area where known (Menger sponge), else null.
   nlohmann::ordered_json exact;
