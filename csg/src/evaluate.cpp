@@ -3,19 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <unordered_map>
 
+#include "coons/csg/structural_hash.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/tessellate/primitives.h"
 
 namespace coons::csg {
-namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
+namespace detail {
 
 // A subtree's value: a plain mesh as long as no boolean has combined it with anything (so a
 // lone open surface can still be exported), or an engine solid once one has.
@@ -26,6 +21,67 @@ struct Value {
   bool Empty() const { return solid ? solid->TriangleCount() == 0 : mesh.Empty(); }
 };
 
+}  // namespace detail
+
+struct EvalCache::Impl {
+  struct Entry {
+    NodePtr node;
+    kernel::Transform xf;
+    std::optional<kernel::Vec4> color;
+    std::string engine;
+    detail::Value value;
+  };
+  struct SourceEntry {
+    NodePtr leaf;
+    std::optional<kernel::Vec4> color;
+    std::uint32_t id;
+  };
+  std::unordered_map<std::uint64_t, std::vector<Entry>> entries;
+  std::unordered_map<std::uint64_t, std::vector<SourceEntry>> sourceIndex;
+  std::vector<SourceInfo> sources;
+  Stats stats;
+};
+
+EvalCache::EvalCache() : impl_(std::make_unique<Impl>()) {}
+EvalCache::~EvalCache() = default;
+
+EvalCache::Stats EvalCache::stats() const {
+  Stats s = impl_->stats;
+  s.entries = 0;
+  for (const auto& [k, v] : impl_->entries) s.entries += v.size();
+  return s;
+}
+
+void EvalCache::Clear() {
+  impl_->entries.clear();
+  impl_->stats = {};
+}
+
+namespace {
+
+using detail::Value;
+
+std::uint64_t Mix(std::uint64_t h, const void* p, std::size_t n) {
+  const auto* b = static_cast<const unsigned char*>(p);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 0x100000001b3ull;
+  return h;
+}
+
+std::uint64_t KeyOf(std::uint64_t nodeHash, const kernel::Transform& xf,
+                    const std::optional<kernel::Vec4>& color) {
+  std::uint64_t h = Mix(0xcbf29ce484222325ull, &nodeHash, sizeof nodeHash);
+  h = Mix(h, &xf.matrix(), sizeof(kernel::Mat4));
+  if (color) h = Mix(h, &*color, sizeof(kernel::Vec4));
+  return h;
+}
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
 std::size_t CountSteps(const NodePtr& node) {
   std::size_t n = 1;
   for (const NodePtr& c : node->children()) n += CountSteps(c);
@@ -34,20 +90,34 @@ std::size_t CountSteps(const NodePtr& node) {
 
 class Evaluator {
  public:
-  Evaluator(BooleanEngine& engine, const EvaluateOptions& options, std::size_t totalSteps)
-      : engine_(engine), options_(options), total_(totalSteps) {}
+  Evaluator(BooleanEngine& engine, const EvaluateOptions& options, std::size_t totalSteps,
+            EvalCache::Impl& cache)
+      : engine_(engine), options_(options), total_(totalSteps), cache_(cache) {}
 
   Result<Value> Eval(const NodePtr& node, const std::string& label, const kernel::Transform& xf,
                      const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
+    const std::uint64_t key = KeyOf(StructuralHash(node, hashes_), xf, color);
+    auto& bucket = cache_.entries[key];
+    for (const auto& e : bucket) {
+      if (e.xf == xf && e.color == color && e.engine == engine_.Name() &&
+          StructurallyEqual(e.node, node)) {
+        ++cache_.stats.hits;
+        done_ += CountSteps(node) - 1;
+        Step();
+        return e.value;
+      }
+    }
+    ++cache_.stats.misses;
     path.push_back(label);
     Result<Value> r = EvalKind(node, xf, color, path);
     path.pop_back();
     Step();
     if (!r.ok()) return std::move(r).error().At(node->loc()).WithParent(label);
+    cache_.entries[key].push_back({node, xf, color, engine_.Name(), *r});
     return r;
   }
 
-  std::vector<SourceInfo> TakeSources() { return std::move(sources_); }
+  std::vector<SourceInfo> Sources() const { return cache_.sources; }
   std::vector<Error> TakeWarnings() { return std::move(warnings_); }
 
   Result<kernel::Mesh> Finish(Value v) {
@@ -64,19 +134,17 @@ class Evaluator {
   Result<Value> Leaf(const NodePtr& node, Result<kernel::Mesh> mesh, const kernel::Transform& xf,
                      const std::optional<kernel::Vec4>& color, const std::vector<std::string>& path) {
     if (!mesh.ok()) return std::move(mesh).error();
-    // One source per leaf node and colour: every use of a shared leaf (the same NodePtr
-    // under several transforms) is the same surface material, so coplanar faces of its
-    // copies can merge.
-    auto key = std::make_pair(node.get(), color ? std::optional<kernel::Vec4>(*color) : std::nullopt);
-    std::uint32_t id;
-    auto found = std::find_if(sourceKeys_.begin(), sourceKeys_.end(),
-                              [&](const auto& k) { return k == key; });
-    if (found != sourceKeys_.end()) {
-      id = static_cast<std::uint32_t>(found - sourceKeys_.begin());
-    } else {
-      id = static_cast<std::uint32_t>(sources_.size());
-      sources_.push_back(SourceInfo{node->Name(), node->loc(), color, path});
-      sourceKeys_.push_back(key);
+    // One source per structurally equal leaf and colour: every copy of a leaf (the same
+    // NodePtr under several transforms, or the same primitive written twice) is the same
+    // surface material, so coplanar faces of its copies can merge.
+    const std::uint64_t skey = KeyOf(StructuralHash(node, hashes_), kernel::Transform(), color);
+    std::uint32_t id = UINT32_MAX;
+    for (const auto& e : cache_.sourceIndex[skey])
+      if (e.color == color && StructurallyEqual(e.leaf, node)) id = e.id;
+    if (id == UINT32_MAX) {
+      id = static_cast<std::uint32_t>(cache_.sources.size());
+      cache_.sources.push_back(SourceInfo{node->Name(), node->loc(), color, path});
+      cache_.sourceIndex[skey].push_back({node, color, id});
     }
     Value v;
     v.mesh = xf.IsIdentity() ? std::move(mesh).value() : mesh->Transformed(xf);
@@ -199,8 +267,8 @@ class Evaluator {
   const EvaluateOptions& options_;
   std::size_t total_;
   std::size_t done_ = 0;
-  std::vector<SourceInfo> sources_;
-  std::vector<std::pair<const Node*, std::optional<kernel::Vec4>>> sourceKeys_;
+  EvalCache::Impl& cache_;
+  std::unordered_map<const Node*, std::uint64_t> hashes_;
   std::vector<Error> warnings_;
 };
 
@@ -209,13 +277,14 @@ class Evaluator {
 Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const EvaluateOptions& options) {
   Model model;
   if (!root) return model;
-  Evaluator ev(engine, options, CountSteps(root));
+  std::shared_ptr<EvalCache> cache = options.cache ? options.cache : std::make_shared<EvalCache>();
+  Evaluator ev(engine, options, CountSteps(root), cache->impl());
   std::vector<std::string> path;
   COONS_ASSIGN_OR_RETURN(Value v, ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));
   Result<kernel::Mesh> mesh = ev.Finish(std::move(v));
   if (!mesh.ok()) return std::move(mesh).error().At(root->loc()).WithParent(root->Name());
   model.mesh = std::move(mesh).value();
-  model.sources = ev.TakeSources();
+  model.sources = ev.Sources();
   model.warnings = ev.TakeWarnings();
   return model;
 }

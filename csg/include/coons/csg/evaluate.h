@@ -2,6 +2,7 @@
 // Evaluation of a CSG tree to a mesh.
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,8 +18,36 @@ namespace coons::csg {
 /// Which boolean engine evaluates the tree.
 enum class Engine { kExact, kBsp };
 
+/// Evaluated subtrees, kept across evaluations so that re-evaluating an edited scene only
+/// recomputes what changed. Keys are structural (StructuralHash plus the accumulated transform
+/// and colour, confirmed by StructurallyEqual), so identical subtrees within one scene are
+/// evaluated once too. Entries belong to the engine that made them. Not thread-safe: one
+/// evaluation at a time per cache.
+class EvalCache {
+ public:
+  EvalCache();
+  ~EvalCache();
+  struct Stats {
+    std::size_t hits = 0;
+    std::size_t misses = 0;
+    std::size_t entries = 0;
+  };
+  Stats stats() const;
+  /// Drops every entry (source ids already handed out stay valid for their models).
+  void Clear();
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 struct EvaluateOptions {
   Engine engine = Engine::kExact;
+  /// Optional cache to reuse across evaluations; without one, each evaluation uses its own
+  /// (which still evaluates identical subtrees once).
+  std::shared_ptr<EvalCache> cache;
   /// Called after each leaf and each boolean with (steps done, steps total). Optional.
   std::function<void(std::size_t, std::size_t)> progress;
 };
