@@ -295,10 +295,12 @@ Result<Model> Evaluate(const NodePtr& root, const EvaluateOptions& options) {
       auto engine = MakeExactEngine();
       return Evaluate(root, *engine, options);
     }
-    case Engine::kBsp:
-      break;
+    case Engine::kBsp: {
+      auto engine = MakeBspEngine();
+      return Evaluate(root, *engine, options);
+    }
   }
-  return MakeError(ErrorCode::kUnsupported, "the bsp engine is not available yet");
+  return MakeError(ErrorCode::kInvalidArgument, "unknown engine");
 }
 
 }  // namespace coons::csg

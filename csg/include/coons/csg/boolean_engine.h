@@ -47,4 +47,10 @@ class BooleanEngine {
 /// onto every sub-triangle and cut face.
 std::unique_ptr<BooleanEngine> MakeExactEngine();
 
+/// The BSP engine: the classic polygon-BSP split / clip-to / invert evaluator in double
+/// precision (kernel::BspBoolean), independent of CGAL, for cross-checking the exact engine.
+/// Its limits (plane epsilon, T-junctions, slivers) are documented in
+/// coons/kernel/bsp_boolean.h; on generic inputs it agrees with the exact engine.
+std::unique_ptr<BooleanEngine> MakeBspEngine();
+
 }  // namespace coons::csg
