@@ -3,7 +3,7 @@
 // count runs in a child process of this program (`--peer-child`), spawned with the variable
 // set; Coons runs in the parent with the same thread count.
 //
-// Usage: bench_render_llvmpipe [--frames N] [--images DIR] [--quick] [--coons-only] [--filter SUBSTRING]
+// Usage: bench_render_llvmpipe [--frames N] [--rounds R] [--images DIR] [--quick] [--coons-only] [--filter SUBSTRING]
 // Prints Markdown tables (the ones in docs/benchmarks.md).
 #include <unistd.h>
 
@@ -160,20 +160,21 @@ std::map<std::string, double> RunPeer(const std::string& self, int lpThreads, in
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 3;
+  int frames = 3, rounds = 2;
   std::string images = "bench_render_images";
   bool child = false, quick = false, coonsOnly = false;
   std::string filter;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames" && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--rounds" && i + 1 < argc) rounds = std::max(1, std::atoi(argv[++i]));
     else if (a == "--images" && i + 1 < argc) images = argv[++i];
     else if (a == "--peer-child") child = true;
     else if (a == "--quick") quick = true;
     else if (a == "--coons-only") coonsOnly = true;
     else if (a == "--filter" && i + 1 < argc) filter = argv[++i];
     else {
-      std::cerr << "usage: bench_render_llvmpipe [--frames N] [--images DIR] [--quick] [--coons-only] [--filter SUBSTRING]\n";
+      std::cerr << "usage: bench_render_llvmpipe [--frames N] [--rounds R] [--images DIR] [--quick] [--coons-only] [--filter SUBSTRING]\n";
       return 2;
     }
   }
@@ -191,8 +192,16 @@ int main(int argc, char** argv) {
   // Peer single-threaded (LP_NUM_THREADS=0: everything on the calling thread) for reference.
   std::map<int, std::map<std::string, double>> peer, coons;
   const auto peer0 = coonsOnly ? std::map<std::string, double>() : RunPeer(self, 0, frames, "", quick);
+  // Rounds alternate the peer pass and the Coons pass and keep the best time of each, so
+  // that load drifting on a shared machine does not favour one side.
+  for (int round = 0; round < rounds; ++round)
   for (int threads : {1, 2}) {
-    if (!coonsOnly) peer[threads] = RunPeer(self, threads, frames, threads == 1 ? images : "", quick);
+    if (!coonsOnly) {
+      for (const auto& [k, v] : RunPeer(self, threads, frames, threads == 1 && round == 0 ? images : "", quick)) {
+        auto it = peer[threads].find(k);
+        if (it == peer[threads].end() || v < it->second) peer[threads][k] = v;
+      }
+    }
     std::size_t prepared = SIZE_MAX;
     render::PreparedScene ps;
     render::Renderer renderer;  // Keeps its buffers between frames, as a GL context does.
@@ -225,8 +234,9 @@ int main(int argc, char** argv) {
         }
         if (f > 0) best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
       }
-      coons[threads][j.key] = best;
-      if (threads == 1 && !images.empty() && !c.ortho2d) (void)io::WritePng(ImagePath(images, j.key, "coons"), last);
+      auto it = coons[threads].find(j.key);
+      if (it == coons[threads].end() || best < it->second) coons[threads][j.key] = best;
+      if (threads == 1 && round == 0 && !images.empty() && !c.ortho2d) (void)io::WritePng(ImagePath(images, j.key, "coons"), last);
       std::fprintf(stderr, "%s threads %d: coons %.1f ms, llvmpipe %.1f ms\n", j.key.c_str(), threads, best,
                    peer[threads].count(j.key) ? peer[threads][j.key] : -1.0);
     }

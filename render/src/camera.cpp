@@ -74,6 +74,19 @@ kernel::Mat4 ProjectionMatrix(const Camera& c, double aspect) {
 }
 
 Camera FrameBox(const kernel::AABB& box, const Camera& base, double aspect, double margin) {
+  if (box.Empty()) return base;
+  std::vector<kernel::Vec3> corners;
+  for (int i = 0; i < 8; ++i) {
+    corners.emplace_back((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
+                         (i & 4) ? box.max.z : box.min.z);
+  }
+  return FramePoints(corners, base, aspect, margin);
+}
+
+Camera FramePoints(const std::vector<kernel::Vec3>& points, const Camera& base, double aspect,
+                   double margin) {
+  kernel::AABB box;
+  for (const kernel::Vec3& p : points) box.Extend(p);
   if (box.Empty() || !(aspect > 0.0)) return base;
   margin = std::clamp(margin, 0.0, 0.45);
   Camera c = base;
@@ -91,9 +104,7 @@ Camera FrameBox(const kernel::AABB& box, const Camera& base, double aspect, doub
   const double fit = 1.0 - 2.0 * margin;
   const double tanY = std::tan(0.5 * base.fovYDegrees * kernel::kPi / 180.0) * fit;
   const double tanX = tanY * aspect;
-  for (int i = 0; i < 8; ++i) {
-    const kernel::Vec3 p((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
-                         (i & 4) ? box.max.z : box.min.z);
+  for (const kernel::Vec3& p : points) {
     const kernel::Vec3 d = p - center;
     const double x = std::abs(glm::dot(d, right)), y = std::abs(glm::dot(d, up));
     const double z = glm::dot(d, fwd);

@@ -228,7 +228,7 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
     render::Camera base = render::FromOpenScadViewport({55, 0, 25}, {0, 0, 0}, 10.0, o->fov);
     base.projection = o->ortho ? render::Projection::kOrthographic : render::Projection::kPerspective;
     if (o->camera.empty()) {
-      scene.camera = render::FrameBox(box, base, aspect, 0.06);
+      scene.camera = render::FramePoints(scene.objects[0].mesh->positions, base, aspect, 0.06);
     } else {
       std::vector<double> v;
       ParseNumbers(o->camera, v);

@@ -1,6 +1,8 @@
 #pragma once
 // The renderer's camera: perspective or orthographic, look-at, with near and far planes.
 
+#include <vector>
+
 #include "coons/kernel/aabb.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/result.h"
@@ -43,6 +45,11 @@ kernel::Mat4 ProjectionMatrix(const Camera& camera, double aspect);
 /// (fraction of the view kept free on each side, in [0, 0.45]); the center becomes the box
 /// center, near and far bracket the box. An empty box gives `base` unchanged.
 Camera FrameBox(const kernel::AABB& box, const Camera& base, double aspect, double margin = 0.05);
+
+/// As FrameBox, but fits the points themselves (tighter than their box when they do not
+/// fill its corners). The center becomes the box center of the points. No points: `base`.
+Camera FramePoints(const std::vector<kernel::Vec3>& points, const Camera& base, double aspect,
+                   double margin = 0.05);
 
 /// The camera of OpenSCAD's viewport variables: `$vpr` rotation in degrees (about X, then Y,
 /// then Z), `$vpt` the point looked at, `$vpd` the eye distance, `$vpf` the field of view
