@@ -7,6 +7,7 @@
 
 #include "coons/csg/structural_hash.h"
 #include "coons/kernel/mesh_checks.h"
+#include "coons/kernel/weld.h"
 #include "coons/tessellate/primitives.h"
 
 namespace coons::csg {
@@ -122,8 +123,44 @@ class Evaluator {
 
   Result<kernel::Mesh> Finish(Value v) {
     if (!v.IsSolid()) return std::move(v.mesh);
-    return engine_.ToMesh(v.solid);
+    COONS_ASSIGN_OR_RETURN(kernel::Mesh mesh, engine_.ToMesh(v.solid));
+    return RepairRounding(std::move(mesh));
   }
+
+  // Rounding the exact result to doubles can make distinct vertices coincide (features
+  // thinner than a double's resolution), which leaves zero-area triangles and folded or
+  // touching faces. Merge the vertices that became equal and drop the triangles that
+  // collapse; what cannot be repaired this way is reported, never returned silently.
+  Result<kernel::Mesh> RepairRounding(kernel::Mesh mesh) {
+    kernel::MeshReport before = kernel::CheckMesh(mesh);
+    if (before.Valid()) return mesh;
+    COONS_ASSIGN_OR_RETURN(kernel::Mesh welded, kernel::WeldVertices(mesh, {}));
+    kernel::MeshReport after = kernel::CheckMesh(welded);
+    auto defects = [](const kernel::MeshReport& r) {
+      return r.boundaryEdgeCount + r.nonManifoldEdgeCount + r.nonManifoldVertexCount +
+             r.misorientedEdgeCount + r.degenerateCount + r.selfIntersectionCount;
+    };
+    // Welding must not trade a defect for non-manifoldness (touching parts keep their own
+    // vertices).
+    const bool better = after.Closed() && after.Oriented() && after.EdgeManifold() &&
+                        after.VertexManifold() && defects(after) < defects(before);
+    if (better) {
+      repairs_.push_back(std::to_string(mesh.TriangleCount() - welded.TriangleCount()) +
+                         " triangles collapsed by rounding to double were removed");
+      mesh = std::move(welded);
+    }
+    const kernel::MeshReport& final = better ? after : before;
+    if (!final.Valid()) {
+      std::string summary = final.Summary();
+      for (char& c : summary)
+        if (c == '\n') c = ';';
+      warnings_.push_back(MakeError(ErrorCode::kGeometry,
+                                    "the result has defects after rounding to double: " + summary));
+    }
+    return mesh;
+  }
+
+  std::vector<std::string> TakeRepairs() { return std::move(repairs_); }
 
  private:
   void Step() {
@@ -270,6 +307,7 @@ class Evaluator {
   EvalCache::Impl& cache_;
   std::unordered_map<const Node*, std::uint64_t> hashes_;
   std::vector<Error> warnings_;
+  std::vector<std::string> repairs_;
 };
 
 }  // namespace
@@ -286,6 +324,7 @@ Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const Evaluat
   model.mesh = std::move(mesh).value();
   model.sources = ev.Sources();
   model.warnings = ev.TakeWarnings();
+  model.repairs = ev.TakeRepairs();
   return model;
 }
 

@@ -138,7 +138,8 @@ TEST(SceneReader, DemoSceneEvaluatesToAValidSolid) {
   ASSERT_TRUE(model.ok()) << model.error().ToString();
   EXPECT_EQ(kernel::ConnectedComponents(model->mesh), 2u);
   EXPECT_GT(kernel::SignedVolume(model->mesh), 36.0 * 36.0 * 2.0);
-  EXPECT_EQ(model->sources.size(), 6u);
+  // cube, sphere, the three (identical) cylinders as one source, and the plate.
+  EXPECT_EQ(model->sources.size(), 4u);
 }
 
 }  // namespace

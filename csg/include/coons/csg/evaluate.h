@@ -68,6 +68,9 @@ struct Model {
   /// Things a user should hear about that did not stop evaluation, e.g. a subtree under a
   /// singular transform (scale 0), which flattens to nothing and is dropped, as in OpenSCAD.
   std::vector<Error> warnings;
+  /// Repairs applied to the rounded result (e.g. "3 triangles collapsed by rounding to double
+  /// were removed"). A result that still has defects after repair carries a warning.
+  std::vector<std::string> repairs;
 };
 
 /// Evaluates the tree. Leaves are tessellated with their transforms applied, booleans run
