@@ -256,6 +256,9 @@ bool RunCase(const bench::CsgCase& c, const Options& o, const std::map<std::stri
   line["genus_sum"] = mm.genus;      // Coons: sum over components
   line["components"] = mm.components;
   line["closed"] = report.Closed() && report.Oriented();
+  // Zero-area triangles are legal in a closed mesh but a sign of fan-triangulated faces with
+  // collinear vertices; they matter to every later step that computes normals.
+  line["degenerate_tris"] = report.degenerateCount;
   line["status"] = "NoError";
   line["median_ms"] = Round3(Median(times));
   line["min_ms"] = Round3(*std::min_element(times.begin(), times.end()));
