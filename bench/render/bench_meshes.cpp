@@ -20,14 +20,17 @@ kernel::Mesh UvSphere(const kernel::Vec3& c, double r, int slices, int stacks) {
   }
   m.positions.push_back(c + kernel::Vec3(0, 0, r));
   const auto top = static_cast<std::uint32_t>(m.positions.size() - 1);
-  auto ring = [&](int i, int j) { return static_cast<std::uint32_t>(1 + (i - 1) * slices + (j % slices)); };
+  auto ring = [&](int i, int j) {
+    return static_cast<std::uint32_t>(1 + (i - 1) * slices + (j % slices));
+  };
   for (int j = 0; j < slices; ++j) m.triangles.push_back({0, ring(1, j + 1), ring(1, j)});
   for (int i = 1; i + 1 < stacks; ++i)
     for (int j = 0; j < slices; ++j) {
       m.triangles.push_back({ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)});
       m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i + 1, j)});
     }
-  for (int j = 0; j < slices; ++j) m.triangles.push_back({top, ring(stacks - 1, j), ring(stacks - 1, j + 1)});
+  for (int j = 0; j < slices; ++j)
+    m.triangles.push_back({top, ring(stacks - 1, j), ring(stacks - 1, j + 1)});
   return m;
 }
 
@@ -47,13 +50,20 @@ Result<kernel::Mesh> Teapot(const std::string& path, int n) {
   for (int p = 0; p < patches; ++p) {
     int du = 0, dv = 0;
     in >> du >> dv;
-    if (du != 3 || dv != 3) return MakeError(ErrorCode::kParse, path + ": patch " + std::to_string(p) + " is not bicubic");
+    if (du != 3 || dv != 3)
+      return MakeError(ErrorCode::kParse,
+                       path + ": patch " + std::to_string(p) + " is not bicubic");
     kernel::Vec3 cp[4][4];
-    for (int k = 0; k < 16; ++k) in >> cp[k / 4][k % 4].x >> cp[k / 4][k % 4].y >> cp[k / 4][k % 4].z;
-    if (!in) return MakeError(ErrorCode::kParse, path + ": truncated at patch " + std::to_string(p));
+    for (int k = 0; k < 16; ++k)
+      in >> cp[k / 4][k % 4].x >> cp[k / 4][k % 4].y >> cp[k / 4][k % 4].z;
+    if (!in)
+      return MakeError(ErrorCode::kParse, path + ": truncated at patch " + std::to_string(p));
     auto bern = [](double t, double b[4]) {
       const double s = 1 - t;
-      b[0] = s * s * s; b[1] = 3 * t * s * s; b[2] = 3 * t * t * s; b[3] = t * t * t;
+      b[0] = s * s * s;
+      b[1] = 3 * t * s * s;
+      b[2] = 3 * t * t * s;
+      b[3] = t * t * t;
     };
     const auto base = static_cast<std::uint32_t>(m.positions.size());
     for (int i = 0; i <= n; ++i) {
@@ -87,12 +97,14 @@ kernel::Mesh SizeSweep(double areaPx, int width, int height, int layers) {
   // an orthographic view that maps x, y to pixels; layer k at z = -k (back to front order).
   kernel::Mesh m;
   const double side = std::sqrt(2.0 * areaPx);
-  const int nx = static_cast<int>(std::ceil(width / side)), ny = static_cast<int>(std::ceil(height / side));
+  const int nx = static_cast<int>(std::ceil(width / side)),
+            ny = static_cast<int>(std::ceil(height / side));
   for (int k = layers - 1; k >= 0; --k) {
     const auto base = static_cast<std::uint32_t>(m.positions.size());
     const double off = 0.37 * k;  // Shift layers so edges do not line up.
     for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i) m.positions.push_back({i * side - off, j * side - off, -1.0 - k});
+      for (int i = 0; i <= nx; ++i)
+        m.positions.push_back({i * side - off, j * side - off, -1.0 - k});
     auto id = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (nx + 1) + i); };
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {

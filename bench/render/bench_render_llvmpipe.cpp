@@ -3,8 +3,8 @@
 // count runs in a child process of this program (`--peer-child`), spawned with the variable
 // set; Coons runs in the parent with the same thread count.
 //
-// Usage: bench_render_llvmpipe [--frames N] [--rounds R] [--images DIR] [--quick] [--coons-only] [--filter SUBSTRING]
-// Prints Markdown tables (the ones in docs/benchmarks.md).
+// Usage: bench_render_llvmpipe [--frames N] [--rounds R] [--images DIR] [--quick] [--coons-only]
+// [--filter SUBSTRING] Prints Markdown tables (the ones in docs/benchmarks.md).
 #include <unistd.h>
 
 #include <algorithm>
@@ -64,7 +64,8 @@ std::vector<BenchCase> MakeCases(bool quick) {
     }
   }
   for (int s : kSweepSizes) {
-    BenchCase c{"sweep_" + std::to_string(s) + "px", SizeSweep(s, kWidth, kHeight, kSweepLayers), {}, true};
+    BenchCase c{
+        "sweep_" + std::to_string(s) + "px", SizeSweep(s, kWidth, kHeight, kSweepLayers), {}, true};
     c.camera.projection = render::Projection::kOrthographic;
     c.camera.eye = {kWidth / 2.0, kHeight / 2.0, 10.0};
     c.camera.center = {kWidth / 2.0, kHeight / 2.0, 0.0};
@@ -86,7 +87,8 @@ std::vector<Job> MakeJobs(const std::vector<BenchCase>& cases) {
     }
     for (bool phong : {false, true})
       for (int ssaa : {1, 2})
-        jobs.push_back({cases[i].name + (phong ? "/phong" : "/gouraud") + "/ssaa" + std::to_string(ssaa * ssaa),
+        jobs.push_back({cases[i].name + (phong ? "/phong" : "/gouraud") + "/ssaa" +
+                            std::to_string(ssaa * ssaa),
                         i, phong, ssaa});
   }
   return jobs;
@@ -131,10 +133,12 @@ int PeerChild(int frames, const std::string& images, bool quick) {
     }
     peer->Draw(c.camera, look, j.phong, j.ssaa, true, c.ortho2d);  // Warm-up (shader JIT).
     double best = 1e30;
-    for (int f = 0; f < frames; ++f) best = std::min(best, peer->Draw(c.camera, look, j.phong, j.ssaa, true, c.ortho2d));
+    for (int f = 0; f < frames; ++f)
+      best = std::min(best, peer->Draw(c.camera, look, j.phong, j.ssaa, true, c.ortho2d));
     std::printf("R %s %.3f\n", j.key.c_str(), best);
     std::fflush(stdout);
-    if (!images.empty() && !c.ortho2d) (void)io::WritePng(ImagePath(images, j.key, "llvmpipe"), peer->Frame());
+    if (!images.empty() && !c.ortho2d)
+      (void)io::WritePng(ImagePath(images, j.key, "llvmpipe"), peer->Frame());
   }
   return 0;
 }
@@ -144,7 +148,8 @@ std::map<std::string, double> RunPeer(const std::string& self, int lpThreads, in
   std::map<std::string, double> out;
   std::string cmd = "LP_NUM_THREADS=" + std::to_string(lpThreads) + " '" + self +
                     "' --peer-child --frames " + std::to_string(frames) +
-                    (images.empty() ? std::string() : " --images '" + images + "'") + (quick ? " --quick" : "");
+                    (images.empty() ? std::string() : " --images '" + images + "'") +
+                    (quick ? " --quick" : "");
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return out;
   char line[512];
@@ -166,15 +171,23 @@ int main(int argc, char** argv) {
   std::string filter;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--frames" && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--rounds" && i + 1 < argc) rounds = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--images" && i + 1 < argc) images = argv[++i];
-    else if (a == "--peer-child") child = true;
-    else if (a == "--quick") quick = true;
-    else if (a == "--coons-only") coonsOnly = true;
-    else if (a == "--filter" && i + 1 < argc) filter = argv[++i];
+    if (a == "--frames" && i + 1 < argc)
+      frames = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--rounds" && i + 1 < argc)
+      rounds = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--images" && i + 1 < argc)
+      images = argv[++i];
+    else if (a == "--peer-child")
+      child = true;
+    else if (a == "--quick")
+      quick = true;
+    else if (a == "--coons-only")
+      coonsOnly = true;
+    else if (a == "--filter" && i + 1 < argc)
+      filter = argv[++i];
     else {
-      std::cerr << "usage: bench_render_llvmpipe [--frames N] [--rounds R] [--images DIR] [--quick] [--coons-only] [--filter SUBSTRING]\n";
+      std::cerr << "usage: bench_render_llvmpipe [--frames N] [--rounds R] [--images DIR] "
+                   "[--quick] [--coons-only] [--filter SUBSTRING]\n";
       return 2;
     }
   }
@@ -185,63 +198,69 @@ int main(int argc, char** argv) {
   const auto cases = MakeCases(quick);
   auto jobs = MakeJobs(cases);
   if (!filter.empty()) {
-    jobs.erase(std::remove_if(jobs.begin(), jobs.end(),
-                              [&](const Job& j) { return j.key.find(filter) == std::string::npos; }),
-               jobs.end());
+    jobs.erase(
+        std::remove_if(jobs.begin(), jobs.end(),
+                       [&](const Job& j) { return j.key.find(filter) == std::string::npos; }),
+        jobs.end());
   }
   // Peer single-threaded (LP_NUM_THREADS=0: everything on the calling thread) for reference.
   std::map<int, std::map<std::string, double>> peer, coons;
-  const auto peer0 = coonsOnly ? std::map<std::string, double>() : RunPeer(self, 0, frames, "", quick);
+  const auto peer0 =
+      coonsOnly ? std::map<std::string, double>() : RunPeer(self, 0, frames, "", quick);
   // Rounds alternate the peer pass and the Coons pass and keep the best time of each, so
   // that load drifting on a shared machine does not favour one side.
   for (int round = 0; round < rounds; ++round)
-  for (int threads : {1, 2}) {
-    if (!coonsOnly) {
-      for (const auto& [k, v] : RunPeer(self, threads, frames, threads == 1 && round == 0 ? images : "", quick)) {
-        auto it = peer[threads].find(k);
-        if (it == peer[threads].end() || v < it->second) peer[threads][k] = v;
+    for (int threads : {1, 2}) {
+      if (!coonsOnly) {
+        for (const auto& [k, v] :
+             RunPeer(self, threads, frames, threads == 1 && round == 0 ? images : "", quick)) {
+          auto it = peer[threads].find(k);
+          if (it == peer[threads].end() || v < it->second) peer[threads][k] = v;
+        }
+      }
+      std::size_t prepared = SIZE_MAX;
+      render::PreparedScene ps;
+      render::Renderer renderer;  // Keeps its buffers between frames, as a GL context does.
+      for (const Job& j : jobs) {
+        const BenchCase& c = cases[j.caseIndex];
+        if (prepared != j.caseIndex) {
+          auto p = render::Prepare(CoonsScene(c, look), look.creaseDegrees);
+          if (!p.ok()) {
+            std::cerr << p.error().ToString() << "\n";
+            return 3;
+          }
+          ps = *p;
+          prepared = j.caseIndex;
+        }
+        render::RenderOptions o;
+        o.width = kWidth;
+        o.height = kHeight;
+        o.shading = j.phong ? render::Shading::kPhong : render::Shading::kGouraud;
+        o.ssaa = j.ssaa;
+        o.threads = threads;
+        double best = 1e30;
+        kernel::Image last;
+        for (int f = 0; f <= frames; ++f) {  // Frame 0 warms up, like the peer's.
+          const auto t0 = std::chrono::steady_clock::now();
+          Status st = renderer.RenderTo(ps, o, last);
+          const auto t1 = std::chrono::steady_clock::now();
+          if (!st.ok()) {
+            std::cerr << st.error().ToString() << "\n";
+            return 3;
+          }
+          if (f > 0)
+            best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+        }
+        auto it = coons[threads].find(j.key);
+        if (it == coons[threads].end() || best < it->second) coons[threads][j.key] = best;
+        if (threads == 1 && round == 0 && !images.empty() && !c.ortho2d)
+          (void)io::WritePng(ImagePath(images, j.key, "coons"), last);
+        std::fprintf(stderr, "%s threads %d: coons %.1f ms, llvmpipe %.1f ms\n", j.key.c_str(),
+                     threads, best, peer[threads].count(j.key) ? peer[threads][j.key] : -1.0);
       }
     }
-    std::size_t prepared = SIZE_MAX;
-    render::PreparedScene ps;
-    render::Renderer renderer;  // Keeps its buffers between frames, as a GL context does.
-    for (const Job& j : jobs) {
-      const BenchCase& c = cases[j.caseIndex];
-      if (prepared != j.caseIndex) {
-        auto p = render::Prepare(CoonsScene(c, look), look.creaseDegrees);
-        if (!p.ok()) {
-          std::cerr << p.error().ToString() << "\n";
-          return 3;
-        }
-        ps = *p;
-        prepared = j.caseIndex;
-      }
-      render::RenderOptions o;
-      o.width = kWidth;
-      o.height = kHeight;
-      o.shading = j.phong ? render::Shading::kPhong : render::Shading::kGouraud;
-      o.ssaa = j.ssaa;
-      o.threads = threads;
-      double best = 1e30;
-      kernel::Image last;
-      for (int f = 0; f <= frames; ++f) {  // Frame 0 warms up, like the peer's.
-        const auto t0 = std::chrono::steady_clock::now();
-        Status st = renderer.RenderTo(ps, o, last);
-        const auto t1 = std::chrono::steady_clock::now();
-        if (!st.ok()) {
-          std::cerr << st.error().ToString() << "\n";
-          return 3;
-        }
-        if (f > 0) best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
-      }
-      auto it = coons[threads].find(j.key);
-      if (it == coons[threads].end() || best < it->second) coons[threads][j.key] = best;
-      if (threads == 1 && round == 0 && !images.empty() && !c.ortho2d) (void)io::WritePng(ImagePath(images, j.key, "coons"), last);
-      std::fprintf(stderr, "%s threads %d: coons %.1f ms, llvmpipe %.1f ms\n", j.key.c_str(), threads, best,
-                   peer[threads].count(j.key) ? peer[threads][j.key] : -1.0);
-    }
-  }
-  std::printf("| case | shading | SSAA | threads | Coons ms | llvmpipe ms | Coons fps / llvmpipe fps |\n");
+  std::printf(
+      "| case | shading | SSAA | threads | Coons ms | llvmpipe ms | Coons fps / llvmpipe fps |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const Job& j : jobs) {
     if (cases[j.caseIndex].ortho2d) continue;
@@ -249,12 +268,17 @@ int main(int argc, char** argv) {
       const double c = coons[threads][j.key];
       const double p = peer[threads].count(j.key) ? peer[threads][j.key] : 0.0;
       std::printf("| %s | %s | %d | %d | %.1f | %.1f | %.2fx |\n", cases[j.caseIndex].name.c_str(),
-                  j.phong ? "Phong" : "Gouraud", j.ssaa * j.ssaa, threads, c, p, c > 0 ? p / c : 0.0);
+                  j.phong ? "Phong" : "Gouraud", j.ssaa * j.ssaa, threads, c, p,
+                  c > 0 ? p / c : 0.0);
     }
   }
-  std::printf("\nTriangle-size sweep (%d screen-filling layers drawn back to front, Gouraud, 1920x1080):\n\n",
-              kSweepLayers);
-  std::printf("| triangle px | threads | Coons Mtri/s | Coons Mpx/s | llvmpipe Mtri/s | llvmpipe Mpx/s | ratio |\n");
+  std::printf(
+      "\nTriangle-size sweep (%d screen-filling layers drawn back to front, Gouraud, "
+      "1920x1080):\n\n",
+      kSweepLayers);
+  std::printf(
+      "| triangle px | threads | Coons Mtri/s | Coons Mpx/s | llvmpipe Mtri/s | llvmpipe Mpx/s | "
+      "ratio |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const Job& j : jobs) {
     const BenchCase& bc = cases[j.caseIndex];
@@ -264,9 +288,9 @@ int main(int argc, char** argv) {
     for (int threads : {1, 2}) {
       const double c = coons[threads][j.key];
       const double p = peer[threads].count(j.key) ? peer[threads][j.key] : 0.0;
-      std::printf("| %s | %d | %.1f | %.0f | %.1f | %.0f | %.2fx |\n", bc.name.substr(6).c_str(), threads,
-                  tris / c / 1e3, px / c / 1e3, p > 0 ? tris / p / 1e3 : 0.0, p > 0 ? px / p / 1e3 : 0.0,
-                  c > 0 ? p / c : 0.0);
+      std::printf("| %s | %d | %.1f | %.0f | %.1f | %.0f | %.2fx |\n", bc.name.substr(6).c_str(),
+                  threads, tris / c / 1e3, px / c / 1e3, p > 0 ? tris / p / 1e3 : 0.0,
+                  p > 0 ? px / p / 1e3 : 0.0, c > 0 ? p / c : 0.0);
     }
   }
   std::printf("\nllvmpipe with LP_NUM_THREADS=0 (no rasterizer threads), ms:");

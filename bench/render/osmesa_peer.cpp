@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -94,9 +93,17 @@ std::unique_ptr<OsMesaPeer> OsMesaPeer::Create(int width, int height, std::strin
   std::unique_ptr<OsMesaPeer> p(new OsMesaPeer());
   p->impl_ = std::make_unique<Impl>();
   Impl& m = *p->impl_;
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE,
-                         OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                         OSMESA_CONTEXT_MINOR_VERSION, 0, 0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_PROFILE,
+                         OSMESA_COMPAT_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         0,
+                         0};
   m.ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!m.ctx) {
     err = "OSMesaCreateContextAttribs failed";
@@ -175,7 +182,8 @@ double OsMesaPeer::Draw(const render::Camera& cam, const Look& look, bool phong,
     const double h = 0.5 * cam.orthoHeight, w = h * aspect;
     proj = glm::ortho(-w, w, -h, h, cam.nearPlane, cam.farPlane);
   } else {
-    proj = glm::perspective(cam.fovYDegrees * kernel::kPi / 180.0, aspect, cam.nearPlane, cam.farPlane);
+    proj = glm::perspective(cam.fovYDegrees * kernel::kPi / 180.0, aspect, cam.nearPlane,
+                            cam.farPlane);
   }
   const glm::mat4 mvp(proj * render::ViewMatrix(cam));
   const GLuint prog = phong ? m.phong : m.gouraud;
@@ -190,7 +198,8 @@ double OsMesaPeer::Draw(const render::Camera& cam, const Look& look, bool phong,
   glUniform3fv(glGetUniformLocation(prog, "uToLight"), 1, glm::value_ptr(toLight));
   glUniform3fv(glGetUniformLocation(prog, "uEye"), 1, glm::value_ptr(eye));
   glUniform3fv(glGetUniformLocation(prog, "uViewDir"), 1, glm::value_ptr(viewDir));
-  glUniform1f(glGetUniformLocation(prog, "uOrtho"), ortho2d || cam.projection == render::Projection::kOrthographic ? 1.0f : 0.0f);
+  glUniform1f(glGetUniformLocation(prog, "uOrtho"),
+              ortho2d || cam.projection == render::Projection::kOrthographic ? 1.0f : 0.0f);
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo[0]);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);

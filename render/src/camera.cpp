@@ -1,9 +1,8 @@
 #include "coons/render/camera.h"
 
 #include <cmath>
-#include <string>
-
 #include <glm/gtc/matrix_transform.hpp>
+#include <string>
 
 #include "coons/kernel/transform.h"
 

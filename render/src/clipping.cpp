@@ -6,12 +6,18 @@ namespace coons::render {
 
 double PlaneDistance(ClipPlane plane, const kernel::Vec4& p) {
   switch (plane) {
-    case ClipPlane::kLeft: return p.w + p.x;
-    case ClipPlane::kRight: return p.w - p.x;
-    case ClipPlane::kBottom: return p.w + p.y;
-    case ClipPlane::kTop: return p.w - p.y;
-    case ClipPlane::kFar: return p.z;
-    case ClipPlane::kNear: return p.w - p.z;
+    case ClipPlane::kLeft:
+      return p.w + p.x;
+    case ClipPlane::kRight:
+      return p.w - p.x;
+    case ClipPlane::kBottom:
+      return p.w + p.y;
+    case ClipPlane::kTop:
+      return p.w - p.y;
+    case ClipPlane::kFar:
+      return p.z;
+    case ClipPlane::kNear:
+      return p.w - p.z;
   }
   return 0.0;
 }
@@ -70,8 +76,8 @@ std::vector<ClipVertex> ClipPolygonToFrustum(const std::vector<ClipVertex>& poly
   return poly;
 }
 
-bool ClipSegmentLiangBarsky(const kernel::Vec2& a, const kernel::Vec2& b, double xmin,
-                            double ymin, double xmax, double ymax, double& t0, double& t1) {
+bool ClipSegmentLiangBarsky(const kernel::Vec2& a, const kernel::Vec2& b, double xmin, double ymin,
+                            double xmax, double ymax, double& t0, double& t1) {
   t0 = 0.0;
   t1 = 1.0;
   const double dx = b.x - a.x, dy = b.y - a.y;

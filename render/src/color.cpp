@@ -30,7 +30,10 @@ const std::array<float, 255>& Thresholds() {
       for (int it = 0; it < 60; ++it) {
         const float mid = 0.5f * (lo + hi);
         const long code = std::lround(255.0 * LinearToSrgb(mid));
-        if (code >= k + 1) hi = mid; else lo = mid;
+        if (code >= k + 1)
+          hi = mid;
+        else
+          lo = mid;
       }
       r[k] = hi;
     }
@@ -40,7 +43,8 @@ const std::array<float, 255>& Thresholds() {
 }
 
 std::uint8_t Linear8(float v) {
-  return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(static_cast<double>(v), 0.0, 1.0)));
+  return static_cast<std::uint8_t>(
+      std::lround(255.0 * std::clamp(static_cast<double>(v), 0.0, 1.0)));
 }
 
 }  // namespace
@@ -89,7 +93,8 @@ SrgbEncoder::SrgbEncoder() {
     // Bin i holds the floats v with static_cast<int>(v * 4096) == i; its code is constant
     // unless a threshold lies inside it (then the slow search decides).
     float lo = i / 4096.0f;
-    while (lo > 0.0f && static_cast<int>(std::nextafter(lo, 0.0f) * 4096.0f) == i) lo = std::nextafter(lo, 0.0f);
+    while (lo > 0.0f && static_cast<int>(std::nextafter(lo, 0.0f) * 4096.0f) == i)
+      lo = std::nextafter(lo, 0.0f);
     const float hi = (i + 1) / 4096.0f;
     const auto c = std::upper_bound(t.begin(), t.end(), lo) - t.begin();
     const auto d = std::upper_bound(t.begin(), t.end(), hi) - t.begin();

@@ -1,9 +1,8 @@
 #pragma once
 // Private: wireframe and feature-edge overlay (Liang-Barsky clipping, Wu lines).
 
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "coons/render/color.h"
 #include "coons/render/render_options.h"

@@ -18,21 +18,23 @@ NormalMesh ComputeCreaseNormals(const kernel::Mesh& mesh, double creaseAngleDegr
     for (int k = 0; k < 3; ++k) {
       const Vec3 e1 = p[(k + 1) % 3] - p[k], e2 = p[(k + 2) % 3] - p[k];
       const double l1 = glm::length(e1), l2 = glm::length(e2);
-      cornerAngle[t][k] =
-          (len > 0.0 && l1 > 0.0 && l2 > 0.0)
-              ? std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0, 1.0))
-              : 0.0;
+      cornerAngle[t][k] = (len > 0.0 && l1 > 0.0 && l2 > 0.0)
+                              ? std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0, 1.0))
+                              : 0.0;
     }
   }
   // Triangles around each vertex (CSR).
   std::vector<std::uint32_t> start(nv + 1, 0), around(nt * 3);
-  for (const auto& tri : mesh.triangles) for (auto v : tri) ++start[v + 1];
+  for (const auto& tri : mesh.triangles)
+    for (auto v : tri) ++start[v + 1];
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   for (std::size_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) around[fill[mesh.triangles[t][k]]++] = static_cast<std::uint32_t>(t);
+    for (int k = 0; k < 3; ++k)
+      around[fill[mesh.triangles[t][k]]++] = static_cast<std::uint32_t>(t);
 
-  const double cosCrease = std::cos(std::clamp(creaseAngleDegrees, 0.0, 180.0) * kernel::kPi / 180.0);
+  const double cosCrease =
+      std::cos(std::clamp(creaseAngleDegrees, 0.0, 180.0) * kernel::kPi / 180.0);
   NormalMesh out;
   out.triangles.resize(nt);
   // Per input vertex, the output vertices created so far (normal -> index); usually one.
@@ -52,7 +54,10 @@ NormalMesh ComputeCreaseNormals(const kernel::Mesh& mesh, double creaseAngleDegr
       const Vec3 n = len > 0.0 ? sum / len : faceN[t];
       std::uint32_t found = UINT32_MAX;
       for (std::uint32_t o = firstOut[v]; o != UINT32_MAX; o = nextOut[o]) {
-        if (out.normals[o] == n) { found = o; break; }
+        if (out.normals[o] == n) {
+          found = o;
+          break;
+        }
       }
       if (found == UINT32_MAX) {
         found = static_cast<std::uint32_t>(out.positions.size());

@@ -1,9 +1,10 @@
 // Painter's order from the kernel's BSP tree: the scene's triangles split where they
 // overlap cyclically, in back-to-front order for the eye.
+#include "painter.h"
+
 #include <map>
 
 #include "coons/kernel/bsp_tree.h"
-#include "painter.h"
 
 namespace coons::render::detail {
 
@@ -47,16 +48,19 @@ Result<std::shared_ptr<const PreparedData>> PainterData(const PreparedData& s) {
       const double w0 = 1.0 - w1 - w2;
       const auto v = static_cast<std::uint32_t>(d->positions.size());
       d->positions.push_back(glm::vec3(q));
-      glm::vec3 nv = glm::vec3(w0 * glm::dvec3(s.normals[ot[0]]) + w1 * glm::dvec3(s.normals[ot[1]]) +
-                               w2 * glm::dvec3(s.normals[ot[2]]));
+      glm::vec3 nv =
+          glm::vec3(w0 * glm::dvec3(s.normals[ot[0]]) + w1 * glm::dvec3(s.normals[ot[1]]) +
+                    w2 * glm::dvec3(s.normals[ot[2]]));
       const float len = glm::length(nv);
       d->normals.push_back(len > 0 ? nv / len : s.faceNormals[o]);
       if (!s.uvs.empty()) {
         d->uvs.push_back(glm::vec2(w0 * glm::dvec2(s.uvs[ot[0]]) + w1 * glm::dvec2(s.uvs[ot[1]]) +
                                    w2 * glm::dvec2(s.uvs[ot[2]])));
       }
-      const std::array<float, 3> key = {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)};
-      d->positionId.push_back(ids.emplace(key, static_cast<std::uint32_t>(ids.size())).first->second);
+      const std::array<float, 3> key = {static_cast<float>(q.x), static_cast<float>(q.y),
+                                        static_cast<float>(q.z)};
+      d->positionId.push_back(
+          ids.emplace(key, static_cast<std::uint32_t>(ids.size())).first->second);
       tri[k] = v;
     }
     d->triangles.push_back(tri);

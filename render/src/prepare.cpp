@@ -22,7 +22,8 @@ Result<PreparedScene> Prepare(const Scene& scene, double crease) {
   COONS_RETURN_IF_ERROR(ValidateCamera(scene.camera));
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     Status s = ValidateLight(scene.lights[i]);
-    if (!s.ok()) return Error(s.error().code(), "light " + std::to_string(i) + ": " + s.error().message());
+    if (!s.ok())
+      return Error(s.error().code(), "light " + std::to_string(i) + ": " + s.error().message());
   }
   if (!std::isfinite(scene.ambientLight.x) || !std::isfinite(scene.ambientLight.y) ||
       !std::isfinite(scene.ambientLight.z)) {
@@ -41,7 +42,8 @@ Result<PreparedScene> Prepare(const Scene& scene, double crease) {
                            std::to_string(o.mesh->sourceIds.size()) + ") != triangle count (" +
                            std::to_string(o.mesh->triangles.size()) + ")");
     }
-    if (!o.transform.IsFinite()) return MakeError(ErrorCode::kInvalidArgument, where + ": transform is not finite");
+    if (!o.transform.IsFinite())
+      return MakeError(ErrorCode::kInvalidArgument, where + ": transform is not finite");
     for (std::size_t v = 0; v < o.mesh->positions.size(); ++v) {
       const kernel::Vec3& p = o.mesh->positions[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
@@ -82,7 +84,9 @@ Result<PreparedScene> Prepare(const Scene& scene, double crease) {
     std::vector<std::uint32_t> outMaterial;
     const std::uint32_t vbase = static_cast<std::uint32_t>(data->positions.size());
     const std::uint32_t idBase = static_cast<std::uint32_t>(
-        data->positionId.empty() ? 0 : 1 + *std::max_element(data->positionId.begin(), data->positionId.end()));
+        data->positionId.empty()
+            ? 0
+            : 1 + *std::max_element(data->positionId.begin(), data->positionId.end()));
     for (std::size_t t = 0; t < nm.triangles.size(); ++t) {
       const std::uint32_t sid = world.SourceId(t);
       const std::uint32_t mat = sid < sourceIndex.size() ? sourceIndex[sid] : base;
@@ -93,7 +97,10 @@ Result<PreparedScene> Prepare(const Scene& scene, double crease) {
         const std::uint32_t v = nm.triangles[t][k];
         std::uint32_t found = UINT32_MAX;
         for (std::uint32_t q = firstOut[v]; q != UINT32_MAX; q = nextOut[q]) {
-          if (outMaterial[q] == mat) { found = q; break; }
+          if (outMaterial[q] == mat) {
+            found = q;
+            break;
+          }
         }
         if (found == UINT32_MAX) {
           found = static_cast<std::uint32_t>(outMaterial.size());

@@ -1,9 +1,9 @@
 #include "raster_core.h"
 
-#include <algorithm>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <algorithm>
 
 #include "coons/render/clipping.h"
 
@@ -58,7 +58,8 @@ bool Setup(const ScreenVertex in[3], CullMode cull, bool twoSided, const BinPara
   T.d0 = static_cast<float>(v[0].d);
   T.ddx = static_cast<float>(ddx);
   T.ddy = static_cast<float>(ddy);
-  T.bias = static_cast<float>(p.constantBias + p.slopeBias * std::max(std::abs(ddx), std::abs(ddy)));
+  T.bias =
+      static_cast<float>(p.constantBias + p.slopeBias * std::max(std::abs(ddx), std::abs(ddy)));
   T.tri = triIndex;
   T.backFacing = back;
   return true;
@@ -119,7 +120,8 @@ void BuildBins(const VertexStream& vs, const std::vector<std::array<std::uint32_
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vs.vertexCount, 4096), [&](const auto& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
       outcode[v] = static_cast<std::uint8_t>(OutCodeF(vs.clip[v]));
-      if (outcode[v] == 0) screen[v] = Project(glm::dvec4(vs.clip[v]), static_cast<std::uint32_t>(v), params);
+      if (outcode[v] == 0)
+        screen[v] = Project(glm::dvec4(vs.clip[v]), static_cast<std::uint32_t>(v), params);
     }
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nChunks, 1), [&](const auto& r) {
@@ -158,9 +160,11 @@ void BuildBins(const VertexStream& vs, const std::vector<std::array<std::uint32_
         std::vector<ScreenVertex> sv(clipped.size());
         for (std::size_t k = 0; k < clipped.size(); ++k) {
           const std::uint32_t ref =
-              static_cast<std::uint32_t>(chunk.clippedAttrs.size() / std::max(K, 1)) | kLocalVertexBit;
+              static_cast<std::uint32_t>(chunk.clippedAttrs.size() / std::max(K, 1)) |
+              kLocalVertexBit;
           if (K > 0) {
-            for (int j = 0; j < K; ++j) chunk.clippedAttrs.push_back(static_cast<float>(clipped[k].attributes[j]));
+            for (int j = 0; j < K; ++j)
+              chunk.clippedAttrs.push_back(static_cast<float>(clipped[k].attributes[j]));
           } else {
             chunk.clippedAttrs.push_back(0.0f);
           }

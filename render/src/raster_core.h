@@ -3,9 +3,8 @@
 
 #include <array>
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "coons/render/rasterizer.h"
 
@@ -39,7 +38,7 @@ struct ScreenVertex {
 
 struct Chunk {
   std::vector<SetupTri> tris;
-  std::vector<float> clippedAttrs;  // attrCount floats per clipped vertex.
+  std::vector<float> clippedAttrs;               // attrCount floats per clipped vertex.
   std::vector<std::vector<std::uint32_t>> bins;  // Per tile: local triangle indices in order.
 };
 

@@ -1,17 +1,17 @@
 // The render driver: vertex stage, binning, per-tile rasterization, shading and resolve.
 #include "coons/render/renderer.h"
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
 #include <numeric>
 #include <string>
-
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include "coons/render/clipping.h"
 #include "lines.h"
@@ -126,8 +126,9 @@ glm::vec4 ShadeSample(const Frame& f, const TriangleBins& b, std::uint32_t id, f
   const glm::vec3 albedo = Albedo(f, m, uv, uvDx, uvDy, alpha);
   const glm::vec3 toEye = f.ortho ? -f.viewDir : glm::normalize(f.eye - p);
   auto visibility = [&](const detail::FastLight& l) {
-    return l.shadowIndex >= 0 ? detail::ShadowVisibility(f.shadows[l.shadowIndex], p, f.o->pcfRadius)
-                              : 1.0f;
+    return l.shadowIndex >= 0
+               ? detail::ShadowVisibility(f.shadows[l.shadowIndex], p, f.o->pcfRadius)
+               : 1.0f;
   };
   if (f.o->shading == Shading::kGouraud && !T.backFacing) {
     glm::vec3 c(a[f.layout.gouraud], a[f.layout.gouraud + 1], a[f.layout.gouraud + 2]);
@@ -182,8 +183,12 @@ void VertexStage(Frame& f, const glm::dmat4& viewProj, std::vector<glm::vec4>& c
       const glm::vec3 p = s.positions[i], n = s.normals[i];
       clip[i] = vp * glm::vec4(p, 1.0f);
       float* a = &attrs[i * K];
-      a[0] = p.x; a[1] = p.y; a[2] = p.z;
-      a[3] = n.x; a[4] = n.y; a[5] = n.z;
+      a[0] = p.x;
+      a[1] = p.y;
+      a[2] = p.z;
+      a[3] = n.x;
+      a[4] = n.y;
+      a[5] = n.z;
       if (f.layout.uv >= 0) {
         a[f.layout.uv] = s.uvs[i].x;
         a[f.layout.uv + 1] = s.uvs[i].y;
@@ -200,12 +205,16 @@ void VertexStage(Frame& f, const glm::dmat4& viewProj, std::vector<glm::vec4>& c
           const glm::vec3 r = detail::Reflect(m, albedo, n, toEye, toLight, radiance);
           if (l.shadowIndex >= 0) {
             float* sc = a + f.layout.shadowBase + 3 * l.shadowIndex;
-            sc[0] = r.x; sc[1] = r.y; sc[2] = r.z;
+            sc[0] = r.x;
+            sc[1] = r.y;
+            sc[2] = r.z;
           } else {
             c += r;
           }
         }
-        a[f.layout.gouraud] = c.x; a[f.layout.gouraud + 1] = c.y; a[f.layout.gouraud + 2] = c.z;
+        a[f.layout.gouraud] = c.x;
+        a[f.layout.gouraud + 1] = c.y;
+        a[f.layout.gouraud + 2] = c.z;
       }
     }
   });
@@ -214,8 +223,10 @@ void VertexStage(Frame& f, const glm::dmat4& viewProj, std::vector<glm::vec4>& c
 // Separable 1D filter weight of a sample at offset dx (pixels) from the pixel centre.
 float FilterWeight(ResolveFilter filter, float dx, int n, int offset) {
   switch (filter) {
-    case ResolveFilter::kBox: return (offset >= 0 && offset < n) ? 1.0f : 0.0f;
-    case ResolveFilter::kTent: return std::max(0.0f, 1.0f - std::abs(dx));
+    case ResolveFilter::kBox:
+      return (offset >= 0 && offset < n) ? 1.0f : 0.0f;
+    case ResolveFilter::kTent:
+      return std::max(0.0f, 1.0f - std::abs(dx));
     case ResolveFilter::kGaussian: {
       const float s2 = 2.0f * 0.5f * 0.5f;
       return std::max(0.0f, std::exp(-dx * dx / s2) - std::exp(-1.5f * 1.5f / s2));
@@ -253,7 +264,8 @@ Status ValidateOptions(const RenderOptions& o) {
     return bad("image size (" + std::to_string(o.width) + "x" + std::to_string(o.height) +
                ") must be in [1, 16384] on each side");
   }
-  if (o.ssaa < 1 || o.ssaa > 4) return bad("ssaa (" + std::to_string(o.ssaa) + ") must be in [1, 4]");
+  if (o.ssaa < 1 || o.ssaa > 4)
+    return bad("ssaa (" + std::to_string(o.ssaa) + ") must be in [1, 4]");
   if (o.threads < 0) return bad("threads (" + std::to_string(o.threads) + ") must be >= 0");
   if (o.shadowMapSize < 16 || o.shadowMapSize > 16384) {
     return bad("shadowMapSize (" + std::to_string(o.shadowMapSize) + ") must be in [16, 16384]");
@@ -262,7 +274,8 @@ Status ValidateOptions(const RenderOptions& o) {
     return bad("pcfRadius (" + std::to_string(o.pcfRadius) + ") must be in [0, 4]");
   }
   if (!(o.creaseAngleDegrees >= 0 && o.creaseAngleDegrees <= 180)) {
-    return bad("creaseAngleDegrees (" + std::to_string(o.creaseAngleDegrees) + ") must be in [0, 180]");
+    return bad("creaseAngleDegrees (" + std::to_string(o.creaseAngleDegrees) +
+               ") must be in [0, 180]");
   }
   if (!std::isfinite(o.shadowSlopeBias) || !std::isfinite(o.shadowConstantBias)) {
     return bad("shadow biases must be finite");
@@ -328,8 +341,9 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
                     linearOut->rgba.size() != static_cast<std::size_t>(o.width) * o.height * 4)) {
     *linearOut = LinearImage(o.width, o.height);
   }
-  if (srgbOut && (srgbOut->width != o.width || srgbOut->height != o.height || srgbOut->channels != 4 ||
-                  srgbOut->pixels.size() != static_cast<std::size_t>(o.width) * o.height * 4)) {
+  if (srgbOut &&
+      (srgbOut->width != o.width || srgbOut->height != o.height || srgbOut->channels != 4 ||
+       srgbOut->pixels.size() != static_cast<std::size_t>(o.width) * o.height * 4)) {
     *srgbOut = kernel::Image(o.width, o.height, 4);
   }
   f.opaque = &scratchMem.opaque;
@@ -371,7 +385,8 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
                        [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
     }
     const int n = f.n;
-    const int apronPx = o.filter == ResolveFilter::kBox ? 0 : (o.filter == ResolveFilter::kTent ? 1 : 2);
+    const int apronPx =
+        o.filter == ResolveFilter::kBox ? 0 : (o.filter == ResolveFilter::kTent ? 1 : 2);
     detail::BinParams bp;
     bp.width = o.width * n;
     bp.height = o.height * n;
@@ -402,14 +417,14 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
         encode(background.x), encode(background.y), encode(background.z),
         static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(o.background.w, 0.0, 1.0)))};
     auto ReportProgress = [&] {
-        const int finished = ++done;
-        if (o.progress) {
-          std::lock_guard<std::mutex> lock(progressMutex);
-          if (finished > reported) {
-            reported = finished;
-            o.progress(static_cast<double>(reported) / tiles);
-          }
+      const int finished = ++done;
+      if (o.progress) {
+        std::lock_guard<std::mutex> lock(progressMutex);
+        if (finished > reported) {
+          reported = finished;
+          o.progress(static_cast<double>(reported) / tiles);
         }
+      }
     };
     tbb::parallel_for(0, tiles, [&](int t) {
       int x0, y0, x1, y1;
@@ -428,9 +443,13 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
             if (lines) pixelDepth[static_cast<std::size_t>(py) * o.width + px] = -1.0f;
             if (linearOut) {
               float* out = linearOut->At(px, py);
-              out[0] = background.x; out[1] = background.y; out[2] = background.z; out[3] = background.w;
+              out[0] = background.x;
+              out[1] = background.y;
+              out[2] = background.z;
+              out[3] = background.w;
             } else {
-              std::copy_n(backgroundBytes, 4, &srgbOut->pixels[(static_cast<std::size_t>(py) * o.width + px) * 4]);
+              std::copy_n(backgroundBytes, 4,
+                          &srgbOut->pixels[(static_cast<std::size_t>(py) * o.width + px) * 4]);
             }
           }
         }
@@ -444,17 +463,19 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
       float* depth = sc.depth.data();
       std::uint32_t* ids = sc.ids.data();
       if (o.visibility == Visibility::kPainter) {
-        detail::ForEachFragment(*f.opaque, t, x0, y0, x1, y1, [&](int i, int, int, float d, std::uint32_t id) {
-          depth[i] = d;
-          ids[i] = id;
-        });
+        detail::ForEachFragment(*f.opaque, t, x0, y0, x1, y1,
+                                [&](int i, int, int, float d, std::uint32_t id) {
+                                  depth[i] = d;
+                                  ids[i] = id;
+                                });
       } else {
-        detail::ForEachFragment(*f.opaque, t, x0, y0, x1, y1, [&](int i, int, int, float d, std::uint32_t id) {
-          if (d > depth[i]) {
-            depth[i] = d;
-            ids[i] = id;
-          }
-        });
+        detail::ForEachFragment(*f.opaque, t, x0, y0, x1, y1,
+                                [&](int i, int, int, float d, std::uint32_t id) {
+                                  if (d > depth[i]) {
+                                    depth[i] = d;
+                                    ids[i] = id;
+                                  }
+                                });
       }
       // Shade the visible samples.
       glm::vec4* color = sc.color.data();
@@ -470,7 +491,10 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
               for (int sx = std::max(px, x0); sx < std::min(px + n, x1); ++sx) {
                 const int i = (sy - y0) * w + (sx - x0);
                 const std::uint32_t id = ids[i];
-                if (id == detail::kNoPrimitive) { color[i] = background; continue; }
+                if (id == detail::kNoPrimitive) {
+                  color[i] = background;
+                  continue;
+                }
                 int k = 0;
                 while (k < cached && cacheId[k] != id) ++k;
                 if (k == cached) {
@@ -500,14 +524,15 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
       }
       // Transparent triangles, back to front, over the opaque result (no depth writes).
       if (!f.transparent->chunks.empty()) {
-        detail::ForEachFragment(*f.transparent, t, x0, y0, x1, y1,
-                                [&](int i, int sx, int sy, float d, std::uint32_t id) {
-          if (o.visibility == Visibility::kZBuffer && !(d > depth[i])) return;
-          const glm::vec4 c = ShadeSample(f, *f.transparent, id, sx + 0.5f, sy + 0.5f);
-          const float a = c.w;
-          color[i] = glm::vec4(glm::vec3(c) * a + glm::vec3(color[i]) * (1.0f - a),
-                               a + color[i].w * (1.0f - a));
-        });
+        detail::ForEachFragment(
+            *f.transparent, t, x0, y0, x1, y1,
+            [&](int i, int sx, int sy, float d, std::uint32_t id) {
+              if (o.visibility == Visibility::kZBuffer && !(d > depth[i])) return;
+              const glm::vec4 c = ShadeSample(f, *f.transparent, id, sx + 0.5f, sy + 0.5f);
+              const float a = c.w;
+              color[i] = glm::vec4(glm::vec3(c) * a + glm::vec3(color[i]) * (1.0f - a),
+                                   a + color[i].w * (1.0f - a));
+            });
       }
       // Resolve the tile's own pixels.
       const bool direct = n == 1 && bp.apron == 0;  // One sample per pixel: no filtering.
@@ -528,8 +553,10 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
           } else {
             glm::vec4 sum(0.0f);
             float wsum = 0.0f;
-            const int sy0 = std::max(y0, py * n - bp.apron), sy1 = std::min(y1, py * n + n + bp.apron);
-            const int sx0 = std::max(x0, px * n - bp.apron), sx1 = std::min(x1, px * n + n + bp.apron);
+            const int sy0 = std::max(y0, py * n - bp.apron),
+                      sy1 = std::min(y1, py * n + n + bp.apron);
+            const int sx0 = std::max(x0, px * n - bp.apron),
+                      sx1 = std::min(x1, px * n + n + bp.apron);
             for (int sy = sy0; sy < sy1; ++sy) {
               const float wy = w1[sy - (py * n - bp.apron)];
               if (wy == 0.0f) continue;
@@ -550,7 +577,10 @@ Status RenderInto(const PreparedScene& prepared, const RenderOptions& o, LinearI
           }
           if (linearOut) {
             float* out = linearOut->At(px, py);
-            out[0] = v.x; out[1] = v.y; out[2] = v.z; out[3] = v.w;
+            out[0] = v.x;
+            out[1] = v.y;
+            out[2] = v.z;
+            out[3] = v.w;
           } else {
             std::uint8_t* out = &srgbOut->pixels[(static_cast<std::size_t>(py) * o.width + px) * 4];
             out[0] = encode(v.x);

@@ -27,7 +27,8 @@ kernel::AABB Scene::Bounds() const {
 std::vector<Light> DefaultLights() {
   Light key = DirectionalLight(glm::normalize(kernel::Vec3(1.0, 2.0, -3.0)), {1.0, 1.0, 1.0}, 0.85);
   key.castsShadows = true;
-  Light fill = DirectionalLight(glm::normalize(kernel::Vec3(-2.0, -1.0, -0.5)), {0.85, 0.9, 1.0}, 0.3);
+  Light fill =
+      DirectionalLight(glm::normalize(kernel::Vec3(-2.0, -1.0, -0.5)), {0.85, 0.9, 1.0}, 0.3);
   fill.castsShadows = false;
   return {key, fill};
 }
@@ -40,8 +41,7 @@ Status ValidateLight(const Light& l) {
   if (!std::isfinite(l.intensity) || l.intensity < 0) {
     return Bad(w, "intensity (" + std::to_string(l.intensity) + ") must be finite and >= 0");
   }
-  if (l.type != LightType::kPoint &&
-      (!Finite(l.direction) || glm::length(l.direction) == 0.0)) {
+  if (l.type != LightType::kPoint && (!Finite(l.direction) || glm::length(l.direction) == 0.0)) {
     return Bad(w, "direction must be finite and non-zero");
   }
   if (l.type != LightType::kDirectional && !Finite(l.position)) {
@@ -51,7 +51,8 @@ Status ValidateLight(const Light& l) {
       !(l.spotInnerDegrees > 0 && l.spotInnerDegrees <= l.spotOuterDegrees &&
         l.spotOuterDegrees < 90)) {
     return Bad(w, "spot angles (inner " + std::to_string(l.spotInnerDegrees) + ", outer " +
-                      std::to_string(l.spotOuterDegrees) + ") must satisfy 0 < inner <= outer < 90");
+                      std::to_string(l.spotOuterDegrees) +
+                      ") must satisfy 0 < inner <= outer < 90");
   }
   const kernel::Vec3& a = l.attenuation;
   if (!Finite(a) || a.x < 0 || a.y < 0 || a.z < 0 || (a.x == 0 && a.y == 0 && a.z == 0)) {
@@ -68,7 +69,8 @@ Status ValidateMaterial(const Material& m) {
     }
   }
   for (double v : {m.ambient, m.diffuse, m.specular, m.bumpScale}) {
-    if (!std::isfinite(v) || v < 0) return Bad(w, "coefficient (" + std::to_string(v) + ") must be >= 0");
+    if (!std::isfinite(v) || v < 0)
+      return Bad(w, "coefficient (" + std::to_string(v) + ") must be >= 0");
   }
   if (!(m.shininess >= 1.0) || !std::isfinite(m.shininess)) {
     return Bad(w, "shininess (" + std::to_string(m.shininess) + ") must be >= 1");

@@ -1,9 +1,9 @@
 #include "shading.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <tbb/parallel_for.h>
 
 #include "coons/render/camera.h"
 #include "raster_core.h"
@@ -17,7 +17,8 @@ std::vector<FastLight> MakeFastLights(const std::vector<Light>& lights, bool sha
     FastLight f;
     f.type = l.type;
     f.radiance = glm::vec3(l.color * l.intensity);
-    f.toLight = l.type == LightType::kPoint ? glm::vec3(0.0f) : glm::vec3(-glm::normalize(l.direction));
+    f.toLight =
+        l.type == LightType::kPoint ? glm::vec3(0.0f) : glm::vec3(-glm::normalize(l.direction));
     f.axis = -f.toLight;
     f.position = glm::vec3(l.position);
     f.cosInner = static_cast<float>(std::cos(l.spotInnerDegrees * kernel::kPi / 180.0));
@@ -62,7 +63,8 @@ void RenderDepthView(const PreparedData& s, const Camera& camera, const RenderOp
   std::vector<glm::vec4> clip(s.positions.size());
   tbb::parallel_for(std::size_t{0}, clip.size(), std::size_t{4096}, [&](std::size_t b) {
     const std::size_t e = std::min(clip.size(), b + 4096);
-    for (std::size_t i = b; i < e; ++i) clip[i] = glm::vec4(vp * glm::dvec4(glm::dvec3(s.positions[i]), 1.0));
+    for (std::size_t i = b; i < e; ++i)
+      clip[i] = glm::vec4(vp * glm::dvec4(glm::dvec3(s.positions[i]), 1.0));
   });
   std::vector<std::uint32_t> order;
   order.reserve(s.triangles.size());
@@ -108,8 +110,7 @@ Camera LightCamera(const kernel::Vec3& eye, const kernel::Vec3& dir, double fov,
 }  // namespace
 
 std::vector<ShadowMap> BuildShadowMaps(const PreparedData& s, const std::vector<Light>& lights,
-                                       const std::vector<FastLight>& fast,
-                                       const RenderOptions& o) {
+                                       const std::vector<FastLight>& fast, const RenderOptions& o) {
   std::vector<ShadowMap> maps;
   const kernel::Vec3 center = s.bounds.Center();
   const double r = std::max(0.5 * s.bounds.Diagonal(), 1e-6);
@@ -137,12 +138,13 @@ std::vector<ShadowMap> BuildShadowMaps(const PreparedData& s, const std::vector<
       if (l.type == LightType::kSpot) {
         m.views.resize(1);
         const double fov = std::min(170.0, 2.0 * l.spotOuterDegrees + 2.0);
-        RenderDepthView(s, LightCamera(l.position, glm::normalize(l.direction), fov, nearP, farP), o,
-                        m.views[0]);
+        RenderDepthView(s, LightCamera(l.position, glm::normalize(l.direction), fov, nearP, farP),
+                        o, m.views[0]);
       } else {
         m.cube = true;
         m.views.resize(6);
-        const kernel::Vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        const kernel::Vec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                      {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
         for (int f = 0; f < 6; ++f) {
           RenderDepthView(s, LightCamera(l.position, axes[f], 90.0, nearP, farP), o, m.views[f]);
         }
@@ -158,9 +160,12 @@ float ShadowVisibility(const ShadowMap& map, const glm::vec3& p, int pcf) {
   if (map.cube) {
     const glm::vec3 d = p - map.position;
     const glm::vec3 a = glm::abs(d);
-    if (a.x >= a.y && a.x >= a.z) face = d.x >= 0 ? 0 : 1;
-    else if (a.y >= a.z) face = d.y >= 0 ? 2 : 3;
-    else face = d.z >= 0 ? 4 : 5;
+    if (a.x >= a.y && a.x >= a.z)
+      face = d.x >= 0 ? 0 : 1;
+    else if (a.y >= a.z)
+      face = d.y >= 0 ? 2 : 3;
+    else
+      face = d.z >= 0 ? 4 : 5;
   }
   const ShadowView& v = map.views[face];
   const glm::vec4 c = v.viewProj * glm::vec4(p, 1.0f);

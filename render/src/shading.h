@@ -1,9 +1,8 @@
 #pragma once
 // Private: Blinn-Phong lighting and shadow z-buffers.
 
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "coons/render/light.h"
 #include "coons/render/material.h"
@@ -15,10 +14,10 @@ namespace coons::render::detail {
 /// A light in the form the shading loops use.
 struct FastLight {
   LightType type;
-  glm::vec3 radiance;   // color * intensity
-  glm::vec3 toLight;    // Directional: unit vector toward the light.
+  glm::vec3 radiance;  // color * intensity
+  glm::vec3 toLight;   // Directional: unit vector toward the light.
   glm::vec3 position;
-  glm::vec3 axis;       // Spot: unit travel direction.
+  glm::vec3 axis;  // Spot: unit travel direction.
   float cosInner, cosOuter;
   glm::vec3 attenuation;
   int shadowIndex = -1;  // Index into the shadow maps, or -1.

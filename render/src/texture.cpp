@@ -11,7 +11,8 @@ namespace {
 
 int WrapCoord(int i, int n, WrapMode mode) {
   switch (mode) {
-    case WrapMode::kClamp: return std::clamp(i, 0, n - 1);
+    case WrapMode::kClamp:
+      return std::clamp(i, 0, n - 1);
     case WrapMode::kMirror: {
       const int period = 2 * n;
       int m = i % period;
@@ -52,7 +53,8 @@ Texture Texture::FromLevel0(Level level0, WrapMode wrap, TextureFilter filter) {
           float s = 0.0f;
           for (int dy = 0; dy < 2; ++dy)
             for (int dx = 0; dx < 2; ++dx) {
-              const int sx = std::min(2 * x + dx, p.width - 1), sy = std::min(2 * y + dy, p.height - 1);
+              const int sx = std::min(2 * x + dx, p.width - 1),
+                        sy = std::min(2 * y + dy, p.height - 1);
               s += p.rgba[(static_cast<std::size_t>(sy) * p.width + sx) * 4 + c];
             }
           l.rgba[(static_cast<std::size_t>(y) * l.width + x) * 4 + c] = 0.25f * s;
@@ -64,9 +66,11 @@ Texture Texture::FromLevel0(Level level0, WrapMode wrap, TextureFilter filter) {
   return t;
 }
 
-Result<Texture> Texture::FromImage(const kernel::Image& image, WrapMode wrap, TextureFilter filter) {
+Result<Texture> Texture::FromImage(const kernel::Image& image, WrapMode wrap,
+                                   TextureFilter filter) {
   if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4 ||
-      image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * image.channels) {
+      image.pixels.size() !=
+          static_cast<std::size_t>(image.width) * image.height * image.channels) {
     return MakeError(ErrorCode::kInvalidArgument,
                      "texture image " + std::to_string(image.width) + "x" +
                          std::to_string(image.height) + "x" + std::to_string(image.channels) +
@@ -90,7 +94,8 @@ Result<Texture> Texture::FromImage(const kernel::Image& image, WrapMode wrap, Te
   return FromLevel0(std::move(l), wrap, filter);
 }
 
-Result<Texture> Texture::Checker(int size, int cells, const kernel::Vec3& a, const kernel::Vec3& b) {
+Result<Texture> Texture::Checker(int size, int cells, const kernel::Vec3& a,
+                                 const kernel::Vec3& b) {
   if (size < 1 || cells < 1 || cells > size) {
     return MakeError(ErrorCode::kInvalidArgument, "checker texture: size (" + std::to_string(size) +
                                                       ") and cells (" + std::to_string(cells) +
@@ -115,9 +120,9 @@ Result<Texture> Texture::Checker(int size, int cells, const kernel::Vec3& a, con
 Result<Texture> Texture::Noise(int size, int baseCells, int octaves, std::uint32_t seed) {
   if (size < 2 || baseCells < 1 || octaves < 1 || octaves > 8) {
     return MakeError(ErrorCode::kInvalidArgument,
-                     "noise texture: size (" + std::to_string(size) + ") must be >= 2, baseCells (" +
-                         std::to_string(baseCells) + ") >= 1, octaves (" +
-                         std::to_string(octaves) + ") in [1, 8]");
+                     "noise texture: size (" + std::to_string(size) +
+                         ") must be >= 2, baseCells (" + std::to_string(baseCells) +
+                         ") >= 1, octaves (" + std::to_string(octaves) + ") in [1, 8]");
   }
   Level l;
   l.width = l.height = size;
@@ -133,7 +138,9 @@ Result<Texture> Texture::Noise(int size, int baseCells, int octaves, std::uint32
         const double sx = tx * tx * (3 - 2 * tx), sy = ty * ty * (3 - 2 * ty);
         auto lattice = [&](int i, int j) {
           return (Hash(static_cast<std::uint32_t>(i % cells), static_cast<std::uint32_t>(j % cells),
-                       seed + o) & 0xFFFF) / 65535.0;
+                       seed + o) &
+                  0xFFFF) /
+                 65535.0;
         };
         const double a = lattice(ix, iy), b = lattice(ix + 1, iy), c = lattice(ix, iy + 1),
                      d = lattice(ix + 1, iy + 1);
@@ -181,7 +188,8 @@ kernel::Vec4 Texture::Sample(const kernel::Vec2& uv, double level) const {
       return Texel(0, static_cast<int>(std::floor(uv.x * l.width)),
                    static_cast<int>(std::floor(uv.y * l.height)));
     }
-    case TextureFilter::kBilinear: return Bilinear(0, uv);
+    case TextureFilter::kBilinear:
+      return Bilinear(0, uv);
     case TextureFilter::kTrilinear:
     default: {
       level = std::clamp(level, 0.0, static_cast<double>(LevelCount() - 1));
@@ -203,7 +211,8 @@ kernel::Vec2 MapUv(const UvMapping& m, const kernel::Vec3& point) {
   const double axisLen = glm::length(m.axis);
   const kernel::Vec3 axis = axisLen > 0.0 ? m.axis / axisLen : kernel::Vec3(0, 0, 1);
   // An orthonormal frame (e1, e2, axis) for the cylinder and the sphere.
-  kernel::Vec3 e1 = glm::cross(axis, std::abs(axis.x) < 0.9 ? kernel::Vec3(1, 0, 0) : kernel::Vec3(0, 1, 0));
+  kernel::Vec3 e1 =
+      glm::cross(axis, std::abs(axis.x) < 0.9 ? kernel::Vec3(1, 0, 0) : kernel::Vec3(0, 1, 0));
   e1 = glm::normalize(e1);
   const kernel::Vec3 e2 = glm::cross(axis, e1);
   switch (m.surface) {
@@ -222,7 +231,8 @@ kernel::Vec2 MapUv(const UvMapping& m, const kernel::Vec3& point) {
       return {a / (2 * kernel::kPi) + 0.5, lat / kernel::kPi + 0.5};
     }
     case UvSurface::kMesh:
-    default: return {0.0, 0.0};
+    default:
+      return {0.0, 0.0};
   }
 }
 

@@ -32,7 +32,9 @@ TEST(Rasterizer, TopLeftRuleFanHasNoDoubleCoverageAndNoHoles) {
     }
     // Inside test for the star-shaped polygon: point p is inside if it is in some fan
     // triangle (closed); samples strictly inside must have count 1, none may exceed 1.
-    auto side = [](Vec2 a, Vec2 b, Vec2 p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); };
+    auto side = [](Vec2 a, Vec2 b, Vec2 p) {
+      return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+    };
     int inside = 0;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
@@ -64,8 +66,10 @@ TEST(Rasterizer, GridOfTrianglesCoversEverySampleOnce) {
   };
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 5; ++j) {
-      ForEachCoveredSample({P(i, j), P(i + 1, j), P(i + 1, j + 1)}, W, H, [&](int x, int y) { ++count[y * W + x]; });
-      ForEachCoveredSample({P(i, j), P(i + 1, j + 1), P(i, j + 1)}, W, H, [&](int x, int y) { ++count[y * W + x]; });
+      ForEachCoveredSample({P(i, j), P(i + 1, j), P(i + 1, j + 1)}, W, H,
+                           [&](int x, int y) { ++count[y * W + x]; });
+      ForEachCoveredSample({P(i, j), P(i + 1, j + 1), P(i, j + 1)}, W, H,
+                           [&](int x, int y) { ++count[y * W + x]; });
     }
   for (int k = 0; k < W * H; ++k) ASSERT_EQ(count[k], 1) << "sample " << k % W << "," << k / W;
 }
@@ -73,8 +77,10 @@ TEST(Rasterizer, GridOfTrianglesCoversEverySampleOnce) {
 TEST(Rasterizer, SampleExactlyOnSharedEdgeGoesToOneTriangle) {
   // The diagonal passes exactly through sample centres (x + 0.5, y + 0.5) with x == y.
   int a = 0, b = 0;
-  ForEachCoveredSample({Vec2(0, 0), Vec2(8, 0), Vec2(8, 8)}, 8, 8, [&](int x, int y) { a += x == y; });
-  ForEachCoveredSample({Vec2(0, 0), Vec2(8, 8), Vec2(0, 8)}, 8, 8, [&](int x, int y) { b += x == y; });
+  ForEachCoveredSample({Vec2(0, 0), Vec2(8, 0), Vec2(8, 8)}, 8, 8,
+                       [&](int x, int y) { a += x == y; });
+  ForEachCoveredSample({Vec2(0, 0), Vec2(8, 8), Vec2(0, 8)}, 8, 8,
+                       [&](int x, int y) { b += x == y; });
   EXPECT_EQ(a + b, 8);
   EXPECT_TRUE(a == 0 || b == 0);
 }

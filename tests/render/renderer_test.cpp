@@ -44,7 +44,8 @@ TEST(Render, FlatLitQuadIsExactlyNDotL) {
         const bool in = x >= 10 && x < 30 && y >= 10 && y < 30;
         const float* p = img->At(x, y);
         for (int c = 0; c < 3; ++c) {
-          ASSERT_NEAR(p[c], in ? 0.4f : 0.0f, 1e-6f) << x << "," << y << " shading " << int(shading);
+          ASSERT_NEAR(p[c], in ? 0.4f : 0.0f, 1e-6f)
+              << x << "," << y << " shading " << int(shading);
         }
         ASSERT_EQ(p[3], 1.0f);
       }
@@ -182,7 +183,7 @@ TEST(Render, SupersamplingAveragesCoverage) {
     ASSERT_TRUE(img.ok());
     // Pixel 5 spans x in [0, 1]: half covered.
     const float expected = n == 1 ? 1.0f : 0.5f;  // Without AA the centre (0.5) is on the edge,
-                                                    // a right edge: not covered.
+                                                  // a right edge: not covered.
     EXPECT_NEAR(img->At(5, 5)[0], expected, 1e-6f) << n;
     EXPECT_NEAR(img->At(4, 5)[0], 0.0f, 1e-6f);
     EXPECT_NEAR(img->At(6, 5)[0], 1.0f, 1e-6f);
@@ -285,7 +286,8 @@ TEST(Render, PainterHandlesCyclicOverlapThroughTheBspTree) {
     const kernel::Vec3 c = P[(i + 1) % 3];
     const int px = static_cast<int>((c.x + 2) * 30), py = static_cast<int>((2 - c.y) * 30);
     int best = 0;
-    for (int ch = 1; ch < 3; ++ch) if (p->At(px, py, ch) > p->At(px, py, best)) best = ch;
+    for (int ch = 1; ch < 3; ++ch)
+      if (p->At(px, py, ch) > p->At(px, py, best)) best = ch;
     const int expected = i == 0 ? 0 : (i == 1 ? 1 : 2);
     EXPECT_EQ(best, expected) << "corner " << i;
   }
@@ -400,7 +402,8 @@ TEST(Normals, CreaseAngleKeepsHardEdges) {
   }
   const NormalMesh smooth = ComputeCreaseNormals(Cube(), 100.0);
   EXPECT_EQ(smooth.positions.size(), 8u);
-  for (const auto& n : smooth.normals) EXPECT_GT(std::abs(n.x) * std::abs(n.y) * std::abs(n.z), 0.1);
+  for (const auto& n : smooth.normals)
+    EXPECT_GT(std::abs(n.x) * std::abs(n.y) * std::abs(n.z), 0.1);
 }
 
 TEST(Texture, MipLevelForKnownDerivatives) {

@@ -43,14 +43,17 @@ inline kernel::Mesh Sphere(const kernel::Vec3& c, double r, int slices, int stac
   }
   m.positions.push_back(c + kernel::Vec3(0, 0, r));
   const std::uint32_t top = static_cast<std::uint32_t>(m.positions.size() - 1);
-  auto ring = [&](int i, int j) { return static_cast<std::uint32_t>(1 + (i - 1) * slices + (j % slices)); };
+  auto ring = [&](int i, int j) {
+    return static_cast<std::uint32_t>(1 + (i - 1) * slices + (j % slices));
+  };
   for (int j = 0; j < slices; ++j) m.triangles.push_back({0, ring(1, j + 1), ring(1, j)});
   for (int i = 1; i + 1 < stacks; ++i)
     for (int j = 0; j < slices; ++j) {
       m.triangles.push_back({ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)});
       m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i + 1, j)});
     }
-  for (int j = 0; j < slices; ++j) m.triangles.push_back({top, ring(stacks - 1, j), ring(stacks - 1, j + 1)});
+  for (int j = 0; j < slices; ++j)
+    m.triangles.push_back({top, ring(stacks - 1, j), ring(stacks - 1, j + 1)});
   return m;
 }
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "commands.h"
 #include "coons/io/png.h"
 #include "coons/render/renderer.h"
-#include "commands.h"
 #include "model_loader.h"
 
 namespace coons::app {
@@ -50,9 +50,12 @@ bool ParseSize(const std::string& s, int& w, int& h) {
 
 // A colour: #rgb, #rrggbb, #rrggbbaa, a few names, or r,g,b[,a] in [0, 1] (sRGB).
 bool ParseColor(const std::string& s, kernel::Vec4& srgb) {
-  static const struct { const char* name; double r, g, b; } kNames[] = {
-      {"white", 1, 1, 1}, {"black", 0, 0, 0}, {"grey", 0.5, 0.5, 0.5}, {"gray", 0.5, 0.5, 0.5},
-      {"red", 1, 0, 0},   {"green", 0, 0.5, 0}, {"blue", 0, 0, 1},     {"yellow", 1, 1, 0}};
+  static const struct {
+    const char* name;
+    double r, g, b;
+  } kNames[] = {{"white", 1, 1, 1},      {"black", 0, 0, 0}, {"grey", 0.5, 0.5, 0.5},
+                {"gray", 0.5, 0.5, 0.5}, {"red", 1, 0, 0},   {"green", 0, 0.5, 0},
+                {"blue", 0, 0, 1},       {"yellow", 1, 1, 0}};
   for (const auto& n : kNames) {
     if (s == n.name) {
       srgb = {n.r, n.g, n.b, 1.0};
@@ -69,13 +72,15 @@ bool ParseColor(const std::string& s, kernel::Vec4& srgb) {
     if (hex.size() != 6 && hex.size() != 8) return false;
     if (hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos) return false;
     double c[4] = {0, 0, 0, 1};
-    for (std::size_t i = 0; i < hex.size() / 2; ++i) c[i] = std::stoi(hex.substr(2 * i, 2), nullptr, 16) / 255.0;
+    for (std::size_t i = 0; i < hex.size() / 2; ++i)
+      c[i] = std::stoi(hex.substr(2 * i, 2), nullptr, 16) / 255.0;
     srgb = {c[0], c[1], c[2], c[3]};
     return true;
   }
   std::vector<double> v;
   if (!ParseNumbers(s, v) || (v.size() != 3 && v.size() != 4)) return false;
-  for (double x : v) if (x < 0 || x > 1) return false;
+  for (double x : v)
+    if (x < 0 || x > 1) return false;
   srgb = {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0};
   return true;
 }
@@ -107,20 +112,28 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
       "uncoloured parts are OpenSCAD yellow. Lighting: a key light (casting shadows with\n"
       "--shadows), a fill light and ambient. Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal.\n"
       "Example: coons render examples/demo.scad -o demo.png --size 1024x768 --ssaa 3 --shadows");
-  cmd->add_option("input", o->input, "Input scene or mesh file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("input", o->input, "Input scene or mesh file")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "Output PNG file (written atomically)")->required();
   cmd->add_option("--size", o->size, "Image size WxH in pixels, each in [1, 16384]")
       ->capture_default_str()
-      ->check(Check("WxH", [](const std::string& s) { int w, h; return ParseSize(s, w, h); },
-                    "size must be WxH with 1 <= W, H <= 16384"));
+      ->check(Check(
+          "WxH",
+          [](const std::string& s) {
+            int w, h;
+            return ParseSize(s, w, h);
+          },
+          "size must be WxH with 1 <= W, H <= 16384"));
   cmd->add_option("--camera", o->camera,
                   "Camera eye,center,up as 9 comma-separated numbers, e.g. 10,-10,8,0,0,0,0,0,1")
-      ->check(Check("EX,EY,EZ,CX,CY,CZ,UX,UY,UZ",
-                    [](const std::string& s) {
-                      std::vector<double> v;
-                      return ParseNumbers(s, v) && v.size() == 9;
-                    },
-                    "camera needs 9 comma-separated numbers"));
+      ->check(Check(
+          "EX,EY,EZ,CX,CY,CZ,UX,UY,UZ",
+          [](const std::string& s) {
+            std::vector<double> v;
+            return ParseNumbers(s, v) && v.size() == 9;
+          },
+          "camera needs 9 comma-separated numbers"));
   cmd->add_option("--fov", o->fov, "Vertical field of view in degrees, in (0, 180)")
       ->capture_default_str()
       ->check(CLI::Range(0.001, 179.999));
@@ -159,8 +172,13 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
                   "Background colour: a name (white, black, grey, transparent...), #rrggbb[aa] "
                   "or r,g,b[,a] in [0, 1]")
       ->capture_default_str()
-      ->check(Check("COLOUR", [](const std::string& s) { kernel::Vec4 c; return ParseColor(s, c); },
-                    "background must be a colour name, #rrggbb[aa] or r,g,b[,a] in [0, 1]"));
+      ->check(Check(
+          "COLOUR",
+          [](const std::string& s) {
+            kernel::Vec4 c;
+            return ParseColor(s, c);
+          },
+          "background must be a colour name, #rrggbb[aa] or r,g,b[,a] in [0, 1]"));
   cmd->add_option("--bit-depth", o->depth, "PNG bit depth: 8 or 16")
       ->capture_default_str()
       ->check(CLI::IsMember({8, 16}));
@@ -183,8 +201,8 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
                  : o->shading == "gouraud" ? render::Shading::kGouraud
                                            : render::Shading::kPhong;
     ro.ssaa = o->ssaa;
-    ro.antiAliasing = o->aa == "multi" ? render::AntiAliasing::kMultisample
-                                       : render::AntiAliasing::kSupersample;
+    ro.antiAliasing =
+        o->aa == "multi" ? render::AntiAliasing::kMultisample : render::AntiAliasing::kSupersample;
     ro.filter = o->filter == "tent"       ? render::ResolveFilter::kTent
                 : o->filter == "gaussian" ? render::ResolveFilter::kGaussian
                                           : render::ResolveFilter::kBox;
@@ -205,7 +223,8 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
     render::SceneObject obj;
     obj.mesh = std::make_shared<const kernel::Mesh>(std::move(model->mesh));
     // OpenSCAD's default face colour (#f9d72c), slightly glossy.
-    obj.material.baseColor = {render::SrgbToLinear(0xf9 / 255.0), render::SrgbToLinear(0xd7 / 255.0),
+    obj.material.baseColor = {render::SrgbToLinear(0xf9 / 255.0),
+                              render::SrgbToLinear(0xd7 / 255.0),
                               render::SrgbToLinear(0x2c / 255.0)};
     obj.material.specular = 0.25;
     obj.material.shininess = 40;
@@ -215,7 +234,8 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
         continue;
       }
       render::Material m = obj.material;
-      m.baseColor = {render::SrgbToLinear(c->x), render::SrgbToLinear(c->y), render::SrgbToLinear(c->z)};
+      m.baseColor = {render::SrgbToLinear(c->x), render::SrgbToLinear(c->y),
+                     render::SrgbToLinear(c->z)};
       m.opacity = std::clamp(c->w, 0.0, 1.0);
       m.twoSided = m.opacity < 1.0;
       obj.sourceMaterials.push_back(m);
@@ -226,7 +246,8 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
     const kernel::AABB box = scene.Bounds();
     const double aspect = static_cast<double>(ro.width) / ro.height;
     render::Camera base = render::FromOpenScadViewport({55, 0, 25}, {0, 0, 0}, 10.0, o->fov);
-    base.projection = o->ortho ? render::Projection::kOrthographic : render::Projection::kPerspective;
+    base.projection =
+        o->ortho ? render::Projection::kOrthographic : render::Projection::kPerspective;
     if (o->camera.empty()) {
       scene.camera = render::FramePoints(scene.objects[0].mesh->positions, base, aspect, 0.06);
     } else {

@@ -29,8 +29,8 @@ unsigned OutCode(const kernel::Vec4& p);
 /// Clips the convex polygon `polygon` (any winding) against one plane; the first
 /// `attributeCount` attributes are interpolated. Each cut is computed from the inside
 /// vertex toward the outside one, so an edge shared by two polygons is cut at the same point.
-std::vector<ClipVertex> ClipPolygonAgainst(const std::vector<ClipVertex>& polygon,
-                                           ClipPlane plane, int attributeCount);
+std::vector<ClipVertex> ClipPolygonAgainst(const std::vector<ClipVertex>& polygon, ClipPlane plane,
+                                           int attributeCount);
 
 /// Clips against all six planes in order (left, right, bottom, top, far, near). The result
 /// is empty when nothing is inside; it keeps the input winding.
@@ -41,7 +41,7 @@ std::vector<ClipVertex> ClipPolygonToFrustum(const std::vector<ClipVertex>& poly
 /// Liang-Barsky clip of the segment a-b to the rectangle [xmin, xmax] x [ymin, ymax].
 /// Returns false when nothing remains; otherwise the parameters t0 <= t1 in [0, 1] of the
 /// visible part.
-bool ClipSegmentLiangBarsky(const kernel::Vec2& a, const kernel::Vec2& b, double xmin,
-                            double ymin, double xmax, double ymax, double& t0, double& t1);
+bool ClipSegmentLiangBarsky(const kernel::Vec2& a, const kernel::Vec2& b, double xmin, double ymin,
+                            double xmax, double ymax, double& t0, double& t1);
 
 }  // namespace coons::render

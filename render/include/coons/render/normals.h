@@ -11,9 +11,9 @@ namespace coons::render {
 /// A mesh whose vertices carry normals; vertices on creases are split.
 struct NormalMesh {
   std::vector<kernel::Vec3> positions;
-  std::vector<kernel::Vec3> normals;          ///< Unit length (zero for isolated degeneracy).
-  std::vector<kernel::Triangle> triangles;    ///< Same order as the input triangles.
-  std::vector<std::uint32_t> sourceVertex;    ///< Input vertex of each output vertex.
+  std::vector<kernel::Vec3> normals;        ///< Unit length (zero for isolated degeneracy).
+  std::vector<kernel::Triangle> triangles;  ///< Same order as the input triangles.
+  std::vector<std::uint32_t> sourceVertex;  ///< Input vertex of each output vertex.
 };
 
 /// For each triangle corner, averages (weighted by corner angle) the face normals of the

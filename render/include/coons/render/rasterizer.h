@@ -94,14 +94,17 @@ inline bool SetupTriangleEdges(std::array<std::int32_t, 3> x, std::array<std::in
   const std::int64_t hiy = std::max({y[0], y[1], y[2]});
   out.minX = static_cast<int>(std::max<std::int64_t>(0, -FloorDiv(half - lox, kSubpixelOne)));
   out.minY = static_cast<int>(std::max<std::int64_t>(0, -FloorDiv(half - loy, kSubpixelOne)));
-  out.maxX = static_cast<int>(std::min<std::int64_t>(width - 1, FloorDiv(hix - half, kSubpixelOne)));
+  out.maxX =
+      static_cast<int>(std::min<std::int64_t>(width - 1, FloorDiv(hix - half, kSubpixelOne)));
   out.maxY =
       static_cast<int>(std::min<std::int64_t>(height - 1, FloorDiv(hiy - half, kSubpixelOne)));
   return true;
 }
 
 /// Fixed-point position of sample index s (its centre).
-inline std::int64_t SampleCenterFixed(int s) { return std::int64_t{s} * kSubpixelOne + kSubpixelOne / 2; }
+inline std::int64_t SampleCenterFixed(int s) {
+  return std::int64_t{s} * kSubpixelOne + kSubpixelOne / 2;
+}
 
 /// Calls fn(sx, sy) for every sample of [0, width) x [0, height) that the triangle with
 /// sample-space vertices `v` covers under the top-left rule (either winding).

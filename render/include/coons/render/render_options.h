@@ -46,10 +46,10 @@ struct RenderOptions {
   int threads = 0;
   /// Shadow z-buffers for lights with castsShadows.
   bool shadows = false;
-  int shadowMapSize = 2048;      ///< Texels per side of each shadow map, in [16, 16384].
-  double shadowSlopeBias = 2.0;  ///< Slope-scaled bias, in shadow-map texels of depth slope.
+  int shadowMapSize = 2048;          ///< Texels per side of each shadow map, in [16, 16384].
+  double shadowSlopeBias = 2.0;      ///< Slope-scaled bias, in shadow-map texels of depth slope.
   double shadowConstantBias = 1e-4;  ///< Constant bias in shadow depth units.
-  int pcfRadius = 1;             ///< PCF kernel (2r+1)^2 taps, r in [0, 4].
+  int pcfRadius = 1;                 ///< PCF kernel (2r+1)^2 taps, r in [0, 4].
   /// Back-face culling for materials that are not two-sided.
   bool cullBackFaces = true;
   /// Normals of adjacent triangles meeting at more than this angle are not averaged, so a

@@ -24,8 +24,7 @@ class Texture {
                                    TextureFilter filter = TextureFilter::kTrilinear);
   /// A `size` x `size` checkerboard of `cells` x `cells` squares alternating a and b (linear).
   /// Errors: kInvalidArgument when size < 1 or cells < 1 or cells > size.
-  static Result<Texture> Checker(int size, int cells, const kernel::Vec3& a,
-                                 const kernel::Vec3& b);
+  static Result<Texture> Checker(int size, int cells, const kernel::Vec3& a, const kernel::Vec3& b);
   /// Tileable value noise (grey, in [0, 1]) of `size` x `size` texels with `octaves`
   /// octaves starting at a `baseCells`-cell lattice, from a deterministic `seed`.
   /// Errors: kInvalidArgument when size < 2, baseCells < 1 or octaves outside [1, 8].
