@@ -109,8 +109,9 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
       "Render a scene (.scad/.csg) or a mesh (.obj/.stl/.off) to a PNG image with the built-in\n"
       "scanline renderer (no GPU). Without --camera the model is framed from the front-left,\n"
       "above (OpenSCAD's default view direction). Colours from the scene become materials;\n"
-      "uncoloured parts are OpenSCAD yellow. Lighting: a key light (casting shadows with\n"
-      "--shadows), a fill light and ambient. Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal.\n"
+      "uncoloured parts are OpenSCAD yellow. Lighting, fixed to the view: a key light from the\n"
+      "upper left (casting shadows with --shadows), a fill light from the right, and ambient.\n"
+      "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal.\n"
       "Example: coons render examples/demo.scad -o demo.png --size 1024x768 --ssaa 3 --shadows");
   cmd->add_option("input", o->input, "Input scene or mesh file")
       ->required()
@@ -265,6 +266,15 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
       // Orthographic height from the fov at the model's distance, so --fov still zooms.
       c.orthoHeight = 2.0 * d * std::tan(0.5 * o->fov * kernel::kPi / 180.0);
       scene.camera = c;
+    }
+    {
+      // Lights follow the camera, so that any model orientation (z-up scenes, y-up meshes)
+      // gets the key light from the viewer's upper left and the fill from the right.
+      const kernel::Vec3 fwd = glm::normalize(scene.camera.center - scene.camera.eye);
+      const kernel::Vec3 right = glm::normalize(glm::cross(fwd, scene.camera.up));
+      const kernel::Vec3 up = glm::cross(right, fwd);
+      scene.lights[0].direction = -glm::normalize(-0.45 * right + 0.75 * up - 0.5 * fwd);
+      scene.lights[1].direction = -glm::normalize(0.7 * right - 0.15 * up - 0.6 * fwd);
     }
     if (tty) {
       ro.progress = [](double f) {
