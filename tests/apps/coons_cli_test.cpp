@@ -139,5 +139,34 @@ TEST(CoonsCli, UnknownOutputExtensionLeavesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(CoonsCli, VoxelizeWritesAValidBlockyMesh) {
+  const std::string scene = WriteScene("vox.scad", "difference() { cube(10, center = true); sphere(6.5, $fn = 32); }\n");
+  const std::string out = (Scratch() / "vox.obj").string();
+  CliRun r = RunCli("voxelize " + scene + " --res 16 -o " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("full"), std::string::npos) << r.output;
+  auto mesh = io::ReadMesh(out);
+  ASSERT_TRUE(mesh.ok()) << mesh.error().ToString();
+  kernel::MeshReport report = kernel::CheckMesh(*mesh);
+  EXPECT_TRUE(report.Valid()) << report.Summary();
+  EXPECT_GT(kernel::SignedVolume(*mesh), 0.0);
+  EXPECT_LT(kernel::SignedVolume(*mesh), 1000.0);
+  EXPECT_EQ(RunCli("voxelize " + scene + " --res 0 -o " + out).code, 2);
+}
+
+TEST(CoonsCli, BspEngineAgreesWithExactOnTheDemo) {
+  CliRun exact = RunCli("info --no-self-intersections " + kDemo);
+  CliRun bsp = RunCli("info --no-self-intersections --engine bsp " + kDemo);
+  ASSERT_EQ(exact.code, 0) << exact.output;
+  ASSERT_EQ(bsp.code, 0) << bsp.output;
+  auto volume = [](const std::string& out) {
+    std::size_t at = out.find("volume:");
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 7));
+  };
+  EXPECT_GT(volume(exact.output), 0.0);
+  EXPECT_NEAR(volume(bsp.output), volume(exact.output), 1e-6 * volume(exact.output));
+  EXPECT_EQ(RunCli("info --engine nosuch " + kDemo).code, 2);
+}
+
 }  // namespace
 }  // namespace coons

@@ -11,6 +11,15 @@ inline constexpr int kExitBadInput = 1;
 inline constexpr int kExitUsage = 2;
 inline constexpr int kExitInternal = 3;
 
+/// Adds a subcommand whose one-line `summary` is listed by `coons --help` and whose `details`
+/// close its own --help.
+inline CLI::App* AddSubcommand(CLI::App& app, const std::string& name, const std::string& summary,
+                               const std::string& details) {
+  CLI::App* cmd = app.add_subcommand(name, summary);
+  cmd->footer("\n" + details);
+  return cmd;
+}
+
 void AddExportCommand(CLI::App& app, int& exitCode);
 void AddRenderCommand(CLI::App& app, int& exitCode);
 void AddInfoCommand(CLI::App& app, int& exitCode);

@@ -12,8 +12,8 @@ void AddExportCommand(CLI::App& app, int& exitCode) {
     std::string input, output, engine = "exact";
   };
   auto o = std::make_shared<Opts>();
-  CLI::App* cmd = app.add_subcommand(
-      "export",
+  CLI::App* cmd = AddSubcommand(
+      app, "export", "Evaluate a scene or read a mesh and write it as .obj (+.mtl) or binary .stl",
       "Evaluate a scene (.scad/.csg) or read a mesh (.obj/.stl/.off) and write it as a mesh.\n"
       "The output format comes from the extension of -o: .obj (with an .mtl beside it when\n"
       "the scene has colours) or .stl (binary). The file is written atomically: on any error\n"
