@@ -9,6 +9,7 @@
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/tessellate/primitives.h"
+#include "csg/cube_fuzz.h"
 
 namespace coons::csg {
 namespace {
@@ -130,80 +131,11 @@ TEST(Degenerate, GridOfCoplanarCubesMergesIntoOneBox) {
   EXPECT_TRUE(Check(m).Valid()) << Check(m).Summary();
 }
 
-// Random unions and differences of transformed cubes, each step checked: a valid closed
-// manifold whose volume matches a Monte-Carlo estimate of the same set expression (each cube
-// is convex, so membership of a sample point is exact).
-struct RandomCube {
-  kernel::Transform xf;
-  Mesh mesh;
-  bool subtract;
-};
-
-bool InsideConvex(const Mesh& m, const Vec3& p) {
-  for (std::size_t t = 0; t < m.TriangleCount(); ++t)
-    if (glm::dot(p - m.positions[m.triangles[t][0]], m.FaceNormal(t)) > 0) return false;
-  return true;
+TEST(Degenerate, RandomCubeFuzzShort) {
+  // The long version (100 operations, several seeds) is bench/fuzz/bench_csg_fuzz.
+  std::string failure = test::FuzzCubes(12, 20261213);
+  EXPECT_EQ(failure, "");
 }
-
-void Fuzz(int steps, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto component = [&]() {
-    double m = 0.1 * std::pow(100.0, unit(rng));  // |c| in [0.1, 10], log-uniform
-    return unit(rng) < 0.5 ? -m : m;
-  };
-  auto engine = MakeExactEngine();
-  std::vector<RandomCube> cubes;
-  SolidPtr acc;
-  for (int k = 0; k < steps; ++k) {
-    RandomCube c;
-    Vec3 size(std::abs(component()), std::abs(component()), std::abs(component()));
-    size = glm::clamp(size, Vec3(0.5), Vec3(4.0));
-    Vec3 angles(360 * unit(rng), 360 * unit(rng), 360 * unit(rng));
-    Vec3 offset(component() * 0.2, component() * 0.2, component() * 0.2);
-    c.xf = kernel::Transform::Translate(offset) * kernel::Transform::RotateEuler(angles);
-    c.mesh = tessellate::CubeMesh({size, true})->Transformed(c.xf);
-    c.subtract = k > 0 && unit(rng) < 0.4;
-    c.mesh.SetSourceId(static_cast<std::uint32_t>(k));
-    auto solid = engine->FromMesh(c.mesh);
-    ASSERT_TRUE(solid.ok()) << solid.error().ToString();
-    if (!acc) {
-      acc = *solid;
-    } else {
-      auto next = engine->Boolean(c.subtract ? kernel::BooleanOp::kDifference : kernel::BooleanOp::kUnion,
-                                  {acc, *solid});
-      ASSERT_TRUE(next.ok()) << "step " << k << ": " << next.error().ToString();
-      acc = *next;
-    }
-    cubes.push_back(std::move(c));
-    auto mesh = engine->ToMesh(acc);
-    ASSERT_TRUE(mesh.ok());
-    kernel::MeshReport r = kernel::CheckMesh(*mesh);
-    ASSERT_TRUE(r.Valid()) << "step " << k << ": " << r.Summary();
-    // Monte-Carlo volume of the same expression inside the result's bounding box.
-    kernel::AABB box = kernel::Bounds(*mesh);
-    if (box.Empty()) continue;
-    const int n = 20000;
-    int hits = 0;
-    std::uniform_real_distribution<double> ux(box.min.x, box.max.x), uy(box.min.y, box.max.y),
-        uz(box.min.z, box.max.z);
-    for (int s = 0; s < n; ++s) {
-      Vec3 p(ux(rng), uy(rng), uz(rng));
-      bool in = false;
-      for (const RandomCube& q : cubes) {
-        if (q.subtract) in = in && !InsideConvex(q.mesh, p);
-        else in = in || InsideConvex(q.mesh, p);
-      }
-      hits += in;
-    }
-    const double boxVolume = box.Size().x * box.Size().y * box.Size().z;
-    const double frac = double(hits) / n;
-    const double sigma = boxVolume * std::sqrt(std::max(frac * (1 - frac), 1.0 / n) / n);
-    EXPECT_NEAR(kernel::SignedVolume(*mesh), boxVolume * frac, 5 * sigma) << "step " << k;
-  }
-}
-
-TEST(Degenerate, RandomCubeFuzzShort) { Fuzz(12, 20261213); }
 
 }  // namespace
 }  // namespace coons::csg

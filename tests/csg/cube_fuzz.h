@@ -1,0 +1,91 @@
+#pragma once
+// Random unions and differences of transformed cubes through the exact engine, each step
+// checked: a valid closed manifold whose volume matches a Monte-Carlo estimate of the same
+// set expression (every cube is convex, so a sample point's membership is exact). Shared by
+// the short ctest run and the long bench/fuzz program.
+
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "coons/csg/boolean_engine.h"
+#include "coons/kernel/mesh_checks.h"
+#include "coons/kernel/mesh_measures.h"
+#include "coons/tessellate/primitives.h"
+
+namespace coons::test {
+
+struct FuzzCube {
+  kernel::Mesh mesh;
+  bool subtract = false;
+};
+
+inline bool InsideConvex(const kernel::Mesh& m, const kernel::Vec3& p) {
+  for (std::size_t t = 0; t < m.TriangleCount(); ++t)
+    if (glm::dot(p - m.positions[m.triangles[t][0]], m.FaceNormal(t)) > 0) return false;
+  return true;
+}
+
+/// Runs `steps` operations from `seed`; returns "" on success, else what failed and where.
+/// Cube sizes and offsets have components of magnitude in [0.1, 10] (log-uniform).
+inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto component = [&]() {
+    double m = 0.1 * std::pow(100.0, unit(rng));
+    return unit(rng) < 0.5 ? -m : m;
+  };
+  auto engine = csg::MakeExactEngine();
+  std::vector<FuzzCube> cubes;
+  csg::SolidPtr acc;
+  for (int k = 0; k < steps; ++k) {
+    std::ostringstream where;
+    where << "seed " << seed << " step " << k << ": ";
+    FuzzCube c;
+    kernel::Vec3 size(std::abs(component()), std::abs(component()), std::abs(component()));
+    kernel::Vec3 angles(360 * unit(rng), 360 * unit(rng), 360 * unit(rng));
+    kernel::Vec3 offset(component() * 0.2, component() * 0.2, component() * 0.2);
+    kernel::Transform xf = kernel::Transform::Translate(offset) * kernel::Transform::RotateEuler(angles);
+    c.mesh = tessellate::CubeMesh({size, true})->Transformed(xf);
+    c.subtract = k > 0 && unit(rng) < 0.4;
+    c.mesh.SetSourceId(static_cast<std::uint32_t>(k));
+    auto solid = engine->FromMesh(c.mesh);
+    if (!solid.ok()) return where.str() + solid.error().ToString();
+    if (!acc) {
+      acc = *solid;
+    } else {
+      auto next = engine->Boolean(
+          c.subtract ? kernel::BooleanOp::kDifference : kernel::BooleanOp::kUnion, {acc, *solid});
+      if (!next.ok()) return where.str() + next.error().ToString();
+      acc = *next;
+    }
+    cubes.push_back(std::move(c));
+    auto mesh = engine->ToMesh(acc);
+    if (!mesh.ok()) return where.str() + mesh.error().ToString();
+    kernel::MeshReport r = kernel::CheckMesh(*mesh);
+    if (!r.Valid()) return where.str() + r.Summary();
+    kernel::AABB box = kernel::Bounds(*mesh);
+    if (box.Empty()) continue;
+    int hits = 0;
+    std::uniform_real_distribution<double> ux(box.min.x, box.max.x), uy(box.min.y, box.max.y),
+        uz(box.min.z, box.max.z);
+    for (int s = 0; s < samples; ++s) {
+      kernel::Vec3 p(ux(rng), uy(rng), uz(rng));
+      bool in = false;
+      for (const FuzzCube& q : cubes) in = q.subtract ? in && !InsideConvex(q.mesh, p) : in || InsideConvex(q.mesh, p);
+      hits += in;
+    }
+    const double boxVolume = box.Size().x * box.Size().y * box.Size().z;
+    const double frac = double(hits) / samples;
+    const double sigma = boxVolume * std::sqrt(std::max(frac * (1 - frac), 1.0 / samples) / samples);
+    const double volume = kernel::SignedVolume(*mesh);
+    if (std::abs(volume - boxVolume * frac) > 5 * sigma) {
+      where << "volume " << volume << " but Monte-Carlo " << boxVolume * frac << " +- " << sigma;
+      return where.str();
+    }
+  }
+  return "";
+}
+
+}  // namespace coons::test
