@@ -1,4 +1,5 @@
 #include "coons/csg/evaluate.h"
+#include "coons/kernel/overloaded.h"
 
 #include <algorithm>
 #include <cmath>
@@ -76,12 +77,6 @@ std::uint64_t KeyOf(std::uint64_t nodeHash, const kernel::Transform& xf,
   return h;
 }
 
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 std::size_t CountSteps(const NodePtr& node) {
   std::size_t n = 1;

@@ -1,16 +1,11 @@
 #include "coons/csg/node.h"
+#include "coons/kernel/overloaded.h"
 
 #include <sstream>
 
 namespace coons::csg {
 namespace {
 
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 const std::vector<NodePtr> kNoChildren;
 

@@ -1,16 +1,11 @@
 #include "coons/csg/structural_hash.h"
+#include "coons/kernel/overloaded.h"
 
 #include <cstring>
 
 namespace coons::csg {
 namespace {
 
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 struct Hasher {
   std::uint64_t h = 0xcbf29ce484222325ull;

@@ -3,20 +3,10 @@
 #include <algorithm>
 #include <numeric>
 
+#include "coons/kernel/compensated_sum.h"
+
 namespace coons::kernel {
 namespace {
-
-// Neumaier compensated sum: the volume of a large, finely tessellated solid is a sum of
-// many small terms of both signs.
-struct CompensatedSum {
-  double sum = 0.0, c = 0.0;
-  void Add(double x) {
-    double t = sum + x;
-    c += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
-    sum = t;
-  }
-  double Value() const { return sum + c; }
-};
 
 std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];

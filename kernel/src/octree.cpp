@@ -1,5 +1,7 @@
 #include "coons/kernel/octree.h"
 
+#include "coons/kernel/compensated_sum.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,17 +11,9 @@
 namespace coons::kernel {
 namespace {
 
-// Neumaier compensated sum: solid angles of opposite sign cancel to 4 pi or 0, so plain
-// summation over many triangles loses digits we want for the 0.5 threshold far from it.
-struct CompensatedSum {
-  double sum = 0.0, c = 0.0;
-  void Add(double x) {
-    double t = sum + x;
-    c += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
-    sum = t;
-  }
-  double Value() const { return sum + c; }
-};
+// Solid angles of opposite sign cancel to 4 pi or 0, so they are summed with compensation
+// (CompensatedSum): plain summation over many triangles loses digits we want for the 0.5
+// threshold far from it.
 
 // Generic directions: no two are related by a symmetry of a grid or of a typical CAD model,
 // so a vertex or edge hit on one is very unlikely on the next.
