@@ -104,8 +104,8 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
     bool noCull = false;
   };
   auto o = std::make_shared<Opts>();
-  CLI::App* cmd = app.add_subcommand(
-      "render",
+  CLI::App* cmd = AddSubcommand(
+      app, "render", "Render a scene or a mesh to a PNG image with the built-in scanline renderer",
       "Render a scene (.scad/.csg) or a mesh (.obj/.stl/.off) to a PNG image with the built-in\n"
       "scanline renderer (no GPU). Without --camera the model is framed from the front-left,\n"
       "above (OpenSCAD's default view direction). Colours from the scene become materials;\n"
