@@ -8,6 +8,8 @@
 
 #include "coons/csg/structural_hash.h"
 #include "coons/kernel/mesh_checks.h"
+#include "coons/kernel/mesh_measures.h"
+#include "coons/kernel/mesh_repair.h"
 #include "coons/kernel/weld.h"
 #include "coons/tessellate/primitives.h"
 
@@ -129,30 +131,54 @@ class Evaluator {
   Result<kernel::Mesh> RepairRounding(kernel::Mesh mesh) {
     kernel::MeshReport before = kernel::CheckMesh(mesh);
     if (before.Valid()) return mesh;
-    COONS_ASSIGN_OR_RETURN(kernel::Mesh welded, kernel::WeldVertices(mesh, {}));
-    kernel::MeshReport after = kernel::CheckMesh(welded);
     auto defects = [](const kernel::MeshReport& r) {
       return r.boundaryEdgeCount + r.nonManifoldEdgeCount + r.nonManifoldVertexCount +
              r.misorientedEdgeCount + r.degenerateCount + r.selfIntersectionCount;
     };
-    // Welding must not trade a defect for non-manifoldness (touching parts keep their own
-    // vertices).
-    const bool better = after.Closed() && after.Oriented() && after.EdgeManifold() &&
-                        after.VertexManifold() && defects(after) < defects(before);
-    if (better) {
-      repairs_.push_back(std::to_string(mesh.TriangleCount() - welded.TriangleCount()) +
-                         " triangles collapsed by rounding to double were removed");
-      mesh = std::move(welded);
+    // First merge only vertices that rounding made equal; then also those closer than
+    // 1e-12 of the model's size, which collapses the walls of steps thinner than doubles
+    // resolve at that scale. A candidate must not trade a defect for non-manifoldness
+    // (touching parts keep their own vertices).
+    const double diag = kernel::Bounds(mesh).Diagonal();
+    kernel::Mesh best = mesh;
+    kernel::MeshReport bestReport = before;
+    std::string how;
+    for (double tolerance : {0.0, 1e-12 * diag}) {
+      kernel::WeldOptions weld;
+      weld.tolerance = tolerance;
+      COONS_ASSIGN_OR_RETURN(kernel::Mesh welded, kernel::WeldVertices(mesh, weld));
+      kernel::MeshReport r = kernel::CheckMesh(welded);
+      if (r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
+          defects(r) < defects(bestReport)) {
+        how = std::to_string(mesh.TriangleCount() - welded.TriangleCount()) +
+              " triangles collapsed by rounding to double were removed (vertices within " +
+              (tolerance == 0.0 ? std::string("0") : std::to_string(tolerance)) + " merged)";
+        best = std::move(welded);
+        bestReport = r;
+        if (r.Valid()) break;
+      }
     }
-    const kernel::MeshReport& final = better ? after : before;
-    if (!final.Valid()) {
-      std::string summary = final.Summary();
+    if (!how.empty()) repairs_.push_back(how);
+    if (bestReport.degenerateCount > 0) {
+      // Zero-area caps (a vertex rounded onto the opposite edge) go by edge flips.
+      kernel::Mesh flipped = best;
+      std::size_t flips = kernel::FlipCapTriangles(flipped);
+      kernel::MeshReport r = kernel::CheckMesh(flipped);
+      if (flips > 0 && r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
+          defects(r) < defects(bestReport)) {
+        repairs_.push_back(std::to_string(flips) + " zero-area triangles flipped away");
+        best = std::move(flipped);
+        bestReport = r;
+      }
+    }
+    if (!bestReport.Valid()) {
+      std::string summary = bestReport.Summary();
       for (char& c : summary)
         if (c == '\n') c = ';';
       warnings_.push_back(MakeError(ErrorCode::kGeometry,
                                     "the result has defects after rounding to double: " + summary));
     }
-    return mesh;
+    return best;
   }
 
   std::vector<std::string> TakeRepairs() { return std::move(repairs_); }

@@ -31,7 +31,7 @@ const std::set<std::string> kValid = {
     "polygon-illegal-winding", "view-options-tests", "issue1000", "issue6456", "issue945",
     "issue945b", "issue945c", "issue945d", "root-modifiers", "cube10", "empty-union",
     "internal-cavity-polyhedron", "internal-cavity", "intersection-prune-test",
-    "rotate-empty-bbox", "issue1165"};
+    "rotate-empty-bbox", "issue1165", "color-tests2", "issue13"};
 
 // Files that must fail, with the error class: modules not implemented yet, values Coons
 // rejects where OpenSCAD only warns (inf/nan sizes), operands that are not closed, and one

@@ -1,0 +1,76 @@
+#include "coons/kernel/mesh_repair.h"
+
+#include <map>
+
+#include "coons/kernel/mesh_measures.h"
+
+namespace coons::kernel {
+namespace {
+
+double DoubleArea(const Mesh& m, const Triangle& t) {
+  return glm::length(glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]));
+}
+
+}  // namespace
+
+std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
+  const double diag = Bounds(mesh).Diagonal();
+  const double minDoubleArea = 2.0 * areaTolerance * diag * diag;
+  std::size_t flips = 0;
+  // A flip can create another cap next to it; a few passes settle every case seen in
+  // practice, and the bound keeps a pathological mesh from looping.
+  for (int pass = 0; pass < 8; ++pass) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> directed;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) directed[{mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]}] = t;
+    std::size_t before = flips;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      Triangle tri = mesh.triangles[t];
+      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+      if (DoubleArea(mesh, tri) > minDoubleArea) continue;
+      // The longest edge a->b; c is the vertex that lies on it.
+      int k = 0;
+      double best = -1;
+      for (int e = 0; e < 3; ++e) {
+        double len = glm::length(mesh.positions[tri[(e + 1) % 3]] - mesh.positions[tri[e]]);
+        if (len > best) best = len, k = e;
+      }
+      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+      auto across = directed.find({b, a});
+      if (across == directed.end()) continue;
+      const std::size_t u = across->second;
+      const Triangle& nt = mesh.triangles[u];
+      std::uint32_t d = nt[0] + nt[1] + nt[2] - a - b;
+      if (d == c || directed.count({c, d}) || directed.count({d, c})) continue;
+      // The pair (a,b,c), (b,a,d) outlines the quad a, d, b, c: split it along c-d instead.
+      Triangle t1{a, d, c}, t2{d, b, c};
+      const Vec3 n = glm::cross(mesh.positions[a] - mesh.positions[b], mesh.positions[d] - mesh.positions[b]);
+      auto positive = [&](const Triangle& x) {
+        Vec3 xn = glm::cross(mesh.positions[x[1]] - mesh.positions[x[0]], mesh.positions[x[2]] - mesh.positions[x[0]]);
+        return glm::dot(xn, n) > 0 && DoubleArea(mesh, x) > minDoubleArea;
+      };
+      if (!positive(t1) || !positive(t2)) continue;
+      const std::uint32_t srcNeighbour = mesh.SourceId(u);
+      mesh.triangles[t] = t1;
+      mesh.triangles[u] = t2;
+      // The cap has no area of its own: both new triangles cover the neighbour's surface.
+      if (!mesh.sourceIds.empty()) {
+        mesh.sourceIds[t] = srcNeighbour;
+        mesh.sourceIds[u] = srcNeighbour;
+      }
+      // Keep the edge map current for the rest of this pass.
+      for (const std::pair<std::uint32_t, std::uint32_t>& gone :
+           std::initializer_list<std::pair<std::uint32_t, std::uint32_t>>{{a, b}, {b, c}, {c, a}, {b, a}, {a, d}, {d, b}})
+        directed.erase(gone);
+      for (int e = 0; e < 3; ++e) {
+        directed[{t1[e], t1[(e + 1) % 3]}] = t;
+        directed[{t2[e], t2[(e + 1) % 3]}] = u;
+      }
+      ++flips;
+    }
+    if (flips == before) break;
+  }
+  return flips;
+}
+
+}  // namespace coons::kernel
