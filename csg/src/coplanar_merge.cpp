@@ -35,7 +35,8 @@ std::optional<std::vector<Tri>> Triangulate(const SM& mesh,
   using Fbi = CGAL::Triangulation_face_base_with_info_2<int, Traits>;
   using Fb = CGAL::Constrained_triangulation_face_base_2<Traits, Fbi>;
   using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-  using CDT = CGAL::Constrained_Delaunay_triangulation_2<Traits, Tds, CGAL::Exact_intersections_tag>;
+  using CDT =
+      CGAL::Constrained_Delaunay_triangulation_2<Traits, Tds, CGAL::Exact_intersections_tag>;
   CDT cdt;
   for (const auto& loop : loops) {
     std::vector<typename CDT::Vertex_handle> vh;
@@ -63,8 +64,10 @@ std::optional<std::vector<Tri>> Triangulate(const SM& mesh,
       for (int i = 0; i < 3; ++i) {
         auto n = fh->neighbor(i);
         if (n->info() != -1) continue;
-        if (cdt.is_constrained(typename CDT::Edge(fh, i))) border.emplace_back(fh, i);
-        else queue.push_back(n);
+        if (cdt.is_constrained(typename CDT::Edge(fh, i)))
+          border.emplace_back(fh, i);
+        else
+          queue.push_back(n);
       }
     }
   };
@@ -102,7 +105,8 @@ void MergeCoplanarFaces(SM& mesh) {
     const Point& d = pt(mesh.next(o));
     if (!CGAL::coplanar(a, b, c, d)) continue;
     if (CGAL::coplanar_orientation(a, b, c, d) != CGAL::NEGATIVE) continue;  // folded
-    std::uint32_t rf = Find(group, static_cast<std::uint32_t>(f)), rg = Find(group, static_cast<std::uint32_t>(g));
+    std::uint32_t rf = Find(group, static_cast<std::uint32_t>(f)),
+                  rg = Find(group, static_cast<std::uint32_t>(g));
     if (rf != rg) group[rg] = rf;
   }
   for (std::uint32_t f = 0; f < nf; ++f) group[f] = Find(group, f);
@@ -177,9 +181,12 @@ void MergeCoplanarFaces(SM& mesh) {
     K::Vector_3 n = CGAL::normal(mesh.point(mesh.source(h)), pt(h), pt(mesh.next(h)));
     auto ax = CGAL::abs(n.x()), ay = CGAL::abs(n.y()), az = CGAL::abs(n.z());
     std::optional<std::vector<Tri>> tris;
-    if (az >= ax && az >= ay) tris = Triangulate<CGAL::Projection_traits_xy_3<K>>(mesh, regionLoops);
-    else if (ay >= ax) tris = Triangulate<CGAL::Projection_traits_xz_3<K>>(mesh, regionLoops);
-    else tris = Triangulate<CGAL::Projection_traits_yz_3<K>>(mesh, regionLoops);
+    if (az >= ax && az >= ay)
+      tris = Triangulate<CGAL::Projection_traits_xy_3<K>>(mesh, regionLoops);
+    else if (ay >= ax)
+      tris = Triangulate<CGAL::Projection_traits_xz_3<K>>(mesh, regionLoops);
+    else
+      tris = Triangulate<CGAL::Projection_traits_yz_3<K>>(mesh, regionLoops);
     if (!tris) continue;
     for (Tri& t : *tris) {
       K::Vector_3 tn = CGAL::normal(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2]));
@@ -201,7 +208,8 @@ void MergeCoplanarFaces(SM& mesh) {
     const std::uint32_t gf = group[f];
     if (triangles.count(gf)) continue;
     std::vector<VertexIndex> loop;
-    for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) loop.push_back(vert(v));
+    for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      loop.push_back(vert(v));
     FaceIndex nfce = out.add_face(loop);
     if (nfce == SM::null_face()) return;  // would break the surface: keep the input as it is
     outSrc[nfce] = src[f];

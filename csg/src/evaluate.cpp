@@ -1,5 +1,4 @@
 #include "coons/csg/evaluate.h"
-#include "coons/kernel/overloaded.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +9,7 @@
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/mesh_repair.h"
+#include "coons/kernel/overloaded.h"
 #include "coons/kernel/weld.h"
 #include "coons/tessellate/primitives.h"
 
@@ -78,7 +78,6 @@ std::uint64_t KeyOf(std::uint64_t nodeHash, const kernel::Transform& xf,
   if (color) h = Mix(h, &*color, sizeof(kernel::Vec4));
   return h;
 }
-
 
 std::size_t CountSteps(const NodePtr& node) {
   std::size_t n = 1;
@@ -190,7 +189,8 @@ class Evaluator {
   }
 
   Result<Value> Leaf(const NodePtr& node, Result<kernel::Mesh> mesh, const kernel::Transform& xf,
-                     const std::optional<kernel::Vec4>& color, const std::vector<std::string>& path) {
+                     const std::optional<kernel::Vec4>& color,
+                     const std::vector<std::string>& path) {
     if (!mesh.ok()) return std::move(mesh).error();
     // One source per structurally equal leaf and colour: every copy of a leaf (the same
     // NodePtr under several transforms, or the same primitive written twice) is the same
@@ -256,8 +256,7 @@ class Evaluator {
         node->kind());
   }
 
-  Result<SolidPtr> ToSolid(Value& v, const NodePtr& child, std::size_t index,
-                           const char* opName) {
+  Result<SolidPtr> ToSolid(Value& v, const NodePtr& child, std::size_t index, const char* opName) {
     if (v.IsSolid()) return v.solid;
     kernel::MeshCheckOptions checks;
     checks.selfIntersections = false;
@@ -311,8 +310,8 @@ class Evaluator {
     if (keep.size() == 1) return std::move(values[keep[0]]);
     std::vector<SolidPtr> solids;
     for (std::size_t k : keep) {
-      COONS_ASSIGN_OR_RETURN(SolidPtr s,
-                             ToSolid(values[k], children[indices[k]], indices[k], kernel::ToString(op)));
+      COONS_ASSIGN_OR_RETURN(
+          SolidPtr s, ToSolid(values[k], children[indices[k]], indices[k], kernel::ToString(op)));
       solids.push_back(std::move(s));
     }
     COONS_ASSIGN_OR_RETURN(SolidPtr result, engine_.Boolean(op, solids));
@@ -339,7 +338,8 @@ Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const Evaluat
   std::shared_ptr<EvalCache> cache = options.cache ? options.cache : std::make_shared<EvalCache>();
   Evaluator ev(engine, options, CountSteps(root), cache->impl());
   std::vector<std::string> path;
-  COONS_ASSIGN_OR_RETURN(Value v, ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));
+  COONS_ASSIGN_OR_RETURN(Value v,
+                         ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));
   Result<kernel::Mesh> mesh = ev.Finish(std::move(v));
   if (!mesh.ok()) return std::move(mesh).error().At(root->loc()).WithParent(root->Name());
   model.mesh = std::move(mesh).value();

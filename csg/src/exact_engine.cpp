@@ -87,14 +87,15 @@ class ExactEngine final : public BooleanEngine {
     SourceMap src = Sources(sm);
     std::vector<VertexIndex> vs;
     vs.reserve(mesh.positions.size());
-    for (const kernel::Vec3& p : mesh.positions) vs.push_back(sm.add_vertex(K::Point_3(p.x, p.y, p.z)));
+    for (const kernel::Vec3& p : mesh.positions)
+      vs.push_back(sm.add_vertex(K::Point_3(p.x, p.y, p.z)));
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const kernel::Triangle& tri = mesh.triangles[t];
       FaceIndex f = sm.add_face(vs[tri[0]], vs[tri[1]], vs[tri[2]]);
       if (f == SM::null_face()) {
-        return MakeError(ErrorCode::kGeometry,
-                         "operand is not a 2-manifold surface (triangle " + std::to_string(t) +
-                             " cannot be joined to its neighbours)");
+        return MakeError(ErrorCode::kGeometry, "operand is not a 2-manifold surface (triangle " +
+                                                   std::to_string(t) +
+                                                   " cannot be joined to its neighbours)");
       }
       src[f] = mesh.SourceId(t);
     }
@@ -106,7 +107,8 @@ class ExactEngine final : public BooleanEngine {
     using kernel::BooleanOp;
     if (operands.empty()) return SolidPtr(EmptySolid());
     std::vector<ExactPtr> solids;
-    for (const SolidPtr& s : operands) solids.push_back(std::static_pointer_cast<const ExactSolid>(s));
+    for (const SolidPtr& s : operands)
+      solids.push_back(std::static_pointer_cast<const ExactSolid>(s));
     if (op == BooleanOp::kDifference) {
       // One pass: the first operand minus the union of all the others.
       if (solids.size() == 1) return SolidPtr(solids[0]);
@@ -126,7 +128,8 @@ class ExactEngine final : public BooleanEngine {
                               xf.At(1, 1), xf.At(1, 2), xf.At(1, 3), xf.At(2, 0), xf.At(2, 1),
                               xf.At(2, 2), xf.At(2, 3), 1.0);
     const ExactSolid& s = Cast(solid);
-    if (s.IsNef()) return SolidPtr(std::make_shared<const ExactSolid>(exact::NefTransform(*s.nef(), a)));
+    if (s.IsNef())
+      return SolidPtr(std::make_shared<const ExactSolid>(exact::NefTransform(*s.nef(), a)));
     SM out = s.mesh();
     for (VertexIndex v : out.vertices()) out.point(v) = a.transform(out.point(v));
     if (xf.ReversesOrientation()) PMP::reverse_face_orientations(out);
@@ -157,7 +160,8 @@ class ExactEngine final : public BooleanEngine {
     };
     for (FaceIndex f : sm.faces()) {
       std::vector<std::uint32_t> loop;
-      for (VertexIndex v : CGAL::vertices_around_face(sm.halfedge(f), sm)) loop.push_back(vertex(v));
+      for (VertexIndex v : CGAL::vertices_around_face(sm.halfedge(f), sm))
+        loop.push_back(vertex(v));
       for (std::size_t k = 1; k + 1 < loop.size(); ++k) {
         out.triangles.push_back({loop[0], loop[k], loop[k + 1]});
         out.sourceIds.push_back(src[f]);
@@ -184,7 +188,8 @@ class ExactEngine final : public BooleanEngine {
   }
 
   Result<ExactPtr> ViaNef(kernel::BooleanOp op, const ExactSolid& a, const ExactSolid& b) {
-    COONS_ASSIGN_OR_RETURN(exact::NefResult r, exact::NefBoolean(op, a.AsNefOperand(), b.AsNefOperand()));
+    COONS_ASSIGN_OR_RETURN(exact::NefResult r,
+                           exact::NefBoolean(op, a.AsNefOperand(), b.AsNefOperand()));
     if (r.nef) return std::make_shared<const ExactSolid>(std::move(r.nef));
     exact::MergeCoplanarFaces(*r.mesh);
     return std::make_shared<const ExactSolid>(std::move(*r.mesh));
@@ -219,8 +224,8 @@ class ExactEngine final : public BooleanEngine {
         ok = PMP::corefine_and_compute_difference(ma, mb, out, CGAL::parameters::visitor(visitor));
         break;
       case BooleanOp::kIntersection:
-        ok = PMP::corefine_and_compute_intersection(ma, mb, out,
-                                                     CGAL::parameters::visitor(visitor));
+        ok =
+            PMP::corefine_and_compute_intersection(ma, mb, out, CGAL::parameters::visitor(visitor));
         break;
     }
     // Corefinement refuses touching configurations (shared edges or vertices, results that

@@ -27,9 +27,7 @@ inline constexpr const char* kSourceProperty = "f:coons_source";
 /// The per-face source-id map of `mesh`, created (filled with 0) if absent. Surface_mesh
 /// property maps are handles, so a const mesh's map is still writable through it.
 inline SourceMap Sources(const SM& mesh) {
-  return const_cast<SM&>(mesh)
-      .add_property_map<FaceIndex, std::uint32_t>(kSourceProperty, 0)
-      .first;
+  return const_cast<SM&>(mesh).add_property_map<FaceIndex, std::uint32_t>(kSourceProperty, 0).first;
 }
 
 /// A solid held as a Nef polyhedron: the representation for results that are not 2-manifold

@@ -51,7 +51,8 @@ void IndexFaces(const SM& mesh, FaceIndexByPlane& index) {
   SourceMap src = Sources(mesh);
   for (FaceIndex f : mesh.faces()) {
     std::vector<Point> pts;
-    for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) pts.push_back(mesh.point(v));
+    for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      pts.push_back(mesh.point(v));
     if (pts.size() < 3 || CGAL::collinear(pts[0], pts[1], pts[2])) continue;
     index[KeyOf(pts[0], pts[1], pts[2])].push_back({pts[0], pts[1], pts[2], src[f]});
   }
@@ -111,7 +112,8 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
   outSrc = Sources(out);
   for (FaceIndex f : out.faces()) {
     std::vector<Point> pts;
-    for (VertexIndex v : CGAL::vertices_around_face(out.halfedge(f), out)) pts.push_back(out.point(v));
+    for (VertexIndex v : CGAL::vertices_around_face(out.halfedge(f), out))
+      pts.push_back(out.point(v));
     if (pts.size() < 3) continue;
     auto it = solid.faces->find(KeyOf(pts[0], pts[1], pts[2]));
     if (it == solid.faces->end()) continue;
@@ -134,16 +136,24 @@ Result<NefResult> NefBoolean(kernel::BooleanOp op, const NefOperand& a, const Ne
   COONS_ASSIGN_OR_RETURN(NefSolid nb, ToNef(b));
   NefSolid r;
   switch (op) {
-    case kernel::BooleanOp::kUnion: r.nef = na.nef.join(nb.nef); break;
-    case kernel::BooleanOp::kDifference: r.nef = na.nef.difference(nb.nef); break;
-    case kernel::BooleanOp::kIntersection: r.nef = na.nef.intersection(nb.nef); break;
+    case kernel::BooleanOp::kUnion:
+      r.nef = na.nef.join(nb.nef);
+      break;
+    case kernel::BooleanOp::kDifference:
+      r.nef = na.nef.difference(nb.nef);
+      break;
+    case kernel::BooleanOp::kIntersection:
+      r.nef = na.nef.intersection(nb.nef);
+      break;
   }
   r.nef = r.nef.regularization();
   r.faces = Merge(na.faces, nb.faces);
   COONS_ASSIGN_OR_RETURN(std::optional<SM> mesh, Convert(r, /*manifoldOnly=*/true));
   NefResult out;
-  if (mesh) out.mesh = std::move(*mesh);
-  else out.nef = std::make_shared<const NefSolid>(std::move(r));
+  if (mesh)
+    out.mesh = std::move(*mesh);
+  else
+    out.nef = std::make_shared<const NefSolid>(std::move(r));
   return out;
 }
 
@@ -167,7 +177,8 @@ Result<SM> NefToMesh(const NefSolid& nef) {
 
 CGAL::Bbox_3 NefBox(const NefSolid& solid) {
   CGAL::Bbox_3 box;
-  for (auto v = solid.nef.vertices_begin(); v != solid.nef.vertices_end(); ++v) box += v->point().bbox();
+  for (auto v = solid.nef.vertices_begin(); v != solid.nef.vertices_end(); ++v)
+    box += v->point().bbox();
   return box;
 }
 

@@ -1,11 +1,11 @@
 #include "coons/csg/node.h"
-#include "coons/kernel/overloaded.h"
 
 #include <sstream>
 
+#include "coons/kernel/overloaded.h"
+
 namespace coons::csg {
 namespace {
-
 
 const std::vector<NodePtr> kNoChildren;
 
@@ -49,8 +49,8 @@ NodePtr Sphere(double radius, tessellate::Fragments fragments, FileLoc loc) {
   return MakeNode(tessellate::SphereSpec{radius, fragments}, std::move(loc));
 }
 
-NodePtr Cylinder(double height, double r1, double r2, bool center,
-                 tessellate::Fragments fragments, FileLoc loc) {
+NodePtr Cylinder(double height, double r1, double r2, bool center, tessellate::Fragments fragments,
+                 FileLoc loc) {
   return MakeNode(tessellate::CylinderSpec{height, r1, r2, center, fragments}, std::move(loc));
 }
 
@@ -59,7 +59,8 @@ NodePtr Polyhedron(std::vector<kernel::Vec3> points, std::vector<std::vector<std
   return MakeNode(tessellate::PolyhedronSpec{std::move(points), std::move(faces)}, std::move(loc));
 }
 
-NodePtr Torus(double majorRadius, double minorRadius, tessellate::Fragments fragments, FileLoc loc) {
+NodePtr Torus(double majorRadius, double minorRadius, tessellate::Fragments fragments,
+              FileLoc loc) {
   return MakeNode(tessellate::TorusSpec{majorRadius, minorRadius, fragments}, std::move(loc));
 }
 
@@ -113,49 +114,47 @@ std::size_t CountNodes(const NodePtr& root) {
 namespace {
 void Dump(const NodePtr& node, int depth, std::ostringstream& out) {
   out << std::string(2 * depth, ' ') << node->Name();
-  std::visit(Overloaded{[&](const tessellate::CubeSpec& s) {
-                          out << "([" << s.size.x << ", " << s.size.y << ", " << s.size.z
-                              << "], center=" << (s.center ? "true" : "false") << ")";
-                        },
-                        [&](const tessellate::SphereSpec& s) {
-                          out << "(r=" << s.radius << ", $fn=" << s.fragments.fn
-                              << ", $fa=" << s.fragments.fa << ", $fs=" << s.fragments.fs << ")";
-                        },
-                        [&](const tessellate::CylinderSpec& s) {
-                          out << "(h=" << s.height << ", r1=" << s.r1 << ", r2=" << s.r2
-                              << ", center=" << (s.center ? "true" : "false")
-                              << ", $fn=" << s.fragments.fn << ", $fa=" << s.fragments.fa
-                              << ", $fs=" << s.fragments.fs << ")";
-                        },
-                        [&](const tessellate::PolyhedronSpec& s) {
-                          out << "(points=" << s.points.size() << ", faces=" << s.faces.size()
-                              << ")";
-                        },
-                        [&](const tessellate::TorusSpec& s) {
-                          out << "(r1=" << s.majorRadius << ", r2=" << s.minorRadius
-                              << ", $fn=" << s.fragments.fn << ", $fa=" << s.fragments.fa
-                              << ", $fs=" << s.fragments.fs << ")";
-                        },
-                        [&](const MeshLeaf& m) {
-                          out << "(" << m.name << ", triangles="
-                              << (m.mesh ? m.mesh->TriangleCount() : 0) << ")";
-                        },
-                        [&](const TransformNode& t) {
-                          out << "([";
-                          for (int r = 0; r < 4; ++r) {
-                            out << (r ? ", [" : "[");
-                            for (int c = 0; c < 4; ++c)
-                              out << (c ? ", " : "") << t.transform.At(r, c);
-                            out << "]";
-                          }
-                          out << "])";
-                        },
-                        [&](const BooleanNode&) { out << "()"; },
-                        [&](const ColorNode& c) {
-                          out << "([" << c.rgba.r << ", " << c.rgba.g << ", " << c.rgba.b << ", "
-                              << c.rgba.a << "])";
-                        }},
-             node->kind());
+  std::visit(
+      Overloaded{[&](const tessellate::CubeSpec& s) {
+                   out << "([" << s.size.x << ", " << s.size.y << ", " << s.size.z
+                       << "], center=" << (s.center ? "true" : "false") << ")";
+                 },
+                 [&](const tessellate::SphereSpec& s) {
+                   out << "(r=" << s.radius << ", $fn=" << s.fragments.fn
+                       << ", $fa=" << s.fragments.fa << ", $fs=" << s.fragments.fs << ")";
+                 },
+                 [&](const tessellate::CylinderSpec& s) {
+                   out << "(h=" << s.height << ", r1=" << s.r1 << ", r2=" << s.r2
+                       << ", center=" << (s.center ? "true" : "false") << ", $fn=" << s.fragments.fn
+                       << ", $fa=" << s.fragments.fa << ", $fs=" << s.fragments.fs << ")";
+                 },
+                 [&](const tessellate::PolyhedronSpec& s) {
+                   out << "(points=" << s.points.size() << ", faces=" << s.faces.size() << ")";
+                 },
+                 [&](const tessellate::TorusSpec& s) {
+                   out << "(r1=" << s.majorRadius << ", r2=" << s.minorRadius
+                       << ", $fn=" << s.fragments.fn << ", $fa=" << s.fragments.fa
+                       << ", $fs=" << s.fragments.fs << ")";
+                 },
+                 [&](const MeshLeaf& m) {
+                   out << "(" << m.name << ", triangles=" << (m.mesh ? m.mesh->TriangleCount() : 0)
+                       << ")";
+                 },
+                 [&](const TransformNode& t) {
+                   out << "([";
+                   for (int r = 0; r < 4; ++r) {
+                     out << (r ? ", [" : "[");
+                     for (int c = 0; c < 4; ++c) out << (c ? ", " : "") << t.transform.At(r, c);
+                     out << "]";
+                   }
+                   out << "])";
+                 },
+                 [&](const BooleanNode&) { out << "()"; },
+                 [&](const ColorNode& c) {
+                   out << "([" << c.rgba.r << ", " << c.rgba.g << ", " << c.rgba.b << ", "
+                       << c.rgba.a << "])";
+                 }},
+      node->kind());
   out << "\n";
   for (const NodePtr& c : node->children()) Dump(c, depth + 1, out);
 }

@@ -6,9 +6,9 @@
 
 int main(int argc, char** argv) {
   using namespace coons;
-  auto tree = csg::Difference({csg::Cube({20, 20, 20}, /*center=*/true),
-                               csg::Sphere(13, {.fn = 96}),
-                               csg::Rotate({90, 0, 0}, {csg::Cylinder(30, 5, 5, true)})});
+  auto tree =
+      csg::Difference({csg::Cube({20, 20, 20}, /*center=*/true), csg::Sphere(13, {.fn = 96}),
+                       csg::Rotate({90, 0, 0}, {csg::Cylinder(30, 5, 5, true)})});
   auto model = csg::Evaluate(tree);
   if (!model.ok()) return std::fprintf(stderr, "%s\n", model.error().ToString().c_str()), 1;
   Status written = io::WriteObj(argc > 1 ? argv[1] : "api_example.obj", model->mesh);

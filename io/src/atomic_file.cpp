@@ -38,8 +38,8 @@ Status WriteFileAtomically(const std::string& path,
   fs::rename(tmp, path, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    return MakeError(ErrorCode::kIo, "cannot rename temporary file onto '" + path + "': " +
-                                         ec.message());
+    return MakeError(ErrorCode::kIo,
+                     "cannot rename temporary file onto '" + path + "': " + ec.message());
   }
   return {};
 }

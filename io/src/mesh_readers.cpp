@@ -75,7 +75,8 @@ std::string LowerExtension(const std::string& path) {
   std::size_t dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -96,7 +97,8 @@ Result<kernel::Mesh> ParseObj(const std::string& text, const std::string& name) 
                             "invalid vertex coordinate '" + std::string(tok[k + 1].text) + "'");
       mesh.positions.push_back(p);
     } else if (tok[0].text == "f") {
-      if (tok.size() < 4) return ParseError(name, lineNo, tok[0].column, "face needs 3 or more vertices");
+      if (tok.size() < 4)
+        return ParseError(name, lineNo, tok[0].column, "face needs 3 or more vertices");
       std::vector<std::uint32_t> loop;
       for (std::size_t k = 1; k < tok.size(); ++k) {
         std::string_view s = tok[k].text.substr(0, tok[k].text.find('/'));
@@ -128,7 +130,8 @@ Result<kernel::Mesh> ParseStl(const std::string& bytes, const std::string& name)
   // STL repeats each vertex per facet; merge exact duplicates so the mesh is connected.
   std::map<std::array<double, 3>, std::uint32_t> index;
   auto vertex = [&](const kernel::Vec3& p) {
-    auto [it, inserted] = index.try_emplace({p.x, p.y, p.z}, static_cast<std::uint32_t>(mesh.positions.size()));
+    auto [it, inserted] =
+        index.try_emplace({p.x, p.y, p.z}, static_cast<std::uint32_t>(mesh.positions.size()));
     if (inserted) mesh.positions.push_back(p);
     return it->second;
   };
@@ -145,14 +148,15 @@ Result<kernel::Mesh> ParseStl(const std::string& bytes, const std::string& name)
   }
   if (!ascii) {
     if (bytes.size() < 84)
-      return ParseError(name, 0, 0, "binary STL is truncated (" + std::to_string(bytes.size()) +
-                                        " bytes, header needs 84)");
+      return ParseError(
+          name, 0, 0,
+          "binary STL is truncated (" + std::to_string(bytes.size()) + " bytes, header needs 84)");
     std::uint32_t n;
     std::memcpy(&n, bytes.data() + 80, 4);
     if (bytes.size() < 84 + 50ull * n)
-      return ParseError(name, 0, 0, "binary STL declares " + std::to_string(n) +
-                                        " triangles but holds only " +
-                                        std::to_string((bytes.size() - 84) / 50));
+      return ParseError(name, 0, 0,
+                        "binary STL declares " + std::to_string(n) + " triangles but holds only " +
+                            std::to_string((bytes.size() - 84) / 50));
     for (std::uint32_t t = 0; t < n; ++t) {
       const char* rec = bytes.data() + 84 + 50ull * t + 12;
       kernel::Vec3 v[3];
@@ -161,8 +165,9 @@ Result<kernel::Mesh> ParseStl(const std::string& bytes, const std::string& name)
           float f;
           std::memcpy(&f, rec + 12 * k + 4 * c, 4);
           if (!std::isfinite(f))
-            return ParseError(name, 0, 0, "binary STL triangle " + std::to_string(t) +
-                                              " has a non-finite coordinate");
+            return ParseError(
+                name, 0, 0,
+                "binary STL triangle " + std::to_string(t) + " has a non-finite coordinate");
           v[k][c] = f;
         }
       addFacet(v);
@@ -177,8 +182,10 @@ Result<kernel::Mesh> ParseStl(const std::string& bytes, const std::string& name)
     if (tok.empty()) continue;
     const int lineNo = static_cast<int>(ln) + 1;
     if (tok[0].text == "vertex") {
-      if (tok.size() < 4) return ParseError(name, lineNo, tok[0].column, "vertex needs 3 coordinates");
-      if (count >= 3) return ParseError(name, lineNo, tok[0].column, "facet has more than 3 vertices");
+      if (tok.size() < 4)
+        return ParseError(name, lineNo, tok[0].column, "vertex needs 3 coordinates");
+      if (count >= 3)
+        return ParseError(name, lineNo, tok[0].column, "facet has more than 3 vertices");
       for (int c = 0; c < 3; ++c)
         if (!ToDouble(tok[c + 1].text, v[count][c]))
           return ParseError(name, lineNo, tok[c + 1].column,

@@ -43,8 +43,8 @@ Status WriteObj(const std::string& path, const kernel::Mesh& mesh, const ObjOpti
       for (std::size_t i = 0; i < options.sourceColors.size(); ++i) {
         if (!options.sourceColors[i]) continue;
         const kernel::Vec4& c = *options.sourceColors[i];
-        os << "newmtl " << MaterialName(i) << "\nKd " << c.r << " " << c.g << " " << c.b
-           << "\nd " << c.a << "\n\n";
+        os << "newmtl " << MaterialName(i) << "\nKd " << c.r << " " << c.g << " " << c.b << "\nd "
+           << c.a << "\n\n";
       }
       return {};
     }));
@@ -54,7 +54,8 @@ Status WriteObj(const std::string& path, const kernel::Mesh& mesh, const ObjOpti
        << " triangles\n";
     if (withMaterials) os << "mtllib " << mtlPath.filename().string() << "\n";
     os << std::setprecision(options.significantDigits);
-    for (const kernel::Vec3& p : mesh.positions) os << "v " << p.x << " " << p.y << " " << p.z << "\n";
+    for (const kernel::Vec3& p : mesh.positions)
+      os << "v " << p.x << " " << p.y << " " << p.z << "\n";
     std::string current;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       if (withMaterials) {

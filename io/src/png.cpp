@@ -12,19 +12,23 @@ namespace {
 
 int ColorType(int channels) {
   switch (channels) {
-    case 1: return PNG_COLOR_TYPE_GRAY;
-    case 2: return PNG_COLOR_TYPE_GRAY_ALPHA;
-    case 3: return PNG_COLOR_TYPE_RGB;
-    case 4: return PNG_COLOR_TYPE_RGBA;
+    case 1:
+      return PNG_COLOR_TYPE_GRAY;
+    case 2:
+      return PNG_COLOR_TYPE_GRAY_ALPHA;
+    case 3:
+      return PNG_COLOR_TYPE_RGB;
+    case 4:
+      return PNG_COLOR_TYPE_RGBA;
   }
   return -1;
 }
 
 Status CheckShape(int w, int h, int c, std::size_t size) {
   if (w <= 0 || h <= 0 || w > 1 << 20 || h > 1 << 20)
-    return MakeError(ErrorCode::kInvalidArgument, "PNG size must be positive (got " +
-                                                      std::to_string(w) + "x" +
-                                                      std::to_string(h) + ")");
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "PNG size must be positive (got " + std::to_string(w) + "x" + std::to_string(h) + ")");
   if (ColorType(c) < 0)
     return MakeError(ErrorCode::kInvalidArgument,
                      "PNG channel count must be 1-4 (got " + std::to_string(c) + ")");
@@ -82,11 +86,10 @@ Status WritePng(const std::string& path, const kernel::Image& image) {
 
 Status WritePng16(const std::string& path, const kernel::Image16& image) {
   COONS_RETURN_IF_ERROR(CheckShape(image.width, image.height, image.channels, image.pixels.size()));
-  COONS_ASSIGN_OR_RETURN(
-      std::string bytes,
-      Encode(image.width, image.height, image.channels, 16,
-             reinterpret_cast<const unsigned char*>(image.pixels.data()),
-             static_cast<std::size_t>(image.width) * image.channels * 2));
+  COONS_ASSIGN_OR_RETURN(std::string bytes,
+                         Encode(image.width, image.height, image.channels, 16,
+                                reinterpret_cast<const unsigned char*>(image.pixels.data()),
+                                static_cast<std::size_t>(image.width) * image.channels * 2));
   return WriteFileAtomically(path, [&](std::ostream& os) -> Status {
     os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     return {};

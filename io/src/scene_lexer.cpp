@@ -52,7 +52,8 @@ Result<std::vector<SceneToken>> LexScene(const std::string& text, const std::str
       tok.text = text.substr(i, j - i);
       advance(j - i);
     } else if (std::isdigit(static_cast<unsigned char>(c)) ||
-               (c == '.' && i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1])))) {
+               (c == '.' && i + 1 < text.size() &&
+                std::isdigit(static_cast<unsigned char>(text[i + 1])))) {
       std::size_t j = i;
       while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
       if (j < text.size() && text[j] == '.') {

@@ -6,11 +6,11 @@
 #include <optional>
 #include <set>
 
+#include "color_names.h"
 #include "coons/io/atomic_file.h"
 #include "coons/io/mesh_readers.h"
 #include "scene_lexer.h"
 #include "scene_value.h"
-#include "color_names.h"
 
 namespace coons::io {
 namespace {
@@ -57,8 +57,8 @@ Result<double> NumberArg(const SceneValue& v, const std::string& what) {
 Result<Vec3> Vec3Arg(const SceneValue& v, const std::string& what, double fill, bool broadcast) {
   if (v.IsNumber() && broadcast) return Vec3(v.number);
   if (!v.IsNumberVector() || v.items.size() < 1 || v.items.size() > 3)
-    return ArgError(v, what + " must be " + (broadcast ? "a number or " : "") +
-                           "a vector of 1 to 3 numbers");
+    return ArgError(
+        v, what + " must be " + (broadcast ? "a number or " : "") + "a vector of 1 to 3 numbers");
   Vec3 out(fill);
   for (std::size_t i = 0; i < v.items.size(); ++i) out[static_cast<int>(i)] = v.items[i].number;
   return out;
@@ -161,7 +161,8 @@ class Parser {
         return SceneValue::Number(x, t.loc);
       }
       return MakeError(ErrorCode::kUnsupported,
-                       "variables are not supported yet (found '" + t.text + "')").At(t.loc);
+                       "variables are not supported yet (found '" + t.text + "')")
+          .At(t.loc);
     }
     if (IsPunct("(")) {
       Next();
@@ -207,7 +208,8 @@ class Parser {
         Next();
         continue;
       }
-      if (!IsPunct(")")) return SyntaxError("expected ',' or ')' in arguments of '" + name.text + "'");
+      if (!IsPunct(")"))
+        return SyntaxError("expected ',' or ')' in arguments of '" + name.text + "'");
     }
     Next();
     return args;
@@ -297,7 +299,8 @@ class Parser {
   Result<bool> BoolArg(Args& a, const std::string& name, int index, bool dflt) {
     const SceneValue* v = a.Get(name, index);
     if (!v || v->type == Type::kUndef) return dflt;
-    if (v->type != Type::kBool) return ArgError(*v, a.module + " " + name + " must be true or false");
+    if (v->type != Type::kBool)
+      return ArgError(*v, a.module + " " + name + " must be true or false");
     return v->boolean;
   }
 
@@ -381,13 +384,34 @@ class Parser {
       COONS_ASSIGN_OR_RETURN(kernel::Vec4 rgba, BuildColor(a));
       return csg::Color(rgba, std::move(children), a.loc);
     }
-    static const std::set<std::string> kLater = {
-        "hull", "minkowski", "linear_extrude", "rotate_extrude", "surface", "text",
-        "projection", "resize", "offset", "circle", "square", "polygon", "roof", "fill",
-        "children", "echo", "assert", "for", "if", "intersection_for", "let", "module",
-        "function", "include", "use"};
+    static const std::set<std::string> kLater = {"hull",
+                                                 "minkowski",
+                                                 "linear_extrude",
+                                                 "rotate_extrude",
+                                                 "surface",
+                                                 "text",
+                                                 "projection",
+                                                 "resize",
+                                                 "offset",
+                                                 "circle",
+                                                 "square",
+                                                 "polygon",
+                                                 "roof",
+                                                 "fill",
+                                                 "children",
+                                                 "echo",
+                                                 "assert",
+                                                 "for",
+                                                 "if",
+                                                 "intersection_for",
+                                                 "let",
+                                                 "module",
+                                                 "function",
+                                                 "include",
+                                                 "use"};
     if (kLater.count(m))
-      return MakeError(ErrorCode::kUnsupported, "module '" + m + "' is not supported yet").At(a.loc);
+      return MakeError(ErrorCode::kUnsupported, "module '" + m + "' is not supported yet")
+          .At(a.loc);
     return MakeError(ErrorCode::kParse, "unknown module '" + m + "'").At(a.loc);
   }
 
@@ -406,9 +430,11 @@ class Parser {
                             p.items.size() > 2 ? p.items[2].number : 0.0);
     }
     if (!faces) return MakeError(ErrorCode::kInvalidArgument, "polyhedron needs faces").At(a.loc);
-    if (!faces->IsVector()) return ArgError(*faces, "polyhedron faces must be a vector of index lists");
+    if (!faces->IsVector())
+      return ArgError(*faces, "polyhedron faces must be a vector of index lists");
     for (const SceneValue& f : faces->items) {
-      if (!f.IsNumberVector()) return ArgError(f, "polyhedron face must be a vector of point indices");
+      if (!f.IsNumberVector())
+        return ArgError(f, "polyhedron face must be a vector of point indices");
       std::vector<std::uint32_t> loop;
       for (const SceneValue& i : f.items) {
         if (!(i.number >= 0) || i.number != std::floor(i.number) ||

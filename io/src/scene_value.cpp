@@ -31,11 +31,16 @@ bool SceneValue::IsNumberVector(int n) const {
 
 bool SceneValue::Truthy() const {
   switch (type) {
-    case Type::kUndef: return false;
-    case Type::kBool: return boolean;
-    case Type::kNumber: return number != 0.0;
-    case Type::kString: return !string.empty();
-    case Type::kVector: return !items.empty();
+    case Type::kUndef:
+      return false;
+    case Type::kBool:
+      return boolean;
+    case Type::kNumber:
+      return number != 0.0;
+    case Type::kString:
+      return !string.empty();
+    case Type::kVector:
+      return !items.empty();
   }
   return false;
 }
@@ -51,10 +56,14 @@ std::string FormatNumber(double v) {
 
 std::string SceneValue::Describe() const {
   switch (type) {
-    case Type::kUndef: return "undef";
-    case Type::kBool: return boolean ? "true" : "false";
-    case Type::kNumber: return FormatNumber(number);
-    case Type::kString: return "\"" + string + "\"";
+    case Type::kUndef:
+      return "undef";
+    case Type::kBool:
+      return boolean ? "true" : "false";
+    case Type::kNumber:
+      return FormatNumber(number);
+    case Type::kString:
+      return "\"" + string + "\"";
     case Type::kVector: {
       std::string s = "[";
       for (std::size_t i = 0; i < items.size(); ++i) {
@@ -74,11 +83,16 @@ std::string SceneValue::Describe() const {
 namespace {
 const char* TypeName(const SceneValue& v) {
   switch (v.type) {
-    case SceneValue::Type::kUndef: return "undef";
-    case SceneValue::Type::kBool: return "boolean";
-    case SceneValue::Type::kNumber: return "number";
-    case SceneValue::Type::kString: return "string";
-    case SceneValue::Type::kVector: return "vector";
+    case SceneValue::Type::kUndef:
+      return "undef";
+    case SceneValue::Type::kBool:
+      return "boolean";
+    case SceneValue::Type::kNumber:
+      return "number";
+    case SceneValue::Type::kString:
+      return "string";
+    case SceneValue::Type::kVector:
+      return "vector";
   }
   return "?";
 }
@@ -93,12 +107,18 @@ Result<SceneValue> ApplyBinary(const std::string& op, const SceneValue& a, const
   };
   if (a.IsNumber() && b.IsNumber()) {
     double x = a.number, y = b.number, r = 0;
-    if (op == "+") r = x + y;
-    else if (op == "-") r = x - y;
-    else if (op == "*") r = x * y;
-    else if (op == "/") r = x / y;
-    else if (op == "%") r = std::fmod(x, y);
-    else return bad();
+    if (op == "+")
+      r = x + y;
+    else if (op == "-")
+      r = x - y;
+    else if (op == "*")
+      r = x * y;
+    else if (op == "/")
+      r = x / y;
+    else if (op == "%")
+      r = std::fmod(x, y);
+    else
+      return bad();
     return SceneValue::Number(r, a.loc);
   }
   if (a.IsVector() && b.IsVector() && (op == "+" || op == "-")) {
@@ -141,7 +161,8 @@ Result<SceneValue> ApplyUnary(const std::string& op, const SceneValue& a, const 
     return out;
   }
   return MakeError(ErrorCode::kInvalidArgument,
-                   "unary " + op + " is not defined for " + TypeName(a)).At(loc);
+                   "unary " + op + " is not defined for " + TypeName(a))
+      .At(loc);
 }
 
 }  // namespace coons::io

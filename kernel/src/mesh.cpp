@@ -38,9 +38,8 @@ Vec3 Mesh::FaceNormal(std::size_t t) const {
 bool Mesh::IndicesValid() const {
   if (!sourceIds.empty() && sourceIds.size() != triangles.size()) return false;
   const std::size_t n = positions.size();
-  return std::all_of(triangles.begin(), triangles.end(), [n](const Triangle& t) {
-    return t[0] < n && t[1] < n && t[2] < n;
-  });
+  return std::all_of(triangles.begin(), triangles.end(),
+                     [n](const Triangle& t) { return t[0] < n && t[1] < n && t[2] < n; });
 }
 
 }  // namespace coons::kernel

@@ -128,8 +128,7 @@ MeshReport CheckMesh(const Mesh& mesh, const MeshCheckOptions& options) {
   CheckDegenerate(mesh, r, options);
   r.signedVolume = SignedVolume(mesh);
   if (options.selfIntersections) {
-    r.selfIntersections =
-        FindSelfIntersections(mesh, options.maxListed, &r.selfIntersectionCount);
+    r.selfIntersections = FindSelfIntersections(mesh, options.maxListed, &r.selfIntersectionCount);
     r.selfIntersectionsChecked = true;
   }
   return r;
@@ -178,8 +177,9 @@ std::string MeshReport::Summary() const {
   if (degenerateCount)
     s << degenerateCount << " degenerate triangles (first: " << degenerateTriangles[0] << ")\n";
   if (selfIntersectionCount)
-    s << selfIntersectionCount << " self-intersecting triangle pairs (first: "
-      << selfIntersections[0].first << "," << selfIntersections[0].second << ")\n";
+    s << selfIntersectionCount
+      << " self-intersecting triangle pairs (first: " << selfIntersections[0].first << ","
+      << selfIntersections[0].second << ")\n";
   if (Closed() && Oriented() && !Outward())
     s << "inward-facing (signed volume " << signedVolume << " <= 0)\n";
   std::string out = s.str();

@@ -8,7 +8,8 @@ namespace coons::kernel {
 namespace {
 
 double DoubleArea(const Mesh& m, const Triangle& t) {
-  return glm::length(glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]));
+  return glm::length(
+      glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]));
 }
 
 }  // namespace
@@ -22,7 +23,8 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
   for (int pass = 0; pass < 8; ++pass) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> directed;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      for (int k = 0; k < 3; ++k) directed[{mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]}] = t;
+      for (int k = 0; k < 3; ++k)
+        directed[{mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]}] = t;
     std::size_t before = flips;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       Triangle tri = mesh.triangles[t];
@@ -44,9 +46,11 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
       if (d == c || directed.count({c, d}) || directed.count({d, c})) continue;
       // The pair (a,b,c), (b,a,d) outlines the quad a, d, b, c: split it along c-d instead.
       Triangle t1{a, d, c}, t2{d, b, c};
-      const Vec3 n = glm::cross(mesh.positions[a] - mesh.positions[b], mesh.positions[d] - mesh.positions[b]);
+      const Vec3 n =
+          glm::cross(mesh.positions[a] - mesh.positions[b], mesh.positions[d] - mesh.positions[b]);
       auto positive = [&](const Triangle& x) {
-        Vec3 xn = glm::cross(mesh.positions[x[1]] - mesh.positions[x[0]], mesh.positions[x[2]] - mesh.positions[x[0]]);
+        Vec3 xn = glm::cross(mesh.positions[x[1]] - mesh.positions[x[0]],
+                             mesh.positions[x[2]] - mesh.positions[x[0]]);
         return glm::dot(xn, n) > 0 && DoubleArea(mesh, x) > minDoubleArea;
       };
       if (!positive(t1) || !positive(t2)) continue;
@@ -60,7 +64,8 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
       }
       // Keep the edge map current for the rest of this pass.
       for (const std::pair<std::uint32_t, std::uint32_t>& gone :
-           std::initializer_list<std::pair<std::uint32_t, std::uint32_t>>{{a, b}, {b, c}, {c, a}, {b, a}, {a, d}, {d, b}})
+           std::initializer_list<std::pair<std::uint32_t, std::uint32_t>>{
+               {a, b}, {b, c}, {c, a}, {b, a}, {a, d}, {d, b}})
         directed.erase(gone);
       for (int e = 0; e < 3; ++e) {
         directed[{t1[e], t1[(e + 1) % 3]}] = t;

@@ -1,12 +1,12 @@
 #include "coons/kernel/octree.h"
 
-#include "coons/kernel/compensated_sum.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <queue>
 #include <string>
+
+#include "coons/kernel/compensated_sum.h"
 
 namespace coons::kernel {
 namespace {

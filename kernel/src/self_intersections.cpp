@@ -37,8 +37,10 @@ bool Intersect(const std::vector<Point>& p, const Triangle& t, const Triangle& u
     // They meet only on the shared edge unless coplanar and folded onto each other.
     int a = -1, b = -1, pt = -1, qu = -1;
     for (int i = 0; i < 3; ++i) {
-      if (ti[i] >= 0) (a < 0 ? a : b) = static_cast<int>(t[i]);
-      else pt = static_cast<int>(t[i]);
+      if (ti[i] >= 0)
+        (a < 0 ? a : b) = static_cast<int>(t[i]);
+      else
+        pt = static_cast<int>(t[i]);
       if (ui[i] < 0) qu = static_cast<int>(u[i]);
     }
     if (CGAL::orientation(p[a], p[b], p[pt], p[qu]) != CGAL::COPLANAR) return false;

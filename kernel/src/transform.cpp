@@ -23,22 +23,28 @@ namespace {
 Mat4 RotX(double a) {
   double c = CosDegrees(a), s = SinDegrees(a);
   Mat4 m(1.0);
-  m[1][1] = c; m[2][1] = -s;
-  m[1][2] = s; m[2][2] = c;
+  m[1][1] = c;
+  m[2][1] = -s;
+  m[1][2] = s;
+  m[2][2] = c;
   return m;
 }
 Mat4 RotY(double a) {
   double c = CosDegrees(a), s = SinDegrees(a);
   Mat4 m(1.0);
-  m[0][0] = c; m[2][0] = s;
-  m[0][2] = -s; m[2][2] = c;
+  m[0][0] = c;
+  m[2][0] = s;
+  m[0][2] = -s;
+  m[2][2] = c;
   return m;
 }
 Mat4 RotZ(double a) {
   double c = CosDegrees(a), s = SinDegrees(a);
   Mat4 m(1.0);
-  m[0][0] = c; m[1][0] = -s;
-  m[0][1] = s; m[1][1] = c;
+  m[0][0] = c;
+  m[1][0] = -s;
+  m[0][1] = s;
+  m[1][1] = c;
   return m;
 }
 }  // namespace

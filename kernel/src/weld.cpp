@@ -19,9 +19,8 @@ struct CellHash {
 
 Result<Mesh> WeldVertices(const Mesh& mesh, const WeldOptions& options) {
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance)) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "weld tolerance must be finite and >= 0 (got " +
-                         std::to_string(options.tolerance) + ")");
+    return MakeError(ErrorCode::kInvalidArgument, "weld tolerance must be finite and >= 0 (got " +
+                                                      std::to_string(options.tolerance) + ")");
   }
   if (!mesh.IndicesValid())
     return MakeError(ErrorCode::kInvalidArgument, "mesh has out-of-range triangle indices");

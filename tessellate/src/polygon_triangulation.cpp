@@ -27,7 +27,8 @@ std::vector<kernel::Triangle> TriangulatePolygon(const std::vector<Vec3>& points
     if (!loop.empty() && (loop.back() == v || points[loop.back()] == points[v])) continue;
     loop.push_back(v);
   }
-  while (loop.size() > 1 && (loop.front() == loop.back() || points[loop.front()] == points[loop.back()]))
+  while (loop.size() > 1 &&
+         (loop.front() == loop.back() || points[loop.front()] == points[loop.back()]))
     loop.pop_back();
   std::vector<kernel::Triangle> out;
   const std::size_t n = loop.size();
@@ -45,8 +46,10 @@ std::vector<kernel::Triangle> TriangulatePolygon(const std::vector<Vec3>& points
   }
   // Project by dropping the dominant axis, oriented so that the loop is counter-clockwise.
   int axis = 2;
-  if (std::abs(normal.x) >= std::abs(normal.y) && std::abs(normal.x) >= std::abs(normal.z)) axis = 0;
-  else if (std::abs(normal.y) >= std::abs(normal.z)) axis = 1;
+  if (std::abs(normal.x) >= std::abs(normal.y) && std::abs(normal.x) >= std::abs(normal.z))
+    axis = 0;
+  else if (std::abs(normal.y) >= std::abs(normal.z))
+    axis = 1;
   const int u = (axis + 1) % 3, w = (axis + 2) % 3;
   const bool flip = normal[axis] < 0;
   std::vector<Vec2> p2(n);

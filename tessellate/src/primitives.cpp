@@ -117,9 +117,9 @@ Status Validate(const PolyhedronSpec& s) {
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     const Vec3& p = s.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      return MakeError(ErrorCode::kInvalidArgument,
-                       "polyhedron point " + std::to_string(i) + " is not finite (got [" +
-                           Num(p.x) + ", " + Num(p.y) + ", " + Num(p.z) + "])");
+      return MakeError(ErrorCode::kInvalidArgument, "polyhedron point " + std::to_string(i) +
+                                                        " is not finite (got [" + Num(p.x) + ", " +
+                                                        Num(p.y) + ", " + Num(p.z) + "])");
   }
   for (std::size_t f = 0; f < s.faces.size(); ++f)
     for (std::uint32_t v : s.faces[f])
@@ -135,9 +135,9 @@ Status Validate(const TorusSpec& s) {
   COONS_RETURN_IF_ERROR(NonNegative("torus major radius", s.majorRadius));
   COONS_RETURN_IF_ERROR(NonNegative("torus minor radius", s.minorRadius));
   if (s.minorRadius > 0.0 && !(s.minorRadius < s.majorRadius))
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "torus minor radius (" + Num(s.minorRadius) + ") must be < major radius (" +
-                         Num(s.majorRadius) + ")");
+    return MakeError(ErrorCode::kInvalidArgument, "torus minor radius (" + Num(s.minorRadius) +
+                                                      ") must be < major radius (" +
+                                                      Num(s.majorRadius) + ")");
   return CheckFragments(s.fragments);
 }
 
@@ -212,11 +212,15 @@ Result<Mesh> CylinderMesh(const CylinderSpec& s) {
   const double z1 = s.center ? -s.height / 2 : 0.0, z2 = s.center ? s.height / 2 : s.height;
   // Bottom ring (or apex) first, then top ring (or apex).
   std::uint32_t bottom = 0, top;
-  if (s.r1 > 0.0) Circle(s.r1, n, z1, m.positions);
-  else m.positions.emplace_back(0.0, 0.0, z1);
+  if (s.r1 > 0.0)
+    Circle(s.r1, n, z1, m.positions);
+  else
+    m.positions.emplace_back(0.0, 0.0, z1);
   top = static_cast<std::uint32_t>(m.positions.size());
-  if (s.r2 > 0.0) Circle(s.r2, n, z2, m.positions);
-  else m.positions.emplace_back(0.0, 0.0, z2);
+  if (s.r2 > 0.0)
+    Circle(s.r2, n, z2, m.positions);
+  else
+    m.positions.emplace_back(0.0, 0.0, z2);
   auto b = [&](int j) { return s.r1 > 0.0 ? bottom + static_cast<std::uint32_t>(j % n) : bottom; };
   auto t = [&](int j) { return s.r2 > 0.0 ? top + static_cast<std::uint32_t>(j % n) : top; };
   if (s.r1 > 0.0) Fan(bottom, n, true, m);
@@ -234,7 +238,8 @@ Result<Mesh> PolyhedronMesh(const PolyhedronSpec& s) {
   m.positions = s.points;
   for (const auto& face : s.faces) {
     std::vector<std::uint32_t> loop(face.rbegin(), face.rend());
-    for (const kernel::Triangle& t : TriangulatePolygon(m.positions, loop)) m.triangles.push_back(t);
+    for (const kernel::Triangle& t : TriangulatePolygon(m.positions, loop))
+      m.triangles.push_back(t);
   }
   if (m.triangles.empty()) return m;
   if (!kernel::IsConsistentlyOriented(m)) OrientConsistently(m);

@@ -140,7 +140,8 @@ TEST(CoonsCli, UnknownOutputExtensionLeavesNothing) {
 }
 
 TEST(CoonsCli, VoxelizeWritesAValidBlockyMesh) {
-  const std::string scene = WriteScene("vox.scad", "difference() { cube(10, center = true); sphere(6.5, $fn = 32); }\n");
+  const std::string scene =
+      WriteScene("vox.scad", "difference() { cube(10, center = true); sphere(6.5, $fn = 32); }\n");
   const std::string out = (Scratch() / "vox.obj").string();
   CliRun r = RunCli("voxelize " + scene + " --res 16 -o " + out);
   ASSERT_EQ(r.code, 0) << r.output;

@@ -46,7 +46,8 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000)
     kernel::Vec3 size(std::abs(component()), std::abs(component()), std::abs(component()));
     kernel::Vec3 angles(360 * unit(rng), 360 * unit(rng), 360 * unit(rng));
     kernel::Vec3 offset(component() * 0.2, component() * 0.2, component() * 0.2);
-    kernel::Transform xf = kernel::Transform::Translate(offset) * kernel::Transform::RotateEuler(angles);
+    kernel::Transform xf =
+        kernel::Transform::Translate(offset) * kernel::Transform::RotateEuler(angles);
     c.mesh = tessellate::CubeMesh({size, true})->Transformed(xf);
     c.subtract = k > 0 && unit(rng) < 0.4;
     c.mesh.SetSourceId(static_cast<std::uint32_t>(k));
@@ -73,12 +74,14 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000)
     for (int s = 0; s < samples; ++s) {
       kernel::Vec3 p(ux(rng), uy(rng), uz(rng));
       bool in = false;
-      for (const FuzzCube& q : cubes) in = q.subtract ? in && !InsideConvex(q.mesh, p) : in || InsideConvex(q.mesh, p);
+      for (const FuzzCube& q : cubes)
+        in = q.subtract ? in && !InsideConvex(q.mesh, p) : in || InsideConvex(q.mesh, p);
       hits += in;
     }
     const double boxVolume = box.Size().x * box.Size().y * box.Size().z;
     const double frac = double(hits) / samples;
-    const double sigma = boxVolume * std::sqrt(std::max(frac * (1 - frac), 1.0 / samples) / samples);
+    const double sigma =
+        boxVolume * std::sqrt(std::max(frac * (1 - frac), 1.0 / samples) / samples);
     const double volume = kernel::SignedVolume(*mesh);
     if (std::abs(volume - boxVolume * frac) > 5 * sigma) {
       where << "volume " << volume << " but Monte-Carlo " << boxVolume * frac << " +- " << sigma;

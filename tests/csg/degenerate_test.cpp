@@ -30,7 +30,8 @@ TEST(Degenerate, SolidMinusItselfIsEmpty) {
   EXPECT_TRUE(Eval(Difference({cube, cube})).Empty());
   NodePtr sphere = Sphere(1.0, {24, 12, 2});
   EXPECT_TRUE(Eval(Difference({sphere, sphere})).Empty());
-  EXPECT_TRUE(Eval(Difference({Rotate({10, 20, 30}, {sphere}), Rotate({10, 20, 30}, {sphere})})).Empty());
+  EXPECT_TRUE(
+      Eval(Difference({Rotate({10, 20, 30}, {sphere}), Rotate({10, 20, 30}, {sphere})})).Empty());
 }
 
 TEST(Degenerate, SolidMinusPerturbedCopy) {

@@ -20,7 +20,8 @@ std::vector<Case> GenericCases() {
       {"sphere union shifted sphere", Union({sphere, Translate({0.5, 0.1, 0.05}, {sphere})})},
       {"sphere minus shifted sphere", Difference({sphere, Translate({0.5, 0.1, 0.05}, {sphere})})},
       {"rotated cube intersect sphere", Intersection({cube, sphere})},
-      {"cube minus cylinder", Difference({cube, Rotate({5, 7, 0}, {Cylinder(4, 0.4, 0.4, true, {20, 12, 2})})})},
+      {"cube minus cylinder",
+       Difference({cube, Rotate({5, 7, 0}, {Cylinder(4, 0.4, 0.4, true, {20, 12, 2})})})},
       {"three-way union", Union({cube, Translate({0.3, 0.2, 0.1}, {sphere}),
                                  Rotate({40, 0, 10}, {Cylinder(3, 0.3, 0.5, true, {16, 12, 2})})})},
   };

@@ -31,20 +31,23 @@ NodePtr Part(double hole) {
 }
 
 TEST(StructuralHash, EqualStructureEqualHashWhateverTheLocation) {
-  NodePtr a = Union({Sphere(1, {}, FileLoc{"a.scad", 1, 1}), Translate({1, 0, 0}, {Cube({1, 1, 1})})});
-  NodePtr b = Union({Sphere(1, {}, FileLoc{"b.scad", 9, 9}), Translate({1, 0, 0}, {Cube({1, 1, 1})})});
+  NodePtr a =
+      Union({Sphere(1, {}, FileLoc{"a.scad", 1, 1}), Translate({1, 0, 0}, {Cube({1, 1, 1})})});
+  NodePtr b =
+      Union({Sphere(1, {}, FileLoc{"b.scad", 9, 9}), Translate({1, 0, 0}, {Cube({1, 1, 1})})});
   EXPECT_EQ(StructuralHash(a), StructuralHash(b));
   EXPECT_TRUE(StructurallyEqual(a, b));
   NodePtr c = Union({Sphere(1), Translate({1, 0, 1e-12}, {Cube({1, 1, 1})})});
   EXPECT_NE(StructuralHash(a), StructuralHash(c));
   EXPECT_FALSE(StructurallyEqual(a, c));
-  EXPECT_NE(StructuralHash(Union({Cube({1, 1, 1})})), StructuralHash(Intersection({Cube({1, 1, 1})})));
+  EXPECT_NE(StructuralHash(Union({Cube({1, 1, 1})})),
+            StructuralHash(Intersection({Cube({1, 1, 1})})));
 }
 
 TEST(EvalCache, IdenticalSubtreesInOneSceneAreEvaluatedOnce) {
   // The same part, written twice, under the same transform and inside a union twice.
-  NodePtr scene = Union({Translate({10, 0, 0}, {Part(1.0)}), Translate({10, 0, 0}, {Part(1.0)}),
-                         Part(1.5)});
+  NodePtr scene =
+      Union({Translate({10, 0, 0}, {Part(1.0)}), Translate({10, 0, 0}, {Part(1.0)}), Part(1.5)});
   CountingEngine engine;
   auto model = Evaluate(scene, engine);
   ASSERT_TRUE(model.ok());

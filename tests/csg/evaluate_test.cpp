@@ -24,10 +24,14 @@ double MeshVolume(const NodePtr& leaf) {
   auto m = std::visit(
       [](const auto& s) -> Result<Mesh> {
         using T = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<T, tessellate::SphereSpec>) return tessellate::SphereMesh(s);
-        else if constexpr (std::is_same_v<T, tessellate::CubeSpec>) return tessellate::CubeMesh(s);
-        else if constexpr (std::is_same_v<T, tessellate::CylinderSpec>) return tessellate::CylinderMesh(s);
-        else return MakeError(ErrorCode::kInternal, "not a primitive");
+        if constexpr (std::is_same_v<T, tessellate::SphereSpec>)
+          return tessellate::SphereMesh(s);
+        else if constexpr (std::is_same_v<T, tessellate::CubeSpec>)
+          return tessellate::CubeMesh(s);
+        else if constexpr (std::is_same_v<T, tessellate::CylinderSpec>)
+          return tessellate::CylinderMesh(s);
+        else
+          return MakeError(ErrorCode::kInternal, "not a primitive");
       },
       leaf->kind());
   return kernel::SignedVolume(*m);
@@ -49,8 +53,9 @@ TEST(Evaluate, CubeMinusSphereAtCornerHasExactVolume) {
 }
 
 TEST(Evaluate, CutFacesTakeTheSourceIdOfTheSurfaceTheyLieOn) {
-  NodePtr tree = Difference({Color({1, 0, 0, 1}, {Cube({10, 10, 10})}),
-                             Color({0, 0, 1, 1}, {Translate({10, 10, 10}, {Sphere(6.0, {32, 12, 2})})})});
+  NodePtr tree =
+      Difference({Color({1, 0, 0, 1}, {Cube({10, 10, 10})}),
+                  Color({0, 0, 1, 1}, {Translate({10, 10, 10}, {Sphere(6.0, {32, 12, 2})})})});
   auto model = Evaluate(tree);
   ASSERT_TRUE(model.ok());
   ASSERT_EQ(model->sources.size(), 2u);
@@ -60,11 +65,12 @@ TEST(Evaluate, CutFacesTakeTheSourceIdOfTheSurfaceTheyLieOn) {
   ASSERT_EQ(m.sourceIds.size(), m.TriangleCount());
   for (std::size_t t = 0; t < m.TriangleCount(); ++t) {
     Vec3 c = (m.positions[m.triangles[t][0]] + m.positions[m.triangles[t][1]] +
-              m.positions[m.triangles[t][2]]) / 3.0;
+              m.positions[m.triangles[t][2]]) /
+             3.0;
     // Triangles on the cube's faces lie on a coordinate plane 0 or 10; the rest are cut
     // from the sphere, at distance <= 6 from its centre.
-    bool onSphere = glm::length(c - Vec3(10.0)) < 6.0 - 1e-9 &&
-                    std::abs(c.x - 10) > 1e-9 && std::abs(c.y - 10) > 1e-9 && std::abs(c.z - 10) > 1e-9;
+    bool onSphere = glm::length(c - Vec3(10.0)) < 6.0 - 1e-9 && std::abs(c.x - 10) > 1e-9 &&
+                    std::abs(c.y - 10) > 1e-9 && std::abs(c.z - 10) > 1e-9;
     EXPECT_EQ(m.sourceIds[t], onSphere ? 1u : 0u) << "triangle " << t;
   }
 }
@@ -110,7 +116,8 @@ TEST(Evaluate, RotatedCubeMinusCylinderAgreesWithMonteCarlo) {
   ASSERT_TRUE(model.ok());
   ExpectValid(model->mesh);
   EXPECT_EQ(kernel::Genus(model->mesh), 1);  // the cylinder drills through
-  Mesh cubeMesh = tessellate::CubeMesh({{8, 8, 8}, true})->Transformed(kernel::Transform::RotateEuler({10, 0, 35}));
+  Mesh cubeMesh = tessellate::CubeMesh({{8, 8, 8}, true})
+                      ->Transformed(kernel::Transform::RotateEuler({10, 0, 35}));
   Mesh cylMesh = tessellate::CylinderMesh({14, 2.5, 2.5, true, {24, 12, 2}})
                      ->Transformed(kernel::Transform::RotateEuler({30, 20, 0}));
   // Sample uniformly inside the cube (in its own frame) and count points outside the
@@ -139,8 +146,8 @@ TEST(Evaluate, NonClosedOperandIsAnErrorWithItsNodePath) {
   std::vector<std::vector<std::uint32_t>> faces = {
       {0, 1, 2, 3}, {4, 5, 1, 0}, {5, 6, 2, 1}, {6, 7, 3, 2}, {7, 4, 0, 3}};
   NodePtr open = Polyhedron(pts, faces, FileLoc{"part.scad", 3, 5});
-  NodePtr tree = Difference({Cube({2, 2, 2}), Translate({0.5, 0.5, 0.5}, {open})},
-                            FileLoc{"part.scad", 1, 1});
+  NodePtr tree =
+      Difference({Cube({2, 2, 2}), Translate({0.5, 0.5, 0.5}, {open})}, FileLoc{"part.scad", 1, 1});
   auto model = Evaluate(tree);
   ASSERT_FALSE(model.ok());
   const Error& e = model.error();
@@ -160,8 +167,9 @@ TEST(Evaluate, InvalidPrimitiveIsReportedAtItsLocation) {
   NodePtr tree = Union({Cube({1, 1, 1}), Sphere(-2.5, {}, FileLoc{"part.scad", 14, 9})});
   auto model = Evaluate(tree);
   ASSERT_FALSE(model.ok());
-  EXPECT_EQ(model.error().ToString(),
-            "part.scad:14:9: sphere radius must be finite and >= 0 (got -2.5) (node: union/[1] sphere)");
+  EXPECT_EQ(
+      model.error().ToString(),
+      "part.scad:14:9: sphere radius must be finite and >= 0 (got -2.5) (node: union/[1] sphere)");
 }
 
 TEST(Evaluate, EmptyOperandsFollowSetAlgebra) {

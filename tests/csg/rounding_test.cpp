@@ -37,7 +37,8 @@ TEST(Rounding, DefectsLeftAfterRepairAreReported) {
   // rotation is a permutation of the axes only up to the last bits of sin, cos and 1/sqrt(3),
   // so the exact difference is a set of slivers thinner than 1e-13.
   NodePtr cube = Cube({10, 10, 10}, true);
-  auto model = Evaluate(Difference({cube, Transformed(kernel::Transform::RotateAxis(120, {1, 1, 1}), {cube})}));
+  auto model = Evaluate(
+      Difference({cube, Transformed(kernel::Transform::RotateAxis(120, {1, 1, 1}), {cube})}));
   ASSERT_TRUE(model.ok()) << model.error().ToString();
   EXPECT_LT(std::abs(kernel::SignedVolume(model->mesh)), 1e-9);
   // The slivers cannot be repaired by merging vertices or flipping edges: the result keeps

@@ -1,6 +1,6 @@
-#include "coons/curves/curves.h"
-
 #include <gtest/gtest.h>
+
+#include "coons/curves/curves.h"
 
 namespace coons::curves {
 namespace {

@@ -21,9 +21,7 @@ std::string TempPath(const std::string& name) {
   return (dir / name).string();
 }
 
-kernel::Mesh Sphere() {
-  return *tessellate::SphereMesh(tessellate::SphereSpec{1.5, {12, 12, 2}});
-}
+kernel::Mesh Sphere() { return *tessellate::SphereMesh(tessellate::SphereSpec{1.5, {12, 12, 2}}); }
 
 TEST(MeshIo, ObjRoundTripIsExact) {
   kernel::Mesh m = Sphere();
@@ -69,7 +67,8 @@ TEST(MeshIo, AsciiStlAndOff) {
   auto s = ParseStl(stl, "t.stl");
   ASSERT_TRUE(s.ok()) << s.error().ToString();
   EXPECT_EQ(s->TriangleCount(), 1u);
-  const std::string off = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const std::string off =
+      "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
   auto o = ParseOff(off, "t.off");
   ASSERT_TRUE(o.ok()) << o.error().ToString();
   EXPECT_NEAR(kernel::SignedVolume(*o), 1.0 / 6.0, 1e-15);

@@ -21,17 +21,54 @@ const fs::path kCorpus = fs::path(COONS_SHARED_DIR) / "corpus" / "openscad";
 
 // Files whose result must pass every mesh check (closed, manifold, oriented, outward, no
 // degenerate or self-intersecting triangles; an empty result counts as valid).
-const std::set<std::string> kValid = {
-    "nullspace-difference", "nullspace-intersection", "render-preserve-colors",
-    "background-modifier2", "color-tests3", "root-modifier", "cube-tests",
-    "cylinder-diameter-tests", "cylinder-tests", "polyhedron-concave-test", "polyhedron-cube",
-    "polyhedron-nonplanar-tests", "sphere-tests", "issue1005", "issue1061", "issue1198",
-    "issue1215c", "issue1225", "issue1258", "issue1325", "issue13b", "issue1833", "issue1867",
-    "issue4522", "issue495a", "issue5216", "issue5217", "issue5548", "issue666", "issue904",
-    "polygon-illegal-winding", "view-options-tests", "issue1000", "issue6456", "issue945",
-    "issue945b", "issue945c", "issue945d", "root-modifiers", "cube10", "empty-union",
-    "internal-cavity-polyhedron", "internal-cavity", "intersection-prune-test",
-    "rotate-empty-bbox", "issue1165", "color-tests2", "issue13"};
+const std::set<std::string> kValid = {"nullspace-difference",
+                                      "nullspace-intersection",
+                                      "render-preserve-colors",
+                                      "background-modifier2",
+                                      "color-tests3",
+                                      "root-modifier",
+                                      "cube-tests",
+                                      "cylinder-diameter-tests",
+                                      "cylinder-tests",
+                                      "polyhedron-concave-test",
+                                      "polyhedron-cube",
+                                      "polyhedron-nonplanar-tests",
+                                      "sphere-tests",
+                                      "issue1005",
+                                      "issue1061",
+                                      "issue1198",
+                                      "issue1215c",
+                                      "issue1225",
+                                      "issue1258",
+                                      "issue1325",
+                                      "issue13b",
+                                      "issue1833",
+                                      "issue1867",
+                                      "issue4522",
+                                      "issue495a",
+                                      "issue5216",
+                                      "issue5217",
+                                      "issue5548",
+                                      "issue666",
+                                      "issue904",
+                                      "polygon-illegal-winding",
+                                      "view-options-tests",
+                                      "issue1000",
+                                      "issue6456",
+                                      "issue945",
+                                      "issue945b",
+                                      "issue945c",
+                                      "issue945d",
+                                      "root-modifiers",
+                                      "cube10",
+                                      "empty-union",
+                                      "internal-cavity-polyhedron",
+                                      "internal-cavity",
+                                      "intersection-prune-test",
+                                      "rotate-empty-bbox",
+                                      "issue1165",
+                                      "color-tests2",
+                                      "issue13"};
 
 // Files that must fail, with the error class: modules not implemented yet, values Coons
 // rejects where OpenSCAD only warns (inf/nan sizes), operands that are not closed, and one
@@ -86,8 +123,8 @@ TEST(OpenScadCorpus, TierOneFilesEvaluateAsExpected) {
     const std::string name = f.stem().string();
     SCOPED_TRACE(name);
     auto scene = ReadScene(f.string());
-    Result<csg::Model> model = scene.ok() ? csg::Evaluate(scene->root)
-                                          : Result<csg::Model>(scene.error());
+    Result<csg::Model> model =
+        scene.ok() ? csg::Evaluate(scene->root) : Result<csg::Model>(scene.error());
     auto expectedFailure = kFailing.find(name);
     if (expectedFailure != kFailing.end()) {
       ASSERT_FALSE(model.ok());
@@ -113,8 +150,8 @@ TEST(OpenScadCorpus, TierOneFilesEvaluateAsExpected) {
 
 TEST(OpenScadCorpus, MustFailInputsFailToParse) {
   if (!fs::exists(kCorpus / "manifest.tsv")) GTEST_SKIP() << "no corpus at " << kCorpus;
-  for (const char* name : {"issue1890-comment", "issue1890-include", "issue1890-string",
-                           "issue1890-use"}) {
+  for (const char* name :
+       {"issue1890-comment", "issue1890-include", "issue1890-string", "issue1890-use"}) {
     fs::path p = kCorpus / "tests/data/scad/issues" / (std::string(name) + ".scad");
     ASSERT_TRUE(fs::exists(p)) << p;
     auto scene = ReadScene(p.string());

@@ -11,7 +11,8 @@ namespace {
 
 TEST(Png, RoundTripIsLossless) {
   kernel::Image img(7, 5, 4);
-  for (std::size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = static_cast<std::uint8_t>(i * 37);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i)
+    img.pixels[i] = static_cast<std::uint8_t>(i * 37);
   auto bytes = EncodePng(img);
   ASSERT_TRUE(bytes.ok());
   EXPECT_EQ(bytes->substr(1, 3), "PNG");

@@ -1,9 +1,9 @@
 #include "coons/io/scene_reader.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "coons/csg/evaluate.h"
 #include "coons/kernel/mesh_measures.h"
@@ -107,9 +107,11 @@ TEST(SceneReader, MalformedInputGivesFileLineColumn) {
             "part.scad:1:7: expected ',' or ')' in arguments of 'cube', found ';'");
   EXPECT_EQ(ParseFails("union() {\n  cube(1);\n").ToString(),
             "part.scad:3:1: expected '}' to close the block, found end of file");
-  EXPECT_EQ(ParseFails("\n  frobnicate(1);").ToString(), "part.scad:2:3: unknown module 'frobnicate'");
-  EXPECT_EQ(ParseFails("cube(size = \"big\");").ToString(),
-            "part.scad:1:13: cube size must be a number or a vector of 1 to 3 numbers (got \"big\")");
+  EXPECT_EQ(ParseFails("\n  frobnicate(1);").ToString(),
+            "part.scad:2:3: unknown module 'frobnicate'");
+  EXPECT_EQ(
+      ParseFails("cube(size = \"big\");").ToString(),
+      "part.scad:1:13: cube size must be a number or a vector of 1 to 3 numbers (got \"big\")");
   EXPECT_EQ(ParseFails("sphere(r = -2.5);").ToString(),
             "part.scad:1:1: sphere radius must be finite and >= 0 (got -2.5)");
   EXPECT_EQ(ParseFails("cube(1) @").ToString(), "part.scad:1:9: unexpected character '@'");
@@ -128,7 +130,8 @@ TEST(SceneReader, UnknownArgumentsAreWarnings) {
   auto scene = ParseScene("cube(size = 1, colour = 3);", "w.scad");
   ASSERT_TRUE(scene.ok());
   ASSERT_EQ(scene->warnings.size(), 1u);
-  EXPECT_EQ(scene->warnings[0].ToString(), "w.scad:1:25: cube(): unknown argument 'colour' ignored");
+  EXPECT_EQ(scene->warnings[0].ToString(),
+            "w.scad:1:25: cube(): unknown argument 'colour' ignored");
 }
 
 TEST(SceneReader, DemoSceneEvaluatesToAValidSolid) {
@@ -169,7 +172,8 @@ TEST(SceneReader, ImportAndTorus) {
   // The tetrahedron lies inside the cube: a cavity, so the cube is two shells; plus the torus.
   EXPECT_EQ(kernel::ConnectedComponents(model->mesh), 3u);
   auto torus = tessellate::TorusMesh(tessellate::TorusSpec{3, 1, {16, 12, 2}});
-  EXPECT_NEAR(kernel::SignedVolume(model->mesh), 27.0 - 1.0 / 6.0 + kernel::SignedVolume(*torus), 1e-9);
+  EXPECT_NEAR(kernel::SignedVolume(model->mesh), 27.0 - 1.0 / 6.0 + kernel::SignedVolume(*torus),
+              1e-9);
   auto missing = ParseScene("import(\"nope.stl\");", (dir / "m.scad").string());
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().code(), ErrorCode::kIo);

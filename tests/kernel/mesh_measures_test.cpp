@@ -30,9 +30,7 @@ TEST(MeshMeasures, FlippedCubeHasNegativeVolume) {
   EXPECT_DOUBLE_EQ(SignedVolume(cube), -1.0);
 }
 
-TEST(MeshMeasures, TetraVolume) {
-  EXPECT_NEAR(SignedVolume(test::Tetra()), 1.0 / 6.0, 1e-15);
-}
+TEST(MeshMeasures, TetraVolume) { EXPECT_NEAR(SignedVolume(test::Tetra()), 1.0 / 6.0, 1e-15); }
 
 TEST(MeshMeasures, EulerAndGenusOfSphereLikeAndTorus) {
   Mesh cube = test::Box();

@@ -6,7 +6,8 @@ namespace coons {
 namespace {
 
 Result<int> Half(int x) {
-  if (x % 2) return MakeError(ErrorCode::kInvalidArgument, "odd value (got " + std::to_string(x) + ")");
+  if (x % 2)
+    return MakeError(ErrorCode::kInvalidArgument, "odd value (got " + std::to_string(x) + ")");
   return x / 2;
 }
 

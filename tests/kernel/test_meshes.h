@@ -48,10 +48,10 @@ inline kernel::Mesh SquareTorus() {
     }
   // Outer walls and the inner hole's walls.
   for (int i = 0; i < 3; ++i) {
-    quad(vid(i, 0, 0), vid(i + 1, 0, 0), vid(i + 1, 0, 1), vid(i, 0, 1));          // y=0, -y
-    quad(vid(i + 1, 3, 0), vid(i, 3, 0), vid(i, 3, 1), vid(i + 1, 3, 1));          // y=3, +y
-    quad(vid(0, i + 1, 0), vid(0, i, 0), vid(0, i, 1), vid(0, i + 1, 1));          // x=0, -x
-    quad(vid(3, i, 0), vid(3, i + 1, 0), vid(3, i + 1, 1), vid(3, i, 1));          // x=3, +x
+    quad(vid(i, 0, 0), vid(i + 1, 0, 0), vid(i + 1, 0, 1), vid(i, 0, 1));  // y=0, -y
+    quad(vid(i + 1, 3, 0), vid(i, 3, 0), vid(i, 3, 1), vid(i + 1, 3, 1));  // y=3, +y
+    quad(vid(0, i + 1, 0), vid(0, i, 0), vid(0, i, 1), vid(0, i + 1, 1));  // x=0, -x
+    quad(vid(3, i, 0), vid(3, i + 1, 0), vid(3, i + 1, 1), vid(3, i, 1));  // x=3, +x
   }
   // Hole walls face into the hole (toward its centre).
   quad(vid(1, 1, 0), vid(1, 1, 1), vid(2, 1, 1), vid(2, 1, 0));  // y=1 wall, normal +y

@@ -73,8 +73,8 @@ TEST_P(SphereAgainstOpenScad, SameVerticesAndValid) {
 
 INSTANTIATE_TEST_SUITE_P(
     Fragments, SphereAgainstOpenScad,
-    ::testing::Values(SphereCase{"sphere_r10_default", 10, {}, 30},  // sphere(r=10);
-                      SphereCase{"sphere_r1_default", 1, {}, 5},     // sphere(r=1);
+    ::testing::Values(SphereCase{"sphere_r10_default", 10, {}, 30},   // sphere(r=10);
+                      SphereCase{"sphere_r1_default", 1, {}, 5},      // sphere(r=1);
                       SphereCase{"sphere_r5_fn7", 5, {7, 12, 2}, 7},  // sphere(r=5, $fn=7);
                       // sphere(r=3, $fa=5, $fs=0.1);
                       SphereCase{"sphere_r3_fa5_fs01", 3, {0, 5, 0.1}, 72},
@@ -112,12 +112,12 @@ INSTANTIATE_TEST_SUITE_P(
         CylinderCase{"cylinder_frustum_fn5", {2, 1, 3, false, {5, 12, 2}}, 5, 10}));
 
 TEST(Fragments, OpenScadRule) {
-  EXPECT_EQ(FragmentCount(1e-7, {}), 3);           // below GRID_FINE
+  EXPECT_EQ(FragmentCount(1e-7, {}), 3);  // below GRID_FINE
   EXPECT_EQ(FragmentCount(10, {INFINITY, 12, 2}), 3);
-  EXPECT_EQ(FragmentCount(10, {2, 12, 2}), 3);     // $fn < 3
-  EXPECT_EQ(FragmentCount(10, {7.9, 12, 2}), 7);   // truncated as in 2021.01
-  EXPECT_EQ(FragmentCount(0.1, {}), 5);            // minimum of 5
-  EXPECT_EQ(FragmentCount(100, {0, 1, 1}), 360);   // $fa bound
+  EXPECT_EQ(FragmentCount(10, {2, 12, 2}), 3);    // $fn < 3
+  EXPECT_EQ(FragmentCount(10, {7.9, 12, 2}), 7);  // truncated as in 2021.01
+  EXPECT_EQ(FragmentCount(0.1, {}), 5);           // minimum of 5
+  EXPECT_EQ(FragmentCount(100, {0, 1, 1}), 360);  // $fa bound
   EXPECT_EQ(FragmentCount(1, {0, 1, 0.01}), 360);
   EXPECT_EQ(FragmentCount(1, {0, 0.5, 0.1}), 63);  // $fs bound: ceil(2*pi/0.1)
 }
@@ -142,7 +142,8 @@ TEST(Primitives, SphereVolumeIsThatOfItsInscribedPolyhedron) {
   ASSERT_TRUE(m.ok());
   auto p = [&](int i, int j) {
     double phi = kernel::kPi * (i + 0.5) / rings, th = 2 * kernel::kPi * (j % n) / n;
-    return Vec3(r * std::sin(phi) * std::cos(th), r * std::sin(phi) * std::sin(th), r * std::cos(phi));
+    return Vec3(r * std::sin(phi) * std::cos(th), r * std::sin(phi) * std::sin(th),
+                r * std::cos(phi));
   };
   auto tet = [](Vec3 a, Vec3 b, Vec3 c) { return glm::dot(a, glm::cross(b, c)) / 6.0; };
   double v = 0;
@@ -152,7 +153,8 @@ TEST(Primitives, SphereVolumeIsThatOfItsInscribedPolyhedron) {
       v += tet(p(i, j), p(i + 1, j + 1), p(i, j + 1));
     }
   // Caps: n-gons at the first and last ring (their pyramids to the centre).
-  double capR = r * std::sin(kernel::kPi * 0.5 / rings), capZ = r * std::cos(kernel::kPi * 0.5 / rings);
+  double capR = r * std::sin(kernel::kPi * 0.5 / rings),
+         capZ = r * std::cos(kernel::kPi * 0.5 / rings);
   double polygon = 0.5 * n * capR * capR * std::sin(2 * kernel::kPi / n);
   v += 2 * polygon * capZ / 3.0;
   EXPECT_NEAR(kernel::SignedVolume(*m), v, 1e-12 * v);
@@ -187,7 +189,8 @@ TEST(Primitives, InvalidParametersNameTheRuleAndValue) {
 // polyhedron() as OpenSCAD documents it: a cube with clockwise faces seen from outside.
 PolyhedronSpec OpenScadCube() {
   PolyhedronSpec s;
-  s.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  s.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+              {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   s.faces = {{0, 1, 2, 3}, {4, 5, 1, 0}, {7, 6, 5, 4}, {5, 6, 2, 1}, {6, 7, 3, 2}, {7, 4, 0, 3}};
   return s;
 }
@@ -203,7 +206,7 @@ TEST(Primitives, PolyhedronCubeIsOutward) {
 TEST(Primitives, PolyhedronWithWrongWindingIsRepaired) {
   PolyhedronSpec s = OpenScadCube();
   for (auto& f : s.faces) std::reverse(f.begin(), f.end());  // all counter-clockwise
-  std::reverse(s.faces[2].begin(), s.faces[2].end());         // and one inconsistent
+  std::reverse(s.faces[2].begin(), s.faces[2].end());        // and one inconsistent
   auto m = PolyhedronMesh(s);
   ASSERT_TRUE(m.ok());
   EXPECT_DOUBLE_EQ(kernel::SignedVolume(*m), 1.0);
@@ -216,8 +219,8 @@ TEST(Primitives, PolyhedronWithConcaveFace) {
   const double l[6][2] = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
   for (int z = 0; z < 2; ++z)
     for (const auto& p : l) s.points.emplace_back(p[0], p[1], z);
-  s.faces.push_back({0, 1, 2, 3, 4, 5});         // bottom, clockwise from below
-  s.faces.push_back({11, 10, 9, 8, 7, 6});       // top
+  s.faces.push_back({0, 1, 2, 3, 4, 5});    // bottom, clockwise from below
+  s.faces.push_back({11, 10, 9, 8, 7, 6});  // top
   for (std::uint32_t i = 0; i < 6; ++i) {
     std::uint32_t j = (i + 1) % 6;
     s.faces.push_back({i, i + 6, j + 6, j});

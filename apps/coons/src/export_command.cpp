@@ -1,8 +1,8 @@
 // coons export IN -o OUT
 #include <memory>
 
-#include "coons/io/mesh_writers.h"
 #include "commands.h"
+#include "coons/io/mesh_writers.h"
 #include "model_loader.h"
 
 namespace coons::app {
@@ -18,7 +18,9 @@ void AddExportCommand(CLI::App& app, int& exitCode) {
       "The output format comes from the extension of -o: .obj (with an .mtl beside it when\n"
       "the scene has colours) or .stl (binary). The file is written atomically: on any error\n"
       "no partial output is left behind.");
-  cmd->add_option("input", o->input, "Input scene or mesh file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("input", o->input, "Input scene or mesh file")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "Output mesh file (.obj or .stl)")->required();
   cmd->add_option("--engine", o->engine, "Boolean engine: exact (CGAL, default) or bsp")
       ->check(CLI::IsMember({"exact", "bsp"}));

@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <memory>
 
+#include "commands.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
-#include "commands.h"
 #include "model_loader.h"
 
 namespace coons::app {
@@ -16,12 +16,15 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = AddSubcommand(
-      app, "info", "Print measures and validity: volume, area, bbox, components, genus, closed, ...",
+      app, "info",
+      "Print measures and validity: volume, area, bbox, components, genus, closed, ...",
       "Evaluate a scene or read a mesh and print its measures and validity: vertex and\n"
       "triangle counts, volume, surface area, bounding box, components, Euler characteristic,\n"
       "genus, and whether it is closed, manifold, oriented, outward and free of degenerate\n"
       "and self-intersecting triangles.");
-  cmd->add_option("input", o->input, "Input scene or mesh file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("input", o->input, "Input scene or mesh file")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--engine", o->engine, "Boolean engine: exact (CGAL, default) or bsp")
       ->check(CLI::IsMember({"exact", "bsp"}));
   cmd->add_flag("--no-self-intersections", o->noSelfIntersections,
@@ -49,8 +52,8 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
       std::printf("bbox:           empty\n");
     } else {
       std::printf("bbox:           [%.10g, %.10g, %.10g] .. [%.10g, %.10g, %.10g]\n",
-                  m.bounds.min.x, m.bounds.min.y, m.bounds.min.z, m.bounds.max.x,
-                  m.bounds.max.y, m.bounds.max.z);
+                  m.bounds.min.x, m.bounds.min.y, m.bounds.min.z, m.bounds.max.x, m.bounds.max.y,
+                  m.bounds.max.z);
     }
     std::printf("components:     %zu\n", m.components);
     std::printf("euler:          %ld\n", m.euler);
@@ -60,9 +63,9 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
     std::printf("oriented:       %s\n", yes(r.Oriented()));
     std::printf("outward:        %s\n", yes(r.Closed() && r.Outward()));
     std::printf("degenerate:     %zu\n", r.degenerateCount);
-    if (r.selfIntersectionsChecked)
-      std::printf("self-intersect: %zu\n", r.selfIntersectionCount);
-    std::printf("valid:          %s\n", r.selfIntersectionsChecked ? yes(r.Valid()) : "not fully checked");
+    if (r.selfIntersectionsChecked) std::printf("self-intersect: %zu\n", r.selfIntersectionCount);
+    std::printf("valid:          %s\n",
+                r.selfIntersectionsChecked ? yes(r.Valid()) : "not fully checked");
     exitCode = kExitOk;
   });
 }

@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "commands.h"
 #include "coons/csg/evaluate.h"
 #include "coons/io/mesh_readers.h"
 #include "coons/io/scene_reader.h"
-#include "commands.h"
 
 namespace coons::app {
 namespace {
@@ -76,8 +76,10 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
 int ReportError(const Error& error) {
   std::cerr << error.ToString() << "\n";
   switch (error.code()) {
-    case ErrorCode::kInternal: return kExitInternal;
-    default: return kExitBadInput;
+    case ErrorCode::kInternal:
+      return kExitInternal;
+    default:
+      return kExitBadInput;
   }
 }
 

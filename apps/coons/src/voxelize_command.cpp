@@ -20,7 +20,8 @@ void AddVoxelizeCommand(CLI::App& app, int& exitCode) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = AddSubcommand(
-      app, "voxelize", "Voxelize a solid into an octree and write the voxels as a blocky closed mesh",
+      app, "voxelize",
+      "Voxelize a solid into an octree and write the voxels as a blocky closed mesh",
       "Evaluate a scene (.scad/.csg) or read a closed mesh (.obj/.stl/.off), voxelize it and\n"
       "write the solid voxels as a blocky closed mesh.\n"
       "The grid has N voxels along the longest side of the bounding box (cubic voxels; the\n"

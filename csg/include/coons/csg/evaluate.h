@@ -55,10 +55,10 @@ struct EvaluateOptions {
 /// Where each output triangle came from, indexed by the triangle's source id: one entry per
 /// leaf node and colour (a leaf node shared by several parents is one source).
 struct SourceInfo {
-  std::string kind;                    ///< "cube", "sphere", ..., "mesh"
-  FileLoc loc;                         ///< where the leaf was written
-  std::optional<kernel::Vec4> color;   ///< from the innermost enclosing color()
-  std::vector<std::string> nodePath;   ///< from the root, e.g. {"difference", "[1] sphere"}
+  std::string kind;                   ///< "cube", "sphere", ..., "mesh"
+  FileLoc loc;                        ///< where the leaf was written
+  std::optional<kernel::Vec4> color;  ///< from the innermost enclosing color()
+  std::vector<std::string> nodePath;  ///< from the root, e.g. {"difference", "[1] sphere"}
 };
 
 /// An evaluated model: a closed, outward mesh whose source ids index `sources`.

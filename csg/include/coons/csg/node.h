@@ -45,10 +45,10 @@ struct ColorNode {
   std::vector<NodePtr> children;
 };
 
-using NodeKind = std::variant<tessellate::CubeSpec, tessellate::SphereSpec,
-                              tessellate::CylinderSpec, tessellate::PolyhedronSpec,
-                              tessellate::TorusSpec, MeshLeaf, TransformNode, BooleanNode,
-                              ColorNode>;
+using NodeKind =
+    std::variant<tessellate::CubeSpec, tessellate::SphereSpec, tessellate::CylinderSpec,
+                 tessellate::PolyhedronSpec, tessellate::TorusSpec, MeshLeaf, TransformNode,
+                 BooleanNode, ColorNode>;
 
 /// A CSG node: what it is, and where in a source file it was written.
 class Node {
@@ -75,8 +75,8 @@ NodePtr Cube(const kernel::Vec3& size, bool center = false, FileLoc loc = {});
 NodePtr Sphere(double radius, tessellate::Fragments fragments = {}, FileLoc loc = {});
 NodePtr Cylinder(double height, double r1, double r2, bool center = false,
                  tessellate::Fragments fragments = {}, FileLoc loc = {});
-NodePtr Polyhedron(std::vector<kernel::Vec3> points,
-                   std::vector<std::vector<std::uint32_t>> faces, FileLoc loc = {});
+NodePtr Polyhedron(std::vector<kernel::Vec3> points, std::vector<std::vector<std::uint32_t>> faces,
+                   FileLoc loc = {});
 NodePtr Torus(double majorRadius, double minorRadius, tessellate::Fragments fragments = {},
               FileLoc loc = {});
 NodePtr FromMesh(std::shared_ptr<const kernel::Mesh> mesh, std::string name, FileLoc loc = {});

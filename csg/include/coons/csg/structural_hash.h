@@ -14,7 +14,8 @@ namespace coons::csg {
 std::uint64_t StructuralHash(const NodePtr& node);
 /// The same, remembering every subtree's hash in `memo` (keyed by node identity; the caller
 /// keeps the nodes alive while it uses the memo), so hashing every node of a tree is linear.
-std::uint64_t StructuralHash(const NodePtr& node, std::unordered_map<const Node*, std::uint64_t>& memo);
+std::uint64_t StructuralHash(const NodePtr& node,
+                             std::unordered_map<const Node*, std::uint64_t>& memo);
 
 /// True when the two subtrees have the same structure (as StructuralHash sees it). Shared
 /// nodes compare in O(1).

@@ -16,10 +16,16 @@ struct AABB {
   /// True if no point has been added.
   bool Empty() const { return min.x > max.x || min.y > max.y || min.z > max.z; }
   /// Grows the box to contain `p`.
-  void Extend(const Vec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
+  void Extend(const Vec3& p) {
+    min = glm::min(min, p);
+    max = glm::max(max, p);
+  }
   /// Grows the box to contain `b`.
   void Extend(const AABB& b) {
-    if (!b.Empty()) { Extend(b.min); Extend(b.max); }
+    if (!b.Empty()) {
+      Extend(b.min);
+      Extend(b.max);
+    }
   }
   /// max - min; zero for an empty box.
   Vec3 Size() const { return Empty() ? Vec3(0.0) : max - min; }
@@ -28,8 +34,8 @@ struct AABB {
   double Diagonal() const { return glm::length(Size()); }
   /// True if the boxes share at least one point (closed intervals).
   bool Overlaps(const AABB& o) const {
-    return !Empty() && !o.Empty() && min.x <= o.max.x && o.min.x <= max.x &&
-           min.y <= o.max.y && o.min.y <= max.y && min.z <= o.max.z && o.min.z <= max.z;
+    return !Empty() && !o.Empty() && min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y &&
+           o.min.y <= max.y && min.z <= o.max.z && o.min.z <= max.z;
   }
   bool Contains(const Vec3& p) const {
     return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y && p.z >= min.z &&

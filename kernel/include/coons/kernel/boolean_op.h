@@ -8,9 +8,12 @@ enum class BooleanOp { kUnion, kDifference, kIntersection };
 /// "union", "difference" or "intersection".
 inline const char* ToString(BooleanOp op) {
   switch (op) {
-    case BooleanOp::kUnion: return "union";
-    case BooleanOp::kDifference: return "difference";
-    case BooleanOp::kIntersection: return "intersection";
+    case BooleanOp::kUnion:
+      return "union";
+    case BooleanOp::kDifference:
+      return "difference";
+    case BooleanOp::kIntersection:
+      return "intersection";
   }
   return "?";
 }

@@ -16,8 +16,8 @@ struct Image {
   std::vector<std::uint8_t> pixels;  ///< width * height * channels bytes.
 
   Image() = default;
-  Image(int w, int h, int c) : width(w), height(h), channels(c),
-        pixels(static_cast<std::size_t>(w) * h * c, 0) {}
+  Image(int w, int h, int c)
+      : width(w), height(h), channels(c), pixels(static_cast<std::size_t>(w) * h * c, 0) {}
 
   std::uint8_t& At(int x, int y, int c) {
     return pixels[(static_cast<std::size_t>(y) * width + x) * channels + c];
@@ -35,8 +35,8 @@ struct Image16 {
   std::vector<std::uint16_t> pixels;
 
   Image16() = default;
-  Image16(int w, int h, int c) : width(w), height(h), channels(c),
-          pixels(static_cast<std::size_t>(w) * h * c, 0) {}
+  Image16(int w, int h, int c)
+      : width(w), height(h), channels(c), pixels(static_cast<std::size_t>(w) * h * c, 0) {}
 };
 
 }  // namespace coons::kernel
