@@ -6,50 +6,14 @@
 #include <random>
 
 #include "coons/kernel/mesh_measures.h"
+#include "kernel/test_meshes.h"
 
 namespace coons::kernel {
 namespace {
 
-Mesh BoxMesh(const Vec3& lo, const Vec3& hi) {
-  Mesh m;
-  for (int i = 0; i < 8; ++i)
-    m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-  // Outward CCW quads on the six faces, each as two triangles.
-  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                       {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : q) {
-    m.triangles.push_back({std::uint32_t(f[0]), std::uint32_t(f[1]), std::uint32_t(f[2])});
-    m.triangles.push_back({std::uint32_t(f[0]), std::uint32_t(f[2]), std::uint32_t(f[3])});
-  }
-  return m;
-}
+Mesh BoxMesh(const Vec3& lo, const Vec3& hi) { return test::Box(lo, hi); }
 
-Mesh SphereMesh(double r, int slices, int stacks) {
-  Mesh m;
-  m.positions.push_back({0, 0, r});
-  for (int i = 1; i < stacks; ++i) {
-    double th = kPi * i / stacks;
-    for (int j = 0; j < slices; ++j) {
-      double ph = 2 * kPi * j / slices;
-      m.positions.push_back(
-          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
-    }
-  }
-  m.positions.push_back({0, 0, -r});
-  const std::uint32_t south = static_cast<std::uint32_t>(m.positions.size() - 1);
-  auto ring = [&](int i, int j) {
-    return static_cast<std::uint32_t>(1 + (i - 1) * slices + (j % slices));
-  };
-  for (int j = 0; j < slices; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
-  for (int i = 1; i < stacks - 1; ++i)
-    for (int j = 0; j < slices; ++j) {
-      m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
-      m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
-    }
-  for (int j = 0; j < slices; ++j)
-    m.triangles.push_back({ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
-  return m;
-}
+Mesh SphereMesh(double r, int slices, int stacks) { return test::PoleSphere(r, slices, stacks); }
 
 TEST(OctreeTest, SphereMeshHelperIsOutward) {
   Mesh s = SphereMesh(1.0, 24, 12);

@@ -1,6 +1,11 @@
 #pragma once
 // Small hand-built meshes for kernel tests.
 
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
 #include "coons/kernel/mesh.h"
 
 namespace coons::test {
@@ -58,6 +63,80 @@ inline kernel::Mesh SquareTorus() {
   quad(vid(2, 2, 0), vid(2, 2, 1), vid(1, 2, 1), vid(1, 2, 0));  // y=2 wall, normal -y
   quad(vid(1, 2, 0), vid(1, 2, 1), vid(1, 1, 1), vid(1, 1, 0));  // x=1 wall, normal +x
   quad(vid(2, 1, 0), vid(2, 1, 1), vid(2, 2, 1), vid(2, 2, 0));  // x=2 wall, normal -x
+  return m;
+}
+
+/// UV sphere with pole vertices: `stacks` bands and `slices` segments, outward.
+inline kernel::Mesh PoleSphere(double r, int slices, int stacks,
+                               const kernel::Vec3& c = kernel::Vec3(0)) {
+  using kernel::kPi;
+  kernel::Mesh m;
+  m.positions.push_back(c + kernel::Vec3(0, 0, r));
+  for (int i = 1; i < stacks; ++i) {
+    double th = kPi * i / stacks;
+    for (int j = 0; j < slices; ++j) {
+      double ph = 2 * kPi * j / slices;
+      m.positions.push_back(c + kernel::Vec3(r * std::sin(th) * std::cos(ph),
+                                             r * std::sin(th) * std::sin(ph), r * std::cos(th)));
+    }
+  }
+  m.positions.push_back(c + kernel::Vec3(0, 0, -r));
+  const auto south = static_cast<std::uint32_t>(m.positions.size() - 1);
+  auto ring = [&](int i, int j) {
+    return static_cast<std::uint32_t>(1 + (i - 1) * slices + (j % slices));
+  };
+  for (int j = 0; j < slices; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+  for (int i = 1; i < stacks - 1; ++i)
+    for (int j = 0; j < slices; ++j) {
+      m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
+      m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+    }
+  for (int j = 0; j < slices; ++j)
+    m.triangles.push_back({ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
+  return m;
+}
+
+/// Torus around z with major radius R, tube radius r, nu x nv vertex grid, outward.
+inline kernel::Mesh TorusGrid(double R, double r, int nu, int nv) {
+  using kernel::kPi;
+  kernel::Mesh m;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      double u = 2 * kPi * i / nu, v = 2 * kPi * j / nv;
+      m.positions.push_back({(R + r * std::cos(v)) * std::cos(u),
+                             (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
+    }
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + (j % nv)); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+/// The "v" and "f" records of an OBJ file (kernel tests cannot use io); polygons fanned.
+inline kernel::Mesh ReadSimpleObj(const std::string& path) {
+  kernel::Mesh m;
+  std::ifstream f(path);
+  std::string line;
+  while (std::getline(f, line)) {
+    std::istringstream ss(line);
+    std::string tag;
+    ss >> tag;
+    if (tag == "v") {
+      kernel::Vec3 p;
+      ss >> p.x >> p.y >> p.z;
+      m.positions.push_back(p);
+    } else if (tag == "f") {
+      std::vector<std::uint32_t> ids;
+      std::string w;
+      while (ss >> w)
+        ids.push_back(static_cast<std::uint32_t>(std::stoul(w.substr(0, w.find('/'))) - 1));
+      for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+        m.triangles.push_back({ids[0], ids[k], ids[k + 1]});
+    }
+  }
   return m;
 }
 

@@ -12,67 +12,17 @@
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/transform.h"
+#include "kernel/test_meshes.h"
 
 namespace coons::kernel {
 namespace {
 
-Mesh BoxMesh(const Vec3& lo, const Vec3& hi) {
-  Mesh m;
-  for (int i = 0; i < 8; ++i)
-    m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                       {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : q) {
-    m.triangles.push_back({std::uint32_t(f[0]), std::uint32_t(f[1]), std::uint32_t(f[2])});
-    m.triangles.push_back({std::uint32_t(f[0]), std::uint32_t(f[2]), std::uint32_t(f[3])});
-  }
-  return m;
-}
+Mesh BoxMesh(const Vec3& lo, const Vec3& hi) { return test::Box(lo, hi); }
 
-Mesh SphereMesh(double r, int slices, int stacks) {
-  Mesh m;
-  m.positions.push_back({0, 0, r});
-  for (int i = 1; i < stacks; ++i) {
-    double th = kPi * i / stacks;
-    for (int j = 0; j < slices; ++j) {
-      double ph = 2 * kPi * j / slices;
-      m.positions.push_back(
-          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
-    }
-  }
-  m.positions.push_back({0, 0, -r});
-  const auto south = static_cast<std::uint32_t>(m.positions.size() - 1);
-  auto ring = [&](int i, int j) {
-    return static_cast<std::uint32_t>(1 + (i - 1) * slices + (j % slices));
-  };
-  for (int j = 0; j < slices; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
-  for (int i = 1; i < stacks - 1; ++i)
-    for (int j = 0; j < slices; ++j) {
-      m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
-      m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
-    }
-  for (int j = 0; j < slices; ++j)
-    m.triangles.push_back({ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
-  return m;
-}
+Mesh SphereMesh(double r, int slices, int stacks) { return test::PoleSphere(r, slices, stacks); }
 
 // Torus around the z axis: major radius R, minor radius r.
-Mesh TorusMesh(double R, double r, int nu, int nv) {
-  Mesh m;
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      double u = 2 * kPi * i / nu, v = 2 * kPi * j / nv;
-      m.positions.push_back({(R + r * std::cos(v)) * std::cos(u),
-                             (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
-    }
-  auto id = [&](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + (j % nv)); };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
-}
+Mesh TorusMesh(double R, double r, int nu, int nv) { return test::TorusGrid(R, r, nu, nv); }
 
 // Every octree leaf is uniform over the grid voxels it covers, every internal node is not,
 // and the per-class leaf counts match.
@@ -398,28 +348,7 @@ TEST(VoxelizeTest, RandomVoxelSetsGiveValidMeshes) {
 }
 
 // Minimal OBJ reader for the shared test meshes (v and f lines; polygons fanned).
-Mesh ReadObj(const std::string& path) {
-  Mesh m;
-  std::ifstream f(path);
-  std::string line;
-  while (std::getline(f, line)) {
-    std::istringstream ss(line);
-    std::string tag;
-    ss >> tag;
-    if (tag == "v") {
-      Vec3 p;
-      ss >> p.x >> p.y >> p.z;
-      m.positions.push_back(p);
-    } else if (tag == "f") {
-      std::vector<std::uint32_t> ids;
-      std::string w;
-      while (ss >> w) ids.push_back(std::stoul(w.substr(0, w.find('/'))) - 1);
-      for (std::size_t k = 1; k + 1 < ids.size(); ++k)
-        m.triangles.push_back({ids[0], ids[k], ids[k + 1]});
-    }
-  }
-  return m;
-}
+Mesh ReadObj(const std::string& path) { return test::ReadSimpleObj(path); }
 
 TEST(VoxelizeTest, SharedMeshesKeepTheirGenus) {
   const std::string dir = std::string(COONS_SHARED_DIR) + "/data/meshes/";
