@@ -10,8 +10,12 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/boost/graph/convert_nef_polyhedron_to_polygon_mesh.h>
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
 #include <map>
 
+#include "coons/kernel/math.h"
 #include "exact_mesh.h"
 
 namespace coons::csg::exact {
@@ -58,6 +62,115 @@ void IndexFaces(const SM& mesh, FaceIndexByPlane& index) {
   }
 }
 
+// Splits the soup's non-manifold edges and vertices geometrically. Around an edge shared by
+// four or more polygons, the polygons are sorted by angle about the edge and paired so that
+// each pair bounds one wedge of solid (an outward polygon traversing the edge p->q has the
+// solid just below it in angle, one traversing q->p just above). Then every vertex gets one
+// copy per group of its polygons connected through manifold or paired edges. Orientation
+// alone cannot pair such polygons: both pairings are consistently oriented.
+void SplitNonManifold(std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons) {
+  using EdgeKey = std::pair<std::size_t, std::size_t>;
+  std::map<EdgeKey, std::vector<std::size_t>> edgePolys;
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    const auto& poly = polygons[f];
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      std::size_t a = poly[k], b = poly[(k + 1) % poly.size()];
+      edgePolys[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  }
+  // partner[(edge, polygon)] = the polygon it pairs with across that edge.
+  std::map<std::pair<EdgeKey, std::size_t>, std::size_t> partner;
+  bool any = false;
+  for (const auto& [e, faces] : edgePolys) {
+    if (faces.size() == 2) {
+      partner[{e, faces[0]}] = faces[1];
+      partner[{e, faces[1]}] = faces[0];
+      continue;
+    }
+    if (faces.size() < 4 || faces.size() % 2) continue;
+    any = true;
+    const Point& p = points[e.first];
+    const Point& q = points[e.second];
+    const double dx = CGAL::to_double(q.x() - p.x()), dy = CGAL::to_double(q.y() - p.y()),
+                 dz = CGAL::to_double(q.z() - p.z());
+    const kernel::Vec3 d = glm::normalize(kernel::Vec3(dx, dy, dz));
+    kernel::Vec3 u(0.0), v(0.0);
+    struct Incident {
+      double angle;
+      bool forward;  // traverses p -> q
+      std::size_t face;
+    };
+    std::vector<Incident> inc;
+    for (std::size_t f : faces) {
+      const auto& poly = polygons[f];
+      std::size_t k = 0;
+      while (poly[k] != e.first && poly[k] != e.second) ++k;
+      bool forward = false;
+      for (std::size_t j = 0; j < poly.size(); ++j)
+        if (poly[j] == e.first && poly[(j + 1) % poly.size()] == e.second) forward = true;
+      // A vertex of the polygon off the edge gives its direction around the edge.
+      kernel::Vec3 w(0.0);
+      for (std::size_t j = 0; j < poly.size(); ++j) {
+        if (poly[j] == e.first || poly[j] == e.second) continue;
+        const Point& r = points[poly[j]];
+        w = kernel::Vec3(CGAL::to_double(r.x() - p.x()), CGAL::to_double(r.y() - p.y()),
+                         CGAL::to_double(r.z() - p.z()));
+        w -= glm::dot(w, d) * d;
+        if (glm::length(w) > 0) break;
+      }
+      if (glm::length(u) == 0) {
+        u = glm::normalize(w);
+        v = glm::cross(d, u);
+      }
+      inc.push_back({std::atan2(glm::dot(w, v), glm::dot(w, u)), forward, f});
+    }
+    std::sort(inc.begin(), inc.end(),
+              [](const Incident& a, const Incident& b) { return a.angle < b.angle; });
+    // A backward face (solid above it) pairs with the next face counter-clockwise.
+    for (std::size_t i = 0; i < inc.size(); ++i) {
+      const Incident& a = inc[i];
+      const Incident& b = inc[(i + 1) % inc.size()];
+      if (!a.forward && b.forward) {
+        partner[{e, a.face}] = b.face;
+        partner[{e, b.face}] = a.face;
+      }
+    }
+  }
+  if (!any) return;
+  // Vertex copies: group each vertex's polygons through the pairings of its edges.
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> uses(
+      points.size());  // (poly, slot)
+  for (std::size_t f = 0; f < polygons.size(); ++f)
+    for (std::size_t k = 0; k < polygons[f].size(); ++k) uses[polygons[f][k]].push_back({f, k});
+  const std::size_t originalCount = points.size();
+  const std::vector<std::vector<std::size_t>> original = polygons;  // edges by original ids
+  for (std::size_t vtx = 0; vtx < originalCount; ++vtx) {
+    const auto& list = uses[vtx];
+    if (list.size() < 2) continue;
+    std::map<std::size_t, std::size_t> parent;
+    for (const auto& [f, k] : list) parent[f] = f;
+    std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const auto& [f, k] : list) {
+      const auto& poly = original[f];
+      for (std::size_t other :
+           {poly[(k + 1) % poly.size()], poly[(k + poly.size() - 1) % poly.size()]}) {
+        EdgeKey key{std::min(vtx, other), std::max(vtx, other)};
+        auto it = partner.find({key, f});
+        if (it != partner.end() && parent.count(it->second)) parent[find(f)] = find(it->second);
+      }
+    }
+    std::map<std::size_t, std::size_t> copyOf;  // group root -> vertex index
+    for (const auto& [f, k] : list) {
+      std::size_t root = find(f);
+      auto [it, inserted] = copyOf.try_emplace(root, copyOf.empty() ? vtx : points.size());
+      if (inserted && it->second != vtx) points.push_back(points[vtx]);
+      polygons[f][k] = it->second;
+    }
+  }
+}
 }  // namespace
 
 // The Nef polyhedron with, for the way back to meshes, the faces of the meshes it was built
@@ -103,6 +216,7 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
   // Parts that touch share points and edges in the soup: duplicate them, so that each part
   // becomes its own 2-manifold component.
   PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+  SplitNonManifold(points, polygons);
   PMP::duplicate_non_manifold_edges_in_polygon_soup(points, polygons);
   PMP::orient_polygon_soup(points, polygons);
   PMP::polygon_soup_to_polygon_mesh(points, polygons, out);

@@ -140,3 +140,25 @@ TEST(Degenerate, RandomCubeFuzzShort) {
 
 }  // namespace
 }  // namespace coons::csg
+
+namespace coons::csg {
+namespace {
+
+TEST(Degenerate, PlatesTouchingAlongAnEdgeBesideAFaceContact) {
+  // OpenSCAD's highlight-modifier2 base: a floor plate and two walls that meet the floor
+  // face to face and each other only along a vertical edge. The edge is split geometrically
+  // (each wall keeps its own copy), so the result is a closed 2-manifold.
+  Mesh m = Eval(Union({Translate({-30, -10, -10}, {Cube({70, 50, 2})}),
+                       Translate({40, -10, -10}, {Cube({2, 50, 30})}),
+                       Translate({-30, 40, -10}, {Cube({70, 2, 30})})}));
+  EXPECT_NEAR(kernel::SignedVolume(m), 70 * 50 * 2 + 2 * 50 * 30 + 70 * 2 * 30, 1e-9);
+  kernel::MeshReport r = Check(m);
+  EXPECT_TRUE(r.Closed());
+  EXPECT_TRUE(r.EdgeManifold());
+  EXPECT_TRUE(r.VertexManifold());
+  EXPECT_TRUE(r.Oriented());
+  EXPECT_EQ(kernel::ConnectedComponents(m), 1u);
+}
+
+}  // namespace
+}  // namespace coons::csg

@@ -71,10 +71,7 @@ const std::set<std::string> kValid = {"nullspace-difference",
                                       "issue13"};
 
 // Files that must fail, with the error class: modules not implemented yet, values Coons
-// rejects where OpenSCAD only warns (inf/nan sizes), operands that are not closed, and one
-// known limitation: highlight-modifier2's plates touch along an edge that also bounds a
-// face contact, and the split of that non-manifold Nef result into a 2-manifold mesh fails
-// (reported as an internal error, exit code 3).
+// rejects where OpenSCAD only warns (inf/nan sizes), and operands that are not closed.
 const std::map<std::string, ErrorCode> kFailing = {
     {"nullspace-minkowski-intersection", ErrorCode::kUnsupported},
     {"nullspace-minkowski", ErrorCode::kUnsupported},
@@ -96,7 +93,6 @@ const std::map<std::string, ErrorCode> kFailing = {
     {"primitive-inf-tests", ErrorCode::kInvalidArgument},
     {"issue1246", ErrorCode::kInvalidArgument},
     {"issue802", ErrorCode::kGeometry},
-    {"highlight-modifier2", ErrorCode::kInternal},
 };
 
 std::vector<fs::path> TierOneFiles() {
