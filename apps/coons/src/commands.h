@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "model_loader.h"
+
 namespace coons::app {
 
 inline constexpr int kExitOk = 0;
@@ -18,6 +20,16 @@ inline CLI::App* AddSubcommand(CLI::App& app, const std::string& name, const std
   CLI::App* cmd = app.add_subcommand(name, summary);
   cmd->footer("\n" + details);
   return cmd;
+}
+
+/// Adds the shared input options: the positional input file (which must exist) and --engine.
+inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
+  cmd->add_option("input", input.path, "Input scene or mesh file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--engine", input.engine,
+                  "Boolean engine for scenes: exact (CGAL, default) or bsp")
+      ->check(CLI::IsMember({"exact", "bsp"}));
 }
 
 void AddExportCommand(CLI::App& app, int& exitCode);

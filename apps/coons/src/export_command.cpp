@@ -9,7 +9,8 @@ namespace coons::app {
 
 void AddExportCommand(CLI::App& app, int& exitCode) {
   struct Opts {
-    std::string input, output, engine = "exact";
+    ModelInput model;
+    std::string output;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = AddSubcommand(
@@ -18,20 +19,11 @@ void AddExportCommand(CLI::App& app, int& exitCode) {
       "The output format comes from the extension of -o: .obj (with an .mtl beside it when\n"
       "the scene has colours) or .stl (binary). The file is written atomically: on any error\n"
       "no partial output is left behind.");
-  cmd->add_option("input", o->input, "Input scene or mesh file")
-      ->required()
-      ->check(CLI::ExistingFile);
+  AddModelInputOptions(cmd, o->model);
   cmd->add_option("-o,--output", o->output, "Output mesh file (.obj or .stl)")->required();
-  cmd->add_option("--engine", o->engine, "Boolean engine: exact (CGAL, default) or bsp")
-      ->check(CLI::IsMember({"exact", "bsp"}));
   cmd->callback([o, &exitCode]() {
-    LoadOptions load;
-    load.engine = o->engine;
-    auto model = LoadModel(o->input, load);
-    if (!model.ok()) {
-      exitCode = ReportError(model.error());
-      return;
-    }
+    auto model = LoadOrReport(o->model, exitCode);
+    if (!model) return;
     io::ObjOptions obj;
     bool anyColor = false;
     for (const auto& c : model->sourceColors) anyColor |= c.has_value();

@@ -11,7 +11,7 @@ namespace coons::app {
 
 void AddInfoCommand(CLI::App& app, int& exitCode) {
   struct Opts {
-    std::string input, engine = "exact";
+    ModelInput model;
     bool noSelfIntersections = false;
   };
   auto o = std::make_shared<Opts>();
@@ -22,28 +22,19 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
       "triangle counts, volume, surface area, bounding box, components, Euler characteristic,\n"
       "genus, and whether it is closed, manifold, oriented, outward and free of degenerate\n"
       "and self-intersecting triangles.");
-  cmd->add_option("input", o->input, "Input scene or mesh file")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--engine", o->engine, "Boolean engine: exact (CGAL, default) or bsp")
-      ->check(CLI::IsMember({"exact", "bsp"}));
+  AddModelInputOptions(cmd, o->model);
   cmd->add_flag("--no-self-intersections", o->noSelfIntersections,
                 "Skip the self-intersection test (it is the slowest check)");
   cmd->callback([o, &exitCode]() {
-    LoadOptions load;
-    load.engine = o->engine;
-    auto model = LoadModel(o->input, load);
-    if (!model.ok()) {
-      exitCode = ReportError(model.error());
-      return;
-    }
+    auto model = LoadOrReport(o->model, exitCode);
+    if (!model) return;
     const kernel::Mesh& mesh = model->mesh;
     kernel::MeshMeasures m = kernel::Measure(mesh);
     kernel::MeshCheckOptions checkOptions;
     checkOptions.selfIntersections = !o->noSelfIntersections;
     kernel::MeshReport r = kernel::CheckMesh(mesh, checkOptions);
     auto yes = [](bool b) { return b ? "yes" : "no"; };
-    std::printf("file:           %s\n", o->input.c_str());
+    std::printf("file:           %s\n", o->model.path.c_str());
     std::printf("vertices:       %zu\n", m.vertices);
     std::printf("triangles:      %zu\n", m.triangles);
     std::printf("volume:         %.10g\n", m.volume);

@@ -73,6 +73,18 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   return model;
 }
 
+std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode, bool progress) {
+  LoadOptions load;
+  load.engine = input.engine;
+  load.progress = progress;
+  auto model = LoadModel(input.path, load);
+  if (!model.ok()) {
+    exitCode = ReportError(model.error());
+    return std::nullopt;
+  }
+  return std::move(model).value();
+}
+
 int ReportError(const Error& error) {
   std::cerr << error.ToString() << "\n";
   switch (error.code()) {

@@ -26,6 +26,17 @@ struct LoadedModel {
   std::vector<std::optional<kernel::Vec4>> sourceColors;
 };
 
+/// The input every model-reading subcommand takes: a file and the boolean engine for scenes.
+struct ModelInput {
+  std::string path;
+  std::string engine = "exact";
+};
+
+/// Loads `input` (see LoadModel); on failure prints the error, stores its exit code in
+/// `exitCode` and returns nullopt.
+std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode,
+                                        bool progress = true);
+
 /// Reads `path` and evaluates it to a mesh. The format comes from the extension.
 /// Errors carry file:line:col where the input has one.
 Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& options = {});

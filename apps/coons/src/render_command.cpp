@@ -96,8 +96,9 @@ CLI::Validator Check(std::string desc, std::function<bool(const std::string&)> o
 
 void AddRenderCommand(CLI::App& app, int& exitCode) {
   struct Opts {
-    std::string input, output, size = "800x600", camera, shading = "phong", background = "white";
-    std::string filter = "box", aa = "super", engine = "exact";
+    std::string output, size = "800x600", camera, shading = "phong", background = "white";
+    std::string filter = "box", aa = "super";
+    ModelInput model;
     double fov = 30.0, crease = 30.0;
     int ssaa = 1, threads = 0, depth = 8, shadowMap = 2048;
     bool shadows = false, wireframe = false, edges = false, ortho = false, painter = false;
@@ -113,9 +114,7 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
       "upper left (casting shadows with --shadows), a fill light from the right, and ambient.\n"
       "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal.\n"
       "Example: coons render examples/demo.scad -o demo.png --size 1024x768 --ssaa 3 --shadows");
-  cmd->add_option("input", o->input, "Input scene or mesh file")
-      ->required()
-      ->check(CLI::ExistingFile);
+  AddModelInputOptions(cmd, o->model);
   cmd->add_option("-o,--output", o->output, "Output PNG file (written atomically)")->required();
   cmd->add_option("--size", o->size, "Image size WxH in pixels, each in [1, 16384]")
       ->capture_default_str()
@@ -183,19 +182,11 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--bit-depth", o->depth, "PNG bit depth: 8 or 16")
       ->capture_default_str()
       ->check(CLI::IsMember({8, 16}));
-  cmd->add_option("--engine", o->engine, "Boolean engine for scenes: exact (default) or bsp")
-      ->check(CLI::IsMember({"exact", "bsp"}));
 
   cmd->callback([o, &exitCode]() {
     const bool tty = isatty(STDERR_FILENO) != 0;
-    LoadOptions load;
-    load.engine = o->engine;
-    load.progress = tty;
-    auto model = LoadModel(o->input, load);
-    if (!model.ok()) {
-      exitCode = ReportError(model.error());
-      return;
-    }
+    auto model = LoadOrReport(o->model, exitCode, tty);
+    if (!model) return;
     render::RenderOptions ro;
     ParseSize(o->size, ro.width, ro.height);
     ro.shading = o->shading == "flat"      ? render::Shading::kFlat
@@ -285,7 +276,7 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
     }
     auto image = render::RenderLinear(scene, ro);
     if (!image.ok()) {
-      exitCode = ReportError(Error(image.error()).At(FileLoc{o->input, 0, 0}));
+      exitCode = ReportError(Error(image.error()).At(FileLoc{o->model.path, 0, 0}));
       return;
     }
     Status s = o->depth == 16 ? io::WritePng16(o->output, render::ToSrgb16(*image))

@@ -13,7 +13,8 @@ namespace coons::app {
 
 void AddVoxelizeCommand(CLI::App& app, int& exitCode) {
   struct Opts {
-    std::string input, output, engine = "exact", inside = "parity";
+    ModelInput model;
+    std::string output, inside = "parity";
     int resolution = 0;
     bool fullOnly = false;
     double splitOffset = kernel::VoxelMeshOptions{}.splitOffset;
@@ -33,9 +34,7 @@ void AddVoxelizeCommand(CLI::App& app, int& exitCode) {
       "that the mesh stays 2-manifold. The output format comes from the extension of -o:\n"
       ".obj or .stl. Exit codes: 0 ok, 1 bad input (unreadable or open mesh, ...), 2 usage,\n"
       "3 internal error.");
-  cmd->add_option("input", o->input, "Input scene or mesh file")
-      ->required()
-      ->check(CLI::ExistingFile);
+  AddModelInputOptions(cmd, o->model);
   cmd->add_option("--res", o->resolution,
                   "Voxels along the longest side of the bounding box (1.." +
                       std::to_string(kernel::kMaxVoxelResolution) + ")")
@@ -54,16 +53,9 @@ void AddVoxelizeCommand(CLI::App& app, int& exitCode) {
                   "copies this many voxel sizes apart towards their own voxels (0..0.1, "
                   "default 0.001; 0 leaves them coincident)")
       ->check(CLI::Range(0.0, 0.1));
-  cmd->add_option("--engine", o->engine, "Boolean engine for scenes: exact (CGAL, default) or bsp")
-      ->check(CLI::IsMember({"exact", "bsp"}));
   cmd->callback([o, &exitCode]() {
-    LoadOptions load;
-    load.engine = o->engine;
-    auto model = LoadModel(o->input, load);
-    if (!model.ok()) {
-      exitCode = ReportError(model.error());
-      return;
-    }
+    auto model = LoadOrReport(o->model, exitCode);
+    if (!model) return;
     kernel::VoxelizeOptions vo;
     vo.resolution = o->resolution;
     vo.insideTest = o->inside == "winding" ? kernel::VoxelizeOptions::InsideTest::kWinding
