@@ -21,6 +21,12 @@ namespace detail {
 struct Value {
   kernel::Mesh mesh;
   SolidPtr solid;
+  // For a leaf: its mesh before the accumulated transform `leafXf`, which the engine applies
+  // itself when the leaf becomes a solid. Rounding the transform to doubles here would bend
+  // planar faces by an ulp (four rotated corners of a square are rarely coplanar in doubles),
+  // and no later snapping could make a bent face coincide with another operand's.
+  std::shared_ptr<const kernel::Mesh> leaf;
+  kernel::Transform leafXf;
   bool IsSolid() const { return solid != nullptr; }
   bool Empty() const { return solid ? solid->TriangleCount() == 0 : mesh.Empty(); }
 };
@@ -204,9 +210,12 @@ class Evaluator {
       cache_.sources.push_back(SourceInfo{node->Name(), node->loc(), color, path});
       cache_.sourceIndex[skey].push_back({node, color, id});
     }
+    auto leaf = std::make_shared<kernel::Mesh>(std::move(mesh).value());
+    leaf->SetSourceId(id);
     Value v;
-    v.mesh = xf.IsIdentity() ? std::move(mesh).value() : mesh->Transformed(xf);
-    v.mesh.SetSourceId(id);
+    v.mesh = xf.IsIdentity() ? *leaf : leaf->Transformed(xf);
+    v.leaf = std::move(leaf);
+    v.leafXf = xf;
     return v;
   }
 
@@ -278,8 +287,10 @@ class Evaluator {
     if (!report.Oriented())
       return fail("is not consistently oriented: " + std::to_string(report.misorientedEdgeCount) +
                   " edges");
-    auto solid = engine_.FromMesh(v.mesh);
+    const bool transformLeaf = v.leaf && !v.leafXf.IsIdentity();
+    auto solid = engine_.FromMesh(transformLeaf ? *v.leaf : v.mesh);
     if (!solid.ok()) return fail(std::move(solid).error().message().substr(8));  // drop "operand "
+    if (transformLeaf) return engine_.Transform(*solid, v.leafXf);
     return solid;
   }
 

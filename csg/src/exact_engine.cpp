@@ -5,6 +5,9 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <unordered_map>
 
 #include "coons/csg/boolean_engine.h"
@@ -80,6 +83,7 @@ ExactPtr EmptySolid() { return std::make_shared<const ExactSolid>(SM()); }
 
 class ExactEngine final : public BooleanEngine {
  public:
+  explicit ExactEngine(const ExactEngineOptions& options) : options_(options) {}
   std::string Name() const override { return "exact"; }
 
   Result<SolidPtr> FromMesh(const kernel::Mesh& mesh) override {
@@ -187,9 +191,9 @@ class ExactEngine final : public BooleanEngine {
     return level[0];
   }
 
-  Result<ExactPtr> ViaNef(kernel::BooleanOp op, const ExactSolid& a, const ExactSolid& b) {
-    COONS_ASSIGN_OR_RETURN(exact::NefResult r,
-                           exact::NefBoolean(op, a.AsNefOperand(), b.AsNefOperand()));
+  Result<ExactPtr> ViaNef(kernel::BooleanOp op, const exact::NefOperand& a,
+                          const exact::NefOperand& b) {
+    COONS_ASSIGN_OR_RETURN(exact::NefResult r, exact::NefBoolean(op, a, b));
     if (r.nef) return std::make_shared<const ExactSolid>(std::move(r.nef));
     exact::MergeCoplanarFaces(*r.mesh);
     return std::make_shared<const ExactSolid>(std::move(*r.mesh));
@@ -210,9 +214,13 @@ class ExactEngine final : public BooleanEngine {
       }
     }
     // A non-manifold operand stays in the Nef world: corefinement needs 2-manifold input.
-    if (a->IsNef() || b->IsNef()) return ViaNef(op, *a, *b);
+    if (a->IsNef() || b->IsNef()) return ViaNef(op, a->AsNefOperand(), b->AsNefOperand());
     // Corefinement refines both inputs in place; the solids are immutable, so work on copies.
     SM ma = a->mesh(), mb = b->mesh(), out;
+    std::optional<SM> snapped;
+    if (exact::SnapNearCoplanar(mb, ma, SnapTolerance(a->box(), b->box())) > 0) snapped = mb;
+    const exact::NefOperand nefB =
+        snapped ? exact::NefOperand{&*snapped, nullptr} : b->AsNefOperand();
     Sources(out);
     SourceVisitor visitor;
     bool ok = false;
@@ -230,14 +238,28 @@ class ExactEngine final : public BooleanEngine {
     }
     // Corefinement refuses touching configurations (shared edges or vertices, results that
     // would not be 2-manifold): do this one operation with Nef polyhedra.
-    if (!ok) return ViaNef(op, *a, *b);
+    if (!ok) return ViaNef(op, a->AsNefOperand(), nefB);
     exact::MergeCoplanarFaces(out);
     return std::make_shared<const ExactSolid>(std::move(out));
   }
+
+  double SnapTolerance(const CGAL::Bbox_3& a, const CGAL::Bbox_3& b) const {
+    const CGAL::Bbox_3 box = a + b;
+    double size = 0.0, diag2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      size = std::max({size, std::abs(box.min(i)), std::abs(box.max(i))});
+      diag2 += (box.max(i) - box.min(i)) * (box.max(i) - box.min(i));
+    }
+    return options_.snapTolerance * std::max(size, std::sqrt(diag2));
+  }
+
+  ExactEngineOptions options_;
 };
 
 }  // namespace
 
-std::unique_ptr<BooleanEngine> MakeExactEngine() { return std::make_unique<ExactEngine>(); }
+std::unique_ptr<BooleanEngine> MakeExactEngine(const ExactEngineOptions& options) {
+  return std::make_unique<ExactEngine>(options);
+}
 
 }  // namespace coons::csg

@@ -76,4 +76,13 @@ std::size_t NefFacetCount(const NefSolid& nef);
 /// The surface and its topology are unchanged; only the triangulation gets coarser.
 void MergeCoplanarFaces(SM& mesh);
 
+/// Moves every vertex of `moving` that lies within `tolerance` of the plane of a face of
+/// `fixed` which a face of `moving` (containing that vertex, with all three of its vertices
+/// within `tolerance` of the plane) overlaps, exactly onto that plane; a vertex near up to
+/// three independent planes goes to their common line or point. A vertex whose move would
+/// make a triangle of `moving` degenerate stays. Precondition: both meshes are triangle
+/// meshes. Returns the number of vertices moved (each by at most about 4 * tolerance);
+/// 0 if `tolerance` <= 0.
+std::size_t SnapNearCoplanar(SM& moving, const SM& fixed, double tolerance);
+
 }  // namespace coons::csg::exact

@@ -2,6 +2,7 @@
 // returned silently.
 #include <gtest/gtest.h>
 
+#include "coons/csg/boolean_engine.h"
 #include "coons/csg/evaluate.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
@@ -17,13 +18,36 @@ TEST(Rounding, GenericResultsNeedNoRepairAndCarryNoWarning) {
   EXPECT_TRUE(kernel::CheckMesh(model->mesh).Valid());
 }
 
-TEST(Rounding, SubDoubleStepsAreRepaired) {
-  // OpenSCAD's issue 13: 8.1 - 9 + 0.9 is 2.2e-16 in doubles, so the second cube's bottom
-  // lies a hair above the first's: the exact union has a step thinner than doubles resolve at
-  // this scale, and rounded it would have zero-area walls.
+// Evaluates with the exact engine without near-coplanar snapping, so that what reaches the
+// rounding step is the raw exact result.
+Result<Model> EvaluateUnsnapped(const NodePtr& root) {
+  ExactEngineOptions options;
+  options.snapTolerance = 0.0;
+  auto engine = MakeExactEngine(options);
+  return Evaluate(root, *engine);
+}
+
+// OpenSCAD's issue 13: 8.1 - 9 + 0.9 is 2.2e-16 in doubles, so the second cube's bottom lies a
+// hair above the first's top.
+NodePtr Issue13() {
   const double z = 8.1 - 9 + 0.9;
-  ASSERT_NE(z, 0.0);
-  auto model = Evaluate(Union({Cube({10, 10, 5}), Translate({5, 5, z}, {Cube({5, 10, 10})})}));
+  EXPECT_NE(z, 0.0);
+  return Union({Cube({10, 10, 5}), Translate({5, 5, z}, {Cube({5, 10, 10})})});
+}
+
+// OpenSCAD's issue 517: a cube minus itself rotated 120 degrees about its diagonal. The
+// rotation is a permutation of the axes only up to the last bits of sin, cos and 1/sqrt(3).
+NodePtr Issue517(const kernel::Vec3& shift = kernel::Vec3(0.0)) {
+  NodePtr cube = Cube({10, 10, 10}, true);
+  return Difference(
+      {cube,
+       Translate(shift, {Transformed(kernel::Transform::RotateAxis(120, {1, 1, 1}), {cube})})});
+}
+
+TEST(Rounding, SubDoubleStepsAreRepaired) {
+  // Unsnapped, the exact union has a step thinner than doubles resolve at this scale, and
+  // rounded it would have zero-area walls: the repair merges them away.
+  auto model = EvaluateUnsnapped(Issue13());
   ASSERT_TRUE(model.ok()) << model.error().ToString();
   kernel::MeshReport r = kernel::CheckMesh(model->mesh);
   EXPECT_TRUE(r.Valid()) << r.Summary();
@@ -32,21 +56,75 @@ TEST(Rounding, SubDoubleStepsAreRepaired) {
   EXPECT_NEAR(kernel::SignedVolume(model->mesh), 875.0, 1e-9);
 }
 
+TEST(Rounding, SnappingMakesSubDoubleStepsCoplanar) {
+  // With snapping (the default), the second cube's bottom goes onto the first's top plane:
+  // the faces merge, and rounding has nothing to repair.
+  auto model = Evaluate(Issue13());
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  EXPECT_TRUE(kernel::CheckMesh(model->mesh).Valid());
+  EXPECT_TRUE(model->repairs.empty());
+  EXPECT_TRUE(model->warnings.empty());
+  EXPECT_DOUBLE_EQ(kernel::SignedVolume(model->mesh), 875.0);
+  // The bottom went exactly onto z = 0: every vertex is at one of the three heights.
+  ASSERT_FALSE(model->mesh.positions.empty());
+  for (const kernel::Vec3& p : model->mesh.positions)
+    EXPECT_TRUE(p.z == 0.0 || p.z == 5.0 || p.z == 10.0) << p.z;
+}
+
 TEST(Rounding, DefectsLeftAfterRepairAreReported) {
-  // OpenSCAD's issue 517: a cube minus itself rotated 120 degrees about its diagonal. The
-  // rotation is a permutation of the axes only up to the last bits of sin, cos and 1/sqrt(3),
-  // so the exact difference is a set of slivers thinner than 1e-13.
-  NodePtr cube = Cube({10, 10, 10}, true);
-  auto model = Evaluate(
-      Difference({cube, Transformed(kernel::Transform::RotateAxis(120, {1, 1, 1}), {cube})}));
+  // Unsnapped, issue 517's exact difference is a set of slivers thinner than 1e-13, which
+  // merging vertices and flipping edges cannot repair: the result keeps them, and says so.
+  auto model = EvaluateUnsnapped(Issue517());
   ASSERT_TRUE(model.ok()) << model.error().ToString();
   EXPECT_LT(std::abs(kernel::SignedVolume(model->mesh)), 1e-9);
-  // The slivers cannot be repaired by merging vertices or flipping edges: the result keeps
-  // them, and says so.
   ASSERT_FALSE(kernel::CheckMesh(model->mesh).Valid());
   ASSERT_EQ(model->warnings.size(), 1u);
   EXPECT_NE(model->warnings[0].message().find("defects after rounding to double"),
             std::string::npos);
+}
+
+TEST(Rounding, NearPermutationRotationSnapsToAnEmptyDifference) {
+  // Snapped, the rotated cube's faces land exactly on the cube's: the difference is empty,
+  // as it would be with an exact rotation.
+  auto model = Evaluate(Issue517());
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  EXPECT_TRUE(model->mesh.Empty());
+  EXPECT_TRUE(model->warnings.empty());
+}
+
+TEST(Rounding, NearPermutationRotationLeavesAValidRemainder) {
+  // Shifted by 3 along x, the rotated cube leaves the slab x in [-5, -2]: four of its faces
+  // nearly coincide with the cube's, and would otherwise leave slivers along them.
+  auto model = Evaluate(Issue517({3, 0, 0}));
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  kernel::MeshReport r = kernel::CheckMesh(model->mesh);
+  EXPECT_TRUE(r.Valid()) << r.Summary();
+  EXPECT_TRUE(model->warnings.empty());
+  EXPECT_NEAR(kernel::SignedVolume(model->mesh), 300.0, 1e-9);
+  EXPECT_NEAR(kernel::SurfaceArea(model->mesh), 2 * 100.0 + 4 * 30.0, 1e-9);
+  EXPECT_EQ(model->mesh.positions.size(), 8u);
+  EXPECT_EQ(model->mesh.TriangleCount(), 12u);
+}
+
+TEST(Rounding, NearCoplanarCuttersOfDifferentShapes) {
+  // Two rotated cutters that each nearly share four faces with the cube and with each other,
+  // one longer than the cube and one half as thick: together they remove all of it.
+  NodePtr cube = Cube({10, 10, 10}, true);
+  NodePtr longer =
+      Transformed(kernel::Transform::RotateAxis(240, {1, 1, 1}), {Cube({10, 10, 12}, true)});
+  NodePtr slab =
+      Transformed(kernel::Transform::RotateAxis(120, {1, 1, 1}), {Cube({5, 10, 10}, true)});
+  auto empty = Evaluate(Difference({cube, longer, slab}));
+  ASSERT_TRUE(empty.ok()) << empty.error().ToString();
+  EXPECT_TRUE(empty->mesh.Empty());
+  // The long cutter minus the slab: two boxes 3.5 x 10 x 10, apart.
+  auto two = Evaluate(Difference({longer, slab}));
+  ASSERT_TRUE(two.ok()) << two.error().ToString();
+  kernel::MeshReport r = kernel::CheckMesh(two->mesh);
+  EXPECT_TRUE(r.Valid()) << r.Summary();
+  EXPECT_NEAR(kernel::SignedVolume(two->mesh), 700.0, 1e-9);
+  EXPECT_EQ(kernel::ConnectedComponents(two->mesh), 2u);
+  EXPECT_EQ(two->mesh.TriangleCount(), 24u);
 }
 
 }  // namespace

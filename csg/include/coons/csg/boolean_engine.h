@@ -43,9 +43,21 @@ class BooleanEngine {
   virtual Result<kernel::Mesh> ToMesh(const SolidPtr& solid) = 0;
 };
 
+/// Options of the exact engine.
+struct ExactEngineOptions {
+  /// Near-coplanar snapping, relative to the operands' size S (the larger of their largest
+  /// absolute coordinate and their joint bounding-box diagonal). Before each boolean, every
+  /// vertex of the second operand within snapTolerance * S of the plane of a nearby face of the
+  /// first (a face of the second operand lying that close to the plane all along) is moved
+  /// exactly onto it. Faces that transforms left a few ulps apart (a cube rotated 120 degrees
+  /// about its diagonal) then coincide exactly, instead of leaving slivers thinner than a
+  /// double resolves. Geometry moves by at most about 4 * snapTolerance * S. 0 disables.
+  double snapTolerance = 1e-12;
+};
+
 /// The exact engine: CGAL corefinement on an exact kernel (Epeck); source ids are carried
-/// onto every sub-triangle and cut face.
-std::unique_ptr<BooleanEngine> MakeExactEngine();
+/// onto every sub-triangle and cut face. Errors: none at construction.
+std::unique_ptr<BooleanEngine> MakeExactEngine(const ExactEngineOptions& options = {});
 
 /// The BSP engine: the classic polygon-BSP split / clip-to / invert evaluator in double
 /// precision (kernel::BspBoolean), independent of CGAL, for cross-checking the exact engine.

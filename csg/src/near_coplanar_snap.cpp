@@ -1,0 +1,305 @@
+// Near-coplanar snapping for the exact engine. Operands that are meant to share a face but
+// come out of a transform a few ulps apart (a cube rotated 120 degrees about its diagonal is a
+// permutation of the axes only up to the last bits of sin, cos and 1/sqrt 3) have an exact
+// boolean full of slivers thinner than a double can resolve; rounded, they fold into
+// zero-area and self-intersecting triangles. Moving the second operand's vertices onto the
+// first operand's planes, by less than the tolerance, makes the faces exactly coplanar, a
+// configuration corefinement handles exactly. This is the fuzzy-boolean idea (OCCT's fuzzy
+// value, Manifold's epsilon), applied once, before the exact operation, so that everything
+// after it stays exact.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "coons/kernel/math.h"
+#include "exact_mesh.h"
+
+namespace coons::csg::exact {
+namespace {
+
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, FaceIndex>;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+std::array<VertexIndex, 3> Corners(const SM& mesh, FaceIndex f) {
+  HalfedgeIndex h = mesh.halfedge(f);
+  return {mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
+}
+
+// The double nearest to each coordinate, and whether the point is exactly that double (a
+// leaf of the lazy kernel, as every input vertex is): such points take Epick's exact
+// predicates on doubles, which never touch the lazy kernel's exact (GMP) values.
+struct Approx {
+  kernel::Vec3 p;
+  bool exact = false;
+};
+
+Approx ApproxOf(const Point& p) {
+  const auto& a = p.approx();
+  Approx r;
+  r.p = {CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())};
+  r.exact = a.x().is_point() && a.y().is_point() && a.z().is_point();
+  return r;
+}
+
+// A plane of the fixed mesh that a moving vertex lies within the tolerance of.
+struct Candidate {
+  VertexIndex vertex;
+  FaceIndex face;
+};
+
+class Snapper {
+ public:
+  Snapper(SM& moving, const SM& fixed, double tolerance)
+      : moving_(moving), fixed_(fixed), tolerance_(tolerance) {
+    movingApprox_.resize(moving.num_vertices());
+    for (VertexIndex v : moving.vertices()) movingApprox_[v.idx()] = ApproxOf(moving.point(v));
+    fixedApprox_.resize(fixed.num_vertices());
+    for (VertexIndex v : fixed.vertices()) fixedApprox_[v.idx()] = ApproxOf(fixed.point(v));
+  }
+
+  std::size_t Run() {
+    std::vector<Candidate> candidates = FindCandidates();
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+      return x.vertex != y.vertex ? x.vertex < y.vertex : x.face < y.face;
+    });
+    std::vector<std::pair<VertexIndex, Point>> moved;
+    for (std::size_t i = 0; i < candidates.size();) {
+      std::size_t j = i;
+      std::vector<FaceIndex> faces;
+      while (j < candidates.size() && candidates[j].vertex == candidates[i].vertex)
+        faces.push_back(candidates[j++].face);
+      if (auto q = Snap(candidates[i].vertex, faces))
+        moved.emplace_back(candidates[i].vertex, std::move(*q));
+      i = j;
+    }
+    return Apply(moved);
+  }
+
+ private:
+  std::vector<Candidate> FindCandidates() const {
+    std::vector<Box> fixedBoxes, movingBoxes;
+    fixedBoxes.reserve(fixed_.number_of_faces());
+    for (FaceIndex f : fixed_.faces()) {
+      CGAL::Bbox_3 b;
+      for (VertexIndex v : Corners(fixed_, f)) {
+        const kernel::Vec3& p = fixedApprox_[v.idx()].p;
+        b += CGAL::Bbox_3(p.x - tolerance_, p.y - tolerance_, p.z - tolerance_, p.x + tolerance_,
+                          p.y + tolerance_, p.z + tolerance_);
+      }
+      fixedBoxes.emplace_back(b, f);
+    }
+    movingBoxes.reserve(moving_.number_of_faces());
+    for (FaceIndex f : moving_.faces()) {
+      CGAL::Bbox_3 b;
+      for (VertexIndex v : Corners(moving_, f)) {
+        const kernel::Vec3& p = movingApprox_[v.idx()].p;
+        b += CGAL::Bbox_3(p.x, p.y, p.z, p.x, p.y, p.z);
+      }
+      movingBoxes.emplace_back(b, f);
+    }
+    std::vector<Candidate> out;
+    auto pair = [&](const Box& fb, const Box& mb) {
+      const auto fc = Corners(fixed_, fb.info());
+      const kernel::Vec3& a = fixedApprox_[fc[0].idx()].p;
+      kernel::Vec3 n = glm::cross(fixedApprox_[fc[1].idx()].p - a, fixedApprox_[fc[2].idx()].p - a);
+      const double len = glm::length(n);
+      if (!(len > 0.0)) return;
+      n /= len;
+      const auto mc = Corners(moving_, mb.info());
+      for (VertexIndex v : mc)
+        if (std::abs(glm::dot(n, movingApprox_[v.idx()].p - a)) > tolerance_) return;
+      for (VertexIndex v : mc) out.push_back({v, fb.info()});
+    };
+    CGAL::box_intersection_d(fixedBoxes.begin(), fixedBoxes.end(), movingBoxes.begin(),
+                             movingBoxes.end(), pair);
+    return out;
+  }
+
+  bool OnPlaneOf(VertexIndex v, FaceIndex f) const {
+    const auto c = Corners(fixed_, f);
+    const Approx& q = movingApprox_[v.idx()];
+    const Approx &a = fixedApprox_[c[0].idx()], &b = fixedApprox_[c[1].idx()],
+                 &d = fixedApprox_[c[2].idx()];
+    if (q.exact && a.exact && b.exact && d.exact) {
+      auto P = [](const kernel::Vec3& p) { return Epick::Point_3(p.x, p.y, p.z); };
+      return CGAL::orientation(P(a.p), P(b.p), P(d.p), P(q.p)) == CGAL::COPLANAR;
+    }
+    return CGAL::orientation(fixed_.point(c[0]), fixed_.point(c[1]), fixed_.point(c[2]),
+                             moving_.point(v)) == CGAL::COPLANAR;
+  }
+
+  // Whether unit normal `n` is independent of those in `normals` (at most three in all).
+  static bool Independent(const std::vector<kernel::Vec3>& normals, const kernel::Vec3& n) {
+    constexpr double kEps = 1e-9;
+    switch (normals.size()) {
+      case 0:
+        return true;
+      case 1:
+        return glm::length(glm::cross(normals[0], n)) > kEps;
+      case 2:
+        return std::abs(glm::dot(glm::cross(normals[0], normals[1]), n)) > kEps;
+      default:
+        return false;
+    }
+  }
+
+  static kernel::Vec3 UnitNormal(const kernel::Vec3& a, const kernel::Vec3& b,
+                                 const kernel::Vec3& c) {
+    kernel::Vec3 n = glm::cross(b - a, c - a);
+    const double len = glm::length(n);
+    return len > 0.0 ? n / len : kernel::Vec3(0.0);
+  }
+
+  // The exact point where `v` goes, or nullopt if it stays. It goes onto the (up to three
+  // independent) fixed planes it is near. Where those leave freedom, it also stays on the
+  // planes of its own incident faces, provided they are few enough to be kept all: moving the
+  // four corners of a planar face onto different edges of the fixed mesh would otherwise bend
+  // that face by a few ulps, and nothing could merge it again.
+  std::optional<Point> Snap(VertexIndex v, const std::vector<FaceIndex>& faces) const {
+    // Nearly parallel fixed faces (a quad of a tessellated sphere is two triangles an ulp off
+    // coplanar) form one class and give one plane: one that `v` is on already if there is
+    // one, else the face nearest to `v`.
+    struct Class {
+      kernel::Vec3 normal;
+      FaceIndex face;
+      double distance;
+      bool on;
+    };
+    std::vector<Class> classes;
+    const kernel::Vec3 pa = movingApprox_[v.idx()].p;
+    for (FaceIndex f : faces) {
+      const auto c = Corners(fixed_, f);
+      const kernel::Vec3 &a = fixedApprox_[c[0].idx()].p, &b = fixedApprox_[c[1].idx()].p,
+                         &d = fixedApprox_[c[2].idx()].p;
+      const kernel::Vec3 n = UnitNormal(a, b, d);
+      const double distance = glm::length((a + b + d) / 3.0 - pa);
+      auto it = std::find_if(classes.begin(), classes.end(), [&](const Class& k) {
+        return glm::length(glm::cross(k.normal, n)) <= 1e-9;
+      });
+      if (it == classes.end()) {
+        classes.push_back({n, f, distance, OnPlaneOf(v, f)});
+      } else if (!it->on) {
+        const bool on = OnPlaneOf(v, f);
+        if (on || distance < it->distance) *it = {it->normal, f, distance, on};
+      }
+    }
+    std::vector<FaceIndex> chosen;
+    std::vector<kernel::Vec3> normals;
+    bool on = true;
+    for (const Class& k : classes) {
+      if (!Independent(normals, k.normal)) continue;
+      chosen.push_back(k.face);
+      normals.push_back(k.normal);
+      on = on && k.on;
+    }
+    if (on) return std::nullopt;
+
+    std::vector<K::Plane_3> planes;
+    for (FaceIndex f : chosen) {
+      const auto c = Corners(fixed_, f);
+      planes.emplace_back(fixed_.point(c[0]), fixed_.point(c[1]), fixed_.point(c[2]));
+    }
+    // The own faces' distinct planes other than those being snapped (parallel to a fixed one).
+    std::vector<K::Plane_3> own;
+    std::vector<kernel::Vec3> ownNormals, all = normals;
+    bool keepOwn = true;
+    for (FaceIndex f : CGAL::faces_around_target(moving_.halfedge(v), moving_)) {
+      if (f == SM::null_face()) continue;
+      const auto c = Corners(moving_, f);
+      kernel::Vec3 n = UnitNormal(movingApprox_[c[0].idx()].p, movingApprox_[c[1].idx()].p,
+                                  movingApprox_[c[2].idx()].p);
+      auto parallel = [&](const kernel::Vec3& m) { return glm::length(glm::cross(m, n)) <= 1e-9; };
+      if (std::any_of(normals.begin(), normals.end(), parallel) ||
+          std::any_of(ownNormals.begin(), ownNormals.end(), parallel))
+        continue;
+      if (!Independent(all, n)) {
+        keepOwn = false;
+        break;
+      }
+      own.emplace_back(moving_.point(c[0]), moving_.point(c[1]), moving_.point(c[2]));
+      ownNormals.push_back(n);
+      all.push_back(n);
+    }
+    const Point& p = moving_.point(v);
+    std::vector<std::vector<K::Plane_3>> attempts;
+    if (keepOwn && !own.empty()) {
+      attempts.push_back(planes);
+      attempts.back().insert(attempts.back().end(), own.begin(), own.end());
+    }
+    attempts.push_back(planes);
+    if (planes.size() > 1) attempts.push_back({planes[0]});
+    // Oblique planes meet far from where each alone is near; then fewer planes have to do.
+    for (const auto& set : attempts) {
+      std::optional<Point> q = Nearest(p, set);
+      if (!q) continue;
+      if (glm::length(ApproxOf(*q).p - pa) <= 4.0 * tolerance_) {
+        // Evaluating exactly now collapses the construction's lazy DAG into one value.
+        CGAL::exact(*q);
+        return q;
+      }
+    }
+    return std::nullopt;
+  }
+
+  // The point of the planes' common flat nearest to `p` (1-3 planes, independent).
+  static std::optional<Point> Nearest(const Point& p, const std::vector<K::Plane_3>& planes) {
+    if (planes.size() == 1) return planes[0].projection(p);
+    if (planes.size() == 2) {
+      auto line = CGAL::intersection(planes[0], planes[1]);
+      if (line)
+        if (const auto* l = boost::get<K::Line_3>(&*line)) return l->projection(p);
+      return std::nullopt;
+    }
+    auto corner = CGAL::intersection(planes[0], planes[1], planes[2]);
+    if (corner)
+      if (const auto* c = boost::get<Point>(&*corner)) return *c;
+    return std::nullopt;
+  }
+
+  // Moves the vertices, except where a moving triangle would become degenerate (a
+  // tessellation finer than the tolerance): those vertices stay where they were.
+  std::size_t Apply(const std::vector<std::pair<VertexIndex, Point>>& moved) {
+    std::vector<Point> original;
+    original.reserve(moved.size());
+    for (const auto& [v, q] : moved) {
+      original.push_back(moving_.point(v));
+      moving_.point(v) = q;
+    }
+    std::vector<bool> keep(moved.size(), true);
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t i = 0; i < moved.size(); ++i) {
+        if (!keep[i]) continue;
+        for (FaceIndex f : CGAL::faces_around_target(moving_.halfedge(moved[i].first), moving_)) {
+          if (f == SM::null_face()) continue;
+          const auto c = Corners(moving_, f);
+          if (CGAL::collinear(moving_.point(c[0]), moving_.point(c[1]), moving_.point(c[2]))) {
+            keep[i] = false;
+            moving_.point(moved[i].first) = original[i];
+            changed = true;
+            break;
+          }
+        }
+      }
+    }
+    return static_cast<std::size_t>(std::count(keep.begin(), keep.end(), true));
+  }
+
+  SM& moving_;
+  const SM& fixed_;
+  const double tolerance_;
+  std::vector<Approx> movingApprox_, fixedApprox_;
+};
+
+}  // namespace
+
+std::size_t SnapNearCoplanar(SM& moving, const SM& fixed, double tolerance) {
+  if (!(tolerance > 0.0) || moving.is_empty() || fixed.is_empty()) return 0;
+  return Snapper(moving, fixed, tolerance).Run();
+}
+
+}  // namespace coons::csg::exact
