@@ -68,7 +68,8 @@ const std::set<std::string> kValid = {"nullspace-difference",
                                       "rotate-empty-bbox",
                                       "issue1165",
                                       "color-tests2",
-                                      "issue13"};
+                                      "issue13",
+                                      "issue517"};
 
 // Files that must fail, with the error class: modules not implemented yet, values Coons
 // rejects where OpenSCAD only warns (inf/nan sizes), and operands that are not closed.
