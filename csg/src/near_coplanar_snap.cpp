@@ -236,11 +236,12 @@ class Snapper {
     for (const auto& set : attempts) {
       std::optional<Point> q = Nearest(p, set);
       if (!q) continue;
-      if (glm::length(ApproxOf(*q).p - pa) <= 4.0 * tolerance_) {
-        // Evaluating exactly now collapses the construction's lazy DAG into one value.
-        CGAL::exact(*q);
-        return q;
-      }
+      // Evaluate exactly before looking at the point: that collapses the construction's
+      // lazy DAG into one value, and CGAL 5.5's interval approximation of a three-plane
+      // intersection can be far off (seen: 2.5 units for a point on three axis planes)
+      // until the exact value replaces it.
+      CGAL::exact(*q);
+      if (glm::length(ApproxOf(*q).p - pa) <= 4.0 * tolerance_) return q;
     }
     return std::nullopt;
   }
