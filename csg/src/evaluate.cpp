@@ -363,7 +363,7 @@ Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const Evaluat
 Result<Model> Evaluate(const NodePtr& root, const EvaluateOptions& options) {
   switch (options.engine) {
     case Engine::kExact: {
-      auto engine = MakeExactEngine();
+      auto engine = MakeExactEngine(options.exact);
       return Evaluate(root, *engine, options);
     }
     case Engine::kBsp: {

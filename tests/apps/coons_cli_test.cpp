@@ -169,5 +169,23 @@ TEST(CoonsCli, BspEngineAgreesWithExactOnTheDemo) {
   EXPECT_EQ(RunCli("info --engine nosuch " + kDemo).code, 2);
 }
 
+TEST(CoonsCli, SnapToleranceOptionControlsNearCoplanarSnapping) {
+  // OpenSCAD's issue 517: a cube minus itself rotated 120 degrees about its diagonal.
+  const fs::path scene = Scratch() / "issue517.scad";
+  std::ofstream(scene)
+      << "difference() { cube(10, true); rotate(120, [1, 1, 1]) cube(10, true); }\n";
+  CliRun snapped = RunCli("info " + scene.string());
+  ASSERT_EQ(snapped.code, 0) << snapped.output;
+  EXPECT_NE(snapped.output.find("triangles:      0"), std::string::npos) << snapped.output;
+  EXPECT_EQ(snapped.output.find("[warning]"), std::string::npos) << snapped.output;
+  CliRun raw = RunCli("info --snap-tolerance 0 " + scene.string());
+  ASSERT_EQ(raw.code, 0) << raw.output;
+  EXPECT_NE(raw.output.find("defects after rounding to double"), std::string::npos) << raw.output;
+  EXPECT_NE(raw.output.find("valid:          no"), std::string::npos) << raw.output;
+  CliRun bad = RunCli("info --snap-tolerance -1 " + scene.string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--snap-tolerance"), std::string::npos) << bad.output;
+}
+
 }  // namespace
 }  // namespace coons

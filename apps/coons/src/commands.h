@@ -22,7 +22,8 @@ inline CLI::App* AddSubcommand(CLI::App& app, const std::string& name, const std
   return cmd;
 }
 
-/// Adds the shared input options: the positional input file (which must exist) and --engine.
+/// Adds the shared input options: the positional input file (which must exist), --engine and
+/// --snap-tolerance.
 inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
   cmd->add_option("input", input.path, "Input scene or mesh file")
       ->required()
@@ -30,6 +31,12 @@ inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
   cmd->add_option("--engine", input.engine,
                   "Boolean engine for scenes: exact (CGAL, default) or bsp")
       ->check(CLI::IsMember({"exact", "bsp"}));
+  cmd->add_option("--snap-tolerance", input.snapTolerance,
+                  "Exact engine: before each boolean, move the second operand's vertices onto "
+                  "the first operand's nearly coplanar faces when closer than this fraction of "
+                  "the operands' size, so that faces a rotation left a few ulps apart coincide "
+                  "exactly (default 1e-12; 0 disables; at most 1e-3)")
+      ->check(CLI::Range(0.0, 1e-3));
 }
 
 void AddExportCommand(CLI::App& app, int& exitCode);

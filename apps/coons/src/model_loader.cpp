@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -64,6 +65,11 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
     return MakeError(ErrorCode::kInvalidArgument,
                      "unknown engine '" + options.engine + "' (expected exact or bsp)");
   }
+  if (!(options.snapTolerance >= 0.0) || !std::isfinite(options.snapTolerance)) {
+    return MakeError(ErrorCode::kInvalidArgument, "snap tolerance must be finite and >= 0 (got " +
+                                                      std::to_string(options.snapTolerance) + ")");
+  }
+  eval.exact.snapTolerance = options.snapTolerance;
   Progress progress(options.progress);
   eval.progress = [&](std::size_t done, std::size_t total) { progress.Update(done, total); };
   COONS_ASSIGN_OR_RETURN(csg::Model evaluated, csg::Evaluate(scene.root, eval));
@@ -76,6 +82,7 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
 std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode, bool progress) {
   LoadOptions load;
   load.engine = input.engine;
+  load.snapTolerance = input.snapTolerance;
   load.progress = progress;
   auto model = LoadModel(input.path, load);
   if (!model.ok()) {

@@ -15,6 +15,9 @@ namespace coons::app {
 struct LoadOptions {
   /// Boolean engine for scenes: "exact" (CGAL corefinement) or "bsp".
   std::string engine = "exact";
+  /// Near-coplanar snapping of the exact engine, relative to the operands' size
+  /// (csg::ExactEngineOptions::snapTolerance); 0 disables it. Must be finite and >= 0.
+  double snapTolerance = 1e-12;
   /// Print progress to stderr when it is a terminal.
   bool progress = true;
 };
@@ -30,6 +33,7 @@ struct LoadedModel {
 struct ModelInput {
   std::string path;
   std::string engine = "exact";
+  double snapTolerance = 1e-12;
 };
 
 /// Loads `input` (see LoadModel); on failure prints the error, stores its exit code in

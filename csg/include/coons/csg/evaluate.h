@@ -45,6 +45,9 @@ class EvalCache {
 
 struct EvaluateOptions {
   Engine engine = Engine::kExact;
+  /// Options of the exact engine (near-coplanar snapping); used when `engine` is kExact and
+  /// no engine is passed in.
+  ExactEngineOptions exact;
   /// Optional cache to reuse across evaluations; without one, each evaluation uses its own
   /// (which still evaluates identical subtrees once).
   std::shared_ptr<EvalCache> cache;
