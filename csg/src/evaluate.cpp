@@ -125,17 +125,33 @@ class Evaluator {
 
   Result<kernel::Mesh> Finish(Value v) {
     if (!v.IsSolid()) return std::move(v.mesh);
-    COONS_ASSIGN_OR_RETURN(kernel::Mesh mesh, engine_.ToMesh(v.solid));
-    return RepairRounding(std::move(mesh));
+    COONS_ASSIGN_OR_RETURN(BooleanEngine::Rounded r, engine_.ToMeshWithRounding(v.solid));
+    return RepairRounding(std::move(r.mesh), r.movedVertices);
   }
 
   // Rounding the exact result to doubles can make distinct vertices coincide (features
   // thinner than a double's resolution), which leaves zero-area triangles and folded or
   // touching faces. Merge the vertices that became equal and drop the triangles that
   // collapse; what cannot be repaired this way is reported, never returned silently.
-  Result<kernel::Mesh> RepairRounding(kernel::Mesh mesh) {
-    kernel::MeshReport before = kernel::CheckMesh(mesh);
+  // `moved` (per vertex, when the engine knows) says which vertices rounding may have moved:
+  // only triangles with such a vertex can have come to intersect others, so the first check
+  // tests only those (operands are taken to be free of self-intersections, as corefinement
+  // requires; ToSolid does not test them either).
+  Result<kernel::Mesh> RepairRounding(kernel::Mesh mesh,
+                                      const std::optional<std::vector<std::uint8_t>>& moved) {
+    kernel::MeshCheckOptions first;
+    if (moved && moved->size() == mesh.positions.size()) {
+      first.selfIntersectionCandidates.assign(mesh.triangles.size(), 0);
+      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const kernel::Triangle& tri = mesh.triangles[t];
+        first.selfIntersectionCandidates[t] =
+            (*moved)[tri[0]] | (*moved)[tri[1]] | (*moved)[tri[2]];
+      }
+    }
+    kernel::MeshReport before = kernel::CheckMesh(mesh, first);
     if (before.Valid()) return mesh;
+    // The repairs below compare complete defect counts.
+    if (!first.selfIntersectionCandidates.empty()) before = kernel::CheckMesh(mesh);
     auto defects = [](const kernel::MeshReport& r) {
       return r.boundaryEdgeCount + r.nonManifoldEdgeCount + r.nonManifoldVertexCount +
              r.misorientedEdgeCount + r.degenerateCount + r.selfIntersectionCount;

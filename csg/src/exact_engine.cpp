@@ -141,6 +141,11 @@ class ExactEngine final : public BooleanEngine {
   }
 
   Result<kernel::Mesh> ToMesh(const SolidPtr& solid) override {
+    COONS_ASSIGN_OR_RETURN(Rounded r, ToMeshWithRounding(solid));
+    return std::move(r.mesh);
+  }
+
+  Result<Rounded> ToMeshWithRounding(const SolidPtr& solid) override {
     const ExactSolid& s = Cast(solid);
     SM converted;
     if (s.IsNef()) {
@@ -149,6 +154,12 @@ class ExactEngine final : public BooleanEngine {
     const SM& sm = s.IsNef() ? converted : s.mesh();
     SourceMap src = Sources(sm);
     kernel::Mesh out;
+    // A coordinate is certainly exact when its interval approximation is a single double;
+    // otherwise it counts as moved (it may still be exact: the test never forces an exact
+    // evaluation).
+    std::vector<std::uint8_t> moved;
+    moved.reserve(sm.number_of_vertices());
+    auto exactDouble = [](const auto& interval) { return interval.inf() == interval.sup(); };
     // Vertices are numbered in order of first use, so isolated vertices (corefinement can
     // leave some) do not reach the output.
     std::unordered_map<VertexIndex, std::uint32_t> index;
@@ -159,6 +170,8 @@ class ExactEngine final : public BooleanEngine {
         const K::Point_3& p = sm.point(v);
         out.positions.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()),
                                    CGAL::to_double(p.z()));
+        const auto& a = p.approx();
+        moved.push_back(!(exactDouble(a.x()) && exactDouble(a.y()) && exactDouble(a.z())));
       }
       return it->second;
     };
@@ -171,7 +184,11 @@ class ExactEngine final : public BooleanEngine {
         out.sourceIds.push_back(src[f]);
       }
     }
-    return out;
+    Rounded r{std::move(out), std::nullopt};
+    // A corefinement result is free of self-intersections when its operands are. A
+    // converted Nef solid is not: the copies of a split non-manifold edge coincide.
+    if (!s.IsNef()) r.movedVertices = std::move(moved);
+    return r;
   }
 
  private:

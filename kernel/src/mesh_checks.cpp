@@ -128,7 +128,8 @@ MeshReport CheckMesh(const Mesh& mesh, const MeshCheckOptions& options) {
   CheckDegenerate(mesh, r, options);
   r.signedVolume = SignedVolume(mesh);
   if (options.selfIntersections) {
-    r.selfIntersections = FindSelfIntersections(mesh, options.maxListed, &r.selfIntersectionCount);
+    r.selfIntersections = FindSelfIntersections(mesh, options.selfIntersectionCandidates,
+                                                options.maxListed, &r.selfIntersectionCount);
     r.selfIntersectionsChecked = true;
   }
   return r;

@@ -64,11 +64,24 @@ bool Intersect(const std::vector<Point>& p, const Triangle& t, const Triangle& u
 std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(const Mesh& mesh,
                                                                        std::size_t maxPairs,
                                                                        std::size_t* countOut) {
+  return FindSelfIntersections(mesh, {}, maxPairs, countOut);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
+    const Mesh& mesh, const std::vector<std::uint8_t>& candidates, std::size_t maxPairs,
+    std::size_t* countOut) {
+  const bool restricted = candidates.size() == mesh.triangles.size();
+  std::vector<std::pair<std::size_t, std::size_t>> all;
+  if (restricted &&
+      std::none_of(candidates.begin(), candidates.end(), [](std::uint8_t c) { return c != 0; })) {
+    if (countOut) *countOut = 0;
+    return all;
+  }
   std::vector<Point> pts;
   pts.reserve(mesh.positions.size());
   for (const Vec3& v : mesh.positions) pts.emplace_back(v.x, v.y, v.z);
 
-  std::vector<Box> boxes;
+  std::vector<Box> boxes, marked;
   boxes.reserve(mesh.triangles.size());
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const Triangle& t = mesh.triangles[i];
@@ -76,16 +89,28 @@ std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(const Mes
     if (CGAL::collinear(pts[t[0]], pts[t[1]], pts[t[2]])) continue;  // reported as degenerate
     auto bb = pts[t[0]].bbox() + pts[t[1]].bbox() + pts[t[2]].bbox();
     boxes.emplace_back(bb, i);
+    if (restricted && candidates[i]) marked.push_back(boxes.back());
   }
-  std::vector<std::pair<std::size_t, std::size_t>> all;
-  auto callback = [&](const Box& a, const Box& b) {
-    std::size_t i = a.info(), j = b.info();
+  auto test = [&](std::size_t i, std::size_t j) {
     if (Intersect(pts, mesh.triangles[i], mesh.triangles[j]))
       all.emplace_back(std::min(i, j), std::max(i, j));
   };
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), callback);
+  if (restricted) {
+    // Marked boxes against all boxes: a pair of two marked triangles comes up twice (once
+    // from each side) and is tested once; a triangle meets its own box and is skipped.
+    CGAL::box_intersection_d(marked.begin(), marked.end(), boxes.begin(), boxes.end(),
+                             [&](const Box& a, const Box& b) {
+                               const std::size_t i = a.info(), j = b.info();
+                               if (i == j || (candidates[j] && j < i)) return;
+                               test(i, j);
+                             });
+  } else {
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
+                                  [&](const Box& a, const Box& b) { test(a.info(), b.info()); });
+  }
   // The box sweep's order depends on its internal partitioning; sort for a stable answer.
   std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
   if (countOut) *countOut = all.size();
   if (all.size() > maxPairs) all.resize(maxPairs);
   return all;

@@ -104,6 +104,43 @@ TEST(MeshChecks, InterpenetratingCubesSelfIntersect) {
   }
 }
 
+TEST(MeshChecks, CandidateMaskRestrictsTheSelfIntersectionTest) {
+  Mesh m = test::Box();
+  m.Append(test::Box(Vec3(0.5), Vec3(1.5)));
+  m.Append(test::Box(Vec3(0.25), Vec3(0.75)));  // triangles 24-35, inside the first cube
+  std::size_t full = 0;
+  auto all = FindSelfIntersections(m, 1000, &full);
+  ASSERT_GT(full, 0u);
+  // Marking one triangle finds exactly the full test's pairs that contain it.
+  for (std::size_t t : {0u, 13u, 30u}) {
+    std::vector<std::uint8_t> mask(m.triangles.size(), 0);
+    mask[t] = 1;
+    std::size_t count = 99;
+    auto pairs = FindSelfIntersections(m, mask, 1000, &count);
+    std::vector<std::pair<std::size_t, std::size_t>> expected;
+    for (auto p : all)
+      if (p.first == t || p.second == t) expected.push_back(p);
+    EXPECT_EQ(pairs, expected) << "triangle " << t;
+    EXPECT_EQ(count, expected.size());
+  }
+  // Marking every triangle of the second and third cubes finds every pair (each involves
+  // one of them), each once; marking none finds none.
+  std::vector<std::uint8_t> mask(m.triangles.size(), 0);
+  for (std::size_t t = 12; t < m.triangles.size(); ++t) mask[t] = 1;
+  std::size_t count = 0;
+  EXPECT_EQ(FindSelfIntersections(m, mask, 1000, &count), all);
+  EXPECT_EQ(count, full);
+  std::fill(mask.begin(), mask.end(), 0);
+  EXPECT_TRUE(FindSelfIntersections(m, mask, 1000, &count).empty());
+  EXPECT_EQ(count, 0u);
+  // Through CheckMesh; a mask of the wrong size is ignored.
+  MeshCheckOptions o;
+  o.selfIntersectionCandidates = mask;
+  EXPECT_EQ(CheckMesh(m, o).selfIntersectionCount, 0u);
+  o.selfIntersectionCandidates.resize(3, 1);
+  EXPECT_EQ(CheckMesh(m, o).selfIntersectionCount, full);
+}
+
 TEST(MeshChecks, TouchingAlongSharedEdgesIsNotAnIntersection) {
   // Adjacent triangles share edges and vertices but do not intersect.
   std::size_t count = 99;

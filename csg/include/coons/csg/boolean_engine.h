@@ -2,7 +2,9 @@
 // The interface every boolean engine implements, so that engines can replace each other and
 // be cross-checked on the same inputs.
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,22 @@ class BooleanEngine {
   virtual Result<SolidPtr> Transform(const SolidPtr& solid, const kernel::Transform& xf) = 0;
   /// Rounds the solid to a double-precision mesh (the only rounding step of the pipeline).
   virtual Result<kernel::Mesh> ToMesh(const SolidPtr& solid) = 0;
+
+  /// A solid rounded to doubles, with what the engine knows about what rounding moved.
+  struct Rounded {
+    kernel::Mesh mesh;
+    /// When set, one entry per vertex of `mesh`: 1 where the double coordinates may differ
+    /// from the solid's exact vertex, 0 where they are exact. Set only when the solid before
+    /// rounding is free of self-intersections (given operands free of them), so that only
+    /// triangles with a moved vertex can intersect others after rounding. Unset: unknown.
+    std::optional<std::vector<std::uint8_t>> movedVertices;
+  };
+  /// ToMesh that also reports which vertices rounding moved (see Rounded). The default
+  /// reports nothing (movedVertices unset). Errors: as ToMesh.
+  virtual Result<Rounded> ToMeshWithRounding(const SolidPtr& solid) {
+    COONS_ASSIGN_OR_RETURN(kernel::Mesh mesh, ToMesh(solid));
+    return Rounded{std::move(mesh), std::nullopt};
+  }
 };
 
 /// Options of the exact engine.

@@ -72,7 +72,10 @@ struct Model {
   /// singular transform (scale 0), which flattens to nothing and is dropped, as in OpenSCAD.
   std::vector<Error> warnings;
   /// Repairs applied to the rounded result (e.g. "3 triangles collapsed by rounding to double
-  /// were removed"). A result that still has defects after repair carries a warning.
+  /// were removed"). A result that still has defects after repair carries a warning. Operands
+  /// are taken to be free of self-intersections (corefinement's precondition; not tested):
+  /// when the engine reports which vertices rounding moved (exact engine, results without
+  /// non-manifold parts), only triangles with such a vertex are searched for intersections.
   std::vector<std::string> repairs;
 };
 

@@ -2,6 +2,7 @@
 // Validity checks on triangle meshes. Each check names one defect and finds every instance.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ struct MeshCheckOptions {
   bool selfIntersections = true;
   /// At most this many offending items are listed per defect (counts are always complete).
   std::size_t maxListed = 16;
+  /// Restricts the self-intersection test to pairs with at least one marked triangle: when
+  /// not empty, one entry per triangle (non-zero = marked); pairs of two unmarked triangles
+  /// are taken not to intersect. For callers that know part of the mesh is free of
+  /// self-intersections, e.g. the triangles whose vertices rounding an exact result left in
+  /// place. A mask whose size is not the triangle count is ignored (every pair is tested).
+  /// Other checks are unaffected.
+  std::vector<std::uint8_t> selfIntersectionCandidates;
 };
 
 /// The findings of CheckMesh. Counts are exact; lists hold the first `maxListed` offenders.
@@ -85,5 +93,14 @@ bool IsOutward(const Mesh& mesh);
 /// given, receives the complete count. Precondition: mesh.IndicesValid().
 std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
     const Mesh& mesh, std::size_t maxPairs = 16, std::size_t* countOut = nullptr);
+
+/// FindSelfIntersections restricted to the pairs in which at least one triangle is marked in
+/// `candidates` (one entry per triangle, non-zero = marked); pairs of two unmarked triangles
+/// are not tested. Costs O(n) plus the search around the marked triangles, so a small mask is
+/// much cheaper than the full test. A mask whose size is not the triangle count is ignored
+/// (every pair is tested). Precondition: mesh.IndicesValid().
+std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
+    const Mesh& mesh, const std::vector<std::uint8_t>& candidates, std::size_t maxPairs = 16,
+    std::size_t* countOut = nullptr);
 
 }  // namespace coons::kernel
