@@ -90,7 +90,15 @@ std::optional<std::vector<Tri>> Triangulate(const SM& mesh,
 void MergeCoplanarFaces(SM& mesh) {
   if (mesh.has_garbage()) mesh.collect_garbage();
   const SourceMap src = Sources(mesh);
+  const SourceMap plane = Planes(mesh);
+  // The fresh marks describe this mesh's last corefinement only: read them and drop them.
   const std::size_t nf = mesh.number_of_faces();
+  std::vector<char> fresh;
+  if (auto [marks, found] = mesh.property_map<FaceIndex, std::uint8_t>(kFreshProperty); found) {
+    fresh.resize(nf);
+    for (FaceIndex f : mesh.faces()) fresh[f] = marks[f];
+    mesh.remove_property_map(marks);
+  }
   std::vector<std::uint32_t> group(nf);
   std::iota(group.begin(), group.end(), 0u);
   auto pt = [&](HalfedgeIndex h) -> const Point& { return mesh.point(mesh.target(h)); };
@@ -99,15 +107,23 @@ void MergeCoplanarFaces(SM& mesh) {
     HalfedgeIndex h = mesh.halfedge(e), o = mesh.opposite(h);
     FaceIndex f = mesh.face(h), g = mesh.face(o);
     if (f == SM::null_face() || g == SM::null_face() || src[f] != src[g]) continue;
+    std::uint32_t rf = Find(group, static_cast<std::uint32_t>(f)),
+                  rg = Find(group, static_cast<std::uint32_t>(g));
+    if (rf == rg) continue;
+    // Pieces of one input face: coplanar and not folded by construction. Their points are
+    // mostly constructed ones, on which the exact tests below cannot be decided by the
+    // interval filter.
+    if (plane[f] != kNoPlane && plane[f] == plane[g]) {
+      group[rg] = rf;
+      continue;
+    }
     const Point& a = mesh.point(mesh.source(h));
     const Point& b = pt(h);
     const Point& c = pt(mesh.next(h));
     const Point& d = pt(mesh.next(o));
     if (!CGAL::coplanar(a, b, c, d)) continue;
     if (CGAL::coplanar_orientation(a, b, c, d) != CGAL::NEGATIVE) continue;  // folded
-    std::uint32_t rf = Find(group, static_cast<std::uint32_t>(f)),
-                  rg = Find(group, static_cast<std::uint32_t>(g));
-    if (rf != rg) group[rg] = rf;
+    group[rg] = rf;
   }
   for (std::uint32_t f = 0; f < nf; ++f) group[f] = Find(group, f);
   auto groupOf = [&](FaceIndex f) { return f == SM::null_face() ? UINT32_MAX : group[f]; };
@@ -142,9 +158,19 @@ void MergeCoplanarFaces(SM& mesh) {
 
   // 3. Which regions change: every region of two or more faces, and any region that loses a
   //    vertex.
+  //    A region of unchanged faces of one plane id was merged when its mesh was made: it
+  //    needs no new triangulation unless it loses a vertex.
   std::vector<char> redo(nf, 0);
+  std::vector<std::uint32_t> regionPlane(nf, kNoPlane);
+  std::vector<char> settled(nf, 1);
   for (std::uint32_t f = 0; f < nf; ++f) {
-    if (groupSize[group[f]] > 1) redo[group[f]] = 1;
+    const std::uint32_t g = group[f], p = plane[FaceIndex(f)];
+    if (fresh.empty() || fresh[f] || p == kNoPlane) settled[g] = 0;
+    if (regionPlane[g] == kNoPlane) regionPlane[g] = p;
+    if (regionPlane[g] != p) settled[g] = 0;
+  }
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    if (groupSize[group[f]] > 1 && !settled[group[f]]) redo[group[f]] = 1;
   }
   for (VertexIndex v : mesh.vertices())
     if (removable[v])
@@ -199,6 +225,7 @@ void MergeCoplanarFaces(SM& mesh) {
   // 6. Rebuild. A vertex is kept when a kept or new triangle uses it.
   SM out;
   SourceMap outSrc = Sources(out);
+  SourceMap outPlane = Planes(out);
   std::vector<VertexIndex> remap(mesh.number_of_vertices(), SM::null_vertex());
   auto vert = [&](VertexIndex v) {
     if (remap[v] == SM::null_vertex()) remap[v] = out.add_vertex(mesh.point(v));
@@ -213,12 +240,15 @@ void MergeCoplanarFaces(SM& mesh) {
     FaceIndex nfce = out.add_face(loop);
     if (nfce == SM::null_face()) return;  // would break the surface: keep the input as it is
     outSrc[nfce] = src[f];
+    outPlane[nfce] = plane[f];
   }
   for (const auto& [g, tris] : triangles) {
     for (const Tri& t : tris) {
       FaceIndex nfce = out.add_face(vert(t[0]), vert(t[1]), vert(t[2]));
       if (nfce == SM::null_face()) return;
       outSrc[nfce] = src[FaceIndex(g)];
+      // A retriangulated region is one planar piece: its triangles share its first face's id.
+      outPlane[nfce] = plane[FaceIndex(g)];
     }
   }
   if (!CGAL::is_closed(out) && CGAL::is_closed(mesh)) return;

@@ -4,9 +4,12 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <numeric>
 #include <optional>
 #include <unordered_map>
 
@@ -18,6 +21,7 @@ namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 using exact::FaceIndex;
+using exact::HalfedgeIndex;
 using exact::K;
 using exact::NefPtr;
 using exact::SM;
@@ -55,28 +59,158 @@ using ExactPtr = std::shared_ptr<const ExactSolid>;
 
 const ExactSolid& Cast(const SolidPtr& s) { return static_cast<const ExactSolid&>(*s); }
 
-// Carries each face's source id onto the sub-faces corefinement cuts it into and onto the
-// faces copied into the output mesh.
-struct SourceVisitor : public PMP::Corefinement::Default_visitor<SM> {
-  std::uint32_t pending = 0;
-  void before_subface_creations(FaceIndex split, SM& tm) { pending = Sources(tm)[split]; }
-  void after_subface_created(FaceIndex created, SM& tm) { Sources(tm)[created] = pending; }
-  void after_face_copy(FaceIndex from, const SM& tmFrom, FaceIndex to, SM& tmTo) {
-    Sources(tmTo)[to] = Sources(tmFrom)[from];
+using FreshMap = SM::Property_map<FaceIndex, std::uint8_t>;
+
+// Carries each face's source and plane ids onto the sub-faces corefinement cuts it into and
+// onto the faces copied into the output mesh, and marks the faces it cuts or creates as
+// fresh (for MergeCoplanarFaces). Constructing it prepares the two working copies: the
+// second operand's plane ids move past the first's, so that ids stay unique to one input
+// face, and a face with a vertex that is no longer the solid's own point (something moved
+// it before corefinement) loses its plane id, since it may have left its plane.
+class ProvenanceVisitor : public PMP::Corefinement::Default_visitor<SM> {
+ public:
+  ProvenanceVisitor(SM& a, const SM& origA, SM& b, const SM& origB, SM& out)
+      : a_(&a), b_(&b), maps_{Of(a), Of(b), Of(out)} {
+    Distrust(a, origA, maps_[0]);
+    Distrust(b, origB, maps_[1]);
+    std::uint64_t next = 0;
+    for (FaceIndex f : a.faces())
+      if (maps_[0].plane[f] != exact::kNoPlane)
+        next = std::max<std::uint64_t>(next, maps_[0].plane[f] + 1ull);
+    std::uint64_t maxB = 0;
+    for (FaceIndex f : b.faces())
+      if (maps_[1].plane[f] != exact::kNoPlane)
+        maxB = std::max<std::uint64_t>(maxB, maps_[1].plane[f]);
+    if (next + maxB >= exact::kNoPlane) {
+      // Ids would overflow (deep trees of shared subtrees): start b's faces afresh. They
+      // lose only the shortcut, never a merge.
+      for (FaceIndex f : b.faces()) maps_[1].plane[f] = exact::kNoPlane;
+      return;
+    }
+    for (FaceIndex f : b.faces())
+      if (maps_[1].plane[f] != exact::kNoPlane)
+        maps_[1].plane[f] += static_cast<std::uint32_t>(next);
   }
+
+  void before_subface_creations(FaceIndex split, SM& tm) {
+    Maps& m = MapsOf(tm);
+    pendingSource_ = m.source[split];
+    pendingPlane_ = m.plane[split];
+    m.fresh[split] = 1;
+  }
+  void after_subface_created(FaceIndex created, SM& tm) {
+    Maps& m = MapsOf(tm);
+    m.source[created] = pendingSource_;
+    m.plane[created] = pendingPlane_;
+    m.fresh[created] = 1;
+  }
+  void after_face_copy(FaceIndex from, const SM& tmFrom, FaceIndex to, SM& tmTo) {
+    Maps &f = MapsOf(tmFrom), &t = MapsOf(tmTo);
+    t.source[to] = f.source[from];
+    t.plane[to] = f.plane[from];
+    t.fresh[to] = f.fresh[from];
+  }
+
+ private:
+  struct Maps {
+    SourceMap source, plane;
+    FreshMap fresh;
+  };
+  static Maps Of(SM& m) {
+    auto [fresh, created] = m.add_property_map<FaceIndex, std::uint8_t>(exact::kFreshProperty, 0);
+    if (!created)
+      for (FaceIndex f : m.faces()) fresh[f] = 0;
+    return {Sources(m), exact::Planes(m), fresh};
+  }
+  static void Distrust(const SM& work, const SM& orig, Maps& m) {
+    for (VertexIndex v : work.vertices()) {
+      if (CGAL::identical(work.point(v), orig.point(v)) || work.halfedge(v) == SM::null_halfedge())
+        continue;
+      for (FaceIndex f : CGAL::faces_around_target(work.halfedge(v), work))
+        if (f != SM::null_face()) m.plane[f] = exact::kNoPlane;
+    }
+  }
+  Maps& MapsOf(const SM& tm) { return &tm == a_ ? maps_[0] : &tm == b_ ? maps_[1] : maps_[2]; }
+
+  const SM* a_;
+  const SM* b_;
+  Maps maps_[3];
+  std::uint32_t pendingSource_ = 0;
+  std::uint32_t pendingPlane_ = exact::kNoPlane;
 };
 
-// Appends `src` to `dst` (disjoint solids: no intersection work needed).
-void AppendDisjoint(SM& dst, const SM& src) {
+// Appends the faces of `src` for which `keep` holds (all if it is empty) to `dst`: parts
+// disjoint from dst, so no intersection work is needed.
+void AppendDisjoint(SM& dst, const SM& src, const std::function<bool(FaceIndex)>& keep = {}) {
   SourceMap dstSrc = Sources(dst), srcSrc = Sources(src);
+  // The appended faces get plane ids past dst's, or none (kNoPlane) where src has none.
+  SourceMap dstPlane = exact::Planes(dst), srcPlane = exact::Planes(src);
+  std::uint64_t offset = 0;
+  for (FaceIndex f : dst.faces())
+    if (dstPlane[f] != exact::kNoPlane)
+      offset = std::max<std::uint64_t>(offset, dstPlane[f] + 1ull);
+  auto planeOf = [&](FaceIndex f) {
+    const std::uint64_t id =
+        srcPlane[f] == exact::kNoPlane ? exact::kNoPlane : srcPlane[f] + offset;
+    return id >= exact::kNoPlane ? exact::kNoPlane : static_cast<std::uint32_t>(id);
+  };
   std::unordered_map<VertexIndex, VertexIndex> vmap;
-  for (VertexIndex v : src.vertices()) vmap[v] = dst.add_vertex(src.point(v));
+  auto vertex = [&](VertexIndex v) {
+    auto [it, inserted] = vmap.try_emplace(v);
+    if (inserted) it->second = dst.add_vertex(src.point(v));
+    return it->second;
+  };
   for (FaceIndex f : src.faces()) {
+    if (keep && !keep(f)) continue;
     std::vector<VertexIndex> loop;
-    for (VertexIndex v : CGAL::vertices_around_face(src.halfedge(f), src)) loop.push_back(vmap[v]);
+    for (VertexIndex v : CGAL::vertices_around_face(src.halfedge(f), src))
+      loop.push_back(vertex(v));
     FaceIndex nf = dst.add_face(loop);
-    if (nf != SM::null_face()) dstSrc[nf] = srcSrc[f];
+    if (nf != SM::null_face()) {
+      dstSrc[nf] = srcSrc[f];
+      dstPlane[nf] = planeOf(f);
+    }
   }
+}
+
+// The connected components of a mesh (per face index) and their boxes.
+struct Components {
+  std::vector<std::uint32_t> of;
+  std::vector<CGAL::Bbox_3> box;
+};
+
+Components FindComponents(const SM& m) {
+  std::size_t n = 0;
+  for (FaceIndex f : m.faces()) n = std::max<std::size_t>(n, static_cast<std::size_t>(f) + 1);
+  std::vector<std::uint32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (FaceIndex f : m.faces()) {
+    for (HalfedgeIndex h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+      FaceIndex g = m.face(m.opposite(h));
+      if (g == SM::null_face()) continue;
+      std::uint32_t rf = find(static_cast<std::uint32_t>(f)),
+                    rg = find(static_cast<std::uint32_t>(g));
+      if (rf != rg) parent[rg] = rf;
+    }
+  }
+  Components c;
+  c.of.assign(n, UINT32_MAX);
+  std::vector<std::uint32_t> idOfRoot(n, UINT32_MAX);
+  for (FaceIndex f : m.faces()) {
+    const std::uint32_t r = find(static_cast<std::uint32_t>(f));
+    if (idOfRoot[r] == UINT32_MAX) {
+      idOfRoot[r] = static_cast<std::uint32_t>(c.box.size());
+      c.box.emplace_back();
+    }
+    c.of[f] = idOfRoot[r];
+    for (VertexIndex v : CGAL::vertices_around_face(m.halfedge(f), m))
+      c.box[idOfRoot[r]] += m.point(v).bbox();
+  }
+  return c;
 }
 
 ExactPtr EmptySolid() { return std::make_shared<const ExactSolid>(SM()); }
@@ -103,6 +237,7 @@ class ExactEngine final : public BooleanEngine {
       }
       src[f] = mesh.SourceId(t);
     }
+    exact::Planes(sm);  // every input face its own plane id
     if (!CGAL::is_closed(sm)) return MakeError(ErrorCode::kGeometry, "operand is not closed");
     return SolidPtr(std::make_shared<const ExactSolid>(std::move(sm)));
   }
@@ -208,6 +343,53 @@ class ExactEngine final : public BooleanEngine {
     return level[0];
   }
 
+  // Components of one operand whose boxes meet no component of the other are disjoint from
+  // the other solid (its inside included: a shell inside another lies in that one's box), so
+  // they need no intersection work; corefinement would classify each with a ray shot through
+  // an exact AABB tree of the other. Combines the components that do overlap and adds the
+  // others as the operation keeps them (union: both sides', difference: the first's,
+  // intersection: none). nullopt when every component overlaps, or when the overlapping
+  // parts needed the Nef fallback (then the whole operation goes the usual way). Boxes grow
+  // by the snap tolerance `tol` of the whole operands, which the parts' operation also uses,
+  // so that snapping sees every face it would have seen.
+  std::optional<ExactPtr> CombineOverlappingParts(kernel::BooleanOp op, const ExactPtr& a,
+                                                  const ExactPtr& b, double tol) {
+    const Components ca = FindComponents(a->mesh()), cb = FindComponents(b->mesh());
+    if (ca.box.size() + cb.box.size() <= 2) return std::nullopt;
+    using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
+    auto grown = [tol](const CGAL::Bbox_3& x) {
+      return CGAL::Bbox_3(x.xmin() - tol, x.ymin() - tol, x.zmin() - tol, x.xmax() + tol,
+                          x.ymax() + tol, x.zmax() + tol);
+    };
+    std::vector<Box> ba, bb;
+    for (std::uint32_t i = 0; i < ca.box.size(); ++i) ba.emplace_back(grown(ca.box[i]), i);
+    for (std::uint32_t i = 0; i < cb.box.size(); ++i) bb.emplace_back(grown(cb.box[i]), i);
+    std::vector<char> hitA(ca.box.size(), 0), hitB(cb.box.size(), 0);
+    CGAL::box_intersection_d(
+        ba.begin(), ba.end(), bb.begin(), bb.end(),
+        [&](const Box& x, const Box& y) { hitA[x.info()] = hitB[y.info()] = 1; });
+    const auto all = [](const std::vector<char>& v) {
+      return std::all_of(v.begin(), v.end(), [](char c) { return c != 0; });
+    };
+    if (all(hitA) && all(hitB)) return std::nullopt;
+    auto part = [](const ExactSolid& s, const Components& c, const std::vector<char>& hit,
+                   char want) {
+      SM m;
+      AppendDisjoint(m, s.mesh(), [&](FaceIndex f) { return hit[c.of[f]] == want; });
+      return m;
+    };
+    Result<ExactPtr> core = Combine(op, std::make_shared<const ExactSolid>(part(*a, ca, hitA, 1)),
+                                    std::make_shared<const ExactSolid>(part(*b, cb, hitB, 1)), tol);
+    if (!core.ok() || (*core)->IsNef()) return std::nullopt;
+    SM out = (*core)->mesh();
+    using kernel::BooleanOp;
+    if (op != BooleanOp::kIntersection)
+      AppendDisjoint(out, a->mesh(), [&](FaceIndex f) { return hitA[ca.of[f]] == 0; });
+    if (op == BooleanOp::kUnion)
+      AppendDisjoint(out, b->mesh(), [&](FaceIndex f) { return hitB[cb.of[f]] == 0; });
+    return std::make_shared<const ExactSolid>(std::move(out));
+  }
+
   Result<ExactPtr> ViaNef(kernel::BooleanOp op, const exact::NefOperand& a,
                           const exact::NefOperand& b) {
     COONS_ASSIGN_OR_RETURN(exact::NefResult r, exact::NefBoolean(op, a, b));
@@ -216,7 +398,9 @@ class ExactEngine final : public BooleanEngine {
     return std::make_shared<const ExactSolid>(std::move(*r.mesh));
   }
 
-  Result<ExactPtr> Combine(kernel::BooleanOp op, ExactPtr a, ExactPtr b) {
+  // `snapTolerance`: the one to use instead of the operands' own (see CombineOverlappingParts).
+  Result<ExactPtr> Combine(kernel::BooleanOp op, ExactPtr a, ExactPtr b,
+                           std::optional<double> snapTolerance = std::nullopt) {
     using kernel::BooleanOp;
     // Empty operands and disjoint boxes need no intersection work.
     if (b->Empty()) return op == BooleanOp::kIntersection ? EmptySolid() : a;
@@ -232,14 +416,16 @@ class ExactEngine final : public BooleanEngine {
     }
     // A non-manifold operand stays in the Nef world: corefinement needs 2-manifold input.
     if (a->IsNef() || b->IsNef()) return ViaNef(op, a->AsNefOperand(), b->AsNefOperand());
+    const double tol = snapTolerance ? *snapTolerance : SnapTolerance(a->box(), b->box());
+    if (std::optional<ExactPtr> r = CombineOverlappingParts(op, a, b, tol)) return std::move(*r);
     // Corefinement refines both inputs in place; the solids are immutable, so work on copies.
     SM ma = a->mesh(), mb = b->mesh(), out;
     std::optional<SM> snapped;
-    if (exact::SnapNearCoplanar(mb, ma, SnapTolerance(a->box(), b->box())) > 0) snapped = mb;
+    if (exact::SnapNearCoplanar(mb, ma, tol) > 0) snapped = mb;
     const exact::NefOperand nefB =
         snapped ? exact::NefOperand{&*snapped, nullptr} : b->AsNefOperand();
     Sources(out);
-    SourceVisitor visitor;
+    ProvenanceVisitor visitor(ma, a->mesh(), mb, b->mesh(), out);
     bool ok = false;
     switch (op) {
       case BooleanOp::kUnion:

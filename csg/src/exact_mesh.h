@@ -30,6 +30,24 @@ inline SourceMap Sources(const SM& mesh) {
   return const_cast<SM&>(mesh).add_property_map<FaceIndex, std::uint32_t>(kSourceProperty, 0).first;
 }
 
+inline constexpr const char* kPlaneProperty = "f:coons_plane";
+inline constexpr const char* kFreshProperty = "f:coons_fresh";
+/// A plane id no face shares: the face's plane is known only from its points.
+inline constexpr std::uint32_t kNoPlane = UINT32_MAX;
+
+/// The per-face plane-id map of `mesh`, created if absent (each face then gets its own id,
+/// its index; faces added later get kNoPlane unless their creator sets one). Invariant: faces
+/// with the same id (other than kNoPlane) lie in one plane, face the same way and do not
+/// overlap; they are pieces of one input face. MergeCoplanarFaces joins such neighbours
+/// without exact coplanarity tests on their (constructed) points.
+inline SourceMap Planes(const SM& mesh) {
+  auto [map, created] =
+      const_cast<SM&>(mesh).add_property_map<FaceIndex, std::uint32_t>(kPlaneProperty, kNoPlane);
+  if (created)
+    for (FaceIndex f : mesh.faces()) map[f] = static_cast<std::uint32_t>(f);
+  return map;
+}
+
 /// A solid held as a Nef polyhedron: the representation for results that are not 2-manifold
 /// (parts touching along an edge or at a vertex), which surface meshes and corefinement cannot
 /// carry. Defined in nef_fallback.cpp, so that only that file compiles Nef polyhedra.
@@ -74,6 +92,10 @@ std::size_t NefFacetCount(const NefSolid& nef);
 /// retriangulates each region (constrained Delaunay, in exact arithmetic), removing the
 /// region-interior vertices and the vertices where two regions meet along a straight line.
 /// The surface and its topology are unchanged; only the triangulation gets coarser.
+/// Faces with the same plane id (Planes) join without tests. When `mesh` has the per-face
+/// kFreshProperty map (1 = a face the last corefinement cut or created), a region of faces
+/// that all share one plane id and none of which is fresh is taken as already merged and is
+/// kept unless it loses a vertex; the map is removed afterwards.
 void MergeCoplanarFaces(SM& mesh);
 
 /// Moves every vertex of `moving` that lies within `tolerance` of the plane of a face of
