@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "coons/kernel/aabb.h"
 #include "coons/kernel/mesh_checks.h"
 
 namespace coons::kernel {
@@ -81,11 +82,23 @@ std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
   pts.reserve(mesh.positions.size());
   for (const Vec3& v : mesh.positions) pts.emplace_back(v.x, v.y, v.z);
 
+  // Only triangles whose boxes meet the box around the marked ones can meet a marked one.
+  AABB reach;
+  if (restricted) {
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+      if (candidates[i])
+        for (std::uint32_t v : mesh.triangles[i]) reach.Extend(mesh.positions[v]);
+  }
   std::vector<Box> boxes, marked;
-  boxes.reserve(mesh.triangles.size());
+  boxes.reserve(restricted ? 0 : mesh.triangles.size());
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const Triangle& t = mesh.triangles[i];
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    if (restricted && !candidates[i]) {
+      AABB box;
+      for (std::uint32_t v : t) box.Extend(mesh.positions[v]);
+      if (!box.Overlaps(reach)) continue;
+    }
     if (CGAL::collinear(pts[t[0]], pts[t[1]], pts[t[2]])) continue;  // reported as degenerate
     auto bb = pts[t[0]].bbox() + pts[t[1]].bbox() + pts[t[2]].bbox();
     boxes.emplace_back(bb, i);
