@@ -75,6 +75,9 @@ struct ExactEngineOptions {
 
 /// The exact engine: CGAL corefinement on an exact kernel (Epeck); source ids are carried
 /// onto every sub-triangle and cut face. Errors: none at construction.
+/// Not thread-safe, process-wide: CGAL is compiled without thread support (faster exact
+/// evaluation), so exact engines and the solids they made must be used, copied and destroyed
+/// from one thread at a time, even distinct engines.
 std::unique_ptr<BooleanEngine> MakeExactEngine(const ExactEngineOptions& options = {});
 
 /// The BSP engine: the classic polygon-BSP split / clip-to / invert evaluator in double

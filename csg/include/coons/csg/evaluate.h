@@ -80,7 +80,8 @@ struct Model {
 };
 
 /// Evaluates the tree. Leaves are tessellated with their transforms applied, booleans run
-/// exactly (with the exact engine) and the result is rounded once at the end.
+/// exactly (with the exact engine) and the result is rounded once at the end. With the exact
+/// engine, at most one thread at a time may evaluate (see MakeExactEngine).
 /// Errors: kInvalidArgument for invalid primitive parameters; kGeometry for an operand that
 /// is not closed, or a boolean the engine cannot carry out. Every error carries the source
 /// location and the node path of the offending node.
