@@ -124,7 +124,8 @@ class ProvenanceVisitor : public PMP::Corefinement::Default_visitor<SM> {
   }
   static void Distrust(const SM& work, const SM& orig, Maps& m) {
     for (VertexIndex v : work.vertices()) {
-      if (CGAL::identical(work.point(v), orig.point(v)) || work.halfedge(v) == SM::null_halfedge())
+      // Handle identity (CGAL::identical would compare the two points' addresses).
+      if (work.point(v).identical(orig.point(v)) || work.halfedge(v) == SM::null_halfedge())
         continue;
       for (FaceIndex f : CGAL::faces_around_target(work.halfedge(v), work))
         if (f != SM::null_face()) m.plane[f] = exact::kNoPlane;
