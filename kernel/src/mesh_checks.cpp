@@ -118,6 +118,25 @@ void CheckDegenerate(const Mesh& mesh, MeshReport& r, const MeshCheckOptions& o)
   }
 }
 
+std::size_t CountCoincidentVertices(const Mesh& mesh) {
+  std::vector<Vec3> sorted = mesh.positions;
+  for (Vec3& p : sorted)
+    for (int i = 0; i < 3; ++i)
+      if (p[i] == 0.0) p[i] = 0.0;  // -0 and +0 are one position
+  auto less = [](const Vec3& a, const Vec3& b) {
+    return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+  };
+  std::sort(sorted.begin(), sorted.end(), less);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < sorted.size();) {
+    std::size_t j = i + 1;
+    while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
+    if (j - i > 1) count += j - i;
+    i = j;
+  }
+  return count;
+}
+
 }  // namespace
 
 MeshReport CheckMesh(const Mesh& mesh, const MeshCheckOptions& options) {
@@ -126,6 +145,7 @@ MeshReport CheckMesh(const Mesh& mesh, const MeshCheckOptions& options) {
   CheckEdges(mesh, r, options.maxListed);
   CheckVertices(mesh, r, options.maxListed);
   CheckDegenerate(mesh, r, options);
+  r.coincidentVertexCount = CountCoincidentVertices(mesh);
   r.signedVolume = SignedVolume(mesh);
   if (options.selfIntersections) {
     r.selfIntersections = FindSelfIntersections(mesh, options.selfIntersectionCandidates,

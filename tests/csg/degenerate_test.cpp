@@ -68,11 +68,11 @@ TEST(Degenerate, CubesTouchingAlongAnEdgeStayTwoComponents) {
   EXPECT_EQ(kernel::ConnectedComponents(m), 2u);
   EXPECT_NEAR(kernel::SignedVolume(m), 2.0, 1e-12);
   kernel::MeshReport r = Check(m);
-  // The shared edge is duplicated: the result is 2-manifold, two closed parts that touch.
-  EXPECT_TRUE(r.Closed());
+  // The shared edge is duplicated: the result is 2-manifold, two closed parts that touch
+  // (two positions held twice), which is a contact, not an intersection: fully valid.
+  EXPECT_TRUE(r.Valid()) << r.Summary();
   EXPECT_TRUE(r.EdgeManifold());
-  EXPECT_TRUE(r.VertexManifold());
-  EXPECT_TRUE(r.Oriented());
+  EXPECT_EQ(r.coincidentVertexCount, 4u);
   EXPECT_EQ(kernel::Genus(m), 0);
 }
 
@@ -82,9 +82,8 @@ TEST(Degenerate, CubesTouchingAtACornerStayTwoComponents) {
   EXPECT_EQ(kernel::ConnectedComponents(m), 2u);
   EXPECT_NEAR(kernel::SignedVolume(m), 2.0, 1e-12);
   kernel::MeshReport r = Check(m);
-  EXPECT_TRUE(r.Closed());
-  EXPECT_TRUE(r.VertexManifold());
-  EXPECT_TRUE(r.Oriented());
+  EXPECT_TRUE(r.Valid()) << r.Summary();
+  EXPECT_EQ(r.coincidentVertexCount, 2u);
 }
 
 TEST(Degenerate, CylinderMinusScaledRotatedCopyWithCoplanarCaps) {
@@ -153,10 +152,9 @@ TEST(Degenerate, PlatesTouchingAlongAnEdgeBesideAFaceContact) {
                        Translate({-30, 40, -10}, {Cube({70, 2, 30})})}));
   EXPECT_NEAR(kernel::SignedVolume(m), 70 * 50 * 2 + 2 * 50 * 30 + 70 * 2 * 30, 1e-9);
   kernel::MeshReport r = Check(m);
-  EXPECT_TRUE(r.Closed());
+  EXPECT_TRUE(r.Valid()) << r.Summary();
   EXPECT_TRUE(r.EdgeManifold());
-  EXPECT_TRUE(r.VertexManifold());
-  EXPECT_TRUE(r.Oriented());
+  EXPECT_GT(r.coincidentVertexCount, 0u);  // the split edge
   EXPECT_EQ(kernel::ConnectedComponents(m), 1u);
 }
 

@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 const fs::path kCorpus = fs::path(COONS_SHARED_DIR) / "corpus" / "openscad";
 
 // Files whose result must pass every mesh check (closed, manifold, oriented, outward, no
-// degenerate or self-intersecting triangles; an empty result counts as valid).
+// degenerate or self-intersecting triangles; an empty result counts as valid; parts that
+// touch at coincident vertices or along coincident edges are valid).
 const std::set<std::string> kValid = {"nullspace-difference",
                                       "nullspace-intersection",
                                       "render-preserve-colors",
@@ -69,7 +70,14 @@ const std::set<std::string> kValid = {"nullspace-difference",
                                       "issue1165",
                                       "color-tests2",
                                       "issue13",
-                                      "issue517"};
+                                      "issue517",
+                                      "union-tests",
+                                      "highlight-modifier2",
+                                      "issue584",
+                                      "polyhedron-self-touch-edge",
+                                      "polyhedron-self-touch-vertex",
+                                      "polyhedrons-touch-edge",
+                                      "polyhedrons-touch-vertex"};
 
 // Files that must fail, with the error class: modules not implemented yet, values Coons
 // rejects where OpenSCAD only warns (inf/nan sizes), and operands that are not closed.

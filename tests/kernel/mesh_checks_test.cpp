@@ -90,6 +90,36 @@ TEST(MeshChecks, DegenerateTriangles) {
   EXPECT_EQ(r.degenerateTriangles[1], 13u);
 }
 
+TEST(MeshChecks, PartsTouchingAtCoincidentVerticesAreValid) {
+  // Each cube keeps its own copies of the touching vertices, as booleans leave touching
+  // parts: along an edge (2 positions shared, 4 vertices) and at a corner (1 position, 2).
+  Mesh edge = test::Box();
+  edge.Append(test::Box(Vec3(1, 1, 0), Vec3(2, 2, 1)));
+  MeshReport r = CheckMesh(edge);
+  EXPECT_EQ(r.selfIntersectionCount, 0u);
+  EXPECT_EQ(r.coincidentVertexCount, 4u);
+  EXPECT_TRUE(r.Valid()) << r.Summary();
+  Mesh corner = test::Box();
+  corner.Append(test::Box(Vec3(1.0), Vec3(2.0)));
+  r = CheckMesh(corner);
+  EXPECT_EQ(r.coincidentVertexCount, 2u);
+  EXPECT_TRUE(r.Valid()) << r.Summary();
+  EXPECT_EQ(CheckMesh(test::Box()).coincidentVertexCount, 0u);
+}
+
+TEST(MeshChecks, CoincidentVerticesDoNotHideOverlaps) {
+  // Touching along a whole face is an overlap of coplanar triangles, not a contact.
+  Mesh face = test::Box();
+  face.Append(test::Box(Vec3(1, 0, 0), Vec3(2, 1, 1)));
+  EXPECT_GT(CheckMesh(face).selfIntersectionCount, 0u);
+  // An edge contact where the second cube also crosses into the first.
+  Mesh crossing = test::Box();
+  Mesh other = test::Box(Vec3(1, 1, 0), Vec3(2, 2, 1));
+  other.positions[0] = Vec3(0.5, 0.5, 0.0);  // its corner (1,1,0) pulled into the first cube
+  crossing.Append(other);
+  EXPECT_GT(CheckMesh(crossing).selfIntersectionCount, 0u);
+}
+
 TEST(MeshChecks, InterpenetratingCubesSelfIntersect) {
   Mesh m = test::Box();
   m.Append(test::Box(Vec3(0.5), Vec3(1.5)));

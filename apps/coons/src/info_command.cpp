@@ -55,6 +55,7 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
     std::printf("outward:        %s\n", yes(r.Closed() && r.Outward()));
     std::printf("degenerate:     %zu\n", r.degenerateCount);
     if (r.selfIntersectionsChecked) std::printf("self-intersect: %zu\n", r.selfIntersectionCount);
+    std::printf("touching:       %zu coincident vertices\n", r.coincidentVertexCount);
     std::printf("valid:          %s\n",
                 r.selfIntersectionsChecked ? yes(r.Valid()) : "not fully checked");
     exitCode = kExitOk;

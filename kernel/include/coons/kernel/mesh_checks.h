@@ -52,7 +52,12 @@ struct MeshReport {
   /// Triangles with a repeated index or (near) zero area.
   std::size_t degenerateCount = 0;
   std::vector<std::size_t> degenerateTriangles;
-  /// Pairs of triangles that intersect other than in shared vertices/edges.
+  /// Vertices at the same position as another vertex: where parts touch (at a common vertex
+  /// or along a common edge, each part with its own copies, as a 2-manifold mesh holds
+  /// them). Not a defect: the parts meet there without intersecting.
+  std::size_t coincidentVertexCount = 0;
+  /// Pairs of triangles that intersect other than in shared vertices/edges (vertices at the
+  /// same position count as shared).
   std::size_t selfIntersectionCount = 0;
   std::vector<std::pair<std::size_t, std::size_t>> selfIntersections;
   bool selfIntersectionsChecked = false;
@@ -89,7 +94,9 @@ bool IsConsistentlyOriented(const Mesh& mesh);
 bool IsOutward(const Mesh& mesh);
 
 /// Indices of the triangle pairs that intersect other than along shared vertices or edges,
-/// computed with exact predicates (CGAL). At most `maxPairs` are returned; `countOut`, if
+/// computed with exact predicates (CGAL). Vertices at the same position count as shared, so
+/// parts touching at a common vertex or along a common edge do not intersect there;
+/// coplanar overlaps and crossings still do. At most `maxPairs` are returned; `countOut`, if
 /// given, receives the complete count. Precondition: mesh.IndicesValid().
 std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
     const Mesh& mesh, std::size_t maxPairs = 16, std::size_t* countOut = nullptr);
