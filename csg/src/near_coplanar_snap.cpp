@@ -8,11 +8,12 @@
 // value, Manifold's epsilon), applied once, before the exact operation, so that everything
 // after it stays exact.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "coons/kernel/math.h"
@@ -21,7 +22,6 @@
 namespace coons::csg::exact {
 namespace {
 
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, FaceIndex>;
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 std::array<VertexIndex, 3> Corners(const SM& mesh, FaceIndex f) {
@@ -66,6 +66,11 @@ class Snapper {
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
       return x.vertex != y.vertex ? x.vertex < y.vertex : x.face < y.face;
     });
+    candidates.erase(std::unique(candidates.begin(), candidates.end(),
+                                 [](const Candidate& x, const Candidate& y) {
+                                   return x.vertex == y.vertex && x.face == y.face;
+                                 }),
+                     candidates.end());
     std::vector<std::pair<VertexIndex, Point>> moved;
     for (std::size_t i = 0; i < candidates.size();) {
       std::size_t j = i;
@@ -80,42 +85,168 @@ class Snapper {
   }
 
  private:
-  std::vector<Candidate> FindCandidates() const {
-    std::vector<Box> fixedBoxes, movingBoxes;
-    fixedBoxes.reserve(fixed_.number_of_faces());
-    for (FaceIndex f : fixed_.faces()) {
-      CGAL::Bbox_3 b;
-      for (VertexIndex v : Corners(fixed_, f)) {
-        const kernel::Vec3& p = fixedApprox_[v.idx()].p;
-        b += CGAL::Bbox_3(p.x - tolerance_, p.y - tolerance_, p.z - tolerance_, p.x + tolerance_,
-                          p.y + tolerance_, p.z + tolerance_);
-      }
-      fixedBoxes.emplace_back(b, f);
+  // Exact coplanarity of four points, on doubles where they are doubles.
+  bool Coplanar(const SM& m, const std::vector<Approx>& approx, VertexIndex a, VertexIndex b,
+                VertexIndex c, VertexIndex d) const {
+    const Approx &pa = approx[a.idx()], &pb = approx[b.idx()], &pc = approx[c.idx()],
+                 &pd = approx[d.idx()];
+    if (pa.exact && pb.exact && pc.exact && pd.exact) {
+      auto P = [](const kernel::Vec3& p) { return Epick::Point_3(p.x, p.y, p.z); };
+      return CGAL::orientation(P(pa.p), P(pb.p), P(pc.p), P(pd.p)) == CGAL::COPLANAR;
     }
-    movingBoxes.reserve(moving_.number_of_faces());
+    return CGAL::orientation(m.point(a), m.point(b), m.point(c), m.point(d)) == CGAL::COPLANAR;
+  }
+
+  // The moving mesh's planar faces: edge-adjacent triangles that are exactly coplanar. A
+  // planar face snaps as a whole and onto one plane, so that it stays planar (snapping only
+  // the triangles that overlap some fixed face, or different triangles onto different ones of
+  // nearly equal fixed planes, would crease it by an ulp).
+  std::vector<std::uint32_t> MovingGroups() const {
+    const std::size_t n = moving_.num_faces();
+    std::vector<std::uint32_t> parent(n);
+    for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+    auto find = [&](std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (auto e : moving_.edges()) {
+      const HalfedgeIndex h = moving_.halfedge(e), o = moving_.opposite(h);
+      const FaceIndex f = moving_.face(h), g = moving_.face(o);
+      if (f == SM::null_face() || g == SM::null_face()) continue;
+      const kernel::Vec3 nf = FaceNormal(moving_, movingApprox_, f),
+                         ng = FaceNormal(moving_, movingApprox_, g);
+      if (!(glm::dot(nf, ng) > 0.0) || glm::length(glm::cross(nf, ng)) > 1e-9) continue;
+      if (!Coplanar(moving_, movingApprox_, moving_.source(h), moving_.target(h),
+                    moving_.target(moving_.next(h)), moving_.target(moving_.next(o))))
+        continue;
+      parent[find(f.idx())] = find(g.idx());
+    }
+    for (std::uint32_t i = 0; i < n; ++i) parent[i] = find(i);
+    return parent;
+  }
+
+  static kernel::Vec3 FaceNormal(const SM& m, const std::vector<Approx>& approx, FaceIndex f) {
+    const auto c = Corners(m, f);
+    return UnitNormal(approx[c[0].idx()].p, approx[c[1].idx()].p, approx[c[2].idx()].p);
+  }
+
+  // A plane with a canonical orientation (largest normal component positive), so that
+  // opposite faces of one plane compare equal.
+  struct ApproxPlane {
+    kernel::Vec3 n;
+    double d = 0.0;
+  };
+  static ApproxPlane Canonical(kernel::Vec3 n, const kernel::Vec3& a) {
+    const int axis = std::abs(n.x) >= std::abs(n.y) && std::abs(n.x) >= std::abs(n.z) ? 0
+                     : std::abs(n.y) >= std::abs(n.z)                                 ? 1
+                                                                                      : 2;
+    if (n[axis] < 0.0) n = -n;
+    return {n, glm::dot(n, a)};
+  }
+
+  // Candidates: for every planar face of the moving mesh lying within the tolerance of the
+  // plane of a fixed triangle (all of the face's vertices that close, the planes' normals
+  // within 1e-9), one fixed triangle per such plane for all of the face's vertices: one whose
+  // plane holds them all already if there is one, else the one nearest the face. Planes are
+  // matched wherever they are, not only where the faces overlap: two fixed faces an ulp apart
+  // would otherwise stay apart until a moving face bridging them could coincide with neither.
+  std::vector<Candidate> FindCandidates() const {
+    // Fixed triangles hashed by normal direction in cells of 1e-7; a lookup visits every
+    // cell within 1e-9 of the normal, so normals that close always meet.
+    constexpr double kCell = 1e-7;
+    struct FixedPlane {
+      ApproxPlane plane;
+      FaceIndex face;
+      kernel::Vec3 centroid;
+    };
+    auto cellKey = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+      return (static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull) ^
+             (static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full) ^
+             (static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull);
+    };
+    std::unordered_map<std::uint64_t, std::vector<FixedPlane>> cells;
+    for (FaceIndex f : fixed_.faces()) {
+      const auto c = Corners(fixed_, f);
+      const kernel::Vec3 &a = fixedApprox_[c[0].idx()].p, &b = fixedApprox_[c[1].idx()].p,
+                         &d = fixedApprox_[c[2].idx()].p;
+      const kernel::Vec3 n = UnitNormal(a, b, d);
+      if (glm::length(n) == 0.0) continue;
+      const ApproxPlane p = Canonical(n, a);
+      cells[cellKey(std::llround(p.n.x / kCell), std::llround(p.n.y / kCell),
+                    std::llround(p.n.z / kCell))]
+          .push_back({p, f, (a + b + d) / 3.0});
+    }
+    const std::vector<std::uint32_t> group = MovingGroups();
+    std::unordered_map<std::uint32_t, std::vector<VertexIndex>> groupVertices;
+    std::unordered_map<std::uint32_t, FaceIndex> groupFace;
     for (FaceIndex f : moving_.faces()) {
-      CGAL::Bbox_3 b;
-      for (VertexIndex v : Corners(moving_, f)) {
-        const kernel::Vec3& p = movingApprox_[v.idx()].p;
-        b += CGAL::Bbox_3(p.x, p.y, p.z, p.x, p.y, p.z);
-      }
-      movingBoxes.emplace_back(b, f);
+      groupFace.emplace(group[f.idx()], f);
+      for (VertexIndex v : Corners(moving_, f)) groupVertices[group[f.idx()]].push_back(v);
     }
     std::vector<Candidate> out;
-    auto pair = [&](const Box& fb, const Box& mb) {
-      const auto fc = Corners(fixed_, fb.info());
-      const kernel::Vec3& a = fixedApprox_[fc[0].idx()].p;
-      kernel::Vec3 n = glm::cross(fixedApprox_[fc[1].idx()].p - a, fixedApprox_[fc[2].idx()].p - a);
-      const double len = glm::length(n);
-      if (!(len > 0.0)) return;
-      n /= len;
-      const auto mc = Corners(moving_, mb.info());
-      for (VertexIndex v : mc)
-        if (std::abs(glm::dot(n, movingApprox_[v.idx()].p - a)) > tolerance_) return;
-      for (VertexIndex v : mc) out.push_back({v, fb.info()});
-    };
-    CGAL::box_intersection_d(fixedBoxes.begin(), fixedBoxes.end(), movingBoxes.begin(),
-                             movingBoxes.end(), pair);
+    for (auto& [g, verts] : groupVertices) {
+      std::sort(verts.begin(), verts.end());
+      verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+      const FaceIndex rep = groupFace[g];
+      const kernel::Vec3 n = FaceNormal(moving_, movingApprox_, rep);
+      if (glm::length(n) == 0.0) continue;
+      const ApproxPlane mp = Canonical(n, movingApprox_[Corners(moving_, rep)[0].idx()].p);
+      kernel::Vec3 centroid(0.0);
+      for (VertexIndex v : verts) centroid += movingApprox_[v.idx()].p;
+      centroid /= static_cast<double>(verts.size());
+      // Matching fixed triangles, grouped into planes (normal within 1e-9, offset within
+      // the tolerance).
+      struct Match {
+        ApproxPlane plane;
+        std::vector<const FixedPlane*> faces;
+      };
+      std::vector<Match> matches;
+      // The cells that normals within 1e-9 of this one can fall in (mostly just one).
+      auto lo = [&](double c) { return std::llround((c - 1e-9) / kCell); };
+      auto hi = [&](double c) { return std::llround((c + 1e-9) / kCell); };
+      for (std::int64_t x = lo(mp.n.x); x <= hi(mp.n.x); ++x)
+        for (std::int64_t y = lo(mp.n.y); y <= hi(mp.n.y); ++y)
+          for (std::int64_t z = lo(mp.n.z); z <= hi(mp.n.z); ++z) {
+            auto it = cells.find(cellKey(x, y, z));
+            if (it == cells.end()) continue;
+            for (const FixedPlane& fp : it->second) {
+              if (glm::length(glm::cross(fp.plane.n, mp.n)) > 1e-9) continue;
+              bool near = true;
+              for (VertexIndex v : verts)
+                near = near && std::abs(glm::dot(fp.plane.n, movingApprox_[v.idx()].p) -
+                                        fp.plane.d) <= tolerance_;
+              if (!near) continue;
+              auto m = std::find_if(matches.begin(), matches.end(), [&](const Match& k) {
+                return glm::length(glm::cross(k.plane.n, fp.plane.n)) <= 1e-9 &&
+                       std::abs(k.plane.d - fp.plane.d) <= tolerance_;
+              });
+              if (m == matches.end()) {
+                matches.push_back({fp.plane, {}});
+                m = matches.end() - 1;
+              }
+              m->faces.push_back(&fp);
+            }
+          }
+      for (Match& m : matches) {
+        std::sort(m.faces.begin(), m.faces.end(), [&](const FixedPlane* x, const FixedPlane* y) {
+          const double dx = glm::length(x->centroid - centroid),
+                       dy = glm::length(y->centroid - centroid);
+          return dx != dy ? dx < dy : x->face < y->face;
+        });
+        // A plane that already holds the whole face (an identical copy) wins; only the
+        // nearest few are tried, so that big coplanar regions stay cheap.
+        const FixedPlane* chosen = m.faces.front();
+        for (std::size_t k = 0; k < std::min<std::size_t>(m.faces.size(), 8); ++k) {
+          bool holds = true;
+          for (VertexIndex v : verts) holds = holds && OnPlaneOf(v, m.faces[k]->face);
+          if (holds) {
+            chosen = m.faces[k];
+            break;
+          }
+        }
+        for (VertexIndex v : verts) out.push_back({v, chosen->face});
+      }
+    }
     return out;
   }
 
