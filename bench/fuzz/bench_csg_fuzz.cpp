@@ -1,18 +1,34 @@
 // Long CSG fuzz: 100 random unions/differences of transformed cubes per seed, every step
-// checked for validity and against a Monte-Carlo volume. Usage: bench_csg_fuzz [SEEDS] [STEPS]
+// checked for validity and against a Monte-Carlo volume.
+// Usage: bench_csg_fuzz [SEEDS] [STEPS] [generic|coplanar]
+//   generic   cubes in general position (default)
+//   coplanar  half-unit cubes under the cube's symmetry rotations, composed in doubles: faces
+//             that coincide or nearly coincide (see test::FuzzMode::kNearCoplanar). Known to
+//             fail today within the first 10-30 steps of every seed: after several
+//             near-coplanar operations, rounding still leaves ulp-sized slivers that plane
+//             and vertex snapping do not catch (see docs/benchmarks.md, "Fuzzing").
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "csg/cube_fuzz.h"
 
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 100;
+  const std::string modeName = argc > 3 ? argv[3] : "generic";
+  if (modeName != "generic" && modeName != "coplanar") {
+    std::fprintf(stderr, "bench_csg_fuzz: mode must be generic or coplanar (got %s)\n",
+                 modeName.c_str());
+    return 2;
+  }
+  const auto mode = modeName == "coplanar" ? coons::test::FuzzMode::kNearCoplanar
+                                           : coons::test::FuzzMode::kGeneric;
   int failures = 0;
   for (int s = 0; s < seeds; ++s) {
     auto start = std::chrono::steady_clock::now();
-    std::string failure = coons::test::FuzzCubes(steps, 1000 + s);
+    std::string failure = coons::test::FuzzCubes(steps, 1000 + s, 20000, mode);
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("seed %d: %d steps, %.1f s, %s\n", 1000 + s, steps, secs,
                 failure.empty() ? "ok" : failure.c_str());

@@ -45,6 +45,21 @@ Approx ApproxOf(const Point& p) {
   return r;
 }
 
+// Normals of planes matched as the same plane agree to this (as unit vectors); normals
+// closer than kDistinct are taken for one plane when constraints are chosen, so that no
+// vertex goes onto the ill-conditioned line where two almost parallel planes meet.
+constexpr double kSameNormal = 1e-9;
+constexpr double kDistinct = 1e-6;
+// A triangle serves as a plane only if it is at least this many tolerances high: the normal
+// of a thin sliver, computed from rounded coordinates, is too far off.
+constexpr double kMinHeight = 1e6;
+
+// Twice the area divided by the longest edge: the triangle's smallest height.
+double Height(const kernel::Vec3& a, const kernel::Vec3& b, const kernel::Vec3& c) {
+  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+  return longest > 0.0 ? glm::length(glm::cross(b - a, c - a)) / longest : 0.0;
+}
+
 // A plane of the fixed mesh that a moving vertex lies within the tolerance of.
 struct Candidate {
   VertexIndex vertex;
@@ -71,17 +86,71 @@ class Snapper {
                                    return x.vertex == y.vertex && x.face == y.face;
                                  }),
                      candidates.end());
+    const std::unordered_map<std::uint32_t, VertexIndex> twins = FixedTwins(candidates);
     std::vector<std::pair<VertexIndex, Point>> moved;
     for (std::size_t i = 0; i < candidates.size();) {
       std::size_t j = i;
       std::vector<FaceIndex> faces;
-      while (j < candidates.size() && candidates[j].vertex == candidates[i].vertex)
+      const VertexIndex v = candidates[i].vertex;
+      while (j < candidates.size() && candidates[j].vertex == v)
         faces.push_back(candidates[j++].face);
-      if (auto q = Snap(candidates[i].vertex, faces))
-        moved.emplace_back(candidates[i].vertex, std::move(*q));
       i = j;
+      // A fixed vertex this close is where the vertex belongs: the planes through it that
+      // the moving vertex's own faces do not share would otherwise leave the two an ulp
+      // apart, with a sliver edge between them.
+      if (auto t = twins.find(v.idx()); t != twins.end()) {
+        if (!(fixed_.point(t->second) == moving_.point(v)))
+          moved.emplace_back(v, fixed_.point(t->second));
+        continue;
+      }
+      if (auto q = Snap(v, faces)) moved.emplace_back(v, std::move(*q));
     }
     return Apply(moved);
+  }
+
+  // For each candidate vertex, the nearest fixed vertex within the tolerance, if any.
+  std::unordered_map<std::uint32_t, VertexIndex> FixedTwins(
+      const std::vector<Candidate>& candidates) const {
+    std::unordered_map<std::uint32_t, VertexIndex> out;
+    if (candidates.empty()) return out;
+    const double cell = 2.0 * tolerance_;
+    auto key = [&](const kernel::Vec3& p, int dx, int dy, int dz) {
+      const auto ix = static_cast<std::uint64_t>(std::llround(std::floor(p.x / cell)) + dx),
+                 iy = static_cast<std::uint64_t>(std::llround(std::floor(p.y / cell)) + dy),
+                 iz = static_cast<std::uint64_t>(std::llround(std::floor(p.z / cell)) + dz);
+      return (ix * 0x9E3779B97F4A7C15ull) ^ (iy * 0xC2B2AE3D27D4EB4Full) ^
+             (iz * 0x165667B19E3779F9ull);
+    };
+    std::unordered_map<std::uint64_t, std::vector<VertexIndex>> grid;
+    CGAL::Bbox_3 reach;
+    for (const Candidate& c : candidates) {
+      const kernel::Vec3& p = movingApprox_[c.vertex.idx()].p;
+      grid[key(p, 0, 0, 0)].push_back(c.vertex);
+      reach += CGAL::Bbox_3(p.x - cell, p.y - cell, p.z - cell, p.x + cell, p.y + cell, p.z + cell);
+    }
+    std::unordered_map<std::uint32_t, double> best;
+    for (VertexIndex f : fixed_.vertices()) {
+      const kernel::Vec3& p = fixedApprox_[f.idx()].p;
+      if (p.x < reach.xmin() || p.x > reach.xmax() || p.y < reach.ymin() || p.y > reach.ymax() ||
+          p.z < reach.zmin() || p.z > reach.zmax())
+        continue;
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            auto it = grid.find(key(p, dx, dy, dz));
+            if (it == grid.end()) continue;
+            for (VertexIndex v : it->second) {
+              const double d = glm::length(movingApprox_[v.idx()].p - p);
+              if (d > tolerance_) continue;
+              auto [b, inserted] = best.try_emplace(v.idx(), d);
+              if (inserted || d < b->second) {
+                b->second = d;
+                out[v.idx()] = f;
+              }
+            }
+          }
+    }
+    return out;
   }
 
  private:
@@ -115,7 +184,7 @@ class Snapper {
       if (f == SM::null_face() || g == SM::null_face()) continue;
       const kernel::Vec3 nf = FaceNormal(moving_, movingApprox_, f),
                          ng = FaceNormal(moving_, movingApprox_, g);
-      if (!(glm::dot(nf, ng) > 0.0) || glm::length(glm::cross(nf, ng)) > 1e-9) continue;
+      if (!(glm::dot(nf, ng) > 0.0) || glm::length(glm::cross(nf, ng)) > kDistinct) continue;
       if (!Coplanar(moving_, movingApprox_, moving_.source(h), moving_.target(h),
                     moving_.target(moving_.next(h)), moving_.target(moving_.next(o))))
         continue;
@@ -146,13 +215,13 @@ class Snapper {
 
   // Candidates: for every planar face of the moving mesh lying within the tolerance of the
   // plane of a fixed triangle (all of the face's vertices that close, the planes' normals
-  // within 1e-9), one fixed triangle per such plane for all of the face's vertices: one whose
-  // plane holds them all already if there is one, else the one nearest the face. Planes are
+  // within kSameNormal), one fixed triangle per such plane for all of the face's vertices: one
+  // whose plane holds them all already if there is one, else the one nearest the face. Planes are
   // matched wherever they are, not only where the faces overlap: two fixed faces an ulp apart
   // would otherwise stay apart until a moving face bridging them could coincide with neither.
   std::vector<Candidate> FindCandidates() const {
     // Fixed triangles hashed by normal direction in cells of 1e-7; a lookup visits every
-    // cell within 1e-9 of the normal, so normals that close always meet.
+    // cell within kSameNormal of the normal, so normals that close always meet.
     constexpr double kCell = 1e-7;
     struct FixedPlane {
       ApproxPlane plane;
@@ -169,8 +238,8 @@ class Snapper {
       const auto c = Corners(fixed_, f);
       const kernel::Vec3 &a = fixedApprox_[c[0].idx()].p, &b = fixedApprox_[c[1].idx()].p,
                          &d = fixedApprox_[c[2].idx()].p;
+      if (Height(a, b, d) < kMinHeight * tolerance_) continue;
       const kernel::Vec3 n = UnitNormal(a, b, d);
-      if (glm::length(n) == 0.0) continue;
       const ApproxPlane p = Canonical(n, a);
       cells[cellKey(std::llround(p.n.x / kCell), std::llround(p.n.y / kCell),
                     std::llround(p.n.z / kCell))]
@@ -178,46 +247,51 @@ class Snapper {
     }
     const std::vector<std::uint32_t> group = MovingGroups();
     std::unordered_map<std::uint32_t, std::vector<VertexIndex>> groupVertices;
-    std::unordered_map<std::uint32_t, FaceIndex> groupFace;
+    // Each planar face's normal comes from its highest triangle.
+    std::unordered_map<std::uint32_t, std::pair<FaceIndex, double>> groupFace;
     for (FaceIndex f : moving_.faces()) {
-      groupFace.emplace(group[f.idx()], f);
-      for (VertexIndex v : Corners(moving_, f)) groupVertices[group[f.idx()]].push_back(v);
+      const auto c = Corners(moving_, f);
+      const double h = Height(movingApprox_[c[0].idx()].p, movingApprox_[c[1].idx()].p,
+                              movingApprox_[c[2].idx()].p);
+      auto [it, inserted] = groupFace.try_emplace(group[f.idx()], f, h);
+      if (!inserted && h > it->second.second) it->second = {f, h};
+      for (VertexIndex v : c) groupVertices[group[f.idx()]].push_back(v);
     }
     std::vector<Candidate> out;
     for (auto& [g, verts] : groupVertices) {
       std::sort(verts.begin(), verts.end());
       verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-      const FaceIndex rep = groupFace[g];
+      const auto [rep, height] = groupFace[g];
+      if (height < kMinHeight * tolerance_) continue;
       const kernel::Vec3 n = FaceNormal(moving_, movingApprox_, rep);
-      if (glm::length(n) == 0.0) continue;
       const ApproxPlane mp = Canonical(n, movingApprox_[Corners(moving_, rep)[0].idx()].p);
       kernel::Vec3 centroid(0.0);
       for (VertexIndex v : verts) centroid += movingApprox_[v.idx()].p;
       centroid /= static_cast<double>(verts.size());
-      // Matching fixed triangles, grouped into planes (normal within 1e-9, offset within
+      // Matching fixed triangles, grouped into planes (normal within kSameNormal, offset within
       // the tolerance).
       struct Match {
         ApproxPlane plane;
         std::vector<const FixedPlane*> faces;
       };
       std::vector<Match> matches;
-      // The cells that normals within 1e-9 of this one can fall in (mostly just one).
-      auto lo = [&](double c) { return std::llround((c - 1e-9) / kCell); };
-      auto hi = [&](double c) { return std::llround((c + 1e-9) / kCell); };
+      // The cells that normals within kSameNormal of this one can fall in (mostly one).
+      auto lo = [&](double c) { return std::llround((c - kSameNormal) / kCell); };
+      auto hi = [&](double c) { return std::llround((c + kSameNormal) / kCell); };
       for (std::int64_t x = lo(mp.n.x); x <= hi(mp.n.x); ++x)
         for (std::int64_t y = lo(mp.n.y); y <= hi(mp.n.y); ++y)
           for (std::int64_t z = lo(mp.n.z); z <= hi(mp.n.z); ++z) {
             auto it = cells.find(cellKey(x, y, z));
             if (it == cells.end()) continue;
             for (const FixedPlane& fp : it->second) {
-              if (glm::length(glm::cross(fp.plane.n, mp.n)) > 1e-9) continue;
+              if (glm::length(glm::cross(fp.plane.n, mp.n)) > kSameNormal) continue;
               bool near = true;
               for (VertexIndex v : verts)
                 near = near && std::abs(glm::dot(fp.plane.n, movingApprox_[v.idx()].p) -
                                         fp.plane.d) <= tolerance_;
               if (!near) continue;
               auto m = std::find_if(matches.begin(), matches.end(), [&](const Match& k) {
-                return glm::length(glm::cross(k.plane.n, fp.plane.n)) <= 1e-9 &&
+                return glm::length(glm::cross(k.plane.n, fp.plane.n)) <= kSameNormal &&
                        std::abs(k.plane.d - fp.plane.d) <= tolerance_;
               });
               if (m == matches.end()) {
@@ -265,7 +339,7 @@ class Snapper {
 
   // Whether unit normal `n` is independent of those in `normals` (at most three in all).
   static bool Independent(const std::vector<kernel::Vec3>& normals, const kernel::Vec3& n) {
-    constexpr double kEps = 1e-9;
+    constexpr double kEps = kDistinct;
     switch (normals.size()) {
       case 0:
         return true;
@@ -309,7 +383,7 @@ class Snapper {
       const kernel::Vec3 n = UnitNormal(a, b, d);
       const double distance = glm::length((a + b + d) / 3.0 - pa);
       auto it = std::find_if(classes.begin(), classes.end(), [&](const Class& k) {
-        return glm::length(glm::cross(k.normal, n)) <= 1e-9;
+        return glm::length(glm::cross(k.normal, n)) <= kDistinct;
       });
       if (it == classes.end()) {
         classes.push_back({n, f, distance, OnPlaneOf(v, f)});
@@ -341,9 +415,13 @@ class Snapper {
     for (FaceIndex f : CGAL::faces_around_target(moving_.halfedge(v), moving_)) {
       if (f == SM::null_face()) continue;
       const auto c = Corners(moving_, f);
-      kernel::Vec3 n = UnitNormal(movingApprox_[c[0].idx()].p, movingApprox_[c[1].idx()].p,
-                                  movingApprox_[c[2].idx()].p);
-      auto parallel = [&](const kernel::Vec3& m) { return glm::length(glm::cross(m, n)) <= 1e-9; };
+      const kernel::Vec3 &a = movingApprox_[c[0].idx()].p, &b = movingApprox_[c[1].idx()].p,
+                         &d = movingApprox_[c[2].idx()].p;
+      if (Height(a, b, d) < kMinHeight * tolerance_) continue;  // its normal is unreliable
+      kernel::Vec3 n = UnitNormal(a, b, d);
+      auto parallel = [&](const kernel::Vec3& m) {
+        return glm::length(glm::cross(m, n)) <= kDistinct;
+      };
       if (std::any_of(normals.begin(), normals.end(), parallel) ||
           std::any_of(ownNormals.begin(), ownNormals.end(), parallel))
         continue;

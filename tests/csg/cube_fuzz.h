@@ -27,9 +27,21 @@ inline bool InsideConvex(const kernel::Mesh& m, const kernel::Vec3& p) {
   return true;
 }
 
+/// What the random cubes look like.
+enum class FuzzMode {
+  /// Sizes and offsets with components of magnitude in [0.1, 10] (log-uniform), any rotation:
+  /// generic position.
+  kGeneric,
+  /// Sizes and offsets in multiples of 0.5 and rotations from the cube's symmetry group,
+  /// composed in doubles (so that most are permutations of the axes only up to the last bits),
+  /// applied exactly by the engine as csg::Evaluate does: faces that coincide or nearly
+  /// coincide everywhere, the case near-coplanar snapping is for.
+  kNearCoplanar,
+};
+
 /// Runs `steps` operations from `seed`; returns "" on success, else what failed and where.
-/// Cube sizes and offsets have components of magnitude in [0.1, 10] (log-uniform).
-inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000) {
+inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
+                             FuzzMode mode = FuzzMode::kGeneric) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto component = [&]() {
@@ -43,15 +55,37 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000)
     std::ostringstream where;
     where << "seed " << seed << " step " << k << ": ";
     FuzzCube c;
-    kernel::Vec3 size(std::abs(component()), std::abs(component()), std::abs(component()));
-    kernel::Vec3 angles(360 * unit(rng), 360 * unit(rng), 360 * unit(rng));
-    kernel::Vec3 offset(component() * 0.2, component() * 0.2, component() * 0.2);
-    kernel::Transform xf =
-        kernel::Transform::Translate(offset) * kernel::Transform::RotateEuler(angles);
-    c.mesh = tessellate::CubeMesh({size, true})->Transformed(xf);
+    kernel::Vec3 size, offset;
+    kernel::Transform rotation;
+    if (mode == FuzzMode::kGeneric) {
+      size = {std::abs(component()), std::abs(component()), std::abs(component())};
+      kernel::Vec3 angles(360 * unit(rng), 360 * unit(rng), 360 * unit(rng));
+      offset = {component() * 0.2, component() * 0.2, component() * 0.2};
+      rotation = kernel::Transform::RotateEuler(angles);
+    } else {
+      std::uniform_int_distribution<int> half(1, 6), shift(-4, 4), pick(0, 6);
+      size = {0.5 * half(rng), 0.5 * half(rng), 0.5 * half(rng)};
+      offset = {0.5 * shift(rng), 0.5 * shift(rng), 0.5 * shift(rng)};
+      const kernel::Vec3 axes[] = {{1, 1, 1}, {-1, 1, 1}, {1, 1, 0}, {0, 1, -1},
+                                   {1, 0, 0}, {0, 0, 1},  {1, 0, 1}};
+      const double turns[] = {120, 240, 180, 180, 90, 270, 180};
+      for (int r = 0; r < 2; ++r) {
+        const int i = pick(rng);
+        rotation = kernel::Transform::RotateAxis(turns[i], axes[i]) * rotation;
+      }
+    }
+    const kernel::Transform xf = kernel::Transform::Translate(offset) * rotation;
+    const kernel::Mesh local = *tessellate::CubeMesh({size, true});
+    c.mesh = local.Transformed(xf);
     c.subtract = k > 0 && unit(rng) < 0.4;
     c.mesh.SetSourceId(static_cast<std::uint32_t>(k));
-    auto solid = engine->FromMesh(c.mesh);
+    Result<csg::SolidPtr> solid = engine->FromMesh(c.mesh);
+    if (mode == FuzzMode::kNearCoplanar) {
+      kernel::Mesh tagged = local;
+      tagged.SetSourceId(static_cast<std::uint32_t>(k));
+      solid = engine->FromMesh(tagged);
+      if (solid.ok()) solid = engine->Transform(*solid, xf);
+    }
     if (!solid.ok()) return where.str() + solid.error().ToString();
     if (!acc) {
       acc = *solid;
