@@ -61,6 +61,17 @@ const ExactSolid& Cast(const SolidPtr& s) { return static_cast<const ExactSolid&
 
 using FreshMap = SM::Property_map<FaceIndex, std::uint8_t>;
 
+// `work` is a copy of `orig` in which some vertices may have moved: the faces around a moved
+// vertex may have left their plane, so they lose their plane id.
+void ForgetMovedPlanes(const SM& work, const SM& orig, SourceMap plane) {
+  for (VertexIndex v : work.vertices()) {
+    // Handle identity (CGAL::identical would compare the two points' addresses).
+    if (work.point(v).identical(orig.point(v)) || work.halfedge(v) == SM::null_halfedge()) continue;
+    for (FaceIndex f : CGAL::faces_around_target(work.halfedge(v), work))
+      if (f != SM::null_face()) plane[f] = exact::kNoPlane;
+  }
+}
+
 // Carries each face's source and plane ids onto the sub-faces corefinement cuts it into and
 // onto the faces copied into the output mesh, and marks the faces it cuts or creates as
 // fresh (for MergeCoplanarFaces). Constructing it prepares the two working copies: the
@@ -123,13 +134,7 @@ class ProvenanceVisitor : public PMP::Corefinement::Default_visitor<SM> {
     return {Sources(m), exact::Planes(m), fresh};
   }
   static void Distrust(const SM& work, const SM& orig, Maps& m) {
-    for (VertexIndex v : work.vertices()) {
-      // Handle identity (CGAL::identical would compare the two points' addresses).
-      if (work.point(v).identical(orig.point(v)) || work.halfedge(v) == SM::null_halfedge())
-        continue;
-      for (FaceIndex f : CGAL::faces_around_target(work.halfedge(v), work))
-        if (f != SM::null_face()) m.plane[f] = exact::kNoPlane;
-    }
+    ForgetMovedPlanes(work, orig, m.plane);
   }
   Maps& MapsOf(const SM& tm) { return &tm == a_ ? maps_[0] : &tm == b_ ? maps_[1] : maps_[2]; }
 
@@ -399,32 +404,45 @@ class ExactEngine final : public BooleanEngine {
     return std::make_shared<const ExactSolid>(std::move(*r.mesh));
   }
 
-  // `snapTolerance`: the one to use instead of the operands' own (see CombineOverlappingParts).
+  // `snapTolerance`: set only by CombineOverlappingParts for its inner call, with the outer
+  // operands' tolerance; their snapping is done already.
   Result<ExactPtr> Combine(kernel::BooleanOp op, ExactPtr a, ExactPtr b,
                            std::optional<double> snapTolerance = std::nullopt) {
     using kernel::BooleanOp;
     // Empty operands and disjoint boxes need no intersection work.
     if (b->Empty()) return op == BooleanOp::kIntersection ? EmptySolid() : a;
     if (a->Empty()) return op == BooleanOp::kUnion ? b : a;
-    if (!CGAL::do_overlap(a->box(), b->box())) {
-      if (op == BooleanOp::kDifference) return a;
-      if (op == BooleanOp::kIntersection) return EmptySolid();
-      if (!a->IsNef() && !b->IsNef()) {
-        SM merged = a->mesh();
-        AppendDisjoint(merged, b->mesh());
-        return std::make_shared<const ExactSolid>(std::move(merged));
+    const double tol = snapTolerance ? *snapTolerance : SnapTolerance(a->box(), b->box());
+    auto grown = [tol](const CGAL::Bbox_3& x) {
+      return CGAL::Bbox_3(x.xmin() - tol, x.ymin() - tol, x.zmin() - tol, x.xmax() + tol,
+                          x.ymax() + tol, x.zmax() + tol);
+    };
+    // Boxes further apart than the tolerance: nothing to intersect (nearer ones may be faces
+    // an ulp apart, which snapping makes touch).
+    const bool apart = !CGAL::do_overlap(grown(a->box()), grown(b->box()));
+    if (apart && op == BooleanOp::kDifference) return a;
+    if (apart && op == BooleanOp::kIntersection) return EmptySolid();
+    // Snap once, at the outermost call, and even for operands that are apart: planes an ulp
+    // apart that never met would stay apart, and a later operand bridging them could
+    // coincide with neither.
+    if (!snapTolerance && !a->IsNef() && !b->IsNef()) {
+      SM mb = b->mesh();
+      if (exact::SnapNearCoplanar(mb, a->mesh(), tol) > 0) {
+        ForgetMovedPlanes(mb, b->mesh(), exact::Planes(mb));
+        b = std::make_shared<const ExactSolid>(std::move(mb));
       }
+    }
+    if (apart && !a->IsNef() && !b->IsNef()) {
+      SM merged = a->mesh();
+      AppendDisjoint(merged, b->mesh());
+      return std::make_shared<const ExactSolid>(std::move(merged));
     }
     // A non-manifold operand stays in the Nef world: corefinement needs 2-manifold input.
     if (a->IsNef() || b->IsNef()) return ViaNef(op, a->AsNefOperand(), b->AsNefOperand());
-    const double tol = snapTolerance ? *snapTolerance : SnapTolerance(a->box(), b->box());
     if (std::optional<ExactPtr> r = CombineOverlappingParts(op, a, b, tol)) return std::move(*r);
     // Corefinement refines both inputs in place; the solids are immutable, so work on copies.
     SM ma = a->mesh(), mb = b->mesh(), out;
-    std::optional<SM> snapped;
-    if (exact::SnapNearCoplanar(mb, ma, tol) > 0) snapped = mb;
-    const exact::NefOperand nefB =
-        snapped ? exact::NefOperand{&*snapped, nullptr} : b->AsNefOperand();
+    const exact::NefOperand nefB = b->AsNefOperand();
     Sources(out);
     ProvenanceVisitor visitor(ma, a->mesh(), mb, b->mesh(), out);
     bool ok = false;
