@@ -10,6 +10,7 @@
 #include <string>
 
 #include "coons/csg/boolean_engine.h"
+#include "coons/csg/evaluate.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/tessellate/primitives.h"
@@ -34,8 +35,9 @@ enum class FuzzMode {
   kGeneric,
   /// Sizes and offsets in multiples of 0.5 and rotations from the cube's symmetry group,
   /// composed in doubles (so that most are permutations of the axes only up to the last bits),
-  /// applied exactly by the engine as csg::Evaluate does: faces that coincide or nearly
-  /// coincide everywhere, the case near-coplanar snapping is for.
+  /// evaluated through csg::Evaluate (exact transforms, snapping, rounding repair; a warning
+  /// fails the step): faces that coincide or nearly coincide everywhere, the case
+  /// near-coplanar snapping is for.
   kNearCoplanar,
 };
 
@@ -51,6 +53,8 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
   auto engine = csg::MakeExactEngine();
   std::vector<FuzzCube> cubes;
   csg::SolidPtr acc;
+  csg::NodePtr tree;
+  auto cache = std::make_shared<csg::EvalCache>();
   for (int k = 0; k < steps; ++k) {
     std::ostringstream where;
     where << "seed " << seed << " step " << k << ": ";
@@ -75,28 +79,35 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
       }
     }
     const kernel::Transform xf = kernel::Transform::Translate(offset) * rotation;
-    const kernel::Mesh local = *tessellate::CubeMesh({size, true});
-    c.mesh = local.Transformed(xf);
+    c.mesh = tessellate::CubeMesh({size, true})->Transformed(xf);
     c.subtract = k > 0 && unit(rng) < 0.4;
     c.mesh.SetSourceId(static_cast<std::uint32_t>(k));
-    Result<csg::SolidPtr> solid = engine->FromMesh(c.mesh);
-    if (mode == FuzzMode::kNearCoplanar) {
-      kernel::Mesh tagged = local;
-      tagged.SetSourceId(static_cast<std::uint32_t>(k));
-      solid = engine->FromMesh(tagged);
-      if (solid.ok()) solid = engine->Transform(*solid, xf);
-    }
-    if (!solid.ok()) return where.str() + solid.error().ToString();
-    if (!acc) {
-      acc = *solid;
+    Result<kernel::Mesh> mesh = kernel::Mesh{};
+    if (mode == FuzzMode::kGeneric) {
+      Result<csg::SolidPtr> solid = engine->FromMesh(c.mesh);
+      if (!solid.ok()) return where.str() + solid.error().ToString();
+      if (!acc) {
+        acc = *solid;
+      } else {
+        auto next = engine->Boolean(
+            c.subtract ? kernel::BooleanOp::kDifference : kernel::BooleanOp::kUnion, {acc, *solid});
+        if (!next.ok()) return where.str() + next.error().ToString();
+        acc = *next;
+      }
+      mesh = engine->ToMesh(acc);
     } else {
-      auto next = engine->Boolean(
-          c.subtract ? kernel::BooleanOp::kDifference : kernel::BooleanOp::kUnion, {acc, *solid});
-      if (!next.ok()) return where.str() + next.error().ToString();
-      acc = *next;
+      // Through csg::Evaluate, as users get it (exact transforms, rounding repair); the
+      // shared cache evaluates the previous steps' subtree once.
+      csg::NodePtr cube = csg::Transformed(xf, {csg::Cube(size, true)});
+      tree = !tree ? cube : c.subtract ? csg::Difference({tree, cube}) : csg::Union({tree, cube});
+      csg::EvaluateOptions options;
+      options.cache = cache;
+      auto model = csg::Evaluate(tree, options);
+      if (!model.ok()) return where.str() + model.error().ToString();
+      if (!model->warnings.empty()) return where.str() + model->warnings[0].ToString();
+      mesh = std::move(model->mesh);
     }
     cubes.push_back(std::move(c));
-    auto mesh = engine->ToMesh(acc);
     if (!mesh.ok()) return where.str() + mesh.error().ToString();
     kernel::MeshReport r = kernel::CheckMesh(*mesh);
     if (!r.Valid()) return where.str() + r.Summary();
