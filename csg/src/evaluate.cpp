@@ -164,17 +164,30 @@ class Evaluator {
     kernel::Mesh best = mesh;
     kernel::MeshReport bestReport = before;
     std::string how;
-    for (double tolerance : {0.0, 1e-12 * diag}) {
-      kernel::WeldOptions weld;
-      weld.tolerance = tolerance;
-      COONS_ASSIGN_OR_RETURN(kernel::Mesh welded, kernel::WeldVertices(mesh, weld));
-      kernel::MeshReport r = kernel::CheckMesh(welded);
+    // Between the two, edges shorter than that tolerance collapse: that joins only vertices
+    // an edge connects, so parts that touch (each with its own copies of the touching
+    // vertices, which welding by position would join into a pinch) stay apart.
+    const double tolerance = 1e-12 * diag;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      kernel::Mesh candidate;
+      std::string what;
+      if (attempt == 1) {
+        candidate = mesh;
+        kernel::CollapseShortEdges(candidate, tolerance);
+        what = "edges shorter than " + std::to_string(tolerance) + " collapsed";
+      } else {
+        kernel::WeldOptions weld;
+        weld.tolerance = attempt == 0 ? 0.0 : tolerance;
+        COONS_ASSIGN_OR_RETURN(candidate, kernel::WeldVertices(mesh, weld));
+        what = "vertices within " + (attempt == 0 ? std::string("0") : std::to_string(tolerance)) +
+               " merged";
+      }
+      kernel::MeshReport r = kernel::CheckMesh(candidate);
       if (r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
           defects(r) < defects(bestReport)) {
-        how = std::to_string(mesh.TriangleCount() - welded.TriangleCount()) +
-              " triangles collapsed by rounding to double were removed (vertices within " +
-              (tolerance == 0.0 ? std::string("0") : std::to_string(tolerance)) + " merged)";
-        best = std::move(welded);
+        how = std::to_string(mesh.TriangleCount() - candidate.TriangleCount()) +
+              " triangles collapsed by rounding to double were removed (" + what + ")";
+        best = std::move(candidate);
         bestReport = r;
         if (r.Valid()) break;
       }

@@ -170,13 +170,16 @@ TEST(CoonsCli, BspEngineAgreesWithExactOnTheDemo) {
 }
 
 TEST(CoonsCli, SnapToleranceOptionControlsNearCoplanarSnapping) {
-  // OpenSCAD's issue 517: a cube minus itself rotated 120 degrees about its diagonal.
-  const fs::path scene = Scratch() / "issue517.scad";
-  std::ofstream(scene)
-      << "difference() { cube(10, true); rotate(120, [1, 1, 1]) cube(10, true); }\n";
+  // OpenSCAD's issue 517, shifted: a cube minus a copy rotated 120 degrees about its
+  // diagonal and moved 3 along x. Snapped, the remainder is a clean slab; unsnapped, slivers
+  // along the four nearly shared faces survive rounding, and the output says so.
+  const fs::path scene = Scratch() / "issue517_shifted.scad";
+  std::ofstream(scene) << "difference() { cube(10, true); translate([3, 0, 0]) rotate(120, "
+                          "[1, 1, 1]) cube(10, true); }\n";
   CliRun snapped = RunCli("info " + scene.string());
   ASSERT_EQ(snapped.code, 0) << snapped.output;
-  EXPECT_NE(snapped.output.find("triangles:      0"), std::string::npos) << snapped.output;
+  EXPECT_NE(snapped.output.find("triangles:      12"), std::string::npos) << snapped.output;
+  EXPECT_NE(snapped.output.find("valid:          yes"), std::string::npos) << snapped.output;
   EXPECT_EQ(snapped.output.find("[warning]"), std::string::npos) << snapped.output;
   CliRun raw = RunCli("info --snap-tolerance 0 " + scene.string());
   ASSERT_EQ(raw.code, 0) << raw.output;

@@ -10,6 +10,7 @@
 #include "coons/csg/evaluate.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
+#include "coons/tessellate/primitives.h"
 
 namespace coons::csg {
 namespace {
@@ -95,16 +96,24 @@ TEST(NearCoplanarSnap, ShiftedSymmetryCopiesGiveExactBooleans) {
 }
 
 TEST(NearCoplanarSnap, DisabledSnappingLeavesTheSlivers) {
-  // The same difference without snapping: what the snapping prevents.
+  // The same difference without snapping, straight from the engine (before Evaluate's
+  // rounding repair): what the snapping prevents.
   ExactEngineOptions options;
   options.snapTolerance = 0.0;
   auto engine = MakeExactEngine(options);
-  NodePtr cube = Cube({10, 10, 10}, true);
-  auto model = Evaluate(
-      Difference({cube, Transformed(Transform::RotateAxis(240, {1, 1, -1}), {cube})}), *engine);
-  ASSERT_TRUE(model.ok()) << model.error().ToString();
-  EXPECT_FALSE(model->mesh.Empty());
-  EXPECT_LT(std::abs(kernel::SignedVolume(model->mesh)), 1e-9);
+  auto solid = [&](const Transform& xf) {
+    auto s = engine->FromMesh(*tessellate::CubeMesh({{10, 10, 10}, true}));
+    EXPECT_TRUE(s.ok());
+    return *engine->Transform(*s, xf);
+  };
+  auto diff = engine->Boolean(kernel::BooleanOp::kDifference,
+                              {solid(Transform()), solid(Transform::RotateAxis(240, {1, 1, -1}))});
+  ASSERT_TRUE(diff.ok()) << diff.error().ToString();
+  auto mesh = engine->ToMesh(*diff);
+  ASSERT_TRUE(mesh.ok());
+  EXPECT_FALSE(mesh->Empty());
+  EXPECT_LT(std::abs(kernel::SignedVolume(*mesh)), 1e-9);
+  EXPECT_FALSE(kernel::CheckMesh(*mesh).Valid());
 }
 
 TEST(NearCoplanarSnap, DeliberateSmallOffsetsAreKept) {

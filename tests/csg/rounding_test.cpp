@@ -6,6 +6,7 @@
 #include "coons/csg/evaluate.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
+#include "coons/tessellate/primitives.h"
 
 namespace coons::csg {
 namespace {
@@ -71,16 +72,53 @@ TEST(Rounding, SnappingMakesSubDoubleStepsCoplanar) {
     EXPECT_TRUE(p.z == 0.0 || p.z == 5.0 || p.z == 10.0) << p.z;
 }
 
-TEST(Rounding, DefectsLeftAfterRepairAreReported) {
-  // Unsnapped, issue 517's exact difference is a set of slivers thinner than 1e-13, which
-  // merging vertices and flipping edges cannot repair: the result keeps them, and says so.
+TEST(Rounding, SliversThinnerThanTheToleranceCollapse) {
+  // Unsnapped, issue 517's exact difference is a shell of slivers thinner than 1e-13: rounded,
+  // it folds into zero-area triangles. Its edges are all either long or shorter than 1e-12 of
+  // the model's size; collapsing the short ones leaves pairs of opposite triangles on the same
+  // vertices, which go too: the repair gives the empty solid, and says so.
   auto model = EvaluateUnsnapped(Issue517());
   ASSERT_TRUE(model.ok()) << model.error().ToString();
-  EXPECT_LT(std::abs(kernel::SignedVolume(model->mesh)), 1e-9);
-  ASSERT_FALSE(kernel::CheckMesh(model->mesh).Valid());
+  EXPECT_TRUE(model->mesh.Empty());
+  EXPECT_FALSE(model->repairs.empty());
+  EXPECT_TRUE(model->warnings.empty());
+}
+
+// The exact engine, except that its rounded meshes come back with two interpenetrating boxes
+// appended: a defect no rounding repair can mend, for the reporting path.
+class DefectiveEngine final : public BooleanEngine {
+ public:
+  std::string Name() const override { return "defective"; }
+  Result<SolidPtr> FromMesh(const kernel::Mesh& m) override { return inner_->FromMesh(m); }
+  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& s) override {
+    return inner_->Boolean(op, s);
+  }
+  Result<SolidPtr> Transform(const SolidPtr& s, const kernel::Transform& xf) override {
+    return inner_->Transform(s, xf);
+  }
+  Result<kernel::Mesh> ToMesh(const SolidPtr& s) override {
+    COONS_ASSIGN_OR_RETURN(kernel::Mesh m, inner_->ToMesh(s));
+    m.Append(*tessellate::CubeMesh({{1, 1, 1}, false}));
+    m.Append(tessellate::CubeMesh({{1, 1, 1}, false})
+                 ->Transformed(kernel::Transform::Translate({0.5, 0.5, 0.5})));
+    return m;
+  }
+
+ private:
+  std::unique_ptr<BooleanEngine> inner_ = MakeExactEngine();
+};
+
+TEST(Rounding, DefectsLeftAfterRepairAreReported) {
+  DefectiveEngine engine;
+  auto model = Evaluate(Union({Cube({2, 2, 2}), Translate({10, 0, 0}, {Cube({2, 2, 2})})}), engine);
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  kernel::MeshReport r = kernel::CheckMesh(model->mesh);
+  EXPECT_FALSE(r.Valid());
+  EXPECT_GT(r.selfIntersectionCount, 0u);
   ASSERT_EQ(model->warnings.size(), 1u);
   EXPECT_NE(model->warnings[0].message().find("defects after rounding to double"),
             std::string::npos);
+  EXPECT_NE(model->warnings[0].message().find("self-intersecting"), std::string::npos);
 }
 
 TEST(Rounding, NearPermutationRotationSnapsToAnEmptyDifference) {
