@@ -1,12 +1,13 @@
 // Long CSG fuzz: 100 random unions/differences of transformed cubes per seed, every step
 // checked for validity and against a Monte-Carlo volume.
-// Usage: bench_csg_fuzz [SEEDS] [STEPS] [generic|coplanar]
+// Usage: bench_csg_fuzz [SEEDS] [STEPS] [generic|coplanar] [SNAP]
 //   generic   cubes in general position (default)
 //   coplanar  half-unit cubes under the cube's symmetry rotations, composed in doubles: faces
 //             that coincide or nearly coincide (see test::FuzzMode::kNearCoplanar). Known to
 //             fail today within the first 10-30 steps of every seed: after several
 //             near-coplanar operations, rounding still leaves ulp-sized slivers that plane
 //             and vertex snapping do not catch (see docs/benchmarks.md, "Fuzzing").
+//   SNAP      coplanar mode: the exact engine's snap tolerance (default 1e-12; 0 disables)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -23,12 +24,13 @@ int main(int argc, char** argv) {
                  modeName.c_str());
     return 2;
   }
+  const double snap = argc > 4 ? std::atof(argv[4]) : 1e-12;
   const auto mode = modeName == "coplanar" ? coons::test::FuzzMode::kNearCoplanar
                                            : coons::test::FuzzMode::kGeneric;
   int failures = 0;
   for (int s = 0; s < seeds; ++s) {
     auto start = std::chrono::steady_clock::now();
-    std::string failure = coons::test::FuzzCubes(steps, 1000 + s, 20000, mode);
+    std::string failure = coons::test::FuzzCubes(steps, 1000 + s, 20000, mode, snap);
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("seed %d: %d steps, %.1f s, %s\n", 1000 + s, steps, secs,
                 failure.empty() ? "ok" : failure.c_str());

@@ -42,8 +42,9 @@ enum class FuzzMode {
 };
 
 /// Runs `steps` operations from `seed`; returns "" on success, else what failed and where.
+/// `snapTolerance`: the exact engine's (ExactEngineOptions), for kNearCoplanar.
 inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
-                             FuzzMode mode = FuzzMode::kGeneric) {
+                             FuzzMode mode = FuzzMode::kGeneric, double snapTolerance = 1e-12) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto component = [&]() {
@@ -102,6 +103,7 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
       tree = !tree ? cube : c.subtract ? csg::Difference({tree, cube}) : csg::Union({tree, cube});
       csg::EvaluateOptions options;
       options.cache = cache;
+      options.exact.snapTolerance = snapTolerance;
       auto model = csg::Evaluate(tree, options);
       if (!model.ok()) return where.str() + model.error().ToString();
       if (!model->warnings.empty()) return where.str() + model->warnings[0].ToString();
