@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "coons/kernel/math.h"
@@ -178,6 +179,7 @@ class Snapper {
       while (parent[x] != x) x = parent[x] = parent[parent[x]];
       return x;
     };
+    const SourceMap planes = Planes(moving_);
     for (auto e : moving_.edges()) {
       const HalfedgeIndex h = moving_.halfedge(e), o = moving_.opposite(h);
       const FaceIndex f = moving_.face(h), g = moving_.face(o);
@@ -185,8 +187,10 @@ class Snapper {
       const kernel::Vec3 nf = FaceNormal(moving_, movingApprox_, f),
                          ng = FaceNormal(moving_, movingApprox_, g);
       if (!(glm::dot(nf, ng) > 0.0) || glm::length(glm::cross(nf, ng)) > kDistinct) continue;
-      if (!Coplanar(moving_, movingApprox_, moving_.source(h), moving_.target(h),
-                    moving_.target(moving_.next(h)), moving_.target(moving_.next(o))))
+      // Pieces of one input face (same plane id) are coplanar without a test.
+      const bool samePlane = planes[f] == planes[g] && planes[f] != kNoPlane;
+      if (!samePlane && !Coplanar(moving_, movingApprox_, moving_.source(h), moving_.target(h),
+                                  moving_.target(moving_.next(h)), moving_.target(moving_.next(o))))
         continue;
       parent[find(f.idx())] = find(g.idx());
     }
@@ -233,18 +237,6 @@ class Snapper {
              (static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full) ^
              (static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull);
     };
-    std::unordered_map<std::uint64_t, std::vector<FixedPlane>> cells;
-    for (FaceIndex f : fixed_.faces()) {
-      const auto c = Corners(fixed_, f);
-      const kernel::Vec3 &a = fixedApprox_[c[0].idx()].p, &b = fixedApprox_[c[1].idx()].p,
-                         &d = fixedApprox_[c[2].idx()].p;
-      if (Height(a, b, d) < kMinHeight * tolerance_) continue;
-      const kernel::Vec3 n = UnitNormal(a, b, d);
-      const ApproxPlane p = Canonical(n, a);
-      cells[cellKey(std::llround(p.n.x / kCell), std::llround(p.n.y / kCell),
-                    std::llround(p.n.z / kCell))]
-          .push_back({p, f, (a + b + d) / 3.0});
-    }
     const std::vector<std::uint32_t> group = MovingGroups();
     std::unordered_map<std::uint32_t, std::vector<VertexIndex>> groupVertices;
     // Each planar face's normal comes from its highest triangle.
@@ -256,6 +248,34 @@ class Snapper {
       auto [it, inserted] = groupFace.try_emplace(group[f.idx()], f, h);
       if (!inserted && h > it->second.second) it->second = {f, h};
       for (VertexIndex v : c) groupVertices[group[f.idx()]].push_back(v);
+    }
+    // The normal cells the moving faces can match: only fixed triangles in them are hashed,
+    // so that an operand with no plane in common costs one pass over the fixed faces.
+    auto cellsAround = [&](const kernel::Vec3& n, auto&& visit) {
+      auto lo = [&](double c) { return std::llround((c - kSameNormal) / kCell); };
+      auto hi = [&](double c) { return std::llround((c + kSameNormal) / kCell); };
+      for (std::int64_t x = lo(n.x); x <= hi(n.x); ++x)
+        for (std::int64_t y = lo(n.y); y <= hi(n.y); ++y)
+          for (std::int64_t z = lo(n.z); z <= hi(n.z); ++z) visit(cellKey(x, y, z));
+    };
+    std::unordered_set<std::uint64_t> wanted;
+    for (const auto& [g, face] : groupFace) {
+      if (face.second < kMinHeight * tolerance_) continue;
+      const kernel::Vec3 n = FaceNormal(moving_, movingApprox_, face.first);
+      const ApproxPlane mp = Canonical(n, movingApprox_[Corners(moving_, face.first)[0].idx()].p);
+      cellsAround(mp.n, [&](std::uint64_t key) { wanted.insert(key); });
+    }
+    std::unordered_map<std::uint64_t, std::vector<FixedPlane>> cells;
+    for (FaceIndex f : fixed_.faces()) {
+      const auto c = Corners(fixed_, f);
+      const kernel::Vec3 &a = fixedApprox_[c[0].idx()].p, &b = fixedApprox_[c[1].idx()].p,
+                         &d = fixedApprox_[c[2].idx()].p;
+      if (Height(a, b, d) < kMinHeight * tolerance_) continue;
+      const kernel::Vec3 n = UnitNormal(a, b, d);
+      const ApproxPlane p = Canonical(n, a);
+      const std::uint64_t key = cellKey(std::llround(p.n.x / kCell), std::llround(p.n.y / kCell),
+                                        std::llround(p.n.z / kCell));
+      if (wanted.count(key)) cells[key].push_back({p, f, (a + b + d) / 3.0});
     }
     std::vector<Candidate> out;
     for (auto& [g, verts] : groupVertices) {
@@ -276,31 +296,27 @@ class Snapper {
       };
       std::vector<Match> matches;
       // The cells that normals within kSameNormal of this one can fall in (mostly one).
-      auto lo = [&](double c) { return std::llround((c - kSameNormal) / kCell); };
-      auto hi = [&](double c) { return std::llround((c + kSameNormal) / kCell); };
-      for (std::int64_t x = lo(mp.n.x); x <= hi(mp.n.x); ++x)
-        for (std::int64_t y = lo(mp.n.y); y <= hi(mp.n.y); ++y)
-          for (std::int64_t z = lo(mp.n.z); z <= hi(mp.n.z); ++z) {
-            auto it = cells.find(cellKey(x, y, z));
-            if (it == cells.end()) continue;
-            for (const FixedPlane& fp : it->second) {
-              if (glm::length(glm::cross(fp.plane.n, mp.n)) > kSameNormal) continue;
-              bool near = true;
-              for (VertexIndex v : verts)
-                near = near && std::abs(glm::dot(fp.plane.n, movingApprox_[v.idx()].p) -
-                                        fp.plane.d) <= tolerance_;
-              if (!near) continue;
-              auto m = std::find_if(matches.begin(), matches.end(), [&](const Match& k) {
-                return glm::length(glm::cross(k.plane.n, fp.plane.n)) <= kSameNormal &&
-                       std::abs(k.plane.d - fp.plane.d) <= tolerance_;
-              });
-              if (m == matches.end()) {
-                matches.push_back({fp.plane, {}});
-                m = matches.end() - 1;
-              }
-              m->faces.push_back(&fp);
-            }
+      cellsAround(mp.n, [&](std::uint64_t key) {
+        auto it = cells.find(key);
+        if (it == cells.end()) return;
+        for (const FixedPlane& fp : it->second) {
+          if (glm::length(glm::cross(fp.plane.n, mp.n)) > kSameNormal) continue;
+          bool near = true;
+          for (VertexIndex v : verts)
+            near = near && std::abs(glm::dot(fp.plane.n, movingApprox_[v.idx()].p) - fp.plane.d) <=
+                               tolerance_;
+          if (!near) continue;
+          auto m = std::find_if(matches.begin(), matches.end(), [&](const Match& k) {
+            return glm::length(glm::cross(k.plane.n, fp.plane.n)) <= kSameNormal &&
+                   std::abs(k.plane.d - fp.plane.d) <= tolerance_;
+          });
+          if (m == matches.end()) {
+            matches.push_back({fp.plane, {}});
+            m = matches.end() - 1;
           }
+          m->faces.push_back(&fp);
+        }
+      });
       for (Match& m : matches) {
         std::sort(m.faces.begin(), m.faces.end(), [&](const FixedPlane* x, const FixedPlane* y) {
           const double dx = glm::length(x->centroid - centroid),
