@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "coons/csg/structural_hash.h"
 #include "coons/kernel/mesh_checks.h"
@@ -27,6 +28,9 @@ struct Value {
   // and no later snapping could make a bent face coincide with another operand's.
   std::shared_ptr<const kernel::Mesh> leaf;
   kernel::Transform leafXf;
+  // For a leaf whose mesh the user gave (polyhedron, imported mesh): the leaf node, so that
+  // its self-intersection test runs once per node, however many copies the tree holds.
+  const Node* userMesh = nullptr;
   bool IsSolid() const { return solid != nullptr; }
   bool Empty() const { return solid ? solid->TriangleCount() == 0 : mesh.Empty(); }
 };
@@ -245,6 +249,9 @@ class Evaluator {
     v.mesh = xf.IsIdentity() ? *leaf : leaf->Transformed(xf);
     v.leaf = std::move(leaf);
     v.leafXf = xf;
+    if (std::holds_alternative<tessellate::PolyhedronSpec>(node->kind()) ||
+        std::holds_alternative<MeshLeaf>(node->kind()))
+      v.userMesh = node.get();
     return v;
   }
 
@@ -316,6 +323,21 @@ class Evaluator {
     if (!report.Oriented())
       return fail("is not consistently oriented: " + std::to_string(report.misorientedEdgeCount) +
                   " edges");
+    // Corefinement requires operands free of self-intersections, and the check of the result
+    // only looks where rounding moved vertices: a user's mesh is tested once, here.
+    if (v.userMesh && v.leaf && checkedMeshes_.insert(v.userMesh).second) {
+      std::size_t pairs = 0;
+      kernel::FindSelfIntersections(*v.leaf, 1, &pairs);
+      if (pairs > 0) {
+        warnings_.push_back(
+            MakeError(ErrorCode::kGeometry,
+                      "operand " + std::to_string(index) + " (" + child->Name() + ") of " + opName +
+                          " intersects itself (" + std::to_string(pairs) +
+                          " triangle pairs): booleans need operands free of self-intersections, "
+                          "so the result may be invalid")
+                .At(child->loc()));
+      }
+    }
     const bool transformLeaf = v.leaf && !v.leafXf.IsIdentity();
     auto solid = engine_.FromMesh(transformLeaf ? *v.leaf : v.mesh);
     if (!solid.ok()) return fail(std::move(solid).error().message().substr(8));  // drop "operand "
@@ -367,6 +389,7 @@ class Evaluator {
   EvalCache::Impl& cache_;
   std::unordered_map<const Node*, std::uint64_t> hashes_;
   std::vector<Error> warnings_;
+  std::unordered_set<const Node*> checkedMeshes_;
   std::vector<std::string> repairs_;
 };
 

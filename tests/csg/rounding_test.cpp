@@ -121,6 +121,28 @@ TEST(Rounding, DefectsLeftAfterRepairAreReported) {
   EXPECT_NE(model->warnings[0].message().find("self-intersecting"), std::string::npos);
 }
 
+TEST(Rounding, SelfIntersectingUserMeshesAreReported) {
+  // Two interpenetrating boxes given as one mesh, unioned with a distant cube: the boolean
+  // leaves the mesh as it is, and rounding moves none of its vertices, so only the operand
+  // test can tell. It warns once, however many copies of the leaf the tree holds.
+  kernel::Mesh twin = *tessellate::CubeMesh({{1, 1, 1}, false});
+  twin.Append(tessellate::CubeMesh({{1, 1, 1}, false})
+                  ->Transformed(kernel::Transform::Translate({0.5, 0.5, 0.5})));
+  NodePtr leaf = FromMesh(std::make_shared<const kernel::Mesh>(twin), "twin");
+  auto model = Evaluate(
+      Union({leaf, Translate({10, 0, 0}, {Cube({1, 1, 1})}), Translate({20, 0, 0}, {leaf})}));
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  ASSERT_EQ(model->warnings.size(), 1u);
+  EXPECT_NE(model->warnings[0].message().find("intersects itself"), std::string::npos)
+      << model->warnings[0].ToString();
+  // A valid user mesh passes without a word.
+  NodePtr box = FromMesh(
+      std::make_shared<const kernel::Mesh>(*tessellate::CubeMesh({{1, 1, 1}, false})), "box");
+  auto clean = Evaluate(Union({box, Translate({10, 0, 0}, {Cube({1, 1, 1})})}));
+  ASSERT_TRUE(clean.ok());
+  EXPECT_TRUE(clean->warnings.empty());
+}
+
 TEST(Rounding, NearPermutationRotationSnapsToAnEmptyDifference) {
   // Snapped, the rotated cube's faces land exactly on the cube's: the difference is empty,
   // as it would be with an exact rotation.
