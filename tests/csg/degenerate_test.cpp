@@ -137,6 +137,15 @@ TEST(Degenerate, RandomCubeFuzzShort) {
   EXPECT_EQ(failure, "");
 }
 
+TEST(Degenerate, NearCoplanarCubeFuzzShort) {
+  // Cubes under the symmetry rotations, composed in doubles: faces that coincide up to the
+  // last bits at every step. Each seed runs as far as the engine is known to hold (without
+  // snapping, they fail at steps 2, 7 and 10); bench_csg_fuzz ... coplanar is the long run.
+  EXPECT_EQ(test::FuzzCubes(10, 1000, 20000, test::FuzzMode::kNearCoplanar), "");
+  EXPECT_EQ(test::FuzzCubes(25, 1001, 20000, test::FuzzMode::kNearCoplanar), "");
+  EXPECT_EQ(test::FuzzCubes(30, 1008, 20000, test::FuzzMode::kNearCoplanar), "");
+}
+
 }  // namespace
 }  // namespace coons::csg
 
