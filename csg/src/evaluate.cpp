@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "coons/csg/structural_hash.h"
+#include "coons/kernel/coplanarity.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/mesh_repair.h"
@@ -23,9 +24,10 @@ struct Value {
   kernel::Mesh mesh;
   SolidPtr solid;
   // For a leaf: its mesh before the accumulated transform `leafXf`, which the engine applies
-  // itself when the leaf becomes a solid. Rounding the transform to doubles here would bend
-  // planar faces by an ulp (four rotated corners of a square are rarely coplanar in doubles),
-  // and no later snapping could make a bent face coincide with another operand's.
+  // itself when the leaf becomes a solid, unless `mesh` (transformed in doubles) kept every
+  // planar face planar. Rounding a rotation to doubles can bend a planar face by an ulp (four
+  // rotated corners of a square are often not coplanar in doubles), and no later snapping
+  // could make a bent face coincide with another operand's.
   std::shared_ptr<const kernel::Mesh> leaf;
   kernel::Transform leafXf;
   // For a leaf whose mesh the user gave (polyhedron, imported mesh): the leaf node, so that
@@ -338,7 +340,12 @@ class Evaluator {
                 .At(child->loc()));
       }
     }
-    const bool transformLeaf = v.leaf && !v.leafXf.IsIdentity();
+    // The engine transforms a leaf itself (exactly) only where the double-precision copy
+    // bent a planar face: coordinates that are doubles keep the engine's predicates cheap
+    // (a 10-degree turn about z keeps a cube's faces planar; 120 degrees about the diagonal
+    // does not).
+    const bool transformLeaf =
+        v.leaf && !v.leafXf.IsIdentity() && !kernel::KeepsCoplanarNeighbours(*v.leaf, v.mesh);
     auto solid = engine_.FromMesh(transformLeaf ? *v.leaf : v.mesh);
     if (!solid.ok()) return fail(std::move(solid).error().message().substr(8));  // drop "operand "
     if (transformLeaf) return engine_.Transform(*solid, v.leafXf);
