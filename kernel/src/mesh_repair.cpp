@@ -149,4 +149,74 @@ std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {
   return before - mesh.triangles.size();
 }
 
+std::size_t SnapNearAxisFaces(Mesh& mesh, double tolerance) {
+  const std::size_t n = mesh.triangles.size();
+  std::vector<Vec3> normal(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    const Vec3 c = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
+                              mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+    const double len = glm::length(c);
+    normal[t] = len > 0.0 ? c / len : Vec3(0.0);
+  }
+  // The axis a triangle's normal is within 1e-9 of, or -1.
+  auto axisOf = [&](std::size_t t) {
+    for (int k = 0; k < 3; ++k)
+      if (glm::length(glm::cross(normal[t], Vec3(k == 0, k == 1, k == 2))) <= 1e-9) return k;
+    return -1;
+  };
+  std::vector<int> axis(n);
+  for (std::size_t t = 0; t < n; ++t) axis[t] = axisOf(t);
+  // Planar faces: edge-adjacent triangles on the same axis, facing the same way.
+  std::vector<std::uint32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> firstOnEdge;
+  for (std::uint32_t t = 0; t < n; ++t) {
+    if (axis[t] < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      auto [it, inserted] = firstOnEdge.try_emplace({a, b}, t);
+      if (inserted) continue;
+      const std::uint32_t u = it->second;
+      if (axis[u] == axis[t] && glm::dot(normal[u], normal[t]) > 0.0) parent[find(u)] = find(t);
+    }
+  }
+  std::map<std::uint32_t, std::vector<std::uint32_t>> faces;  // root -> vertices
+  for (std::uint32_t t = 0; t < n; ++t)
+    if (axis[t] >= 0)
+      for (std::uint32_t v : mesh.triangles[t]) faces[find(t)].push_back(v);
+  std::size_t changed = 0;
+  for (auto& [root, verts] : faces) {
+    const int k = axis[root];
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    std::vector<double> values;
+    for (std::uint32_t v : verts) values.push_back(mesh.positions[v][k]);
+    std::sort(values.begin(), values.end());
+    if (values.back() - values.front() > tolerance || values.front() == values.back()) continue;
+    double best = values.front();
+    std::size_t bestCount = 0;
+    for (std::size_t i = 0; i < values.size();) {
+      std::size_t j = i;
+      while (j < values.size() && values[j] == values[i]) ++j;
+      if (j - i > bestCount) {
+        bestCount = j - i;
+        best = values[i];
+      }
+      i = j;
+    }
+    for (std::uint32_t v : verts) {
+      if (mesh.positions[v][k] == best) continue;
+      mesh.positions[v][k] = best;
+      ++changed;
+    }
+  }
+  return changed;
+}
+
 }  // namespace coons::kernel

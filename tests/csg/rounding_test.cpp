@@ -22,10 +22,9 @@ TEST(Rounding, GenericResultsNeedNoRepairAndCarryNoWarning) {
 // Evaluates with the exact engine without near-coplanar snapping, so that what reaches the
 // rounding step is the raw exact result.
 Result<Model> EvaluateUnsnapped(const NodePtr& root) {
-  ExactEngineOptions options;
-  options.snapTolerance = 0.0;
-  auto engine = MakeExactEngine(options);
-  return Evaluate(root, *engine);
+  EvaluateOptions options;
+  options.exact.snapTolerance = 0.0;  // no axis snapping of leaves either
+  return Evaluate(root, options);
 }
 
 // OpenSCAD's issue 13: 8.1 - 9 + 0.9 is 2.2e-16 in doubles, so the second cube's bottom lies a

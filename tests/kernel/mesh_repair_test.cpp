@@ -4,6 +4,7 @@
 
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
+#include "coons/kernel/transform.h"
 #include "kernel/test_meshes.h"
 
 namespace coons::kernel {
@@ -80,6 +81,29 @@ TEST(MeshRepair, CollapsedFinsGoAndTouchingPartsStay) {
   EXPECT_EQ(CollapseShortEdges(touching, 1e-12), 0u);
   EXPECT_EQ(touching.positions.size(), 16u);
   EXPECT_TRUE(CheckMesh(touching).Valid());
+}
+
+TEST(MeshRepair, NearAxisFacesBecomeAxisAligned) {
+  // A box turned 120 degrees about its diagonal in doubles: a permutation of the axes up to
+  // the last bits. Afterwards every coordinate of every corner is exactly +-5 again.
+  const Mesh box = test::Box(Vec3(-5.0), Vec3(5.0));
+  Mesh turned = box.Transformed(Transform::RotateAxis(120, {1, 1, 1}));
+  bool off = false;
+  for (const Vec3& p : turned.positions)
+    for (int k = 0; k < 3; ++k) off = off || std::abs(p[k]) != 5.0;
+  ASSERT_TRUE(off);  // the turn did leave some coordinate an ulp off
+  EXPECT_GT(SnapNearAxisFaces(turned, 1e-11), 0u);
+  for (const Vec3& p : turned.positions)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(std::abs(p[k]), 5.0) << p.x << " " << p.y << " " << p.z;
+  EXPECT_TRUE(CheckMesh(turned).Valid());
+  EXPECT_DOUBLE_EQ(SignedVolume(turned), 1000.0);
+  // A generic turn, and an axis-aligned box, are left alone.
+  Mesh generic = box.Transformed(Transform::RotateAxis(37, {1, 2, 3}));
+  const Mesh before = generic;
+  EXPECT_EQ(SnapNearAxisFaces(generic, 1e-11), 0u);
+  EXPECT_EQ(generic.positions, before.positions);
+  Mesh aligned = box;
+  EXPECT_EQ(SnapNearAxisFaces(aligned, 1e-11), 0u);
 }
 
 }  // namespace

@@ -27,4 +27,15 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance = 1e-14);
 /// Precondition: mesh.IndicesValid(). Returns the number of triangles removed.
 std::size_t CollapseShortEdges(Mesh& mesh, double tolerance);
 
+/// Makes nearly axis-aligned planar faces exactly axis-aligned: every set of edge-adjacent
+/// triangles whose normals lie within 1e-9 of a coordinate axis, and whose vertices differ
+/// along that axis by at most `tolerance`, gets one common coordinate on that axis (the value
+/// most of its vertices have; the smallest of those on a tie). A box turned by a rotation that
+/// is a permutation of the axes only up to the last bits (120 degrees about a diagonal,
+/// computed in doubles) becomes exactly axis-aligned again, so that booleans with other such
+/// boxes meet exact coincidences instead of slivers an ulp thick. Vertices move by at most
+/// `tolerance`, along one axis per face. Precondition: mesh.IndicesValid(). Returns the
+/// number of vertex coordinates changed.
+std::size_t SnapNearAxisFaces(Mesh& mesh, double tolerance);
+
 }  // namespace coons::kernel
