@@ -9,21 +9,16 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <list>
-#include <numeric>
 #include <optional>
 #include <unordered_map>
 
+#include "coons/kernel/disjoint_sets.h"
 #include "exact_mesh.h"
 
 namespace coons::csg::exact {
 namespace {
 
 using Tri = std::array<VertexIndex, 3>;
-
-std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
 
 // Triangulates the polygon with holes bounded by `loops` (vertex cycles) in the projection
 // given by Traits; returns nullopt if the projection needed new (Steiner) vertices, which
@@ -99,22 +94,21 @@ void MergeCoplanarFaces(SM& mesh) {
     for (FaceIndex f : mesh.faces()) fresh[f] = marks[f];
     mesh.remove_property_map(marks);
   }
-  std::vector<std::uint32_t> group(nf);
-  std::iota(group.begin(), group.end(), 0u);
+  kernel::DisjointSets regions(nf);
   auto pt = [&](HalfedgeIndex h) -> const Point& { return mesh.point(mesh.target(h)); };
   // 1. Regions: faces joined across edges where they are coplanar, not folded, same source.
   for (auto e : mesh.edges()) {
     HalfedgeIndex h = mesh.halfedge(e), o = mesh.opposite(h);
     FaceIndex f = mesh.face(h), g = mesh.face(o);
     if (f == SM::null_face() || g == SM::null_face() || src[f] != src[g]) continue;
-    std::uint32_t rf = Find(group, static_cast<std::uint32_t>(f)),
-                  rg = Find(group, static_cast<std::uint32_t>(g));
+    const std::uint32_t rf = regions.Find(static_cast<std::uint32_t>(f)),
+                        rg = regions.Find(static_cast<std::uint32_t>(g));
     if (rf == rg) continue;
     // Pieces of one input face: coplanar and not folded by construction. Their points are
     // mostly constructed ones, on which the exact tests below cannot be decided by the
     // interval filter.
     if (plane[f] != kNoPlane && plane[f] == plane[g]) {
-      group[rg] = rf;
+      regions.Join(rf, rg);
       continue;
     }
     const Point& a = mesh.point(mesh.source(h));
@@ -123,9 +117,9 @@ void MergeCoplanarFaces(SM& mesh) {
     const Point& d = pt(mesh.next(o));
     if (!CGAL::coplanar(a, b, c, d)) continue;
     if (CGAL::coplanar_orientation(a, b, c, d) != CGAL::NEGATIVE) continue;  // folded
-    group[rg] = rf;
+    regions.Join(rf, rg);
   }
-  for (std::uint32_t f = 0; f < nf; ++f) group[f] = Find(group, f);
+  const std::vector<std::uint32_t> group = regions.Roots();
   auto groupOf = [&](FaceIndex f) { return f == SM::null_face() ? UINT32_MAX : group[f]; };
   std::vector<std::uint32_t> groupSize(nf, 0);
   for (std::uint32_t f = 0; f < nf; ++f) ++groupSize[group[f]];

@@ -17,6 +17,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "coons/kernel/disjoint_sets.h"
 #include "coons/kernel/math.h"
 #include "exact_mesh.h"
 
@@ -172,13 +173,7 @@ class Snapper {
   // the triangles that overlap some fixed face, or different triangles onto different ones of
   // nearly equal fixed planes, would crease it by an ulp).
   std::vector<std::uint32_t> MovingGroups() const {
-    const std::size_t n = moving_.num_faces();
-    std::vector<std::uint32_t> parent(n);
-    for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
-    auto find = [&](std::uint32_t x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    kernel::DisjointSets sets(moving_.num_faces());
     const SourceMap planes = Planes(moving_);
     for (auto e : moving_.edges()) {
       const HalfedgeIndex h = moving_.halfedge(e), o = moving_.opposite(h);
@@ -192,10 +187,9 @@ class Snapper {
       if (!samePlane && !Coplanar(moving_, movingApprox_, moving_.source(h), moving_.target(h),
                                   moving_.target(moving_.next(h)), moving_.target(moving_.next(o))))
         continue;
-      parent[find(f.idx())] = find(g.idx());
+      sets.Join(g.idx(), f.idx());
     }
-    for (std::uint32_t i = 0; i < n; ++i) parent[i] = find(i);
-    return parent;
+    return sets.Roots();
   }
 
   static kernel::Vec3 FaceNormal(const SM& m, const std::vector<Approx>& approx, FaceIndex f) {

@@ -4,7 +4,9 @@
 #include <numeric>
 #include <sstream>
 
+#include "coons/kernel/disjoint_sets.h"
 #include "coons/kernel/mesh_measures.h"
+#include "coons/kernel/weld.h"
 
 namespace coons::kernel {
 namespace {
@@ -56,11 +58,6 @@ void CheckEdges(const Mesh& mesh, MeshReport& r, std::size_t maxListed) {
   }
 }
 
-std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 // A vertex is manifold when its incident triangles form one fan: connected through the
 // edges that contain the vertex.
 void CheckVertices(const Mesh& mesh, MeshReport& r, std::size_t maxListed) {
@@ -75,7 +72,7 @@ void CheckVertices(const Mesh& mesh, MeshReport& r, std::size_t maxListed) {
     for (int k = 0; k < 3; ++k) incident[fill[mesh.triangles[ti][k]]++] = ti;
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> spokes;  // (other vertex, local tri)
-  std::vector<std::uint32_t> parent;
+  DisjointSets sets(0);
   for (std::uint32_t v = 0; v < nv; ++v) {
     const std::uint32_t b = start[v], e = start[v + 1];
     if (e == b) {
@@ -90,15 +87,12 @@ void CheckVertices(const Mesh& mesh, MeshReport& r, std::size_t maxListed) {
         if (t[k] != v) spokes.push_back({t[k], i - b});
     }
     std::sort(spokes.begin(), spokes.end());
-    parent.resize(e - b);
-    std::iota(parent.begin(), parent.end(), 0u);
+    sets.Reset(e - b);
     for (std::size_t s = 1; s < spokes.size(); ++s) {
-      if (spokes[s].first == spokes[s - 1].first) {
-        parent[Find(parent, spokes[s].second)] = Find(parent, spokes[s - 1].second);
-      }
+      if (spokes[s].first == spokes[s - 1].first) sets.Join(spokes[s - 1].second, spokes[s].second);
     }
     std::size_t roots = 0;
-    for (std::uint32_t i = 0; i < parent.size(); ++i) roots += Find(parent, i) == i;
+    for (std::uint32_t i = 0; i < sets.size(); ++i) roots += sets.Find(i) == i;
     if (roots > 1) Record(r.nonManifoldVertexCount, r.nonManifoldVertices, v, maxListed);
   }
 }
@@ -119,21 +113,12 @@ void CheckDegenerate(const Mesh& mesh, MeshReport& r, const MeshCheckOptions& o)
 }
 
 std::size_t CountCoincidentVertices(const Mesh& mesh) {
-  std::vector<Vec3> sorted = mesh.positions;
-  for (Vec3& p : sorted)
-    for (int i = 0; i < 3; ++i)
-      if (p[i] == 0.0) p[i] = 0.0;  // -0 and +0 are one position
-  auto less = [](const Vec3& a, const Vec3& b) {
-    return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
-  };
-  std::sort(sorted.begin(), sorted.end(), less);
+  const std::vector<std::uint32_t> rep = SamePositionRepresentatives(mesh);
+  std::vector<std::uint32_t> members(rep.size(), 0);
+  for (std::uint32_t r : rep) ++members[r];
   std::size_t count = 0;
-  for (std::size_t i = 0; i < sorted.size();) {
-    std::size_t j = i + 1;
-    while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
-    if (j - i > 1) count += j - i;
-    i = j;
-  }
+  for (std::uint32_t m : members)
+    if (m > 1) count += m;
   return count;
 }
 

@@ -1,19 +1,11 @@
 #include "coons/kernel/mesh_measures.h"
 
 #include <algorithm>
-#include <numeric>
 
 #include "coons/kernel/compensated_sum.h"
+#include "coons/kernel/disjoint_sets.h"
 
 namespace coons::kernel {
-namespace {
-
-std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
-}  // namespace
 
 double SignedVolume(const Mesh& mesh) {
   if (mesh.triangles.empty()) return 0.0;
@@ -43,20 +35,14 @@ AABB Bounds(const Mesh& mesh) {
 }
 
 std::vector<std::uint32_t> ComponentLabels(const Mesh& mesh, std::size_t* count) {
-  std::vector<std::uint32_t> parent(mesh.positions.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  for (const Triangle& t : mesh.triangles) {
-    std::uint32_t r0 = Find(parent, t[0]);
-    for (int k = 1; k < 3; ++k) {
-      std::uint32_t rk = Find(parent, t[k]);
-      if (rk != r0) parent[rk] = r0;
-    }
-  }
+  DisjointSets sets(mesh.positions.size());
+  for (const Triangle& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) sets.Join(t[0], t[k]);
   std::vector<std::uint32_t> label(mesh.positions.size(), UINT32_MAX);
   std::vector<std::uint32_t> result(mesh.triangles.size());
   std::uint32_t next = 0;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    std::uint32_t root = Find(parent, mesh.triangles[i][0]);
+    std::uint32_t root = sets.Find(mesh.triangles[i][0]);
     if (label[root] == UINT32_MAX) label[root] = next++;
     result[i] = label[root];
   }

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 
+#include "coons/kernel/disjoint_sets.h"
 #include "coons/kernel/mesh_measures.h"
 
 namespace coons::kernel {
@@ -81,25 +81,20 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
 }
 
 std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {
-  std::vector<std::uint32_t> parent(mesh.positions.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  DisjointSets sets(mesh.positions.size());
   for (const Triangle& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = t[k], b = t[(k + 1) % 3];
       if (glm::length(mesh.positions[a] - mesh.positions[b]) > tolerance) continue;
-      std::uint32_t ra = find(a), rb = find(b);
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+      const std::uint32_t ra = sets.Find(a), rb = sets.Find(b);
+      sets.Join(std::min(ra, rb), std::max(ra, rb));  // the lowest index stays
     }
   const std::size_t before = mesh.triangles.size();
   std::vector<Triangle> kept;
   std::vector<std::uint32_t> keptSources;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     Triangle c = mesh.triangles[t];
-    for (std::uint32_t& v : c) v = find(v);
+    for (std::uint32_t& v : c) v = sets.Find(v);
     if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
     kept.push_back(c);
     keptSources.push_back(mesh.SourceId(t));
@@ -152,13 +147,7 @@ std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {
 std::size_t SnapNearAxisFaces(Mesh& mesh, double tolerance) {
   const std::size_t n = mesh.triangles.size();
   std::vector<Vec3> normal(n);
-  for (std::size_t t = 0; t < n; ++t) {
-    const Triangle& tri = mesh.triangles[t];
-    const Vec3 c = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
-                              mesh.positions[tri[2]] - mesh.positions[tri[0]]);
-    const double len = glm::length(c);
-    normal[t] = len > 0.0 ? c / len : Vec3(0.0);
-  }
+  for (std::size_t t = 0; t < n; ++t) normal[t] = mesh.FaceNormal(t);
   // The axis a triangle's normal is within 1e-9 of, or -1.
   auto axisOf = [&](std::size_t t) {
     for (int k = 0; k < 3; ++k)
@@ -168,12 +157,7 @@ std::size_t SnapNearAxisFaces(Mesh& mesh, double tolerance) {
   std::vector<int> axis(n);
   for (std::size_t t = 0; t < n; ++t) axis[t] = axisOf(t);
   // Planar faces: edge-adjacent triangles on the same axis, facing the same way.
-  std::vector<std::uint32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  DisjointSets sets(n);
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> firstOnEdge;
   for (std::uint32_t t = 0; t < n; ++t) {
     if (axis[t] < 0) continue;
@@ -183,13 +167,13 @@ std::size_t SnapNearAxisFaces(Mesh& mesh, double tolerance) {
       auto [it, inserted] = firstOnEdge.try_emplace({a, b}, t);
       if (inserted) continue;
       const std::uint32_t u = it->second;
-      if (axis[u] == axis[t] && glm::dot(normal[u], normal[t]) > 0.0) parent[find(u)] = find(t);
+      if (axis[u] == axis[t] && glm::dot(normal[u], normal[t]) > 0.0) sets.Join(t, u);
     }
   }
   std::map<std::uint32_t, std::vector<std::uint32_t>> faces;  // root -> vertices
   for (std::uint32_t t = 0; t < n; ++t)
     if (axis[t] >= 0)
-      for (std::uint32_t v : mesh.triangles[t]) faces[find(t)].push_back(v);
+      for (std::uint32_t v : mesh.triangles[t]) faces[sets.Find(t)].push_back(v);
   std::size_t changed = 0;
   for (auto& [root, verts] : faces) {
     const int k = axis[root];

@@ -4,6 +4,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "coons/kernel/disjoint_sets.h"
 #include "coons/kernel/voxelize.h"
 
 namespace coons::kernel {
@@ -21,11 +22,6 @@ struct EdgeUse {
   std::uint32_t face;
   int local;  // local edge: corner local -> corner local + 1
 };
-
-std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
 
 }  // namespace
 
@@ -95,8 +91,7 @@ Result<Mesh> VoxelsToMesh(const VoxelGrid& grid, const VoxelMeshOptions& options
     if (x.hi != y.hi) return x.hi < y.hi;
     return x.face < y.face;
   });
-  std::vector<std::uint32_t> parent(faces.size() * 4);
-  for (std::uint32_t s = 0; s < parent.size(); ++s) parent[s] = s;
+  DisjointSets sets(faces.size() * 4);
   auto slot = [&](std::uint32_t f, std::uint64_t latticeId) {
     for (std::uint32_t q = 0; q < 4; ++q)
       if (faces[f].corner[q] == latticeId) return 4 * f + q;
@@ -130,18 +125,18 @@ Result<Mesh> VoxelsToMesh(const VoxelGrid& grid, const VoxelMeshOptions& options
     i = j;
   }
   for (const auto& [u, w] : glued) {
-    parent[Find(parent, slot(u->face, u->lo))] = Find(parent, slot(w->face, u->lo));
-    parent[Find(parent, slot(u->face, u->hi))] = Find(parent, slot(w->face, u->hi));
+    sets.Join(slot(w->face, u->lo), slot(u->face, u->lo));
+    sets.Join(slot(w->face, u->hi), slot(u->face, u->hi));
   }
 
   // 3. One vertex per class of glued face corners. A lattice point with several classes
   // (sheets meeting only there) gets one copy per sheet, each moved towards its own voxels.
-  std::vector<std::uint32_t> vertexOfRoot(parent.size(), UINT32_MAX);
-  std::vector<std::uint32_t> vertexOfSlot(parent.size());
+  std::vector<std::uint32_t> vertexOfRoot(sets.size(), UINT32_MAX);
+  std::vector<std::uint32_t> vertexOfSlot(sets.size());
   std::vector<std::uint64_t> vertexLattice;
   std::vector<Vec3> pull;  // sum over the class's faces of (voxel centre - corner)
-  for (std::uint32_t s = 0; s < parent.size(); ++s) {
-    const std::uint32_t r = Find(parent, s);
+  for (std::uint32_t s = 0; s < sets.size(); ++s) {
+    const std::uint32_t r = sets.Find(s);
     if (vertexOfRoot[r] == UINT32_MAX) {
       vertexOfRoot[r] = static_cast<std::uint32_t>(vertexLattice.size());
       vertexLattice.push_back(faces[s / 4].corner[s % 4]);
