@@ -9,11 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <numeric>
 #include <optional>
 #include <unordered_map>
 
 #include "coons/csg/boolean_engine.h"
+#include "coons/kernel/disjoint_sets.h"
 #include "exact_mesh.h"
 
 namespace coons::csg {
@@ -185,29 +185,28 @@ struct Components {
   std::vector<CGAL::Bbox_3> box;
 };
 
+// `box` grown by `tol` on every side.
+CGAL::Bbox_3 Grown(const CGAL::Bbox_3& box, double tol) {
+  return CGAL::Bbox_3(box.xmin() - tol, box.ymin() - tol, box.zmin() - tol, box.xmax() + tol,
+                      box.ymax() + tol, box.zmax() + tol);
+}
+
 Components FindComponents(const SM& m) {
   std::size_t n = 0;
   for (FaceIndex f : m.faces()) n = std::max<std::size_t>(n, static_cast<std::size_t>(f) + 1);
-  std::vector<std::uint32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  kernel::DisjointSets sets(n);
   for (FaceIndex f : m.faces()) {
     for (HalfedgeIndex h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
       FaceIndex g = m.face(m.opposite(h));
-      if (g == SM::null_face()) continue;
-      std::uint32_t rf = find(static_cast<std::uint32_t>(f)),
-                    rg = find(static_cast<std::uint32_t>(g));
-      if (rf != rg) parent[rg] = rf;
+      if (g != SM::null_face())
+        sets.Join(static_cast<std::uint32_t>(f), static_cast<std::uint32_t>(g));
     }
   }
   Components c;
   c.of.assign(n, UINT32_MAX);
   std::vector<std::uint32_t> idOfRoot(n, UINT32_MAX);
   for (FaceIndex f : m.faces()) {
-    const std::uint32_t r = find(static_cast<std::uint32_t>(f));
+    const std::uint32_t r = sets.Find(static_cast<std::uint32_t>(f));
     if (idOfRoot[r] == UINT32_MAX) {
       idOfRoot[r] = static_cast<std::uint32_t>(c.box.size());
       c.box.emplace_back();
@@ -363,13 +362,9 @@ class ExactEngine final : public BooleanEngine {
     const Components ca = FindComponents(a->mesh()), cb = FindComponents(b->mesh());
     if (ca.box.size() + cb.box.size() <= 2) return std::nullopt;
     using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
-    auto grown = [tol](const CGAL::Bbox_3& x) {
-      return CGAL::Bbox_3(x.xmin() - tol, x.ymin() - tol, x.zmin() - tol, x.xmax() + tol,
-                          x.ymax() + tol, x.zmax() + tol);
-    };
     std::vector<Box> ba, bb;
-    for (std::uint32_t i = 0; i < ca.box.size(); ++i) ba.emplace_back(grown(ca.box[i]), i);
-    for (std::uint32_t i = 0; i < cb.box.size(); ++i) bb.emplace_back(grown(cb.box[i]), i);
+    for (std::uint32_t i = 0; i < ca.box.size(); ++i) ba.emplace_back(Grown(ca.box[i], tol), i);
+    for (std::uint32_t i = 0; i < cb.box.size(); ++i) bb.emplace_back(Grown(cb.box[i], tol), i);
     std::vector<char> hitA(ca.box.size(), 0), hitB(cb.box.size(), 0);
     CGAL::box_intersection_d(
         ba.begin(), ba.end(), bb.begin(), bb.end(),
@@ -413,13 +408,9 @@ class ExactEngine final : public BooleanEngine {
     if (b->Empty()) return op == BooleanOp::kIntersection ? EmptySolid() : a;
     if (a->Empty()) return op == BooleanOp::kUnion ? b : a;
     const double tol = snapTolerance ? *snapTolerance : SnapTolerance(a->box(), b->box());
-    auto grown = [tol](const CGAL::Bbox_3& x) {
-      return CGAL::Bbox_3(x.xmin() - tol, x.ymin() - tol, x.zmin() - tol, x.xmax() + tol,
-                          x.ymax() + tol, x.zmax() + tol);
-    };
     // Boxes further apart than the tolerance: nothing to intersect (nearer ones may be faces
     // an ulp apart, which snapping makes touch).
-    const bool apart = !CGAL::do_overlap(grown(a->box()), grown(b->box()));
+    const bool apart = !CGAL::do_overlap(Grown(a->box(), tol), Grown(b->box(), tol));
     if (apart && op == BooleanOp::kDifference) return a;
     if (apart && op == BooleanOp::kIntersection) return EmptySolid();
     // Snap once, at the outermost call, and even for operands that are apart: planes an ulp

@@ -4,11 +4,10 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
-#include <cstring>
-#include <unordered_map>
 
 #include "coons/kernel/aabb.h"
 #include "coons/kernel/mesh_checks.h"
+#include "coons/kernel/weld.h"
 
 namespace coons::kernel {
 namespace {
@@ -16,20 +15,6 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
-
-// Hashes a position by its bits (+0 and -0 are one position).
-struct PositionHash {
-  std::size_t operator()(const Vec3& p) const {
-    std::size_t h = 0xcbf29ce484222325ull;
-    for (int i = 0; i < 3; ++i) {
-      const double c = p[i] == 0.0 ? 0.0 : p[i];
-      std::uint64_t bits;
-      std::memcpy(&bits, &c, sizeof bits);
-      h = (h ^ bits) * 0x100000001b3ull;
-    }
-    return h;
-  }
-};
 
 // Do triangles t and u (of the same mesh) intersect anywhere other than in the vertices
 // and edges they share? Shared vertices are recognized by index; callers pass indices in
@@ -102,15 +87,9 @@ std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
   // along a common edge, each with its own copy of the vertices (as booleans leave touching
   // parts, and as a 2-manifold mesh must hold them), meet there without intersecting.
   std::vector<Triangle> tris = mesh.triangles;
-  {
-    std::unordered_map<Vec3, std::uint32_t, PositionHash> first;
-    first.reserve(mesh.positions.size());
-    std::vector<std::uint32_t> canon(mesh.positions.size());
-    for (std::uint32_t i = 0; i < mesh.positions.size(); ++i)
-      canon[i] = first.try_emplace(mesh.positions[i], i).first->second;
-    for (Triangle& t : tris)
-      for (std::uint32_t& v : t) v = canon[v];
-  }
+  const std::vector<std::uint32_t> canon = SamePositionRepresentatives(mesh);
+  for (Triangle& t : tris)
+    for (std::uint32_t& v : t) v = canon[v];
 
   // Only triangles whose boxes meet the box around the marked ones can meet a marked one.
   AABB reach;

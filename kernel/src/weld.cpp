@@ -15,7 +15,30 @@ struct CellHash {
   }
 };
 
+// Hashes a position by its bits, with -0 taken as +0.
+struct PositionHash {
+  std::size_t operator()(const Vec3& p) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (int i = 0; i < 3; ++i) {
+      const double c = p[i] == 0.0 ? 0.0 : p[i];
+      std::uint64_t bits;
+      std::memcpy(&bits, &c, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+
 }  // namespace
+
+std::vector<std::uint32_t> SamePositionRepresentatives(const Mesh& mesh) {
+  std::unordered_map<Vec3, std::uint32_t, PositionHash> first;
+  first.reserve(mesh.positions.size());
+  std::vector<std::uint32_t> rep(mesh.positions.size());
+  for (std::uint32_t i = 0; i < mesh.positions.size(); ++i)
+    rep[i] = first.try_emplace(mesh.positions[i], i).first->second;
+  return rep;
+}
 
 Result<Mesh> WeldVertices(const Mesh& mesh, const WeldOptions& options) {
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance)) {

@@ -1,6 +1,9 @@
 #pragma once
 // Vertex welding with an explicit tolerance.
 
+#include <cstdint>
+#include <vector>
+
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
 
@@ -20,5 +23,10 @@ struct WeldOptions {
 /// the result is deterministic. Source ids follow their triangles.
 /// Errors: kInvalidArgument if the tolerance is negative or not finite.
 Result<Mesh> WeldVertices(const Mesh& mesh, const WeldOptions& options = {});
+
+/// For every vertex, the lowest index of a vertex at exactly the same position (+0 and -0
+/// count as one coordinate): the classes of coincident vertices, e.g. the copies that parts
+/// touching at a vertex or along an edge each keep. No error conditions.
+std::vector<std::uint32_t> SamePositionRepresentatives(const Mesh& mesh);
 
 }  // namespace coons::kernel
