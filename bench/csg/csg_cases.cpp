@@ -6,6 +6,7 @@
 #include "coons/io/mesh_readers.h"
 #include "coons/kernel/error.h"
 #include "coons/tessellate/primitives.h"
+#include "csg/menger_sponge.h"
 
 namespace coons::bench {
 namespace {
@@ -104,26 +105,8 @@ void AddMengerCases(std::vector<CsgCase>& out) {
                {"area", 2 * std::pow(20.0 / 9.0, level) + 4 * std::pow(8.0 / 9.0, level)}};
     c.build = [level](const std::string&) -> Result<BuiltCase> {
       BuiltCase b;
-      std::vector<csg::NodePtr> children{csg::Cube(Vec3(1.0))};
-      b.inputTris.push_back(12);
-      for (int k = 1; k <= level; ++k) {
-        const int n = static_cast<int>(std::lround(std::pow(3, k - 1)));
-        const double d = 3.0 * n;  // 3^k, exact
-        for (int i = 0; i < n; ++i) {
-          for (int j = 0; j < n; ++j) {
-            const double loI = (3.0 * i + 1) / d, hiI = (3.0 * i + 2) / d;
-            const double loJ = (3.0 * j + 1) / d, hiJ = (3.0 * j + 2) / d;
-            const double wI = hiI - loI, wJ = hiJ - loJ;
-            const Vec3 mins[3] = {{-1, loI, loJ}, {loI, -1, loJ}, {loI, loJ, -1}};
-            const Vec3 sizes[3] = {{3, wI, wJ}, {wI, 3, wJ}, {wI, wJ, 3}};
-            for (int a = 0; a < 3; ++a) {
-              children.push_back(csg::Translate(mins[a], {csg::Cube(sizes[a])}));
-              b.inputTris.push_back(12);
-            }
-          }
-        }
-      }
-      b.root = csg::Difference(std::move(children));
+      b.root = test::MengerSponge(level);
+      b.inputTris.assign(b.root->children().size(), 12);  // the cube and the bars
       return b;
     };
     out.push_back(std::move(c));

@@ -8,6 +8,7 @@
 #include "coons/csg/evaluate.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
+#include "csg/menger_sponge.h"
 
 namespace coons::csg {
 namespace {
@@ -19,32 +20,12 @@ void ExpectValid(const kernel::Mesh& m) {
   EXPECT_TRUE(r.Valid()) << r.Summary();
 }
 
-// The Menger sponge of cases.mjs: a unit cube minus 3 * (1 + 9 + ...) bars.
-NodePtr Menger(int level) {
-  std::vector<NodePtr> children{Cube(Vec3(1.0))};
-  for (int k = 1; k <= level; ++k) {
-    const int n = static_cast<int>(std::lround(std::pow(3, k - 1)));
-    const double d = 3.0 * n;
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        const double loI = (3.0 * i + 1) / d, hiI = (3.0 * i + 2) / d;
-        const double loJ = (3.0 * j + 1) / d, hiJ = (3.0 * j + 2) / d;
-        const double wI = hiI - loI, wJ = hiJ - loJ;
-        const Vec3 mins[3] = {{-1, loI, loJ}, {loI, -1, loJ}, {loI, loJ, -1}};
-        const Vec3 sizes[3] = {{3, wI, wJ}, {wI, 3, wJ}, {wI, wJ, 3}};
-        for (int a = 0; a < 3; ++a) children.push_back(Translate(mins[a], {Cube(sizes[a])}));
-      }
-    }
-  }
-  return Difference(std::move(children));
-}
-
 TEST(CoplanarMerge, MengerSpongesComeOutWithMergedFaces) {
   // Every face of the sponge is a square ring or a square: level 1 has 96 triangles after
   // merging (manifold-3d, which does not merge, gives the same), level 2 1296.
   const int expected[] = {0, 96, 1296};
   for (int level : {1, 2}) {
-    auto model = Evaluate(Menger(level));
+    auto model = Evaluate(test::MengerSponge(level));
     ASSERT_TRUE(model.ok()) << model.error().ToString();
     EXPECT_EQ(model->mesh.TriangleCount(), static_cast<std::size_t>(expected[level]));
     EXPECT_NEAR(kernel::SignedVolume(model->mesh), std::pow(20.0 / 27.0, level), 1e-12);
