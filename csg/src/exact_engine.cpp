@@ -452,6 +452,7 @@ class ExactEngine final : public BooleanEngine {
     // Corefinement refuses touching configurations (shared edges or vertices, results that
     // would not be 2-manifold): do this one operation with Nef polyhedra.
     if (!ok) return ViaNef(op, a->AsNefOperand(), nefB);
+    exact::CanonicalOrder(out);
     exact::MergeCoplanarFaces(out);
     return std::make_shared<const ExactSolid>(std::move(out));
   }

@@ -6,8 +6,10 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "coons/kernel/boolean_op.h"
 #include "coons/kernel/result.h"
@@ -106,5 +108,26 @@ void MergeCoplanarFaces(SM& mesh);
 /// meshes. Returns the number of vertices moved (each by at most about 4 * tolerance);
 /// 0 if `tolerance` <= 0.
 std::size_t SnapNearCoplanar(SM& moving, const SM& fixed, double tolerance);
+
+/// The canonical order of `points`: exact lexicographic (x, y, z); coincident points are
+/// ordered by the sorted positions `neighbours(i)` returns for them, then by index. Returns
+/// the indices of `points` in that order. Used so that results do not depend on the order in
+/// which CGAL numbered them, which follows heap addresses (canonical_order.cpp).
+std::vector<std::uint32_t> CanonicalVertexOrder(
+    const std::vector<Point>& points,
+    const std::function<std::vector<Point>(std::uint32_t)>& neighbours);
+
+/// Renumbers a polygon soup's vertex references by `rank` (new index of each old vertex),
+/// rotates each polygon to start at its smallest index (orientation kept) and sorts the
+/// polygons. The caller permutes the points to match.
+void CanonicalizePolygons(std::vector<std::vector<std::size_t>>& polygons,
+                          const std::vector<std::uint32_t>& rank);
+
+/// Rebuilds `mesh` with its vertices in CanonicalVertexOrder and its faces sorted by their
+/// (rotated) vertex sequences, carrying the source, plane and fresh face maps. The surface,
+/// its points and its properties are unchanged; only the numbering (and so every later
+/// order-dependent choice) becomes a function of the geometry. Precondition: `mesh` is a
+/// valid surface mesh; if re-adding its faces fails, it is left as it was.
+void CanonicalOrder(SM& mesh);
 
 }  // namespace coons::csg::exact

@@ -213,6 +213,30 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
   CGAL::convert_nef_polyhedron_to_polygon_soup(solid.nef, points, polygons,
                                                /*triangulate_all_faces=*/true);
   if (polygons.empty()) return std::optional<SM>(std::move(out));
+  // Nef polyhedra keep their elements in an order that follows heap addresses: renumber the
+  // soup by position before the steps below, whose choices depend on its order.
+  {
+    std::vector<std::vector<std::uint32_t>> adjacent(points.size());
+    for (const auto& poly : polygons)
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        adjacent[poly[k]].push_back(static_cast<std::uint32_t>(poly[(k + 1) % poly.size()]));
+        adjacent[poly[(k + 1) % poly.size()]].push_back(static_cast<std::uint32_t>(poly[k]));
+      }
+    const std::vector<std::uint32_t> order = CanonicalVertexOrder(points, [&](std::uint32_t i) {
+      std::vector<Point> ring;
+      for (std::uint32_t j : adjacent[i]) ring.push_back(points[j]);
+      return ring;
+    });
+    std::vector<std::uint32_t> rank(points.size());
+    std::vector<Point> sorted;
+    sorted.reserve(points.size());
+    for (std::uint32_t k = 0; k < order.size(); ++k) {
+      rank[order[k]] = k;
+      sorted.push_back(points[order[k]]);
+    }
+    points = std::move(sorted);
+    CanonicalizePolygons(polygons, rank);
+  }
   // Parts that touch share points and edges in the soup: duplicate them, so that each part
   // becomes its own 2-manifold component.
   PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
@@ -240,6 +264,7 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
       }
     }
   }
+  CanonicalOrder(out);
   return std::optional<SM>(std::move(out));
 }
 

@@ -41,6 +41,23 @@ enum class FuzzMode {
   kNearCoplanar,
 };
 
+/// Draws a kNearCoplanar cube: `size` and `offset` in multiples of 0.5, `rotation` a product
+/// of two symmetry rotations of the cube, composed in doubles.
+inline void NearCoplanarCube(std::mt19937_64& rng, kernel::Vec3& size, kernel::Vec3& offset,
+                             kernel::Transform& rotation) {
+  std::uniform_int_distribution<int> half(1, 6), shift(-4, 4), pick(0, 6);
+  size = {0.5 * half(rng), 0.5 * half(rng), 0.5 * half(rng)};
+  offset = {0.5 * shift(rng), 0.5 * shift(rng), 0.5 * shift(rng)};
+  const kernel::Vec3 axes[] = {{1, 1, 1}, {-1, 1, 1}, {1, 1, 0}, {0, 1, -1},
+                               {1, 0, 0}, {0, 0, 1},  {1, 0, 1}};
+  const double turns[] = {120, 240, 180, 180, 90, 270, 180};
+  rotation = kernel::Transform{};
+  for (int r = 0; r < 2; ++r) {
+    const int i = pick(rng);
+    rotation = kernel::Transform::RotateAxis(turns[i], axes[i]) * rotation;
+  }
+}
+
 /// Runs `steps` operations from `seed`; returns "" on success, else what failed and where.
 /// `snapTolerance`: the exact engine's (ExactEngineOptions), for kNearCoplanar.
 inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
@@ -68,16 +85,7 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
       offset = {component() * 0.2, component() * 0.2, component() * 0.2};
       rotation = kernel::Transform::RotateEuler(angles);
     } else {
-      std::uniform_int_distribution<int> half(1, 6), shift(-4, 4), pick(0, 6);
-      size = {0.5 * half(rng), 0.5 * half(rng), 0.5 * half(rng)};
-      offset = {0.5 * shift(rng), 0.5 * shift(rng), 0.5 * shift(rng)};
-      const kernel::Vec3 axes[] = {{1, 1, 1}, {-1, 1, 1}, {1, 1, 0}, {0, 1, -1},
-                                   {1, 0, 0}, {0, 0, 1},  {1, 0, 1}};
-      const double turns[] = {120, 240, 180, 180, 90, 270, 180};
-      for (int r = 0; r < 2; ++r) {
-        const int i = pick(rng);
-        rotation = kernel::Transform::RotateAxis(turns[i], axes[i]) * rotation;
-      }
+      NearCoplanarCube(rng, size, offset, rotation);
     }
     const kernel::Transform xf = kernel::Transform::Translate(offset) * rotation;
     c.mesh = tessellate::CubeMesh({size, true})->Transformed(xf);
