@@ -1,13 +1,15 @@
 // Long CSG fuzz: 100 random unions/differences of transformed cubes per seed, every step
 // checked for validity and against a Monte-Carlo volume.
-// Usage: bench_csg_fuzz [SEEDS] [STEPS] [generic|coplanar] [SNAP]
+// Usage: bench_csg_fuzz [SEEDS] [STEPS] [generic|coplanar|tilted] [SNAP]
 //   generic   cubes in general position (default)
 //   coplanar  half-unit cubes under the cube's symmetry rotations, composed in doubles: faces
-//             that coincide or nearly coincide (see test::FuzzMode::kNearCoplanar). Known to
-//             fail today within the first 10-30 steps of every seed: after several
-//             near-coplanar operations, rounding still leaves ulp-sized slivers that plane
-//             and vertex snapping do not catch (see docs/benchmarks.md, "Fuzzing").
-//   SNAP      coplanar mode: the exact engine's snap tolerance (default 1e-12; 0 disables)
+//             that coincide or nearly coincide (see test::FuzzMode::kNearCoplanar); axis
+//             snapping of leaves takes their noise away
+//   tilted    the same cubes, all turned by one generic rotation: the near-coincidences stay,
+//             and only the engine's near-coplanar snapping handles them
+//             (test::FuzzMode::kNearCoplanarTilted; see docs/benchmarks.md, "Fuzzing")
+//   SNAP      coplanar and tilted: the exact engine's snap tolerance (default 1e-12; 0
+//             disables)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,13 +21,14 @@ int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 100;
   const std::string modeName = argc > 3 ? argv[3] : "generic";
-  if (modeName != "generic" && modeName != "coplanar") {
-    std::fprintf(stderr, "bench_csg_fuzz: mode must be generic or coplanar (got %s)\n",
+  if (modeName != "generic" && modeName != "coplanar" && modeName != "tilted") {
+    std::fprintf(stderr, "bench_csg_fuzz: mode must be generic, coplanar or tilted (got %s)\n",
                  modeName.c_str());
     return 2;
   }
   const double snap = argc > 4 ? std::atof(argv[4]) : 1e-12;
   const auto mode = modeName == "coplanar" ? coons::test::FuzzMode::kNearCoplanar
+                    : modeName == "tilted" ? coons::test::FuzzMode::kNearCoplanarTilted
                                            : coons::test::FuzzMode::kGeneric;
   int failures = 0;
   for (int s = 0; s < seeds; ++s) {

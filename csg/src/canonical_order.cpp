@@ -31,9 +31,8 @@ std::vector<std::uint32_t> CanonicalVertexOrder(
     const std::function<std::vector<Point>(std::uint32_t)>& neighbours) {
   std::vector<std::uint32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
-    return PointLess(points[i], points[j]);
-  });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t i, std::uint32_t j) { return PointLess(points[i], points[j]); });
   // Coincident vertices (copies where parts touch) are told apart by their neighbours'
   // positions; the original index decides only between copies whose neighbourhoods are also
   // equal, which no valid closed 2-manifold has.
@@ -73,15 +72,14 @@ void CanonicalOrder(SM& mesh) {
   const std::uint32_t nv = static_cast<std::uint32_t>(mesh.number_of_vertices());
   std::vector<Point> points(nv);
   for (VertexIndex v : mesh.vertices()) points[v] = mesh.point(v);
-  const std::vector<std::uint32_t> order =
-      CanonicalVertexOrder(points, [&](std::uint32_t i) {
-        std::vector<Point> ring;
-        VertexIndex v(i);
-        if (mesh.halfedge(v) == SM::null_halfedge()) return ring;
-        for (VertexIndex w : CGAL::vertices_around_target(mesh.halfedge(v), mesh))
-          ring.push_back(mesh.point(w));
-        return ring;
-      });
+  const std::vector<std::uint32_t> order = CanonicalVertexOrder(points, [&](std::uint32_t i) {
+    std::vector<Point> ring;
+    VertexIndex v(i);
+    if (mesh.halfedge(v) == SM::null_halfedge()) return ring;
+    for (VertexIndex w : CGAL::vertices_around_target(mesh.halfedge(v), mesh))
+      ring.push_back(mesh.point(w));
+    return ring;
+  });
   std::vector<std::uint32_t> rank(nv);
   for (std::uint32_t k = 0; k < nv; ++k) rank[order[k]] = k;
 

@@ -2,6 +2,7 @@
 // what corefinement refuses (nef_fallback.cpp) and coplanar merging after every operation
 // (coplanar_merge.cpp). Points stay exact from the leaves to ToMesh, the one rounding step.
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/box_intersection_d.h>
@@ -451,6 +452,16 @@ class ExactEngine final : public BooleanEngine {
     }
     // Corefinement refuses touching configurations (shared edges or vertices, results that
     // would not be 2-manifold): do this one operation with Nef polyhedra.
+    // Corefinement refuses results with non-manifold edges but not with non-manifold
+    // vertices: parts that touch at a vertex share it, one fan of its faces detached from the
+    // halfedge structure. Those go through Nef polyhedra too, which hold them as they are
+    // (giving each part its own copy instead would make the next Nef operand corrupt: a Nef
+    // polyhedron takes every vertex of a mesh to be a distinct point).
+    if (ok) {
+      std::vector<HalfedgeIndex> pinched;
+      PMP::non_manifold_vertices(out, std::back_inserter(pinched));
+      ok = pinched.empty();
+    }
     if (!ok) return ViaNef(op, a->AsNefOperand(), nefB);
     exact::CanonicalOrder(out);
     exact::MergeCoplanarFaces(out);

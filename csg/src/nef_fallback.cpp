@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 
+#include "coons/kernel/disjoint_sets.h"
 #include "coons/kernel/math.h"
 #include "exact_mesh.h"
 
@@ -198,7 +199,46 @@ Result<NefSolid> ToNef(const NefOperand& o) {
     return MakeError(ErrorCode::kGeometry, "Nef fallback needs closed operands");
   auto index = std::make_shared<FaceIndexByPlane>();
   IndexFaces(*o.mesh, *index);
-  return NefSolid{Nef(*o.mesh), std::move(index)};
+  const SM& mesh = *o.mesh;
+  // A Nef polyhedron built from a surface mesh takes every vertex to be a distinct point.
+  // Parts that touch hold separate copies of the points where they meet, which would make a
+  // corrupt Nef structure (CGAL then crashed converting it back): build each part on its
+  // own and join them, which is the same point set. A part that touches itself stays as
+  // it is.
+  std::vector<Point> points;
+  points.reserve(mesh.number_of_vertices());
+  for (VertexIndex v : mesh.vertices()) points.push_back(mesh.point(v));
+  std::sort(points.begin(), points.end(), [](const Point& a, const Point& b) {
+    return CGAL::compare_xyz(a, b) == CGAL::SMALLER;
+  });
+  if (std::adjacent_find(points.begin(), points.end()) == points.end())
+    return NefSolid{Nef(mesh), std::move(index)};
+  kernel::DisjointSets parts(static_cast<std::uint32_t>(mesh.number_of_vertices()));
+  for (auto e : mesh.edges())
+    parts.Join(static_cast<std::uint32_t>(mesh.vertex(e, 0)),
+               static_cast<std::uint32_t>(mesh.vertex(e, 1)));
+  std::map<std::uint32_t, SM> byPart;
+  std::map<std::uint32_t, std::map<std::uint32_t, VertexIndex>> copies;
+  for (FaceIndex f : mesh.faces()) {
+    const std::uint32_t root =
+        parts.Find(static_cast<std::uint32_t>(mesh.target(mesh.halfedge(f))));
+    SM& part = byPart[root];
+    auto& copy = copies[root];
+    std::vector<VertexIndex> loop;
+    for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      auto [it, inserted] = copy.try_emplace(static_cast<std::uint32_t>(v));
+      if (inserted) it->second = part.add_vertex(mesh.point(v));
+      loop.push_back(it->second);
+    }
+    part.add_face(loop);
+  }
+  Nef joined;
+  for (const auto& [root, part] : byPart) {
+    if (!CGAL::is_closed(part))
+      return MakeError(ErrorCode::kGeometry, "Nef fallback needs closed operands");
+    joined = joined.join(Nef(part));
+  }
+  return NefSolid{std::move(joined), std::move(index)};
 }
 
 // Nef result -> surface mesh with source ids; `manifoldOnly` refuses (returns nullopt) when
@@ -213,6 +253,9 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
   CGAL::convert_nef_polyhedron_to_polygon_soup(solid.nef, points, polygons,
                                                /*triangulate_all_faces=*/true);
   if (polygons.empty()) return std::optional<SM>(std::move(out));
+  // Parts that touch share points and edges in the soup: duplicate them (below), so that each
+  // part becomes its own 2-manifold component.
+  PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
   // Nef polyhedra keep their elements in an order that follows heap addresses: renumber the
   // soup by position before the steps below, whose choices depend on its order.
   {
@@ -237,9 +280,10 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
     points = std::move(sorted);
     CanonicalizePolygons(polygons, rank);
   }
-  // Parts that touch share points and edges in the soup: duplicate them, so that each part
-  // becomes its own 2-manifold component.
-  PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+  // The conversion can emit one shell twice, with the same orientation (seen where a small
+  // part touches the rest along its edges); a closed surface never holds a polygon twice, so
+  // one copy goes. Canonical polygons are sorted, so copies are neighbours.
+  polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
   SplitNonManifold(points, polygons);
   PMP::duplicate_non_manifold_edges_in_polygon_soup(points, polygons);
   PMP::orient_polygon_soup(points, polygons);

@@ -1,6 +1,9 @@
 #include "coons/kernel/mesh_repair.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
 #include <map>
 
 #include "coons/kernel/disjoint_sets.h"
@@ -144,8 +147,37 @@ std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {
   return before - mesh.triangles.size();
 }
 
+namespace {
+
+// The double with the fewest decimal places within `window` of `x` (x itself if none is
+// nearer than `window`; 0 is the coarsest). Scene files give coordinates in decimal, so the
+// noise that arithmetic in doubles adds to them (a box turned by a composition of rotations,
+// 1.75 coming back as 1.7500000000000002, 0 as -2e-16) goes back to what was written. As the
+// result depends on `x` and `window` alone, copies of one face that picked up different
+// noise land on one value.
+double ShortestDecimalNear(double x, double window) {
+  if (!(window > 0.0) || !std::isfinite(x)) return x;
+  char buf[512];
+  const int maxPlaces = std::clamp(2 - static_cast<int>(std::floor(std::log10(window))), 0, 340);
+  for (int places = 0; places <= maxPlaces; ++places) {
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, places);
+    if (ec != std::errc()) break;
+    double c = 0.0;
+    if (std::from_chars(buf, end, c).ec != std::errc()) break;
+    if (std::abs(c - x) <= window) return c + 0.0;  // + 0.0: -0 becomes 0
+  }
+  return x;
+}
+
+}  // namespace
+
 std::size_t SnapNearAxisFaces(Mesh& mesh, double tolerance) {
   const std::size_t n = mesh.triangles.size();
+  // Arithmetic noise is a few ulps of the largest coordinate the transform combined.
+  double scale = 0.0;
+  for (const Vec3& p : mesh.positions)
+    scale = std::max({scale, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  const double noise = std::min(tolerance, 64.0 * std::numeric_limits<double>::epsilon() * scale);
   std::vector<Vec3> normal(n);
   for (std::size_t t = 0; t < n; ++t) normal[t] = mesh.FaceNormal(t);
   // The axis a triangle's normal is within 1e-9 of, or -1.
@@ -182,7 +214,7 @@ std::size_t SnapNearAxisFaces(Mesh& mesh, double tolerance) {
     std::vector<double> values;
     for (std::uint32_t v : verts) values.push_back(mesh.positions[v][k]);
     std::sort(values.begin(), values.end());
-    if (values.back() - values.front() > tolerance || values.front() == values.back()) continue;
+    if (values.back() - values.front() > tolerance) continue;
     double best = values.front();
     std::size_t bestCount = 0;
     for (std::size_t i = 0; i < values.size();) {
@@ -194,6 +226,10 @@ std::size_t SnapNearAxisFaces(Mesh& mesh, double tolerance) {
       }
       i = j;
     }
+    const double shortest = ShortestDecimalNear(best, noise);
+    if (std::abs(shortest - values.front()) <= tolerance &&
+        std::abs(shortest - values.back()) <= tolerance)
+      best = shortest;
     for (std::uint32_t v : verts) {
       if (mesh.positions[v][k] == best) continue;
       mesh.positions[v][k] = best;

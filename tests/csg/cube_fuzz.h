@@ -39,6 +39,10 @@ enum class FuzzMode {
   /// fails the step): faces that coincide or nearly coincide everywhere, the case
   /// near-coplanar snapping is for.
   kNearCoplanar,
+  /// kNearCoplanar cubes, all turned by one generic rotation afterwards: the same
+  /// coincidences and near-coincidences, on faces no axis snapping can help with (the
+  /// engine's near-coplanar snapping alone stands between them and slivers).
+  kNearCoplanarTilted,
 };
 
 /// Draws a kNearCoplanar cube: `size` and `offset` in multiples of 0.5, `rotation` a product
@@ -59,9 +63,12 @@ inline void NearCoplanarCube(std::mt19937_64& rng, kernel::Vec3& size, kernel::V
 }
 
 /// Runs `steps` operations from `seed`; returns "" on success, else what failed and where.
-/// `snapTolerance`: the exact engine's (ExactEngineOptions), for kNearCoplanar.
+/// `snapTolerance`: the exact engine's (ExactEngineOptions), for the near-coplanar modes.
+/// `lastTree`, if set, receives the tree of the last step run (near-coplanar modes), for a
+/// closer look at a failure.
 inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
-                             FuzzMode mode = FuzzMode::kGeneric, double snapTolerance = 1e-12) {
+                             FuzzMode mode = FuzzMode::kGeneric, double snapTolerance = 1e-12,
+                             csg::NodePtr* lastTree = nullptr) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto component = [&]() {
@@ -87,7 +94,9 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
     } else {
       NearCoplanarCube(rng, size, offset, rotation);
     }
-    const kernel::Transform xf = kernel::Transform::Translate(offset) * rotation;
+    kernel::Transform xf = kernel::Transform::Translate(offset) * rotation;
+    if (mode == FuzzMode::kNearCoplanarTilted)
+      xf = kernel::Transform::RotateAxis(23.0, {0.3, -0.5, 0.81}) * xf;
     c.mesh = tessellate::CubeMesh({size, true})->Transformed(xf);
     c.subtract = k > 0 && unit(rng) < 0.4;
     c.mesh.SetSourceId(static_cast<std::uint32_t>(k));
@@ -109,6 +118,7 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
       // shared cache evaluates the previous steps' subtree once.
       csg::NodePtr cube = csg::Transformed(xf, {csg::Cube(size, true)});
       tree = !tree ? cube : c.subtract ? csg::Difference({tree, cube}) : csg::Union({tree, cube});
+      if (lastTree) *lastTree = tree;
       csg::EvaluateOptions options;
       options.cache = cache;
       options.exact.snapTolerance = snapTolerance;

@@ -139,11 +139,20 @@ TEST(Degenerate, RandomCubeFuzzShort) {
 
 TEST(Degenerate, NearCoplanarCubeFuzzShort) {
   // Cubes under the symmetry rotations, composed in doubles: faces that coincide up to the
-  // last bits at every step. Each seed runs as far as the engine is known to hold (without
-  // snapping, they fail at steps 2, 7 and 10); bench_csg_fuzz ... coplanar is the long run.
-  EXPECT_EQ(test::FuzzCubes(10, 1000, 20000, test::FuzzMode::kNearCoplanar), "");
-  EXPECT_EQ(test::FuzzCubes(25, 1001, 20000, test::FuzzMode::kNearCoplanar), "");
-  EXPECT_EQ(test::FuzzCubes(30, 1008, 20000, test::FuzzMode::kNearCoplanar), "");
+  // last bits at every step (without snapping, these fail at steps 2, 7 and 10).
+  // bench_csg_fuzz ... coplanar is the long run (10 seeds x 100 steps pass).
+  EXPECT_EQ(test::FuzzCubes(40, 1000, 20000, test::FuzzMode::kNearCoplanar), "");
+  EXPECT_EQ(test::FuzzCubes(40, 1001, 20000, test::FuzzMode::kNearCoplanar), "");
+  EXPECT_EQ(test::FuzzCubes(40, 1008, 20000, test::FuzzMode::kNearCoplanar), "");
+}
+
+TEST(Degenerate, TiltedNearCoplanarCubeFuzzShort) {
+  // The same cubes under one more, generic, rotation: no face is near an axis, so only the
+  // engine's near-coplanar snapping handles the noise. Each seed runs as far as the engine
+  // is known to hold (bench_csg_fuzz ... tilted: every seed fails later, docs/benchmarks.md).
+  EXPECT_EQ(test::FuzzCubes(10, 1000, 20000, test::FuzzMode::kNearCoplanarTilted), "");
+  EXPECT_EQ(test::FuzzCubes(30, 1001, 20000, test::FuzzMode::kNearCoplanarTilted), "");
+  EXPECT_EQ(test::FuzzCubes(33, 1008, 20000, test::FuzzMode::kNearCoplanarTilted), "");
 }
 
 }  // namespace

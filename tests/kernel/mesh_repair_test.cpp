@@ -106,5 +106,35 @@ TEST(MeshRepair, NearAxisFacesBecomeAxisAligned) {
   EXPECT_EQ(SnapNearAxisFaces(aligned, 1e-11), 0u);
 }
 
+TEST(MeshRepair, NearAxisFacesGoBackToTheDecimalsWritten) {
+  // An off-centre box under two composed symmetry rotations in doubles: its faces come out
+  // near 1.75, -0.25, 0 and so on, but a few ulps off (0 as 1e-16). Snapping must give back
+  // exactly the decimal values, whichever vertex the noise hit, so that copies of one face
+  // under different transforms agree.
+  const Mesh box = test::Box(Vec3(0.25, -0.5, 0.0), Vec3(1.75, 1.0, 2.5));
+  const Transform xf =
+      Transform::RotateAxis(180, {1, 1, 0}) * Transform::RotateAxis(120, {1, 1, 1});
+  Mesh turned = box.Transformed(xf);
+  bool noisy = false;
+  for (const Vec3& p : turned.positions)
+    for (int k = 0; k < 3; ++k) noisy = noisy || std::abs(p[k] * 4 - std::round(p[k] * 4)) > 0;
+  ASSERT_TRUE(noisy);  // some coordinate is off a multiple of 0.25
+  EXPECT_GT(SnapNearAxisFaces(turned, 1e-11), 0u);
+  for (const Vec3& p : turned.positions)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(p[k] * 4, std::round(p[k] * 4)) << p[k];
+  EXPECT_TRUE(CheckMesh(turned).Valid());
+  EXPECT_DOUBLE_EQ(SignedVolume(turned), 1.5 * 1.5 * 2.5);
+  // Decimals that doubles cannot hold stay as written: 0.1 and 0.3 are already the shortest.
+  Mesh decimal = test::Box(Vec3(0.1, 0.3, -0.7), Vec3(1.1, 1.3, 0.3));
+  const Mesh before = decimal;
+  EXPECT_EQ(SnapNearAxisFaces(decimal, 1e-11), 0u);
+  EXPECT_EQ(decimal.positions, before.positions);
+  // Noise larger than the tolerance is not noise: a face 1e-10 off 2 stays where it is.
+  Mesh offset = test::Box(Vec3(0.0), Vec3(2.0 + 1e-10, 1.0, 1.0));
+  const Mesh offsetBefore = offset;
+  EXPECT_EQ(SnapNearAxisFaces(offset, 1e-11), 0u);
+  EXPECT_EQ(offset.positions, offsetBefore.positions);
+}
+
 }  // namespace
 }  // namespace coons::kernel
