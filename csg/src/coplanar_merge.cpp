@@ -1,16 +1,11 @@
 // Coplanar face merging for the exact engine: corefinement leaves every planar face cut into
 // many triangles; regions of one plane and one source become one polygon again and are
 // retriangulated, in exact arithmetic so that nothing moves.
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Projection_traits_xy_3.h>
-#include <CGAL/Projection_traits_xz_3.h>
-#include <CGAL/Projection_traits_yz_3.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
-#include <list>
+#include <array>
 #include <optional>
 #include <unordered_map>
+#include <vector>
 
 #include "coons/kernel/disjoint_sets.h"
 #include "exact_mesh.h"
@@ -19,66 +14,6 @@ namespace coons::csg::exact {
 namespace {
 
 using Tri = std::array<VertexIndex, 3>;
-
-// Triangulates the polygon with holes bounded by `loops` (vertex cycles) in the projection
-// given by Traits; returns nullopt if the projection needed new (Steiner) vertices, which
-// would mean the loops cross and the region is not a simple planar polygon.
-template <typename Traits>
-std::optional<std::vector<Tri>> Triangulate(const SM& mesh,
-                                            const std::vector<std::vector<VertexIndex>>& loops) {
-  using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, Traits>;
-  using Fbi = CGAL::Triangulation_face_base_with_info_2<int, Traits>;
-  using Fb = CGAL::Constrained_triangulation_face_base_2<Traits, Fbi>;
-  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-  using CDT =
-      CGAL::Constrained_Delaunay_triangulation_2<Traits, Tds, CGAL::Exact_intersections_tag>;
-  CDT cdt;
-  for (const auto& loop : loops) {
-    std::vector<typename CDT::Vertex_handle> vh;
-    for (VertexIndex v : loop) {
-      auto h = cdt.insert(mesh.point(v));
-      h->info() = v;
-      vh.push_back(h);
-    }
-    for (std::size_t i = 0; i < vh.size(); ++i) {
-      if (vh[i] != vh[(i + 1) % vh.size()]) cdt.insert_constraint(vh[i], vh[(i + 1) % vh.size()]);
-    }
-  }
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
-    if (v->info() == VertexIndex()) return std::nullopt;
-  // Nesting depth across constrained edges: odd depth is inside the region.
-  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
-  std::list<typename CDT::Edge> border;
-  auto flood = [&](typename CDT::Face_handle start, int depth) {
-    std::list<typename CDT::Face_handle> queue{start};
-    while (!queue.empty()) {
-      auto fh = queue.front();
-      queue.pop_front();
-      if (fh->info() != -1) continue;
-      fh->info() = depth;
-      for (int i = 0; i < 3; ++i) {
-        auto n = fh->neighbor(i);
-        if (n->info() != -1) continue;
-        if (cdt.is_constrained(typename CDT::Edge(fh, i)))
-          border.emplace_back(fh, i);
-        else
-          queue.push_back(n);
-      }
-    }
-  };
-  flood(cdt.infinite_face(), 0);
-  while (!border.empty()) {
-    auto e = border.front();
-    border.pop_front();
-    auto n = e.first->neighbor(e.second);
-    if (n->info() == -1) flood(n, e.first->info() + 1);
-  }
-  std::vector<Tri> out;
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-    if (f->info() % 2 == 1)
-      out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
-  return out;
-}
 
 }  // namespace
 
@@ -198,21 +133,25 @@ void MergeCoplanarFaces(SM& mesh) {
   for (auto& [g, regionLoops] : loops) {
     FaceIndex rep(g);
     HalfedgeIndex h = mesh.halfedge(rep);
-    K::Vector_3 n = CGAL::normal(mesh.point(mesh.source(h)), pt(h), pt(mesh.next(h)));
-    auto ax = CGAL::abs(n.x()), ay = CGAL::abs(n.y()), az = CGAL::abs(n.z());
-    std::optional<std::vector<Tri>> tris;
-    if (az >= ax && az >= ay)
-      tris = Triangulate<CGAL::Projection_traits_xy_3<K>>(mesh, regionLoops);
-    else if (ay >= ax)
-      tris = Triangulate<CGAL::Projection_traits_xz_3<K>>(mesh, regionLoops);
-    else
-      tris = Triangulate<CGAL::Projection_traits_yz_3<K>>(mesh, regionLoops);
-    if (!tris) continue;
-    for (Tri& t : *tris) {
-      K::Vector_3 tn = CGAL::normal(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2]));
-      if (CGAL::is_negative(tn * n)) std::swap(t[1], t[2]);
+    const K::Vector_3 n = CGAL::normal(mesh.point(mesh.source(h)), pt(h), pt(mesh.next(h)));
+    std::vector<Point> points;
+    std::vector<VertexIndex> vertexOf;
+    std::vector<std::vector<std::uint32_t>> indexLoops;
+    for (const auto& loop : regionLoops) {
+      indexLoops.emplace_back();
+      for (VertexIndex v : loop) {
+        indexLoops.back().push_back(static_cast<std::uint32_t>(points.size()));
+        points.push_back(mesh.point(v));
+        vertexOf.push_back(v);
+      }
     }
-    triangles[g] = std::move(*tris);
+    std::optional<std::vector<std::array<std::uint32_t, 3>>> tris =
+        TriangulatePlanarLoops(points, indexLoops, n);
+    if (!tris) continue;
+    std::vector<Tri> out;
+    out.reserve(tris->size());
+    for (const auto& t : *tris) out.push_back({vertexOf[t[0]], vertexOf[t[1]], vertexOf[t[2]]});
+    triangles[g] = std::move(out);
   }
   if (triangles.empty()) return;
 

@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -89,6 +90,16 @@ CGAL::Bbox_3 NefBox(const NefSolid& nef);
 bool NefEmpty(const NefSolid& nef);
 /// Number of facets (for statistics).
 std::size_t NefFacetCount(const NefSolid& nef);
+
+/// Triangulates the planar polygon with holes bounded by `loops` (cycles of indices into
+/// `points`, all in one plane whose normal is `normal`), by exact constrained Delaunay
+/// triangulation; a point is inside at odd nesting depth across the loops, so holes, nested
+/// islands and holes touching the outer boundary all come out right. Returns triangles of
+/// indices, counter-clockwise about `normal`, covering the polygon; nullopt if loops cross
+/// (which would need new vertices). Loops may repeat a point (touching at a vertex).
+std::optional<std::vector<std::array<std::uint32_t, 3>>> TriangulatePlanarLoops(
+    const std::vector<Point>& points, const std::vector<std::vector<std::uint32_t>>& loops,
+    const K::Vector_3& normal);
 
 /// Merges edge-adjacent coplanar triangles of the same source id into planar regions and
 /// retriangulates each region (constrained Delaunay, in exact arithmetic), removing the

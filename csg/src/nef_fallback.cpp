@@ -8,7 +8,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/boost/graph/convert_nef_polyhedron_to_polygon_mesh.h>
+#include <CGAL/Unique_hash_map.h>
 
 #include <algorithm>
 #include <cmath>
@@ -241,6 +241,60 @@ Result<NefSolid> ToNef(const NefOperand& o) {
   return NefSolid{std::move(joined), std::move(index)};
 }
 
+// The boundary of the Nef solid as a triangle soup, outward: every facet between a marked
+// (solid) and an unmarked volume, once. CGAL's convert_nef_polyhedron_to_polygon_soup is
+// not used: it emits the outer shell of every bounded volume, so a pocket of empty space
+// enclosed where parts touch comes out a second time, differently triangulated; and its
+// triangulation of a facet keeps only the piece next to one boundary edge, so a facet that
+// a touching hole cuts in two loses a piece.
+void BoundarySoup(const Nef& nef, std::vector<Point>& points,
+                  std::vector<std::vector<std::size_t>>& polygons) {
+  CGAL::Unique_hash_map<Nef::Vertex_const_handle, std::uint32_t> index(UINT32_MAX);
+  auto id = [&](Nef::Vertex_const_handle v) {
+    if (index[v] == UINT32_MAX) {
+      index[v] = static_cast<std::uint32_t>(points.size());
+      points.push_back(v->point());
+    }
+    return index[v];
+  };
+  Nef::Halffacet_const_iterator f;
+  CGAL_forall_halffacets(f, nef) {
+    // The halffacet facing the empty side: its cycles run counter-clockwise seen from
+    // outside the solid.
+    if (f->incident_volume()->mark() || !f->twin()->incident_volume()->mark()) continue;
+    std::vector<std::vector<std::uint32_t>> loops;
+    Nef::Halffacet_cycle_const_iterator fc;
+    CGAL_forall_facet_cycles_of(fc, f) {
+      if (!fc.is_shalfedge()) continue;  // an isolated loop: polyhedral solids have none
+      const Nef::SHalfedge_const_handle start(fc);
+      Nef::SHalfedge_around_facet_const_circulator h(start), end(h);
+      loops.emplace_back();
+      CGAL_For_all(h, end) loops.back().push_back(id(h->source()->center_vertex()));
+    }
+    if (loops.empty()) continue;
+    // The outward normal from the loops themselves (their vector areas), not from the
+    // facet's plane, whose orientation convention is CGAL's: the outer loop encloses the
+    // largest area, and holes run the other way.
+    K::Vector_3 normal = CGAL::NULL_VECTOR;
+    for (const auto& loop : loops) {
+      K::Vector_3 area = CGAL::NULL_VECTOR;
+      for (std::size_t k = 0; k < loop.size(); ++k)
+        area = area + CGAL::cross_product(points[loop[k]] - CGAL::ORIGIN,
+                                          points[loop[(k + 1) % loop.size()]] - CGAL::ORIGIN);
+      if (area.squared_length() > normal.squared_length()) normal = area;
+    }
+    std::optional<std::vector<std::array<std::uint32_t, 3>>> tris =
+        TriangulatePlanarLoops(points, loops, normal);
+    if (!tris) {
+      // Loops that cross cannot bound a Nef facet; keep the outer one as a polygon, which
+      // the checks downstream will report if it is wrong.
+      polygons.emplace_back(loops.front().begin(), loops.front().end());
+      continue;
+    }
+    for (const auto& t : *tris) polygons.push_back({t[0], t[1], t[2]});
+  }
+}
+
 // Nef result -> surface mesh with source ids; `manifoldOnly` refuses (returns nullopt) when
 // the conversion had to duplicate elements.
 Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
@@ -250,8 +304,7 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
   if (manifoldOnly && !solid.nef.is_simple()) return std::optional<SM>();
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
-  CGAL::convert_nef_polyhedron_to_polygon_soup(solid.nef, points, polygons,
-                                               /*triangulate_all_faces=*/true);
+  BoundarySoup(solid.nef, points, polygons);
   if (polygons.empty()) return std::optional<SM>(std::move(out));
   // Parts that touch share points and edges in the soup: duplicate them (below), so that each
   // part becomes its own 2-manifold component.
@@ -280,10 +333,32 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
     points = std::move(sorted);
     CanonicalizePolygons(polygons, rank);
   }
-  // The conversion can emit one shell twice, with the same orientation (seen where a small
-  // part touches the rest along its edges); a closed surface never holds a polygon twice, so
-  // one copy goes. Canonical polygons are sorted, so copies are neighbours.
+  // A closed surface never holds a polygon twice: one copy goes (canonical polygons are
+  // sorted, so copies are neighbours). BoundarySoup emits each facet once; this guards the
+  // steps below against a facet held twice in the Nef structure.
   polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
+  // A polygon together with its reverse bounds nothing (a fin of no volume): both go.
+  {
+    auto reversed = [](std::vector<std::size_t> poly) {
+      std::reverse(poly.begin(), poly.end());
+      std::rotate(poly.begin(), std::min_element(poly.begin(), poly.end()), poly.end());
+      return poly;
+    };
+    std::vector<char> drop(polygons.size(), 0);
+    bool any = false;
+    for (std::size_t i = 0; i < polygons.size(); ++i) {
+      const std::vector<std::size_t> r = reversed(polygons[i]);
+      auto it = std::lower_bound(polygons.begin(), polygons.end(), r);
+      if (it != polygons.end() && *it == r && it - polygons.begin() != std::ptrdiff_t(i))
+        drop[i] = 1, any = true;
+    }
+    if (any) {
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < polygons.size(); ++i)
+        if (!drop[i]) polygons[k++] = std::move(polygons[i]);
+      polygons.resize(k);
+    }
+  }
   SplitNonManifold(points, polygons);
   PMP::duplicate_non_manifold_edges_in_polygon_soup(points, polygons);
   PMP::orient_polygon_soup(points, polygons);

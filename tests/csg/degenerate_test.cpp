@@ -143,7 +143,10 @@ TEST(Degenerate, NearCoplanarCubeFuzzShort) {
   // bench_csg_fuzz ... coplanar is the long run (10 seeds x 100 steps pass).
   EXPECT_EQ(test::FuzzCubes(40, 1000, 20000, test::FuzzMode::kNearCoplanar), "");
   EXPECT_EQ(test::FuzzCubes(40, 1001, 20000, test::FuzzMode::kNearCoplanar), "");
-  EXPECT_EQ(test::FuzzCubes(40, 1008, 20000, test::FuzzMode::kNearCoplanar), "");
+  // Step 91 of this seed needs a Nef polyhedron with a pocket of empty space enclosed where
+  // parts touch, and a facet of it that is not a quadrilateral, converted to a mesh: CGAL's
+  // own conversion emitted the pocket's faces twice, triangulated differently.
+  EXPECT_EQ(test::FuzzCubes(92, 1009, 20000, test::FuzzMode::kNearCoplanar), "");
 }
 
 TEST(Degenerate, TiltedNearCoplanarCubeFuzzShort) {
@@ -174,6 +177,28 @@ TEST(Degenerate, PlatesTouchingAlongAnEdgeBesideAFaceContact) {
   EXPECT_TRUE(r.EdgeManifold());
   EXPECT_GT(r.coincidentVertexCount, 0u);  // the split edge
   EXPECT_EQ(kernel::ConnectedComponents(m), 1u);
+}
+
+TEST(Degenerate, CubesEnclosingAPocketThroughEdgeContacts) {
+  // The six face neighbours of a cell in a 3x3x3 grid: each touches four of the others along
+  // an edge, and together they close off the middle cell, a pocket of empty space that meets
+  // the outside only along edges (a bounded empty volume of the Nef polyhedron, whose
+  // boundary CGAL's own Nef-to-soup conversion emits a second time). Expected: six unit
+  // cubes, each its own closed component touching the others along edges.
+  std::vector<NodePtr> cubes;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side : {-1, 1}) {
+      Vec3 at(0.0);
+      at[axis] = side;
+      cubes.push_back(Translate(at, {Cube({1, 1, 1}, true)}));
+    }
+  Mesh m = Eval(Union(cubes));
+  kernel::MeshReport r = Check(m);
+  EXPECT_TRUE(r.Valid()) << r.Summary();
+  EXPECT_DOUBLE_EQ(kernel::SignedVolume(m), 6.0);
+  EXPECT_EQ(m.TriangleCount(), 72u);
+  EXPECT_EQ(m.positions.size(), 48u);
+  EXPECT_EQ(kernel::ConnectedComponents(m), 6u);
 }
 
 }  // namespace
