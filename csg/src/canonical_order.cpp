@@ -20,6 +20,29 @@ namespace {
 // coordinates cost an exact evaluation).
 bool PointLess(const Point& a, const Point& b) { return CGAL::compare_xyz(a, b) == CGAL::SMALLER; }
 
+// The same order, with each point's interval approximation read once: most comparisons are
+// decided by disjoint intervals, or by equal doubles where both coordinates are exact
+// doubles, without the rounding-mode switch of a filtered predicate.
+struct IntervalKey {
+  double lo[3], hi[3];
+};
+
+IntervalKey KeyOf(const Point& p) {
+  const auto& a = p.approx();
+  return {{a.x().inf(), a.y().inf(), a.z().inf()}, {a.x().sup(), a.y().sup(), a.z().sup()}};
+}
+
+bool KeyedLess(const Point& a, const IntervalKey& ka, const Point& b, const IntervalKey& kb) {
+  for (int i = 0; i < 3; ++i) {
+    if (ka.hi[i] < kb.lo[i]) return true;
+    if (kb.hi[i] < ka.lo[i]) return false;
+    if (ka.lo[i] == ka.hi[i] && kb.lo[i] == kb.hi[i]) continue;  // equal exact doubles
+    // Overlapping intervals: this coordinate and the rest are decided exactly.
+    return PointLess(a, b);
+  }
+  return false;
+}
+
 bool SequenceLess(const std::vector<Point>& a, const std::vector<Point>& b) {
   return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), PointLess);
 }
@@ -31,14 +54,20 @@ std::vector<std::uint32_t> CanonicalVertexOrder(
     const std::function<std::vector<Point>(std::uint32_t)>& neighbours) {
   std::vector<std::uint32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t i, std::uint32_t j) { return PointLess(points[i], points[j]); });
+  std::vector<IntervalKey> keys;
+  keys.reserve(points.size());
+  for (const Point& p : points) keys.push_back(KeyOf(p));
+  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
+    return KeyedLess(points[i], keys[i], points[j], keys[j]);
+  });
   // Coincident vertices (copies where parts touch) are told apart by their neighbours'
   // positions; the original index decides only between copies whose neighbourhoods are also
   // equal, which no valid closed 2-manifold has.
   for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i + 1;
-    while (j < order.size() && !PointLess(points[order[i]], points[order[j]])) ++j;
+    while (j < order.size() &&
+           !KeyedLess(points[order[i]], keys[order[i]], points[order[j]], keys[order[j]]))
+      ++j;
     if (j - i > 1) {
       std::vector<std::pair<std::vector<Point>, std::uint32_t>> keyed;
       for (std::size_t k = i; k < j; ++k) {

@@ -4,6 +4,7 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "coons/kernel/aabb.h"
 #include "coons/kernel/mesh_checks.h"
@@ -116,18 +117,26 @@ std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
   auto test = [&](std::size_t i, std::size_t j) {
     if (Intersect(pts, tris[i], tris[j])) all.emplace_back(std::min(i, j), std::max(i, j));
   };
+  // The size below which the box sweep scans instead of recursing: CGAL's default of 10 is
+  // several times slower on meshes of 10^4..10^5 triangles than the 2 sqrt(n) CGAL's own
+  // corefinement uses.
+  const std::ptrdiff_t cutoff = std::max<std::ptrdiff_t>(
+      10, static_cast<std::ptrdiff_t>(2.0 * std::sqrt(static_cast<double>(boxes.size()))));
   if (restricted) {
     // Marked boxes against all boxes: a pair of two marked triangles comes up twice (once
     // from each side) and is tested once; a triangle meets its own box and is skipped.
-    CGAL::box_intersection_d(marked.begin(), marked.end(), boxes.begin(), boxes.end(),
-                             [&](const Box& a, const Box& b) {
-                               const std::size_t i = a.info(), j = b.info();
-                               if (i == j || (candidates[j] && j < i)) return;
-                               test(i, j);
-                             });
+    CGAL::box_intersection_d(
+        marked.begin(), marked.end(), boxes.begin(), boxes.end(),
+        [&](const Box& a, const Box& b) {
+          const std::size_t i = a.info(), j = b.info();
+          if (i == j || (candidates[j] && j < i)) return;
+          test(i, j);
+        },
+        cutoff);
   } else {
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
-                                  [&](const Box& a, const Box& b) { test(a.info(), b.info()); });
+    CGAL::box_self_intersection_d(
+        boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) { test(a.info(), b.info()); },
+        cutoff);
   }
   // The box sweep's order depends on its internal partitioning; sort for a stable answer.
   std::sort(all.begin(), all.end());
