@@ -243,21 +243,39 @@ class Snapper {
       if (!inserted && h > it->second.second) it->second = {f, h};
       for (VertexIndex v : c) groupVertices[group[f.idx()]].push_back(v);
     }
-    // The normal cells the moving faces can match: only fixed triangles in them are hashed,
-    // so that an operand with no plane in common costs one pass over the fixed faces.
-    auto cellsAround = [&](const kernel::Vec3& n, auto&& visit) {
+    // Cells hold planes by normal and by offset: copies of one mesh (swiss cheese's spheres,
+    // many rotated cubes) share their normals, and without the offset every face would be
+    // checked against the planes of every copy. Two triangles of one plane have offsets
+    // within kSameNormal times the distance from the origin (their normals may differ that
+    // much) plus the tolerance; offset cells are twice that wide and a lookup visits every
+    // cell within it.
+    double scale = 0.0;
+    for (const std::vector<Approx>* approx : {&movingApprox_, &fixedApprox_})
+      for (const Approx& a : *approx)
+        scale = std::max({scale, std::abs(a.p.x), std::abs(a.p.y), std::abs(a.p.z)});
+    const double reach = 2.0 * (kSameNormal * scale + tolerance_);
+    const double dCell = 2.0 * reach;
+    auto offsetCell = [&](double d) { return static_cast<std::int64_t>(std::floor(d / dCell)); };
+    auto withOffset = [](std::uint64_t key, std::int64_t d) {
+      return key ^ (static_cast<std::uint64_t>(d) * 0xD6E8FEB86659FD93ull);
+    };
+    // The cells the moving faces can match: only fixed triangles in them are hashed, so that
+    // an operand with no plane in common costs one pass over the fixed faces.
+    auto cellsAround = [&](const ApproxPlane& p, auto&& visit) {
       auto lo = [&](double c) { return std::llround((c - kSameNormal) / kCell); };
       auto hi = [&](double c) { return std::llround((c + kSameNormal) / kCell); };
-      for (std::int64_t x = lo(n.x); x <= hi(n.x); ++x)
-        for (std::int64_t y = lo(n.y); y <= hi(n.y); ++y)
-          for (std::int64_t z = lo(n.z); z <= hi(n.z); ++z) visit(cellKey(x, y, z));
+      const std::int64_t d0 = offsetCell(p.d - reach), d1 = offsetCell(p.d + reach);
+      for (std::int64_t x = lo(p.n.x); x <= hi(p.n.x); ++x)
+        for (std::int64_t y = lo(p.n.y); y <= hi(p.n.y); ++y)
+          for (std::int64_t z = lo(p.n.z); z <= hi(p.n.z); ++z)
+            for (std::int64_t d = d0; d <= d1; ++d) visit(withOffset(cellKey(x, y, z), d));
     };
     std::unordered_set<std::uint64_t> wanted;
     for (const auto& [g, face] : groupFace) {
       if (face.second < kMinHeight * tolerance_) continue;
       const kernel::Vec3 n = FaceNormal(moving_, movingApprox_, face.first);
       const ApproxPlane mp = Canonical(n, movingApprox_[Corners(moving_, face.first)[0].idx()].p);
-      cellsAround(mp.n, [&](std::uint64_t key) { wanted.insert(key); });
+      cellsAround(mp, [&](std::uint64_t key) { wanted.insert(key); });
     }
     std::unordered_map<std::uint64_t, std::vector<FixedPlane>> cells;
     for (FaceIndex f : fixed_.faces()) {
@@ -267,8 +285,10 @@ class Snapper {
       if (Height(a, b, d) < kMinHeight * tolerance_) continue;
       const kernel::Vec3 n = UnitNormal(a, b, d);
       const ApproxPlane p = Canonical(n, a);
-      const std::uint64_t key = cellKey(std::llround(p.n.x / kCell), std::llround(p.n.y / kCell),
-                                        std::llround(p.n.z / kCell));
+      const std::uint64_t key =
+          withOffset(cellKey(std::llround(p.n.x / kCell), std::llround(p.n.y / kCell),
+                             std::llround(p.n.z / kCell)),
+                     offsetCell(p.d));
       if (wanted.count(key)) cells[key].push_back({p, f, (a + b + d) / 3.0});
     }
     std::vector<Candidate> out;
@@ -289,8 +309,8 @@ class Snapper {
         std::vector<const FixedPlane*> faces;
       };
       std::vector<Match> matches;
-      // The cells that normals within kSameNormal of this one can fall in (mostly one).
-      cellsAround(mp.n, [&](std::uint64_t key) {
+      // The cells that planes this near can fall in (mostly one or two).
+      cellsAround(mp, [&](std::uint64_t key) {
         auto it = cells.find(key);
         if (it == cells.end()) return;
         for (const FixedPlane& fp : it->second) {
