@@ -16,20 +16,42 @@ struct HalfEdge {
   bool forward;          // true when the triangle traverses lo -> hi
 };
 
-// All half-edges sorted by undirected key, so each edge's incident triangles are adjacent.
+// All half-edges sorted by undirected key, so each edge's incident triangles are adjacent:
+// bucketed by their lower vertex (a counting sort, linear in the mesh), then sorted within
+// each bucket, which holds about as many entries as the vertex has neighbours.
 std::vector<HalfEdge> SortedHalfEdges(const Mesh& mesh) {
-  std::vector<HalfEdge> hes;
-  hes.reserve(mesh.triangles.size() * 3);
-  for (const Triangle& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (a == b) continue;  // a degenerate triangle contributes no real edge here
-      hes.push_back({std::min(a, b), std::max(a, b), a < b});
-    }
-  }
-  std::sort(hes.begin(), hes.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
+  const std::size_t nv = mesh.positions.size();
+  std::vector<std::uint32_t> start(nv + 1, 0);
+  auto each = [&](auto&& visit) {
+    for (const Triangle& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+        if (a == b) continue;  // a degenerate triangle contributes no real edge here
+        visit(HalfEdge{std::min(a, b), std::max(a, b), a < b});
+      }
+  };
+  bool indicesValid = true;
+  each([&](const HalfEdge& h) {
+    if (h.hi < nv)
+      ++start[h.lo + 1];
+    else
+      indicesValid = false;
   });
+  std::vector<HalfEdge> hes;
+  auto byKey = [](const HalfEdge& x, const HalfEdge& y) {
+    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
+  };
+  if (!indicesValid) {  // indices out of range: no buckets, sort them as they are
+    each([&](const HalfEdge& h) { hes.push_back(h); });
+    std::sort(hes.begin(), hes.end(), byKey);
+    return hes;
+  }
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  hes.resize(start[nv]);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  each([&](const HalfEdge& h) { hes[fill[h.lo]++] = h; });
+  for (std::size_t v = 0; v < nv; ++v)
+    std::sort(hes.begin() + start[v], hes.begin() + start[v + 1], byKey);
   return hes;
 }
 
