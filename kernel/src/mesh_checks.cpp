@@ -7,6 +7,7 @@
 #include "coons/kernel/disjoint_sets.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/weld.h"
+#include "self_intersections.h"
 
 namespace coons::kernel {
 namespace {
@@ -134,8 +135,7 @@ void CheckDegenerate(const Mesh& mesh, MeshReport& r, const MeshCheckOptions& o)
   }
 }
 
-std::size_t CountCoincidentVertices(const Mesh& mesh) {
-  const std::vector<std::uint32_t> rep = SamePositionRepresentatives(mesh);
+std::size_t CountCoincidentVertices(const std::vector<std::uint32_t>& rep) {
   std::vector<std::uint32_t> members(rep.size(), 0);
   for (std::uint32_t r : rep) ++members[r];
   std::size_t count = 0;
@@ -152,11 +152,13 @@ MeshReport CheckMesh(const Mesh& mesh, const MeshCheckOptions& options) {
   CheckEdges(mesh, r, options.maxListed);
   CheckVertices(mesh, r, options.maxListed);
   CheckDegenerate(mesh, r, options);
-  r.coincidentVertexCount = CountCoincidentVertices(mesh);
+  // One pass finds the vertices at equal positions, for the count and for the search.
+  const std::vector<std::uint32_t> rep = SamePositionRepresentatives(mesh);
+  r.coincidentVertexCount = CountCoincidentVertices(rep);
   r.signedVolume = SignedVolume(mesh);
   if (options.selfIntersections) {
-    r.selfIntersections = FindSelfIntersections(mesh, options.selfIntersectionCandidates,
-                                                options.maxListed, &r.selfIntersectionCount);
+    r.selfIntersections = internal::FindSelfIntersections(
+        mesh, rep, options.selfIntersectionCandidates, options.maxListed, &r.selfIntersectionCount);
     r.selfIntersectionsChecked = true;
   }
   return r;

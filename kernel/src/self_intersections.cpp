@@ -1,4 +1,6 @@
 // Exact self-intersection test. CGAL stays in this translation unit.
+#include "self_intersections.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
@@ -74,6 +76,13 @@ std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(const Mes
 std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
     const Mesh& mesh, const std::vector<std::uint8_t>& candidates, std::size_t maxPairs,
     std::size_t* countOut) {
+  return internal::FindSelfIntersections(mesh, SamePositionRepresentatives(mesh), candidates,
+                                         maxPairs, countOut);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> internal::FindSelfIntersections(
+    const Mesh& mesh, const std::vector<std::uint32_t>& canon,
+    const std::vector<std::uint8_t>& candidates, std::size_t maxPairs, std::size_t* countOut) {
   const bool restricted = candidates.size() == mesh.triangles.size();
   std::vector<std::pair<std::size_t, std::size_t>> all;
   if (restricted &&
@@ -88,7 +97,6 @@ std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
   // along a common edge, each with its own copy of the vertices (as booleans leave touching
   // parts, and as a 2-manifold mesh must hold them), meet there without intersecting.
   std::vector<Triangle> tris = mesh.triangles;
-  const std::vector<std::uint32_t> canon = SamePositionRepresentatives(mesh);
   for (Triangle& t : tris)
     for (std::uint32_t& v : t) v = canon[v];
 
