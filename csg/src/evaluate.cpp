@@ -346,11 +346,8 @@ class Evaluator {
     // does not).
     if (v.leaf && !v.leafXf.IsIdentity() && options_.exact.snapTolerance > 0.0) {
       // Faces a transform left an ulp off an axis go back onto it, exactly.
-      const kernel::AABB box = kernel::Bounds(v.mesh);
-      const double size =
-          std::max({box.Diagonal(), std::abs(box.min.x), std::abs(box.min.y), std::abs(box.min.z),
-                    std::abs(box.max.x), std::abs(box.max.y), std::abs(box.max.z)});
-      kernel::SnapNearAxisFaces(v.mesh, options_.exact.snapTolerance * size);
+      kernel::SnapNearAxisFaces(
+          v.mesh, options_.exact.snapTolerance * kernel::Bounds(v.mesh).ToleranceScale());
     }
     const bool transformLeaf =
         v.leaf && !v.leafXf.IsIdentity() && !kernel::KeepsCoplanarNeighbours(*v.leaf, v.mesh);

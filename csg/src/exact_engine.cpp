@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "coons/csg/boolean_engine.h"
+#include "coons/kernel/aabb.h"
 #include "coons/kernel/disjoint_sets.h"
 #include "exact_mesh.h"
 
@@ -470,12 +471,10 @@ class ExactEngine final : public BooleanEngine {
 
   double SnapTolerance(const CGAL::Bbox_3& a, const CGAL::Bbox_3& b) const {
     const CGAL::Bbox_3 box = a + b;
-    double size = 0.0, diag2 = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      size = std::max({size, std::abs(box.min(i)), std::abs(box.max(i))});
-      diag2 += (box.max(i) - box.min(i)) * (box.max(i) - box.min(i));
-    }
-    return options_.snapTolerance * std::max(size, std::sqrt(diag2));
+    kernel::AABB bounds;
+    bounds.Extend({box.xmin(), box.ymin(), box.zmin()});
+    bounds.Extend({box.xmax(), box.ymax(), box.zmax()});
+    return options_.snapTolerance * bounds.ToleranceScale();
   }
 
   ExactEngineOptions options_;

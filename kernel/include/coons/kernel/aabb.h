@@ -2,6 +2,7 @@
 // Axis-aligned bounding box in double precision.
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "coons/kernel/math.h"
@@ -32,6 +33,15 @@ struct AABB {
   Vec3 Center() const { return Empty() ? Vec3(0.0) : 0.5 * (min + max); }
   /// Length of the diagonal; zero for an empty box.
   double Diagonal() const { return glm::length(Size()); }
+  /// The size a relative tolerance is taken of: the larger of the diagonal and the largest
+  /// absolute coordinate (a small part far from the origin has coordinates whose rounding
+  /// steps exceed its own size). Zero for an empty box.
+  double ToleranceScale() const {
+    if (Empty()) return 0.0;
+    double far = 0.0;
+    for (int i = 0; i < 3; ++i) far = std::max({far, std::abs(min[i]), std::abs(max[i])});
+    return std::max(far, Diagonal());
+  }
   /// True if the boxes share at least one point (closed intervals).
   bool Overlaps(const AABB& o) const {
     return !Empty() && !o.Empty() && min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y &&
