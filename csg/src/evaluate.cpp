@@ -211,6 +211,19 @@ class Evaluator {
         bestReport = r;
       }
     }
+    if (bestReport.degenerateCount > 0) {
+      // A cap whose flip would double an edge may be the flat tip of three triangles.
+      kernel::Mesh zipped = best;
+      std::size_t zips = kernel::RemoveFlatCapTips(zipped);
+      if (zips > 0) kernel::FlipCapTriangles(zipped);
+      kernel::MeshReport r = kernel::CheckMesh(zipped);
+      if (zips > 0 && r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
+          defects(r) < defects(bestReport)) {
+        repairs_.push_back(std::to_string(zips) + " flat tips of zero-area triangles removed");
+        best = std::move(zipped);
+        bestReport = r;
+      }
+    }
     if (!bestReport.Valid()) {
       std::string summary = bestReport.Summary();
       for (char& c : summary)

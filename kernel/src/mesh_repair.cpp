@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "coons/kernel/disjoint_sets.h"
 #include "coons/kernel/mesh_measures.h"
@@ -81,6 +82,89 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
     if (flips == before) break;
   }
   return flips;
+}
+
+std::size_t RemoveFlatCapTips(Mesh& mesh, double areaTolerance) {
+  const double diag = Bounds(mesh).Diagonal();
+  const double minDoubleArea = 2.0 * areaTolerance * diag * diag;
+  std::size_t zips = 0;
+  // One removal per pass, with the edge map rebuilt: such tips are few. The bound keeps a
+  // pathological mesh from looping.
+  for (int pass = 0; pass < 64; ++pass) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> directed;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k)
+        directed[{mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]}] = t;
+    auto across = [&](std::uint32_t p, std::uint32_t q) -> std::optional<std::size_t> {
+      auto it = directed.find({p, q});
+      if (it == directed.end()) return std::nullopt;
+      return it->second;
+    };
+    bool zipped = false;
+    for (std::size_t t = 0; t < mesh.triangles.size() && !zipped; ++t) {
+      const Triangle tri = mesh.triangles[t];
+      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+      if (DoubleArea(mesh, tri) > minDoubleArea) continue;
+      int k = 0;
+      double best = -1;
+      for (int e = 0; e < 3; ++e) {
+        const double len = glm::length(mesh.positions[tri[(e + 1) % 3]] - mesh.positions[tri[e]]);
+        if (len > best) best = len, k = e;
+      }
+      // The cap (a, b, c), c on the long edge a-b, and its neighbour (b, a, d).
+      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+      const auto u = across(b, a);
+      if (!u) continue;
+      const Triangle& nt = mesh.triangles[*u];
+      const std::uint32_t d = nt[0] + nt[1] + nt[2] - a - b;
+      // Only where the flip is impossible because c and d are joined already.
+      if (d == c || !(directed.count({c, d}) || directed.count({d, c}))) continue;
+      {
+        // Where a or b is a tip of three triangles (the cap, its neighbour and the one on
+        // c-d), all in the neighbour's plane, the tip bounds nothing: its three triangles
+        // become the one its link spans.
+        for (std::uint32_t x : {a, b}) {
+          std::vector<std::size_t> fan;
+          for (std::size_t w = 0; w < mesh.triangles.size() && fan.size() <= 3; ++w) {
+            const Triangle& wt = mesh.triangles[w];
+            if (wt[0] == x || wt[1] == x || wt[2] == x) fan.push_back(w);
+          }
+          if (fan.size() != 3) continue;
+          const Triangle link = x == a ? Triangle{b, c, d} : Triangle{c, a, d};
+          const Triangle third = x == a ? Triangle{a, c, d} : Triangle{b, d, c};
+          std::size_t w = SIZE_MAX;
+          for (std::size_t f : fan)
+            if (f != t && f != *u) w = f;
+          if (w == SIZE_MAX) continue;
+          auto sameCycle = [](Triangle p, const Triangle& q) {
+            for (int r = 0; r < 3; ++r, p = {p[1], p[2], p[0]})
+              if (p == q) return true;
+            return false;
+          };
+          if (!sameCycle(mesh.triangles[w], third)) continue;
+          if (DoubleArea(mesh, link) <= minDoubleArea) continue;
+          const Vec3 px = mesh.positions[x], p0 = mesh.positions[link[0]];
+          const double volume6 = std::abs(glm::dot(
+              px - p0, glm::cross(mesh.positions[link[1]] - p0, mesh.positions[link[2]] - p0)));
+          if (volume6 > minDoubleArea * diag) continue;  // the tip has volume: not flat
+          const std::uint32_t src = mesh.SourceId(*u);
+          mesh.triangles[t] = link;
+          if (!mesh.sourceIds.empty()) mesh.sourceIds[t] = src;
+          // Drop the other two (higher index first, so that the lower one stays valid).
+          for (std::size_t gone : {std::max(*u, w), std::min(*u, w)}) {
+            mesh.triangles.erase(mesh.triangles.begin() + gone);
+            if (!mesh.sourceIds.empty()) mesh.sourceIds.erase(mesh.sourceIds.begin() + gone);
+          }
+          ++zips;
+          zipped = true;
+          break;
+        }
+        continue;
+      }
+    }
+    if (!zipped) break;
+  }
+  return zips;
 }
 
 std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {

@@ -171,8 +171,10 @@ TEST(CoonsCli, BspEngineAgreesWithExactOnTheDemo) {
 
 TEST(CoonsCli, SnapToleranceOptionControlsNearCoplanarSnapping) {
   // OpenSCAD's issue 517, shifted: a cube minus a copy rotated 120 degrees about its
-  // diagonal and moved 3 along x. Snapped, the remainder is a clean slab; unsnapped, slivers
-  // along the four nearly shared faces survive rounding, and the output says so.
+  // diagonal and moved 3 along x. Snapped, the remainder is a clean slab of 12 triangles;
+  // unsnapped, slivers along the four nearly shared faces round to zero-area triangles,
+  // which the rounding repair removes (removing a flat tip where no flip can), leaving more
+  // triangles.
   const fs::path scene = Scratch() / "issue517_shifted.scad";
   std::ofstream(scene) << "difference() { cube(10, true); translate([3, 0, 0]) rotate(120, "
                           "[1, 1, 1]) cube(10, true); }\n";
@@ -183,8 +185,9 @@ TEST(CoonsCli, SnapToleranceOptionControlsNearCoplanarSnapping) {
   EXPECT_EQ(snapped.output.find("[warning]"), std::string::npos) << snapped.output;
   CliRun raw = RunCli("info --snap-tolerance 0 " + scene.string());
   ASSERT_EQ(raw.code, 0) << raw.output;
-  EXPECT_NE(raw.output.find("defects after rounding to double"), std::string::npos) << raw.output;
-  EXPECT_NE(raw.output.find("valid:          no"), std::string::npos) << raw.output;
+  EXPECT_NE(raw.output.find("triangles:      16"), std::string::npos) << raw.output;
+  EXPECT_NE(raw.output.find("volume:         300"), std::string::npos) << raw.output;
+  EXPECT_NE(raw.output.find("valid:          yes"), std::string::npos) << raw.output;
   CliRun bad = RunCli("info --snap-tolerance -1 " + scene.string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("--snap-tolerance"), std::string::npos) << bad.output;

@@ -106,6 +106,27 @@ TEST(MeshRepair, NearAxisFacesBecomeAxisAligned) {
   EXPECT_EQ(SnapNearAxisFaces(aligned, 1e-11), 0u);
 }
 
+TEST(MeshRepair, FlatCapTipsGo) {
+  // A tetrahedron whose bottom face (B, C, D) is held as three triangles around a tip A on
+  // the line B-C beyond C: the zero-area cap (A, B, C), its neighbour (B, A, D) and
+  // (A, C, D), folded back onto it. Flipping the cap's long edge A-B would double the edge
+  // C-D; the tip bounds nothing, and the three triangles become (B, C, D) again.
+  Mesh m;
+  m.positions = {{0, 0, 0}, {0, 2, 0}, {2, 0, 0}, {0, 0, 2}, {0, 3, 0}};  // B, C, D, apex, A
+  m.triangles = {{4, 0, 1}, {0, 4, 2}, {4, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+  m.sourceIds = {7, 8, 9, 1, 2, 3};
+  MeshReport before = CheckMesh(m);
+  ASSERT_TRUE(before.Closed() && before.Oriented());
+  ASSERT_EQ(before.degenerateCount, 1u);
+  Mesh flipped = m;
+  EXPECT_EQ(FlipCapTriangles(flipped), 0u);  // the flip is refused
+  EXPECT_EQ(RemoveFlatCapTips(m), 1u);
+  EXPECT_EQ(m.TriangleCount(), 4u);
+  EXPECT_TRUE(CheckMesh(m).Valid()) << CheckMesh(m).Summary();
+  EXPECT_DOUBLE_EQ(SignedVolume(m), 8.0 / 6.0);
+  EXPECT_EQ(m.sourceIds[0], 8u);  // the bottom takes the neighbour's source
+}
+
 TEST(MeshRepair, NearAxisFacesGoBackToTheDecimalsWritten) {
   // An off-centre box under two composed symmetry rotations in doubles: its faces come out
   // near 1.75, -0.25, 0 and so on, but a few ulps off (0 as 1e-16). Snapping must give back

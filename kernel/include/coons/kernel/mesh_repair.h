@@ -16,6 +16,17 @@ namespace coons::kernel {
 /// edge-manifold and consistently oriented. Returns the number of flips made.
 std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance = 1e-14);
 
+/// Removes flat tips that no edge flip can mend. A zero-area cap (a, b, c), with c on its
+/// long edge a-b, whose neighbour across a-b is (b, a, d) with c and d already joined by an
+/// edge, takes no flip (it would double that edge). Where a (or b) is then a vertex of exactly
+/// three triangles, the cap, its neighbour and the triangle on c-d, and lies in the plane of
+/// its link (within areaTolerance times the squared diagonal, times the diagonal, of volume),
+/// the three triangles become the one triangle its link spans, with the neighbour's source
+/// id. No vertex moves; the tip vertex stays in `positions`, unreferenced. Area is measured
+/// as in MeshCheckOptions. Preconditions: the mesh is edge-manifold and consistently
+/// oriented. Returns the number of tips removed.
+std::size_t RemoveFlatCapTips(Mesh& mesh, double areaTolerance = 1e-14);
+
 /// Collapses every edge no longer than `tolerance` (the vertices an edge joins, and chains of
 /// such edges, become the lowest-numbered of them, which keeps its position), drops the
 /// triangles that collapse, and removes pairs of triangles left on the same three vertices
