@@ -199,30 +199,29 @@ class Evaluator {
       }
     }
     if (!how.empty()) repairs_.push_back(how);
+    // Zero-area caps (a vertex rounded onto the opposite edge) go by edge flips; a cap whose
+    // flip would double an edge may be the flat tip of three triangles. Each step is kept
+    // only if it leaves fewer defects and a closed 2-manifold.
+    auto keepIfBetter = [&](kernel::Mesh candidate, std::size_t changes, const char* what) {
+      if (changes == 0) return;
+      kernel::MeshReport r = kernel::CheckMesh(candidate);
+      if (!(r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
+            defects(r) < defects(bestReport)))
+        return;
+      repairs_.push_back(std::to_string(changes) + what);
+      best = std::move(candidate);
+      bestReport = r;
+    };
     if (bestReport.degenerateCount > 0) {
-      // Zero-area caps (a vertex rounded onto the opposite edge) go by edge flips.
       kernel::Mesh flipped = best;
-      std::size_t flips = kernel::FlipCapTriangles(flipped);
-      kernel::MeshReport r = kernel::CheckMesh(flipped);
-      if (flips > 0 && r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
-          defects(r) < defects(bestReport)) {
-        repairs_.push_back(std::to_string(flips) + " zero-area triangles flipped away");
-        best = std::move(flipped);
-        bestReport = r;
-      }
+      const std::size_t flips = kernel::FlipCapTriangles(flipped);
+      keepIfBetter(std::move(flipped), flips, " zero-area triangles flipped away");
     }
     if (bestReport.degenerateCount > 0) {
-      // A cap whose flip would double an edge may be the flat tip of three triangles.
-      kernel::Mesh zipped = best;
-      std::size_t zips = kernel::RemoveFlatCapTips(zipped);
-      if (zips > 0) kernel::FlipCapTriangles(zipped);
-      kernel::MeshReport r = kernel::CheckMesh(zipped);
-      if (zips > 0 && r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
-          defects(r) < defects(bestReport)) {
-        repairs_.push_back(std::to_string(zips) + " flat tips of zero-area triangles removed");
-        best = std::move(zipped);
-        bestReport = r;
-      }
+      kernel::Mesh tipped = best;
+      const std::size_t tips = kernel::RemoveFlatCapTips(tipped);
+      if (tips > 0) kernel::FlipCapTriangles(tipped);
+      keepIfBetter(std::move(tipped), tips, " flat tips of zero-area triangles removed");
     }
     if (!bestReport.Valid()) {
       std::string summary = bestReport.Summary();

@@ -18,32 +18,55 @@ double DoubleArea(const Mesh& m, const Triangle& t) {
       glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]));
 }
 
+using DirectedEdges = std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t>;
+
+// Each directed edge of the mesh -> the triangle that traverses it.
+DirectedEdges DirectedEdgeMap(const Mesh& mesh) {
+  DirectedEdges directed;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      directed[{mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]}] = t;
+  return directed;
+}
+
+// A cap: a triangle of (near) zero area with its longest edge a->b and the vertex c that lies
+// on that edge.
+struct Cap {
+  std::uint32_t a, b, c;
+};
+
+std::optional<Cap> CapOf(const Mesh& mesh, const Triangle& tri, double minDoubleArea) {
+  if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) return std::nullopt;
+  if (DoubleArea(mesh, tri) > minDoubleArea) return std::nullopt;
+  int k = 0;
+  double best = -1;
+  for (int e = 0; e < 3; ++e) {
+    const double len = glm::length(mesh.positions[tri[(e + 1) % 3]] - mesh.positions[tri[e]]);
+    if (len > best) best = len, k = e;
+  }
+  return Cap{tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]};
+}
+
+// Twice the area below which a triangle counts as degenerate (as in MeshCheckOptions).
+double MinDoubleArea(const Mesh& mesh, double areaTolerance) {
+  const double diag = Bounds(mesh).Diagonal();
+  return 2.0 * areaTolerance * diag * diag;
+}
+
 }  // namespace
 
 std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
-  const double diag = Bounds(mesh).Diagonal();
-  const double minDoubleArea = 2.0 * areaTolerance * diag * diag;
+  const double minDoubleArea = MinDoubleArea(mesh, areaTolerance);
   std::size_t flips = 0;
   // A flip can create another cap next to it; a few passes settle every case seen in
   // practice, and the bound keeps a pathological mesh from looping.
   for (int pass = 0; pass < 8; ++pass) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> directed;
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      for (int k = 0; k < 3; ++k)
-        directed[{mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]}] = t;
+    DirectedEdges directed = DirectedEdgeMap(mesh);
     std::size_t before = flips;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-      Triangle tri = mesh.triangles[t];
-      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-      if (DoubleArea(mesh, tri) > minDoubleArea) continue;
-      // The longest edge a->b; c is the vertex that lies on it.
-      int k = 0;
-      double best = -1;
-      for (int e = 0; e < 3; ++e) {
-        double len = glm::length(mesh.positions[tri[(e + 1) % 3]] - mesh.positions[tri[e]]);
-        if (len > best) best = len, k = e;
-      }
-      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+      const std::optional<Cap> cap = CapOf(mesh, mesh.triangles[t], minDoubleArea);
+      if (!cap) continue;
+      const std::uint32_t a = cap->a, b = cap->b, c = cap->c;
       auto across = directed.find({b, a});
       if (across == directed.end()) continue;
       const std::size_t u = across->second;
@@ -86,15 +109,12 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
 
 std::size_t RemoveFlatCapTips(Mesh& mesh, double areaTolerance) {
   const double diag = Bounds(mesh).Diagonal();
-  const double minDoubleArea = 2.0 * areaTolerance * diag * diag;
+  const double minDoubleArea = MinDoubleArea(mesh, areaTolerance);
   std::size_t zips = 0;
   // One removal per pass, with the edge map rebuilt: such tips are few. The bound keeps a
   // pathological mesh from looping.
   for (int pass = 0; pass < 64; ++pass) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> directed;
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      for (int k = 0; k < 3; ++k)
-        directed[{mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]}] = t;
+    const DirectedEdges directed = DirectedEdgeMap(mesh);
     auto across = [&](std::uint32_t p, std::uint32_t q) -> std::optional<std::size_t> {
       auto it = directed.find({p, q});
       if (it == directed.end()) return std::nullopt;
@@ -102,17 +122,10 @@ std::size_t RemoveFlatCapTips(Mesh& mesh, double areaTolerance) {
     };
     bool zipped = false;
     for (std::size_t t = 0; t < mesh.triangles.size() && !zipped; ++t) {
-      const Triangle tri = mesh.triangles[t];
-      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-      if (DoubleArea(mesh, tri) > minDoubleArea) continue;
-      int k = 0;
-      double best = -1;
-      for (int e = 0; e < 3; ++e) {
-        const double len = glm::length(mesh.positions[tri[(e + 1) % 3]] - mesh.positions[tri[e]]);
-        if (len > best) best = len, k = e;
-      }
+      const std::optional<Cap> cap = CapOf(mesh, mesh.triangles[t], minDoubleArea);
+      if (!cap) continue;
       // The cap (a, b, c), c on the long edge a-b, and its neighbour (b, a, d).
-      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+      const std::uint32_t a = cap->a, b = cap->b, c = cap->c;
       const auto u = across(b, a);
       if (!u) continue;
       const Triangle& nt = mesh.triangles[*u];
