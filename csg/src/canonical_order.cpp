@@ -87,8 +87,28 @@ std::vector<std::uint32_t> CanonicalVertexOrder(
   return order;
 }
 
-void CanonicalizePolygons(std::vector<std::vector<std::size_t>>& polygons,
-                          const std::vector<std::uint32_t>& rank) {
+void CanonicalSoupOrder(std::vector<Point>& points,
+                        std::vector<std::vector<std::size_t>>& polygons) {
+  std::vector<std::vector<std::uint32_t>> adjacent(points.size());
+  for (const auto& poly : polygons)
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const std::size_t p = poly[k], q = poly[(k + 1) % poly.size()];
+      adjacent[p].push_back(static_cast<std::uint32_t>(q));
+      adjacent[q].push_back(static_cast<std::uint32_t>(p));
+    }
+  const std::vector<std::uint32_t> order = CanonicalVertexOrder(points, [&](std::uint32_t i) {
+    std::vector<Point> ring;
+    for (std::uint32_t j : adjacent[i]) ring.push_back(points[j]);
+    return ring;
+  });
+  std::vector<std::uint32_t> rank(points.size());
+  std::vector<Point> sorted;
+  sorted.reserve(points.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) {
+    rank[order[k]] = k;
+    sorted.push_back(points[order[k]]);
+  }
+  points = std::move(sorted);
   for (auto& poly : polygons) {
     for (std::size_t& v : poly) v = rank[v];
     std::rotate(poly.begin(), std::min_element(poly.begin(), poly.end()), poly.end());

@@ -452,12 +452,11 @@ class ExactEngine final : public BooleanEngine {
         break;
     }
     // Corefinement refuses touching configurations (shared edges or vertices, results that
-    // would not be 2-manifold): do this one operation with Nef polyhedra.
-    // Corefinement refuses results with non-manifold edges but not with non-manifold
-    // vertices: parts that touch at a vertex share it, one fan of its faces detached from the
-    // halfedge structure. Those go through Nef polyhedra too, which hold them as they are
-    // (giving each part its own copy instead would make the next Nef operand corrupt: a Nef
-    // polyhedron takes every vertex of a mesh to be a distinct point).
+    // would not be 2-manifold): do this one operation with Nef polyhedra. It accepts results
+    // with non-manifold vertices, though: parts that touch at a vertex share it, one fan of
+    // its faces detached from the halfedge structure. Those go through Nef polyhedra too,
+    // which hold them as they are. (Duplicating the vertex instead ended, a few operations
+    // later, in a crash inside CGAL's own Nef-to-soup conversion, which is no longer used.)
     if (ok) {
       std::vector<HalfedgeIndex> pinched;
       PMP::non_manifold_vertices(out, std::back_inserter(pinched));

@@ -128,11 +128,11 @@ std::vector<std::uint32_t> CanonicalVertexOrder(
     const std::vector<Point>& points,
     const std::function<std::vector<Point>(std::uint32_t)>& neighbours);
 
-/// Renumbers a polygon soup's vertex references by `rank` (new index of each old vertex),
-/// rotates each polygon to start at its smallest index (orientation kept) and sorts the
-/// polygons. The caller permutes the points to match.
-void CanonicalizePolygons(std::vector<std::vector<std::size_t>>& polygons,
-                          const std::vector<std::uint32_t>& rank);
+/// Renumbers a polygon soup canonically: the points in CanonicalVertexOrder (neighbours taken
+/// from the polygons' edges), each polygon rotated to start at its smallest index
+/// (orientation kept), the polygons sorted.
+void CanonicalSoupOrder(std::vector<Point>& points,
+                        std::vector<std::vector<std::size_t>>& polygons);
 
 /// Rebuilds `mesh` with its vertices in CanonicalVertexOrder and its faces sorted by their
 /// (rotated) vertex sequences, carrying the source, plane and fresh face maps. The surface,

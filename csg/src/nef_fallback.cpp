@@ -200,11 +200,10 @@ Result<NefSolid> ToNef(const NefOperand& o) {
   auto index = std::make_shared<FaceIndexByPlane>();
   IndexFaces(*o.mesh, *index);
   const SM& mesh = *o.mesh;
-  // A Nef polyhedron built from a surface mesh takes every vertex to be a distinct point.
-  // Parts that touch hold separate copies of the points where they meet, which would make a
-  // corrupt Nef structure (CGAL then crashed converting it back): build each part on its
-  // own and join them, which is the same point set. A part that touches itself stays as
-  // it is.
+  // A Nef polyhedron built from a surface mesh takes every vertex to be a distinct point,
+  // but parts that touch hold separate copies of the points where they meet (as touching
+  // parts of a 2-manifold mesh must): build each part on its own and join them, which is the
+  // same point set. A part that touches itself stays as it is.
   std::vector<Point> points;
   points.reserve(mesh.number_of_vertices());
   for (VertexIndex v : mesh.vertices()) points.push_back(mesh.point(v));
@@ -306,59 +305,11 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
   std::vector<std::vector<std::size_t>> polygons;
   BoundarySoup(solid.nef, points, polygons);
   if (polygons.empty()) return std::optional<SM>(std::move(out));
-  // Parts that touch share points and edges in the soup: duplicate them (below), so that each
-  // part becomes its own 2-manifold component.
-  PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
   // Nef polyhedra keep their elements in an order that follows heap addresses: renumber the
   // soup by position before the steps below, whose choices depend on its order.
-  {
-    std::vector<std::vector<std::uint32_t>> adjacent(points.size());
-    for (const auto& poly : polygons)
-      for (std::size_t k = 0; k < poly.size(); ++k) {
-        adjacent[poly[k]].push_back(static_cast<std::uint32_t>(poly[(k + 1) % poly.size()]));
-        adjacent[poly[(k + 1) % poly.size()]].push_back(static_cast<std::uint32_t>(poly[k]));
-      }
-    const std::vector<std::uint32_t> order = CanonicalVertexOrder(points, [&](std::uint32_t i) {
-      std::vector<Point> ring;
-      for (std::uint32_t j : adjacent[i]) ring.push_back(points[j]);
-      return ring;
-    });
-    std::vector<std::uint32_t> rank(points.size());
-    std::vector<Point> sorted;
-    sorted.reserve(points.size());
-    for (std::uint32_t k = 0; k < order.size(); ++k) {
-      rank[order[k]] = k;
-      sorted.push_back(points[order[k]]);
-    }
-    points = std::move(sorted);
-    CanonicalizePolygons(polygons, rank);
-  }
-  // A closed surface never holds a polygon twice: one copy goes (canonical polygons are
-  // sorted, so copies are neighbours). BoundarySoup emits each facet once; this guards the
-  // steps below against a facet held twice in the Nef structure.
-  polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
-  // A polygon together with its reverse bounds nothing (a fin of no volume): both go.
-  {
-    auto reversed = [](std::vector<std::size_t> poly) {
-      std::reverse(poly.begin(), poly.end());
-      std::rotate(poly.begin(), std::min_element(poly.begin(), poly.end()), poly.end());
-      return poly;
-    };
-    std::vector<char> drop(polygons.size(), 0);
-    bool any = false;
-    for (std::size_t i = 0; i < polygons.size(); ++i) {
-      const std::vector<std::size_t> r = reversed(polygons[i]);
-      auto it = std::lower_bound(polygons.begin(), polygons.end(), r);
-      if (it != polygons.end() && *it == r && it - polygons.begin() != std::ptrdiff_t(i))
-        drop[i] = 1, any = true;
-    }
-    if (any) {
-      std::size_t k = 0;
-      for (std::size_t i = 0; i < polygons.size(); ++i)
-        if (!drop[i]) polygons[k++] = std::move(polygons[i]);
-      polygons.resize(k);
-    }
-  }
+  CanonicalSoupOrder(points, polygons);
+  // Parts that touch share points and edges in the soup (BoundarySoup emits each Nef vertex
+  // once): duplicate them, so that each part becomes its own 2-manifold component.
   SplitNonManifold(points, polygons);
   PMP::duplicate_non_manifold_edges_in_polygon_soup(points, polygons);
   PMP::orient_polygon_soup(points, polygons);

@@ -110,74 +110,68 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
 std::size_t RemoveFlatCapTips(Mesh& mesh, double areaTolerance) {
   const double diag = Bounds(mesh).Diagonal();
   const double minDoubleArea = MinDoubleArea(mesh, areaTolerance);
-  std::size_t zips = 0;
+  auto sameCycle = [](Triangle p, const Triangle& q) {
+    for (int r = 0; r < 3; ++r, p = {p[1], p[2], p[0]})
+      if (p == q) return true;
+    return false;
+  };
+  // Removes the tip at x if it is one; true if it did.
+  auto removeTip = [&](std::size_t t, std::size_t u, const Cap& cap, std::uint32_t d,
+                       std::uint32_t x) {
+    const auto [a, b, c] = cap;
+    std::vector<std::size_t> fan;
+    for (std::size_t w = 0; w < mesh.triangles.size() && fan.size() <= 3; ++w) {
+      const Triangle& wt = mesh.triangles[w];
+      if (wt[0] == x || wt[1] == x || wt[2] == x) fan.push_back(w);
+    }
+    if (fan.size() != 3) return false;
+    const Triangle link = x == a ? Triangle{b, c, d} : Triangle{c, a, d};
+    const Triangle third = x == a ? Triangle{a, c, d} : Triangle{b, d, c};
+    std::size_t w = SIZE_MAX;
+    for (std::size_t f : fan)
+      if (f != t && f != u) w = f;
+    if (w == SIZE_MAX || !sameCycle(mesh.triangles[w], third)) return false;
+    if (DoubleArea(mesh, link) <= minDoubleArea) return false;
+    const Vec3 px = mesh.positions[x], p0 = mesh.positions[link[0]];
+    const double volume6 = std::abs(
+        glm::dot(px - p0, glm::cross(mesh.positions[link[1]] - p0, mesh.positions[link[2]] - p0)));
+    if (volume6 > minDoubleArea * diag) return false;  // the tip has volume: not flat
+    const std::uint32_t src = mesh.SourceId(u);
+    mesh.triangles[t] = link;
+    if (!mesh.sourceIds.empty()) mesh.sourceIds[t] = src;
+    // Drop the other two (higher index first, so that the lower one stays valid).
+    for (std::size_t gone : {std::max(u, w), std::min(u, w)}) {
+      mesh.triangles.erase(mesh.triangles.begin() + gone);
+      if (!mesh.sourceIds.empty()) mesh.sourceIds.erase(mesh.sourceIds.begin() + gone);
+    }
+    return true;
+  };
+  std::size_t removed = 0;
   // One removal per pass, with the edge map rebuilt: such tips are few. The bound keeps a
   // pathological mesh from looping.
   for (int pass = 0; pass < 64; ++pass) {
     const DirectedEdges directed = DirectedEdgeMap(mesh);
-    auto across = [&](std::uint32_t p, std::uint32_t q) -> std::optional<std::size_t> {
-      auto it = directed.find({p, q});
-      if (it == directed.end()) return std::nullopt;
-      return it->second;
-    };
-    bool zipped = false;
-    for (std::size_t t = 0; t < mesh.triangles.size() && !zipped; ++t) {
+    bool changed = false;
+    for (std::size_t t = 0; t < mesh.triangles.size() && !changed; ++t) {
       const std::optional<Cap> cap = CapOf(mesh, mesh.triangles[t], minDoubleArea);
       if (!cap) continue;
       // The cap (a, b, c), c on the long edge a-b, and its neighbour (b, a, d).
-      const std::uint32_t a = cap->a, b = cap->b, c = cap->c;
-      const auto u = across(b, a);
-      if (!u) continue;
-      const Triangle& nt = mesh.triangles[*u];
-      const std::uint32_t d = nt[0] + nt[1] + nt[2] - a - b;
-      // Only where the flip is impossible because c and d are joined already.
-      if (d == c || !(directed.count({c, d}) || directed.count({d, c}))) continue;
-      {
-        // Where a or b is a tip of three triangles (the cap, its neighbour and the one on
-        // c-d), all in the neighbour's plane, the tip bounds nothing: its three triangles
-        // become the one its link spans.
-        for (std::uint32_t x : {a, b}) {
-          std::vector<std::size_t> fan;
-          for (std::size_t w = 0; w < mesh.triangles.size() && fan.size() <= 3; ++w) {
-            const Triangle& wt = mesh.triangles[w];
-            if (wt[0] == x || wt[1] == x || wt[2] == x) fan.push_back(w);
-          }
-          if (fan.size() != 3) continue;
-          const Triangle link = x == a ? Triangle{b, c, d} : Triangle{c, a, d};
-          const Triangle third = x == a ? Triangle{a, c, d} : Triangle{b, d, c};
-          std::size_t w = SIZE_MAX;
-          for (std::size_t f : fan)
-            if (f != t && f != *u) w = f;
-          if (w == SIZE_MAX) continue;
-          auto sameCycle = [](Triangle p, const Triangle& q) {
-            for (int r = 0; r < 3; ++r, p = {p[1], p[2], p[0]})
-              if (p == q) return true;
-            return false;
-          };
-          if (!sameCycle(mesh.triangles[w], third)) continue;
-          if (DoubleArea(mesh, link) <= minDoubleArea) continue;
-          const Vec3 px = mesh.positions[x], p0 = mesh.positions[link[0]];
-          const double volume6 = std::abs(glm::dot(
-              px - p0, glm::cross(mesh.positions[link[1]] - p0, mesh.positions[link[2]] - p0)));
-          if (volume6 > minDoubleArea * diag) continue;  // the tip has volume: not flat
-          const std::uint32_t src = mesh.SourceId(*u);
-          mesh.triangles[t] = link;
-          if (!mesh.sourceIds.empty()) mesh.sourceIds[t] = src;
-          // Drop the other two (higher index first, so that the lower one stays valid).
-          for (std::size_t gone : {std::max(*u, w), std::min(*u, w)}) {
-            mesh.triangles.erase(mesh.triangles.begin() + gone);
-            if (!mesh.sourceIds.empty()) mesh.sourceIds.erase(mesh.sourceIds.begin() + gone);
-          }
-          ++zips;
-          zipped = true;
-          break;
-        }
-        continue;
-      }
+      auto across = directed.find({cap->b, cap->a});
+      if (across == directed.end()) continue;
+      const std::size_t u = across->second;
+      const Triangle& nt = mesh.triangles[u];
+      const std::uint32_t d = nt[0] + nt[1] + nt[2] - cap->a - cap->b;
+      // Only where the flip is impossible because c and d are joined already. Where a or b
+      // is a tip of three triangles (the cap, its neighbour and the one on c-d), all in the
+      // neighbour's plane, the tip bounds nothing: its three triangles become the one its
+      // link spans.
+      if (d == cap->c || !(directed.count({cap->c, d}) || directed.count({d, cap->c}))) continue;
+      changed = removeTip(t, u, *cap, d, cap->a) || removeTip(t, u, *cap, d, cap->b);
     }
-    if (!zipped) break;
+    if (!changed) break;
+    ++removed;
   }
-  return zips;
+  return removed;
 }
 
 std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {
