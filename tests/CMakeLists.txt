@@ -47,3 +47,11 @@ foreach(f ${extra_suites})
   get_filename_component(d ${f} DIRECTORY)
   add_subdirectory(${d})
 endforeach()
+
+# The exact engine's private pieces are tested directly (sliver_removal_test.cpp): they see
+# csg/src and CGAL, with CGAL configured as in coons_csg.
+if(TARGET coons_csg_tests)
+  target_include_directories(coons_csg_tests PRIVATE ${PROJECT_SOURCE_DIR}/csg/src)
+  target_link_libraries(coons_csg_tests PRIVATE CGAL::CGAL)
+  target_compile_definitions(coons_csg_tests PRIVATE CGAL_HAS_NO_THREADS)
+endif()

@@ -223,6 +223,13 @@ class Evaluator {
       if (tips > 0) kernel::FlipCapTriangles(tipped);
       keepIfBetter(std::move(tipped), tips, " flat tips of zero-area triangles removed");
     }
+    if (bestReport.degenerateCount > 0) {
+      kernel::Mesh parted = best;
+      const std::size_t caps = kernel::FlipCapsApart(parted);
+      if (caps > 0) kernel::FlipCapTriangles(parted);
+      keepIfBetter(std::move(parted), caps,
+                   " zero-area triangles flipped away, parting the sheets that then touch");
+    }
     if (!bestReport.Valid()) {
       std::string summary = bestReport.Summary();
       for (char& c : summary)

@@ -38,7 +38,14 @@ class ExactSolid final : public Solid {
   explicit ExactSolid(SM mesh) : mesh_(std::move(mesh)) {
     for (VertexIndex v : mesh_.vertices()) box_ += mesh_.point(v).bbox();
   }
-  explicit ExactSolid(NefPtr nef) : nef_(std::move(nef)), box_(exact::NefBox(*nef_)) {}
+  // A Nef solid also keeps its boundary as a surface mesh (touching parts apart, with
+  // coincident vertices), which snapping and rounding work on; unset if converting failed.
+  explicit ExactSolid(NefPtr nef) : nef_(std::move(nef)), box_(exact::NefBox(*nef_)) {
+    if (Result<SM> m = exact::NefToMesh(*nef_); m.ok()) boundary_ = std::move(*m);
+  }
+  /// A Nef solid whose boundary is known already (a transformed copy's).
+  ExactSolid(NefPtr nef, std::optional<SM> boundary)
+      : nef_(std::move(nef)), boundary_(std::move(boundary)), box_(exact::NefBox(*nef_)) {}
 
   std::size_t TriangleCount() const override {
     return nef_ ? exact::NefFacetCount(*nef_) : mesh_.number_of_faces();
@@ -46,6 +53,8 @@ class ExactSolid final : public Solid {
   bool IsNef() const { return nef_ != nullptr; }
   const SM& mesh() const { return mesh_; }
   const NefPtr& nef() const { return nef_; }
+  /// The surface: the mesh, or a Nef solid's boundary (nullptr if it could not be made).
+  const SM* surface() const { return nef_ ? (boundary_ ? &*boundary_ : nullptr) : &mesh_; }
   const CGAL::Bbox_3& box() const { return box_; }
   bool Empty() const { return nef_ ? exact::NefEmpty(*nef_) : mesh_.number_of_faces() == 0; }
   exact::NefOperand AsNefOperand() const {
@@ -55,6 +64,7 @@ class ExactSolid final : public Solid {
  private:
   SM mesh_;
   NefPtr nef_;
+  std::optional<SM> boundary_;
   CGAL::Bbox_3 box_;
 };
 using ExactPtr = std::shared_ptr<const ExactSolid>;
@@ -274,8 +284,17 @@ class ExactEngine final : public BooleanEngine {
                               xf.At(1, 1), xf.At(1, 2), xf.At(1, 3), xf.At(2, 0), xf.At(2, 1),
                               xf.At(2, 2), xf.At(2, 3), 1.0);
     const ExactSolid& s = Cast(solid);
-    if (s.IsNef())
-      return SolidPtr(std::make_shared<const ExactSolid>(exact::NefTransform(*s.nef(), a)));
+    if (s.IsNef()) {
+      std::optional<SM> boundary;
+      if (const SM* surface = s.surface()) {
+        boundary = *surface;
+        for (VertexIndex v : boundary->vertices())
+          boundary->point(v) = a.transform(boundary->point(v));
+        if (xf.ReversesOrientation()) PMP::reverse_face_orientations(*boundary);
+      }
+      return SolidPtr(std::make_shared<const ExactSolid>(exact::NefTransform(*s.nef(), a),
+                                                         std::move(boundary)));
+    }
     SM out = s.mesh();
     for (VertexIndex v : out.vertices()) out.point(v) = a.transform(out.point(v));
     if (xf.ReversesOrientation()) PMP::reverse_face_orientations(out);
@@ -290,10 +309,15 @@ class ExactEngine final : public BooleanEngine {
   Result<Rounded> ToMeshWithRounding(const SolidPtr& solid) override {
     const ExactSolid& s = Cast(solid);
     SM converted;
-    if (s.IsNef()) {
+    if (s.surface()) {
+      converted = *s.surface();
+    } else {
       COONS_ASSIGN_OR_RETURN(converted, exact::NefToMesh(*s.nef()));
     }
-    const SM& sm = s.IsNef() ? converted : s.mesh();
+    // Slivers the last operation could not leave behind (a Nef result's boundary is made
+    // here) go before rounding.
+    exact::RemoveSlivers(converted, SnapTolerance(s.box(), s.box()));
+    const SM& sm = converted;
     SourceMap src = Sources(sm);
     kernel::Mesh out;
     // A coordinate is certainly exact when its interval approximation is a single double;
@@ -418,11 +442,18 @@ class ExactEngine final : public BooleanEngine {
     // Snap once, at the outermost call, and even for operands that are apart: planes an ulp
     // apart that never met would stay apart, and a later operand bridging them could
     // coincide with neither.
-    if (!snapTolerance && !a->IsNef() && !b->IsNef()) {
-      SM mb = b->mesh();
-      if (exact::SnapNearCoplanar(mb, a->mesh(), tol) > 0) {
-        ForgetMovedPlanes(mb, b->mesh(), exact::Planes(mb));
-        b = std::make_shared<const ExactSolid>(std::move(mb));
+    // Nef solids snap through their boundary meshes; a moved Nef operand is rebuilt from its
+    // snapped boundary.
+    if (!snapTolerance && a->surface() && b->surface()) {
+      SM mb = *b->surface();
+      if (exact::SnapNearCoplanar(mb, *a->surface(), tol) > 0) {
+        if (b->IsNef()) {
+          if (Result<NefPtr> nef = exact::NefFromMesh(mb); nef.ok())
+            b = std::make_shared<const ExactSolid>(std::move(*nef));
+        } else {
+          ForgetMovedPlanes(mb, b->mesh(), exact::Planes(mb));
+          b = std::make_shared<const ExactSolid>(std::move(mb));
+        }
       }
     }
     if (apart && !a->IsNef() && !b->IsNef()) {

@@ -85,6 +85,10 @@ NefPtr NefTransform(const NefSolid& nef, const K::Aff_transformation_3& xf);
 /// NefBoolean. Errors: kInternal if the conversion does not give a closed surface.
 Result<SM> NefToMesh(const NefSolid& nef);
 
+/// The Nef solid a closed surface mesh bounds (parts that touch, with coincident vertices,
+/// are joined), with the mesh's source ids. Errors: kGeometry if `mesh` is not closed.
+Result<NefPtr> NefFromMesh(const SM& mesh);
+
 /// Bounding box and emptiness of a Nef solid.
 CGAL::Bbox_3 NefBox(const NefSolid& nef);
 bool NefEmpty(const NefSolid& nef);
@@ -119,6 +123,17 @@ void MergeCoplanarFaces(SM& mesh);
 /// meshes. Returns the number of vertices moved (each by at most about 4 * tolerance);
 /// 0 if `tolerance` <= 0.
 std::size_t SnapNearCoplanar(SM& moving, const SM& fixed, double tolerance);
+
+/// Removes slivers, triangles thinner than `tolerance` that booleans of nearly coplanar
+/// operands leave: a needle (an edge shorter than `tolerance`) loses that edge by a collapse
+/// into one of its ends, and a cap (its apex within `tolerance` of the opposite edge, between
+/// its ends) loses that edge by a flip. Both move the surface by less than `tolerance` and
+/// keep it a closed 2-manifold (link condition; faces around a moved vertex must not turn
+/// over). Faces moved off their plane lose their plane id; changed faces are marked fresh
+/// when the kFreshProperty map is present. If the changed faces would intersect others
+/// (exact test), the mesh is left as it was. Precondition: a closed triangle mesh free of
+/// self-intersections. Returns the number of collapses and flips kept; 0 if `tolerance` <= 0.
+std::size_t RemoveSlivers(SM& mesh, double tolerance);
 
 /// The canonical order of `points`: exact lexicographic (x, y, z); coincident points are
 /// ordered by the sorted positions `neighbours(i)` returns for them, then by index. Returns

@@ -240,6 +240,37 @@ Result<NefSolid> ToNef(const NefOperand& o) {
   return NefSolid{std::move(joined), std::move(index)};
 }
 
+// Puts a facet's loops in an order that depends on their points alone: each loop starts at
+// its smallest point (exact xyz order; of several rotations from that point, the smallest
+// sequence), and the loops are sorted. The Nef structure hands out cycles from starts that
+// follow heap addresses, and the constrained Delaunay triangulation of cocircular points
+// depends on the order they are inserted in.
+void CanonicalLoops(const std::vector<Point>& points,
+                    std::vector<std::vector<std::uint32_t>>& loops) {
+  auto less = [&](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+    return std::lexicographical_compare(
+        a.begin(), a.end(), b.begin(), b.end(), [&](std::uint32_t x, std::uint32_t y) {
+          return CGAL::compare_xyz(points[x], points[y]) == CGAL::SMALLER;
+        });
+  };
+  for (auto& loop : loops) {
+    std::size_t first = 0;
+    for (std::size_t k = 1; k < loop.size(); ++k)
+      if (CGAL::compare_xyz(points[loop[k]], points[loop[first]]) == CGAL::SMALLER) first = k;
+    std::vector<std::uint32_t> best;
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      // Only rotations from the smallest point (a loop touching itself repeats it).
+      if (k != first && CGAL::compare_xyz(points[loop[k]], points[loop[first]]) != CGAL::EQUAL)
+        continue;
+      std::vector<std::uint32_t> r(loop.begin() + k, loop.end());
+      r.insert(r.end(), loop.begin(), loop.begin() + k);
+      if (best.empty() || less(r, best)) best = std::move(r);
+    }
+    loop = std::move(best);
+  }
+  std::sort(loops.begin(), loops.end(), less);
+}
+
 // The boundary of the Nef solid as a triangle soup, outward: every facet between a marked
 // (solid) and an unmarked volume, once. CGAL's convert_nef_polyhedron_to_polygon_soup is
 // not used: it emits the outer shell of every bounded volume, so a pocket of empty space
@@ -271,6 +302,7 @@ void BoundarySoup(const Nef& nef, std::vector<Point>& points,
       CGAL_For_all(h, end) loops.back().push_back(id(h->source()->center_vertex()));
     }
     if (loops.empty()) continue;
+    CanonicalLoops(points, loops);
     // The outward normal from the loops themselves (their vector areas), not from the
     // facet's plane, whose orientation convention is CGAL's: the outer loop encloses the
     // largest area, and holes run the other way.
@@ -382,6 +414,11 @@ NefPtr NefTransform(const NefSolid& solid, const K::Aff_transformation_3& xf) {
 Result<SM> NefToMesh(const NefSolid& nef) {
   COONS_ASSIGN_OR_RETURN(std::optional<SM> mesh, Convert(nef, /*manifoldOnly=*/false));
   return std::move(*mesh);
+}
+
+Result<NefPtr> NefFromMesh(const SM& mesh) {
+  COONS_ASSIGN_OR_RETURN(NefSolid nef, ToNef(NefOperand{&mesh, nullptr}));
+  return NefPtr(std::make_shared<const NefSolid>(std::move(nef)));
 }
 
 CGAL::Bbox_3 NefBox(const NefSolid& solid) {

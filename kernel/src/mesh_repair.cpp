@@ -174,6 +174,125 @@ std::size_t RemoveFlatCapTips(Mesh& mesh, double areaTolerance) {
   return removed;
 }
 
+namespace {
+
+// The fans of triangles around vertex x: triangles with corner x, joined across the edges at
+// x. Where an edge x-y has several triangles on a side, `pairs` says which two are joined
+// across it (else the edge joins nothing). Returns the fans, each in ascending order, sorted
+// by their first triangle.
+std::vector<std::vector<std::size_t>> FansAround(
+    const Mesh& mesh, std::uint32_t x,
+    const std::vector<std::pair<std::size_t, std::size_t>>& pairs) {
+  std::vector<std::size_t> faces;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    if (tri[0] == x || tri[1] == x || tri[2] == x) faces.push_back(t);
+  }
+  // Directed edges at x -> the triangles traversing them.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> at;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Triangle& tri = mesh.triangles[faces[i]];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      if (a == x || b == x) at[{a, b}].push_back(i);
+    }
+  }
+  auto paired = [&](std::size_t f, std::size_t g) {
+    for (const auto& [p, q] : pairs)
+      if ((p == f && q == g) || (p == g && q == f)) return true;
+    return false;
+  };
+  DisjointSets sets(faces.size());
+  for (const auto& [edge, list] : at) {
+    auto twin = at.find({edge.second, edge.first});
+    if (twin == at.end()) continue;
+    if (list.size() == 1 && twin->second.size() == 1) {
+      sets.Join(static_cast<std::uint32_t>(list[0]), static_cast<std::uint32_t>(twin->second[0]));
+      continue;
+    }
+    for (std::size_t i : list)
+      for (std::size_t j : twin->second)
+        if (paired(faces[i], faces[j]))
+          sets.Join(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+  }
+  std::map<std::uint32_t, std::vector<std::size_t>> byRoot;
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    byRoot[sets.Find(static_cast<std::uint32_t>(i))].push_back(faces[i]);
+  std::vector<std::vector<std::size_t>> fans;
+  for (auto& [root, fan] : byRoot) fans.push_back(std::move(fan));
+  std::sort(fans.begin(), fans.end());
+  return fans;
+}
+
+// Gives every fan of x but the first its own copy of x. Returns whether x was split.
+bool SplitFans(Mesh& mesh, std::uint32_t x,
+               const std::vector<std::pair<std::size_t, std::size_t>>& pairs) {
+  const std::vector<std::vector<std::size_t>> fans = FansAround(mesh, x, pairs);
+  for (std::size_t i = 1; i < fans.size(); ++i) {
+    const std::uint32_t copy = static_cast<std::uint32_t>(mesh.positions.size());
+    mesh.positions.push_back(mesh.positions[x]);
+    for (std::size_t t : fans[i])
+      for (std::uint32_t& v : mesh.triangles[t])
+        if (v == x) v = copy;
+  }
+  return fans.size() > 1;
+}
+
+}  // namespace
+
+std::size_t FlipCapsApart(Mesh& mesh, double areaTolerance) {
+  const double minDoubleArea = MinDoubleArea(mesh, areaTolerance);
+  std::size_t flips = 0;
+  // One flip per pass, with the edge map rebuilt: such caps are few. The bound keeps a
+  // pathological mesh from looping.
+  for (int pass = 0; pass < 64; ++pass) {
+    const DirectedEdges directed = DirectedEdgeMap(mesh);
+    bool changed = false;
+    for (std::size_t t = 0; t < mesh.triangles.size() && !changed; ++t) {
+      const std::optional<Cap> cap = CapOf(mesh, mesh.triangles[t], minDoubleArea);
+      if (!cap) continue;
+      const std::uint32_t a = cap->a, b = cap->b, c = cap->c;
+      auto across = directed.find({b, a});
+      if (across == directed.end()) continue;
+      const std::size_t u = across->second;
+      const Triangle nt = mesh.triangles[u];
+      const std::uint32_t d = nt[0] + nt[1] + nt[2] - a - b;
+      // Only the caps whose flip would double the edge c-d.
+      auto cd = directed.find({c, d}), dc = directed.find({d, c});
+      if (d == c || cd == directed.end() || dc == directed.end()) continue;
+      const Triangle t1{a, d, c}, t2{d, b, c};
+      const Vec3 n =
+          glm::cross(mesh.positions[a] - mesh.positions[b], mesh.positions[d] - mesh.positions[b]);
+      auto positive = [&](const Triangle& x) {
+        const Vec3 xn = glm::cross(mesh.positions[x[1]] - mesh.positions[x[0]],
+                                   mesh.positions[x[2]] - mesh.positions[x[0]]);
+        return glm::dot(xn, n) > 0 && DoubleArea(mesh, x) > minDoubleArea;
+      };
+      if (!positive(t1) || !positive(t2)) continue;
+      const Mesh before = mesh;
+      mesh.triangles[t] = t1;
+      mesh.triangles[u] = t2;
+      if (!mesh.sourceIds.empty()) mesh.sourceIds[t] = mesh.sourceIds[u] = mesh.SourceId(u);
+      // The flipped pair and the pair already on c-d are two sheets through that edge:
+      // separate them at c, or failing that at d, then part a pinch left at the other end.
+      const std::vector<std::pair<std::size_t, std::size_t>> pairs{{t, u},
+                                                                   {cd->second, dc->second}};
+      if (SplitFans(mesh, c, pairs)) {
+        SplitFans(mesh, d, {});
+      } else if (SplitFans(mesh, d, pairs)) {
+        SplitFans(mesh, c, {});
+      } else {
+        mesh = before;  // a tunnel closing up: both ends are one fan, nothing to part
+        continue;
+      }
+      changed = true;
+      ++flips;
+    }
+    if (!changed) break;
+  }
+  return flips;
+}
+
 std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {
   DisjointSets sets(mesh.positions.size());
   for (const Triangle& t : mesh.triangles)

@@ -151,11 +151,12 @@ TEST(Degenerate, NearCoplanarCubeFuzzShort) {
 
 TEST(Degenerate, TiltedNearCoplanarCubeFuzzShort) {
   // The same cubes under one more, generic, rotation: no face is near an axis, so only the
-  // engine's near-coplanar snapping handles the noise. Each seed runs as far as the engine
-  // is known to hold (bench_csg_fuzz ... tilted: every seed fails later, docs/benchmarks.md).
-  EXPECT_EQ(test::FuzzCubes(10, 1000, 20000, test::FuzzMode::kNearCoplanarTilted), "");
-  EXPECT_EQ(test::FuzzCubes(30, 1001, 20000, test::FuzzMode::kNearCoplanarTilted), "");
-  EXPECT_EQ(test::FuzzCubes(33, 1008, 20000, test::FuzzMode::kNearCoplanarTilted), "");
+  // engine's near-coplanar snapping handles the noise. The accumulated solid soon has parts
+  // touching along edges and is held as a Nef polyhedron; these seeds failed at steps 7, 11
+  // and 12 before Nef operands were snapped too (through their boundary meshes).
+  EXPECT_EQ(test::FuzzCubes(20, 1006, 20000, test::FuzzMode::kNearCoplanarTilted), "");
+  EXPECT_EQ(test::FuzzCubes(20, 1009, 20000, test::FuzzMode::kNearCoplanarTilted), "");
+  EXPECT_EQ(test::FuzzCubes(20, 1000, 20000, test::FuzzMode::kNearCoplanarTilted), "");
 }
 
 }  // namespace

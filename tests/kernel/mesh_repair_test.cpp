@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/transform.h"
@@ -125,6 +127,58 @@ TEST(MeshRepair, FlatCapTipsGo) {
   EXPECT_TRUE(CheckMesh(m).Valid()) << CheckMesh(m).Summary();
   EXPECT_DOUBLE_EQ(SignedVolume(m), 8.0 / 6.0);
   EXPECT_EQ(m.sourceIds[0], 8u);  // the bottom takes the neighbour's source
+}
+
+// Appends the tetrahedron on four of `m`'s vertices, each face turned away from the vertex
+// opposite it.
+void AddTetrahedron(Mesh& m, std::array<std::uint32_t, 4> v) {
+  for (int skip = 0; skip < 4; ++skip) {
+    Triangle t;
+    int k = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != skip) t[k++] = v[i];
+    const Vec3 n =
+        glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
+    if (glm::dot(n, m.positions[v[skip]] - m.positions[t[0]]) > 0) std::swap(t[1], t[2]);
+    m.triangles.push_back(t);
+  }
+}
+
+TEST(MeshRepair, CapsWhoseFlipDoublesAnEdgeFlipAndPartTheSheets) {
+  // Tetrahedron P (a, b, d, e) with its top (a, b, d) in z = 0 and its side (b, a, e) split
+  // at c, the midpoint of a-b, closed by the zero-area cap (b, a, c). Tetrahedron Q stands on
+  // the segment c-d above P's top and shares P's vertices c and d. Flipping the cap's edge
+  // a-b would give P the edge c-d that Q has: FlipCapTriangles refuses. FlipCapsApart flips
+  // it and gives Q its own copies of c and d: two solids touching along c-d.
+  Mesh m;
+  m.positions = {{0, 0, 0}, {2, 0, 0},   {1, 2, 0},  {1, 0.7, -1},  // a b d e
+                 {1, 0, 0}, {0.5, 1, 1}, {1.5, 1, 1}};              // c f g
+  const std::uint32_t a = 0, b = 1, d = 2, e = 3, c = 4, f = 5, g = 6;
+  m.triangles = {{a, b, d}, {b, a, c}, {b, c, e}, {c, a, e}};
+  Mesh p;  // P's other two faces, oriented as a tetrahedron's
+  p.positions = m.positions;
+  AddTetrahedron(p, {a, b, d, e});
+  for (const Triangle& t : p.triangles) {
+    const bool top = t[0] != e && t[1] != e && t[2] != e;
+    const bool side =
+        (t[0] == a || t[1] == a || t[2] == a) && (t[0] == b || t[1] == b || t[2] == b);
+    if (!top && !side) m.triangles.push_back(t);
+  }
+  AddTetrahedron(m, {c, d, f, g});
+  m.sourceIds.assign(m.triangles.size(), 0);
+  const MeshReport before = CheckMesh(m);
+  ASSERT_TRUE(before.Closed() && before.Oriented()) << before.Summary();
+  ASSERT_EQ(before.degenerateCount, 1u);
+  Mesh plain = m;
+  EXPECT_EQ(FlipCapTriangles(plain), 0u);
+  EXPECT_EQ(RemoveFlatCapTips(plain), 0u);
+  EXPECT_EQ(FlipCapsApart(m), 1u);
+  const MeshReport after = CheckMesh(m);
+  EXPECT_TRUE(after.Valid()) << after.Summary();
+  EXPECT_EQ(m.TriangleCount(), 10u);
+  EXPECT_EQ(m.positions.size(), 9u);  // c and d copied
+  EXPECT_EQ(ConnectedComponents(m), 2u);
+  EXPECT_NEAR(SignedVolume(m), 2.0 / 3.0 + 1.0 / 3.0, 1e-15);
 }
 
 TEST(MeshRepair, NearAxisFacesGoBackToTheDecimalsWritten) {

@@ -27,6 +27,18 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance = 1e-14);
 /// oriented. Returns the number of tips removed.
 std::size_t RemoveFlatCapTips(Mesh& mesh, double areaTolerance = 1e-14);
 
+/// Flips the zero-area caps FlipCapTriangles refuses because the new edge c-d exists already,
+/// and parts the two sheets that then share c-d. A cap (a, b, c) with neighbour (b, a, d)
+/// becomes (a, d, c), (d, b, c) (both of positive area, facing as the neighbour did); the new
+/// pair and the pair already on c-d are taken as separate sheets through the edge, and every
+/// fan of triangles around c (or, if c is one fan, around d) but the first gets its own copy
+/// of that vertex, after which a pinch left at the other end is parted the same way. The
+/// parts then touch along c-d, with coincident vertices, as touching solids do. Where both
+/// ends are one fan (the sheets are joined around both), the cap stays. Area is measured as
+/// in MeshCheckOptions. Preconditions: the mesh is edge-manifold and consistently oriented.
+/// Returns the number of caps flipped.
+std::size_t FlipCapsApart(Mesh& mesh, double areaTolerance = 1e-14);
+
 /// Collapses every edge no longer than `tolerance` (the vertices an edge joins, and chains of
 /// such edges, become the lowest-numbered of them, which keeps its position), drops the
 /// triangles that collapse, and removes pairs of triangles left on the same three vertices
