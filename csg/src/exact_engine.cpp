@@ -309,15 +309,20 @@ class ExactEngine final : public BooleanEngine {
   Result<Rounded> ToMeshWithRounding(const SolidPtr& solid) override {
     const ExactSolid& s = Cast(solid);
     SM converted;
-    if (s.surface()) {
-      converted = *s.surface();
-    } else {
+    const SM* surface = s.surface();
+    if (!surface) {
       COONS_ASSIGN_OR_RETURN(converted, exact::NefToMesh(*s.nef()));
+      surface = &converted;
     }
-    // Slivers the last operation could not leave behind (a Nef result's boundary is made
-    // here) go before rounding.
-    exact::RemoveSlivers(converted, SnapTolerance(s.box(), s.box()));
-    const SM& sm = converted;
+    // Slivers go before rounding, on a copy (the solid is immutable), if there are any.
+    const double tol = SnapTolerance(s.box(), s.box());
+    if (exact::HasSlivers(*surface, tol)) {
+      SM thinned = *surface;
+      exact::RemoveSlivers(thinned, tol);
+      converted = std::move(thinned);
+      surface = &converted;
+    }
+    const SM& sm = *surface;
     SourceMap src = Sources(sm);
     kernel::Mesh out;
     // A coordinate is certainly exact when its interval approximation is a single double;

@@ -135,6 +135,10 @@ std::size_t SnapNearCoplanar(SM& moving, const SM& fixed, double tolerance);
 /// self-intersections. Returns the number of collapses and flips kept; 0 if `tolerance` <= 0.
 std::size_t RemoveSlivers(SM& mesh, double tolerance);
 
+/// Whether `mesh` has a face RemoveSlivers would act on (a needle or a cap under
+/// `tolerance`), without changing it. Precondition: a triangle mesh.
+bool HasSlivers(const SM& mesh, double tolerance);
+
 /// The canonical order of `points`: exact lexicographic (x, y, z); coincident points are
 /// ordered by the sorted positions `neighbours(i)` returns for them, then by index. Returns
 /// the indices of `points` in that order. Used so that results do not depend on the order in

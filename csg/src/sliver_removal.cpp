@@ -39,6 +39,28 @@ Vec3 Approx(const Point& p) {
   return {CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())};
 }
 
+// Which edge of the triangle with corners p[0..2] makes it a sliver under `tol`: the index i
+// of edge p[i] -> p[i+1] and whether it is a needle's (shortest, shorter than tol) or a cap's
+// (longest, the opposite corner within tol of it); -1 if the triangle is no sliver.
+struct Thin {
+  int edge = -1;
+  bool needle = false;
+};
+Thin ThinEdge(const Vec3 p[3], double tol) {
+  double len2[3];
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 d = p[(i + 1) % 3] - p[i];
+    len2[i] = glm::dot(d, d);
+  }
+  const int shortest = static_cast<int>(std::min_element(len2, len2 + 3) - len2);
+  if (len2[shortest] < tol * tol) return {shortest, true};
+  const int longest = static_cast<int>(std::max_element(len2, len2 + 3) - len2);
+  const double height =
+      glm::length(glm::cross(p[1] - p[0], p[2] - p[0])) / std::sqrt(len2[longest]);
+  if (height < tol) return {longest, false};
+  return {};
+}
+
 // The three halfedges of a triangle, starting at `h`.
 std::array<HalfedgeIndex, 3> Halfedges(const SM& m, HalfedgeIndex h) {
   return {h, m.next(h), m.next(m.next(h))};
@@ -62,14 +84,11 @@ class SliverRemover {
   };
   Sliver Classify(FaceIndex f) const {
     const auto hs = Halfedges(m_, m_.halfedge(f));
-    double len2[3];
-    for (int i = 0; i < 3; ++i) len2[i] = Length2(hs[i]);
-    const int shortest = static_cast<int>(std::min_element(len2, len2 + 3) - len2);
-    if (len2[shortest] < tol_ * tol_) return {Sliver::kNeedle, hs[shortest]};
-    const int longest = static_cast<int>(std::max_element(len2, len2 + 3) - len2);
-    const double height = glm::length(Normal(f)) / std::sqrt(len2[longest]);
-    if (height < tol_) return {Sliver::kCap, hs[longest]};
-    return {};
+    const Vec3 p[3] = {approx_[m_.source(hs[0])], approx_[m_.source(hs[1])],
+                       approx_[m_.source(hs[2])]};
+    const Thin t = ThinEdge(p, tol_);
+    if (t.edge < 0) return {};
+    return {t.needle ? Sliver::kNeedle : Sliver::kCap, hs[t.edge]};
   }
 
   bool Any() const {
@@ -96,16 +115,8 @@ class SliverRemover {
   const std::vector<FaceIndex>& touched() const { return touched_; }
 
  private:
-  double Length2(HalfedgeIndex h) const {
-    const Vec3 d = approx_[m_.target(h)] - approx_[m_.source(h)];
-    return glm::dot(d, d);
-  }
   Vec3 NormalOf(const Vec3& a, const Vec3& b, const Vec3& c) const {
     return glm::cross(b - a, c - a);
-  }
-  Vec3 Normal(FaceIndex f) const {
-    const HalfedgeIndex h = m_.halfedge(f);
-    return NormalOf(approx_[m_.source(h)], approx_[m_.target(h)], approx_[m_.target(m_.next(h))]);
   }
 
   // Plane ids of the faces around `v`: `v` lies exactly in each of those planes.
@@ -254,6 +265,18 @@ bool SelfIntersectsNear(const SM& mesh, std::vector<FaceIndex> faces, double tol
 }
 
 }  // namespace
+
+bool HasSlivers(const SM& mesh, double tol) {
+  if (tol <= 0.0) return false;
+  for (FaceIndex f : mesh.faces()) {
+    const auto hs = Halfedges(mesh, mesh.halfedge(f));
+    const Vec3 p[3] = {Approx(mesh.point(mesh.source(hs[0]))),
+                       Approx(mesh.point(mesh.source(hs[1]))),
+                       Approx(mesh.point(mesh.source(hs[2])))};
+    if (ThinEdge(p, tol).edge >= 0) return true;
+  }
+  return false;
+}
 
 std::size_t RemoveSlivers(SM& mesh, double tol) {
   if (tol <= 0.0 || mesh.is_empty()) return 0;
