@@ -53,6 +53,40 @@ double MinDoubleArea(const Mesh& mesh, double areaTolerance) {
   return 2.0 * areaTolerance * diag * diag;
 }
 
+// A zero-area cap (a, b, c) whose flip is blocked: triangle t, its neighbour u = (b, a, d)
+// across the long edge a-b, and c and d are joined by an edge already.
+struct BlockedCap {
+  std::size_t t, u;
+  Cap cap;
+  std::uint32_t d;
+};
+
+// Offers the blocked caps to `mend`, which returns whether it changed the mesh; one change per
+// pass, with the edge map rebuilt (such caps are few; the bound keeps a pathological mesh
+// from looping). Returns the number of changes.
+template <typename Mend>
+std::size_t MendBlockedCaps(Mesh& mesh, double minDoubleArea, Mend mend) {
+  std::size_t changes = 0;
+  for (int pass = 0; pass < 64; ++pass) {
+    const DirectedEdges directed = DirectedEdgeMap(mesh);
+    bool changed = false;
+    for (std::size_t t = 0; t < mesh.triangles.size() && !changed; ++t) {
+      const std::optional<Cap> cap = CapOf(mesh, mesh.triangles[t], minDoubleArea);
+      if (!cap) continue;
+      auto across = directed.find({cap->b, cap->a});
+      if (across == directed.end()) continue;
+      const std::size_t u = across->second;
+      const Triangle& nt = mesh.triangles[u];
+      const std::uint32_t d = nt[0] + nt[1] + nt[2] - cap->a - cap->b;
+      if (d == cap->c || !(directed.count({cap->c, d}) || directed.count({d, cap->c}))) continue;
+      changed = mend(BlockedCap{t, u, *cap, d}, directed);
+    }
+    if (!changed) break;
+    ++changes;
+  }
+  return changes;
+}
+
 }  // namespace
 
 std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
@@ -146,32 +180,12 @@ std::size_t RemoveFlatCapTips(Mesh& mesh, double areaTolerance) {
     }
     return true;
   };
-  std::size_t removed = 0;
-  // One removal per pass, with the edge map rebuilt: such tips are few. The bound keeps a
-  // pathological mesh from looping.
-  for (int pass = 0; pass < 64; ++pass) {
-    const DirectedEdges directed = DirectedEdgeMap(mesh);
-    bool changed = false;
-    for (std::size_t t = 0; t < mesh.triangles.size() && !changed; ++t) {
-      const std::optional<Cap> cap = CapOf(mesh, mesh.triangles[t], minDoubleArea);
-      if (!cap) continue;
-      // The cap (a, b, c), c on the long edge a-b, and its neighbour (b, a, d).
-      auto across = directed.find({cap->b, cap->a});
-      if (across == directed.end()) continue;
-      const std::size_t u = across->second;
-      const Triangle& nt = mesh.triangles[u];
-      const std::uint32_t d = nt[0] + nt[1] + nt[2] - cap->a - cap->b;
-      // Only where the flip is impossible because c and d are joined already. Where a or b
-      // is a tip of three triangles (the cap, its neighbour and the one on c-d), all in the
-      // neighbour's plane, the tip bounds nothing: its three triangles become the one its
-      // link spans.
-      if (d == cap->c || !(directed.count({cap->c, d}) || directed.count({d, cap->c}))) continue;
-      changed = removeTip(t, u, *cap, d, cap->a) || removeTip(t, u, *cap, d, cap->b);
-    }
-    if (!changed) break;
-    ++removed;
-  }
-  return removed;
+  // Where a (or b) of a blocked cap is a tip of three triangles (the cap, its neighbour and
+  // the one on c-d), all in the neighbour's plane, the tip bounds nothing: its three
+  // triangles become the one its link spans.
+  return MendBlockedCaps(mesh, minDoubleArea, [&](const BlockedCap& k, const DirectedEdges&) {
+    return removeTip(k.t, k.u, k.cap, k.d, k.cap.a) || removeTip(k.t, k.u, k.cap, k.d, k.cap.b);
+  });
 }
 
 namespace {
@@ -242,55 +256,38 @@ bool SplitFans(Mesh& mesh, std::uint32_t x,
 
 std::size_t FlipCapsApart(Mesh& mesh, double areaTolerance) {
   const double minDoubleArea = MinDoubleArea(mesh, areaTolerance);
-  std::size_t flips = 0;
-  // One flip per pass, with the edge map rebuilt: such caps are few. The bound keeps a
-  // pathological mesh from looping.
-  for (int pass = 0; pass < 64; ++pass) {
-    const DirectedEdges directed = DirectedEdgeMap(mesh);
-    bool changed = false;
-    for (std::size_t t = 0; t < mesh.triangles.size() && !changed; ++t) {
-      const std::optional<Cap> cap = CapOf(mesh, mesh.triangles[t], minDoubleArea);
-      if (!cap) continue;
-      const std::uint32_t a = cap->a, b = cap->b, c = cap->c;
-      auto across = directed.find({b, a});
-      if (across == directed.end()) continue;
-      const std::size_t u = across->second;
-      const Triangle nt = mesh.triangles[u];
-      const std::uint32_t d = nt[0] + nt[1] + nt[2] - a - b;
-      // Only the caps whose flip would double the edge c-d.
-      auto cd = directed.find({c, d}), dc = directed.find({d, c});
-      if (d == c || cd == directed.end() || dc == directed.end()) continue;
-      const Triangle t1{a, d, c}, t2{d, b, c};
-      const Vec3 n =
-          glm::cross(mesh.positions[a] - mesh.positions[b], mesh.positions[d] - mesh.positions[b]);
-      auto positive = [&](const Triangle& x) {
-        const Vec3 xn = glm::cross(mesh.positions[x[1]] - mesh.positions[x[0]],
-                                   mesh.positions[x[2]] - mesh.positions[x[0]]);
-        return glm::dot(xn, n) > 0 && DoubleArea(mesh, x) > minDoubleArea;
-      };
-      if (!positive(t1) || !positive(t2)) continue;
-      const Mesh before = mesh;
-      mesh.triangles[t] = t1;
-      mesh.triangles[u] = t2;
-      if (!mesh.sourceIds.empty()) mesh.sourceIds[t] = mesh.sourceIds[u] = mesh.SourceId(u);
-      // The flipped pair and the pair already on c-d are two sheets through that edge:
-      // separate them at c, or failing that at d, then part a pinch left at the other end.
-      const std::vector<std::pair<std::size_t, std::size_t>> pairs{{t, u},
-                                                                   {cd->second, dc->second}};
-      if (SplitFans(mesh, c, pairs)) {
-        SplitFans(mesh, d, {});
-      } else if (SplitFans(mesh, d, pairs)) {
-        SplitFans(mesh, c, {});
-      } else {
-        mesh = before;  // a tunnel closing up: both ends are one fan, nothing to part
-        continue;
-      }
-      changed = true;
-      ++flips;
-    }
-    if (!changed) break;
-  }
-  return flips;
+  return MendBlockedCaps(
+      mesh, minDoubleArea, [&](const BlockedCap& k, const DirectedEdges& directed) {
+        const std::uint32_t a = k.cap.a, b = k.cap.b, c = k.cap.c, d = k.d;
+        auto cd = directed.find({c, d}), dc = directed.find({d, c});
+        if (cd == directed.end() || dc == directed.end()) return false;
+        const Triangle t1{a, d, c}, t2{d, b, c};
+        const Vec3 n = glm::cross(mesh.positions[a] - mesh.positions[b],
+                                  mesh.positions[d] - mesh.positions[b]);
+        auto positive = [&](const Triangle& x) {
+          const Vec3 xn = glm::cross(mesh.positions[x[1]] - mesh.positions[x[0]],
+                                     mesh.positions[x[2]] - mesh.positions[x[0]]);
+          return glm::dot(xn, n) > 0 && DoubleArea(mesh, x) > minDoubleArea;
+        };
+        if (!positive(t1) || !positive(t2)) return false;
+        const Mesh before = mesh;
+        mesh.triangles[k.t] = t1;
+        mesh.triangles[k.u] = t2;
+        if (!mesh.sourceIds.empty()) mesh.sourceIds[k.t] = mesh.sourceIds[k.u] = mesh.SourceId(k.u);
+        // The flipped pair and the pair already on c-d are two sheets through that edge:
+        // separate them at c, or failing that at d, then part a pinch left at the other end.
+        const std::vector<std::pair<std::size_t, std::size_t>> pairs{{k.t, k.u},
+                                                                     {cd->second, dc->second}};
+        if (SplitFans(mesh, c, pairs)) {
+          SplitFans(mesh, d, {});
+        } else if (SplitFans(mesh, d, pairs)) {
+          SplitFans(mesh, c, {});
+        } else {
+          mesh = before;  // a tunnel closing up: both ends are one fan, nothing to part
+          return false;
+        }
+        return true;
+      });
 }
 
 std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {
