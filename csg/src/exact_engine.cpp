@@ -23,6 +23,7 @@ namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 using exact::FaceIndex;
+using exact::Grown;
 using exact::HalfedgeIndex;
 using exact::K;
 using exact::NefPtr;
@@ -43,7 +44,7 @@ class ExactSolid final : public Solid {
   explicit ExactSolid(NefPtr nef) : nef_(std::move(nef)), box_(exact::NefBox(*nef_)) {
     if (Result<SM> m = exact::NefToMesh(*nef_); m.ok()) boundary_ = std::move(*m);
   }
-  /// A Nef solid whose boundary is known already (a transformed copy's).
+  /// A Nef solid whose boundary is known already (a transformed copy's), or not wanted.
   ExactSolid(NefPtr nef, std::optional<SM> boundary)
       : nef_(std::move(nef)), boundary_(std::move(boundary)), box_(exact::NefBox(*nef_)) {}
 
@@ -197,12 +198,6 @@ struct Components {
   std::vector<CGAL::Bbox_3> box;
 };
 
-// `box` grown by `tol` on every side.
-CGAL::Bbox_3 Grown(const CGAL::Bbox_3& box, double tol) {
-  return CGAL::Bbox_3(box.xmin() - tol, box.ymin() - tol, box.zmin() - tol, box.xmax() + tol,
-                      box.ymax() + tol, box.zmax() + tol);
-}
-
 Components FindComponents(const SM& m) {
   std::size_t n = 0;
   for (FaceIndex f : m.faces()) n = std::max<std::size_t>(n, static_cast<std::size_t>(f) + 1);
@@ -284,21 +279,19 @@ class ExactEngine final : public BooleanEngine {
                               xf.At(1, 1), xf.At(1, 2), xf.At(1, 3), xf.At(2, 0), xf.At(2, 1),
                               xf.At(2, 2), xf.At(2, 3), 1.0);
     const ExactSolid& s = Cast(solid);
+    auto transformed = [&](const SM& mesh) {
+      SM out = mesh;
+      for (VertexIndex v : out.vertices()) out.point(v) = a.transform(out.point(v));
+      if (xf.ReversesOrientation()) PMP::reverse_face_orientations(out);
+      return out;
+    };
     if (s.IsNef()) {
       std::optional<SM> boundary;
-      if (const SM* surface = s.surface()) {
-        boundary = *surface;
-        for (VertexIndex v : boundary->vertices())
-          boundary->point(v) = a.transform(boundary->point(v));
-        if (xf.ReversesOrientation()) PMP::reverse_face_orientations(*boundary);
-      }
+      if (const SM* surface = s.surface()) boundary = transformed(*surface);
       return SolidPtr(std::make_shared<const ExactSolid>(exact::NefTransform(*s.nef(), a),
                                                          std::move(boundary)));
     }
-    SM out = s.mesh();
-    for (VertexIndex v : out.vertices()) out.point(v) = a.transform(out.point(v));
-    if (xf.ReversesOrientation()) PMP::reverse_face_orientations(out);
-    return SolidPtr(std::make_shared<const ExactSolid>(std::move(out)));
+    return SolidPtr(std::make_shared<const ExactSolid>(transformed(s.mesh())));
   }
 
   Result<kernel::Mesh> ToMesh(const SolidPtr& solid) override {
@@ -453,8 +446,9 @@ class ExactEngine final : public BooleanEngine {
       SM mb = *b->surface();
       if (exact::SnapNearCoplanar(mb, *a->surface(), tol) > 0) {
         if (b->IsNef()) {
+          // Below, b only enters a Nef boolean: its own boundary is not needed.
           if (Result<NefPtr> nef = exact::NefFromMesh(mb); nef.ok())
-            b = std::make_shared<const ExactSolid>(std::move(*nef));
+            b = std::make_shared<const ExactSolid>(std::move(*nef), std::nullopt);
         } else {
           ForgetMovedPlanes(mb, b->mesh(), exact::Planes(mb));
           b = std::make_shared<const ExactSolid>(std::move(mb));

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "coons/kernel/boolean_op.h"
+#include "coons/kernel/math.h"
 #include "coons/kernel/result.h"
 
 namespace coons::csg::exact {
@@ -49,6 +50,19 @@ inline SourceMap Planes(const SM& mesh) {
   if (created)
     for (FaceIndex f : mesh.faces()) map[f] = static_cast<std::uint32_t>(f);
   return map;
+}
+
+/// The midpoint of `p`'s interval approximation: within an ulp or so of the exact point,
+/// never forcing an exact evaluation. For metric decisions with thresholds far wider.
+inline kernel::Vec3 ApproxPoint(const Point& p) {
+  const auto& a = p.approx();
+  return {CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())};
+}
+
+/// `box` grown by `tol` on every side.
+inline CGAL::Bbox_3 Grown(const CGAL::Bbox_3& box, double tol) {
+  return CGAL::Bbox_3(box.xmin() - tol, box.ymin() - tol, box.zmin() - tol, box.xmax() + tol,
+                      box.ymax() + tol, box.zmax() + tol);
 }
 
 /// A solid held as a Nef polyhedron: the representation for results that are not 2-manifold

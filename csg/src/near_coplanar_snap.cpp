@@ -42,7 +42,7 @@ struct Approx {
 Approx ApproxOf(const Point& p) {
   const auto& a = p.approx();
   Approx r;
-  r.p = {CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())};
+  r.p = ApproxPoint(p);
   r.exact = a.x().is_point() && a.y().is_point() && a.z().is_point();
   return r;
 }

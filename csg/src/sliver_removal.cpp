@@ -34,11 +34,6 @@ namespace {
 namespace PMP = CGAL::Polygon_mesh_processing;
 using kernel::Vec3;
 
-Vec3 Approx(const Point& p) {
-  const auto& a = p.approx();
-  return {CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())};
-}
-
 // Which edge of the triangle with corners p[0..2] makes it a sliver under `tol`: the index i
 // of edge p[i] -> p[i+1] and whether it is a needle's (shortest, shorter than tol) or a cap's
 // (longest, the opposite corner within tol of it); -1 if the triangle is no sliver.
@@ -73,7 +68,7 @@ class SliverRemover {
     if (auto [marks, found] = m_.property_map<FaceIndex, std::uint8_t>(kFreshProperty); found)
       fresh_ = marks;
     approx_.resize(m_.number_of_vertices());
-    for (VertexIndex v : m_.vertices()) approx_[v] = Approx(m_.point(v));
+    for (VertexIndex v : m_.vertices()) approx_[v] = ApproxPoint(m_.point(v));
   }
 
   // A sliver's edge to act on: a needle's shortest edge (collapse) or a cap's longest edge
@@ -89,12 +84,6 @@ class SliverRemover {
     const Thin t = ThinEdge(p, tol_);
     if (t.edge < 0) return {};
     return {t.needle ? Sliver::kNeedle : Sliver::kCap, hs[t.edge]};
-  }
-
-  bool Any() const {
-    for (FaceIndex f : m_.faces())
-      if (Classify(f).kind != Sliver::kNone) return true;
-    return false;
   }
 
   // One sweep over the faces in index order; returns the number of collapses and flips.
@@ -230,10 +219,6 @@ class SliverRemover {
   std::vector<FaceIndex> touched_;
 };
 
-}  // namespace
-
-namespace {
-
 // Whether any of `faces` intersects another face of `mesh` (other than along the edges and
 // vertices they share), by exact predicates. Only faces whose boxes come within `tol` of
 // theirs are tested.
@@ -249,9 +234,7 @@ bool SelfIntersectsNear(const SM& mesh, std::vector<FaceIndex> faces, double tol
     CGAL::Bbox_3 b;
     for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       b += mesh.point(v).bbox();
-    return Box(CGAL::Bbox_3(b.xmin() - grow, b.ymin() - grow, b.zmin() - grow, b.xmax() + grow,
-                            b.ymax() + grow, b.zmax() + grow),
-               f);
+    return Box(Grown(b, grow), f);
   };
   std::vector<Box> changed, all;
   for (FaceIndex f : faces) changed.push_back(boxOf(f, tol));
@@ -270,24 +253,22 @@ bool HasSlivers(const SM& mesh, double tol) {
   if (tol <= 0.0) return false;
   for (FaceIndex f : mesh.faces()) {
     const auto hs = Halfedges(mesh, mesh.halfedge(f));
-    const Vec3 p[3] = {Approx(mesh.point(mesh.source(hs[0]))),
-                       Approx(mesh.point(mesh.source(hs[1]))),
-                       Approx(mesh.point(mesh.source(hs[2])))};
+    const Vec3 p[3] = {ApproxPoint(mesh.point(mesh.source(hs[0]))),
+                       ApproxPoint(mesh.point(mesh.source(hs[1]))),
+                       ApproxPoint(mesh.point(mesh.source(hs[2])))};
     if (ThinEdge(p, tol).edge >= 0) return true;
   }
   return false;
 }
 
 std::size_t RemoveSlivers(SM& mesh, double tol) {
-  if (tol <= 0.0 || mesh.is_empty()) return 0;
+  if (!HasSlivers(mesh, tol)) return 0;
   if (mesh.has_garbage()) mesh.collect_garbage();
-  std::optional<SM> original;
+  SM original = mesh;
   std::size_t total = 0;
   std::vector<FaceIndex> touched;
   {
     SliverRemover remover(mesh, tol);
-    if (!remover.Any()) return 0;
-    original = mesh;
     // Each sweep can make new slivers next to the ones it removed (a flip next to a cap);
     // a few sweeps settle them.
     for (int sweep = 0; sweep < 8; ++sweep) {
@@ -299,7 +280,7 @@ std::size_t RemoveSlivers(SM& mesh, double tol) {
   }
   if (total == 0) return 0;
   if (SelfIntersectsNear(mesh, touched, tol)) {
-    mesh = std::move(*original);
+    mesh = std::move(original);
     return 0;
   }
   mesh.collect_garbage();

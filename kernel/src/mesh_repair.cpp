@@ -1,6 +1,7 @@
 #include "coons/kernel/mesh_repair.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -51,6 +52,32 @@ std::optional<Cap> CapOf(const Mesh& mesh, const Triangle& tri, double minDouble
 double MinDoubleArea(const Mesh& mesh, double areaTolerance) {
   const double diag = Bounds(mesh).Diagonal();
   return 2.0 * areaTolerance * diag * diag;
+}
+
+// The flip of the cap (a, b, c) with its neighbour (b, a, d): the pair outlines the quad
+// a, d, b, c, split along c-d instead as (a, d, c) and (d, b, c). nullopt unless both have
+// positive area and face as the neighbour did.
+std::optional<std::array<Triangle, 2>> CapFlip(const Mesh& mesh, const Cap& cap, std::uint32_t d,
+                                               double minDoubleArea) {
+  const std::uint32_t a = cap.a, b = cap.b, c = cap.c;
+  const std::array<Triangle, 2> flipped{Triangle{a, d, c}, Triangle{d, b, c}};
+  const Vec3 n =
+      glm::cross(mesh.positions[a] - mesh.positions[b], mesh.positions[d] - mesh.positions[b]);
+  for (const Triangle& x : flipped) {
+    const Vec3 xn = glm::cross(mesh.positions[x[1]] - mesh.positions[x[0]],
+                               mesh.positions[x[2]] - mesh.positions[x[0]]);
+    if (!(glm::dot(xn, n) > 0 && DoubleArea(mesh, x) > minDoubleArea)) return std::nullopt;
+  }
+  return flipped;
+}
+
+// Puts the flip in place of the cap t and its neighbour u. The cap has no area of its own:
+// both new triangles cover the neighbour's surface and take its source.
+void ApplyCapFlip(Mesh& mesh, std::size_t t, std::size_t u,
+                  const std::array<Triangle, 2>& flipped) {
+  mesh.triangles[t] = flipped[0];
+  mesh.triangles[u] = flipped[1];
+  if (!mesh.sourceIds.empty()) mesh.sourceIds[t] = mesh.sourceIds[u];
 }
 
 // A zero-area cap (a, b, c) whose flip is blocked: triangle t, its neighbour u = (b, a, d)
@@ -107,24 +134,10 @@ std::size_t FlipCapTriangles(Mesh& mesh, double areaTolerance) {
       const Triangle& nt = mesh.triangles[u];
       std::uint32_t d = nt[0] + nt[1] + nt[2] - a - b;
       if (d == c || directed.count({c, d}) || directed.count({d, c})) continue;
-      // The pair (a,b,c), (b,a,d) outlines the quad a, d, b, c: split it along c-d instead.
-      Triangle t1{a, d, c}, t2{d, b, c};
-      const Vec3 n =
-          glm::cross(mesh.positions[a] - mesh.positions[b], mesh.positions[d] - mesh.positions[b]);
-      auto positive = [&](const Triangle& x) {
-        Vec3 xn = glm::cross(mesh.positions[x[1]] - mesh.positions[x[0]],
-                             mesh.positions[x[2]] - mesh.positions[x[0]]);
-        return glm::dot(xn, n) > 0 && DoubleArea(mesh, x) > minDoubleArea;
-      };
-      if (!positive(t1) || !positive(t2)) continue;
-      const std::uint32_t srcNeighbour = mesh.SourceId(u);
-      mesh.triangles[t] = t1;
-      mesh.triangles[u] = t2;
-      // The cap has no area of its own: both new triangles cover the neighbour's surface.
-      if (!mesh.sourceIds.empty()) {
-        mesh.sourceIds[t] = srcNeighbour;
-        mesh.sourceIds[u] = srcNeighbour;
-      }
+      const std::optional<std::array<Triangle, 2>> flipped = CapFlip(mesh, *cap, d, minDoubleArea);
+      if (!flipped) continue;
+      ApplyCapFlip(mesh, t, u, *flipped);
+      const Triangle &t1 = (*flipped)[0], &t2 = (*flipped)[1];
       // Keep the edge map current for the rest of this pass.
       for (const std::pair<std::uint32_t, std::uint32_t>& gone :
            std::initializer_list<std::pair<std::uint32_t, std::uint32_t>>{
@@ -256,38 +269,36 @@ bool SplitFans(Mesh& mesh, std::uint32_t x,
 
 std::size_t FlipCapsApart(Mesh& mesh, double areaTolerance) {
   const double minDoubleArea = MinDoubleArea(mesh, areaTolerance);
-  return MendBlockedCaps(
-      mesh, minDoubleArea, [&](const BlockedCap& k, const DirectedEdges& directed) {
-        const std::uint32_t a = k.cap.a, b = k.cap.b, c = k.cap.c, d = k.d;
-        auto cd = directed.find({c, d}), dc = directed.find({d, c});
-        if (cd == directed.end() || dc == directed.end()) return false;
-        const Triangle t1{a, d, c}, t2{d, b, c};
-        const Vec3 n = glm::cross(mesh.positions[a] - mesh.positions[b],
-                                  mesh.positions[d] - mesh.positions[b]);
-        auto positive = [&](const Triangle& x) {
-          const Vec3 xn = glm::cross(mesh.positions[x[1]] - mesh.positions[x[0]],
-                                     mesh.positions[x[2]] - mesh.positions[x[0]]);
-          return glm::dot(xn, n) > 0 && DoubleArea(mesh, x) > minDoubleArea;
-        };
-        if (!positive(t1) || !positive(t2)) return false;
-        const Mesh before = mesh;
-        mesh.triangles[k.t] = t1;
-        mesh.triangles[k.u] = t2;
-        if (!mesh.sourceIds.empty()) mesh.sourceIds[k.t] = mesh.sourceIds[k.u] = mesh.SourceId(k.u);
-        // The flipped pair and the pair already on c-d are two sheets through that edge:
-        // separate them at c, or failing that at d, then part a pinch left at the other end.
-        const std::vector<std::pair<std::size_t, std::size_t>> pairs{{k.t, k.u},
-                                                                     {cd->second, dc->second}};
-        if (SplitFans(mesh, c, pairs)) {
-          SplitFans(mesh, d, {});
-        } else if (SplitFans(mesh, d, pairs)) {
-          SplitFans(mesh, c, {});
-        } else {
-          mesh = before;  // a tunnel closing up: both ends are one fan, nothing to part
-          return false;
-        }
-        return true;
-      });
+  return MendBlockedCaps(mesh, minDoubleArea,
+                         [&](const BlockedCap& k, const DirectedEdges& directed) {
+                           const std::uint32_t c = k.cap.c, d = k.d;
+                           auto cd = directed.find({c, d}), dc = directed.find({d, c});
+                           if (cd == directed.end() || dc == directed.end()) return false;
+                           const std::optional<std::array<Triangle, 2>> flipped =
+                               CapFlip(mesh, k.cap, d, minDoubleArea);
+                           if (!flipped) return false;
+                           const Triangle oldT = mesh.triangles[k.t], oldU = mesh.triangles[k.u];
+                           const std::uint32_t oldSource = mesh.SourceId(k.t);
+                           ApplyCapFlip(mesh, k.t, k.u, *flipped);
+                           // The flipped pair and the pair already on c-d are two sheets through
+                           // that edge: separate them at c, or failing that at d, then part a pinch
+                           // left at the other end.
+                           const std::vector<std::pair<std::size_t, std::size_t>> pairs{
+                               {k.t, k.u}, {cd->second, dc->second}};
+                           if (SplitFans(mesh, c, pairs)) {
+                             SplitFans(mesh, d, {});
+                           } else if (SplitFans(mesh, d, pairs)) {
+                             SplitFans(mesh, c, {});
+                           } else {
+                             // A tunnel closing up: both ends are one fan, nothing to part (and
+                             // nothing split).
+                             mesh.triangles[k.t] = oldT;
+                             mesh.triangles[k.u] = oldU;
+                             if (!mesh.sourceIds.empty()) mesh.sourceIds[k.t] = oldSource;
+                             return false;
+                           }
+                           return true;
+                         });
 }
 
 std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {
