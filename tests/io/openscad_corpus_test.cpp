@@ -139,16 +139,30 @@ TEST(OpenScadCorpus, TierOneFilesEvaluateAsExpected) {
       continue;
     }
     ASSERT_TRUE(model.ok()) << model.error().ToString();
+    kernel::MeshReport r = kernel::CheckMesh(model->mesh);
     if (kValid.count(name)) {
-      kernel::MeshReport r = kernel::CheckMesh(model->mesh);
       EXPECT_TRUE(r.Valid()) << r.Summary();
       ++valid;
     } else {
+      // The rest keep defects their input has (open, non-manifold or self-intersecting
+      // polyhedra are kept as given): one that becomes valid belongs in kValid.
+      EXPECT_FALSE(r.Valid()) << "valid now: add it to kValid (and update README.md)";
       ++other;
     }
   }
   EXPECT_EQ(valid, static_cast<int>(kValid.size()));
   EXPECT_EQ(failed, static_cast<int>(kFailing.size()));
+  // The figures README.md states under "Scene files": 56 valid, 18 with their input's
+  // defects, 20 refused: 17 unsupported modules (minkowski, hull), 2 inf/nan sizes, 1 open
+  // operand. Change them together.
+  EXPECT_EQ(valid, 56);
+  EXPECT_EQ(other, 18);
+  EXPECT_EQ(failed, 20);
+  std::map<ErrorCode, int> refusals;
+  for (const auto& [name, code] : kFailing) ++refusals[code];
+  EXPECT_EQ(refusals[ErrorCode::kUnsupported], 17);
+  EXPECT_EQ(refusals[ErrorCode::kInvalidArgument], 2);
+  EXPECT_EQ(refusals[ErrorCode::kGeometry], 1);
   RecordProperty("valid", valid);
   RecordProperty("evaluated_with_defects", other);
 }
