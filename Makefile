@@ -52,5 +52,11 @@ test: build
 bench: build
 	bash bench/run_all.sh $(BUILD)
 
+# Rewrites tests/render/golden/*.png from the current renderer (look at them before committing).
+.PHONY: golden
+golden: configure
+	cmake --build $(BUILD) -j $(JOBS) --target coons_update_golden
+	$(BUILD)/tests/coons_update_golden
+
 clean:
 	rm -rf $(BUILD) out

@@ -41,6 +41,15 @@ if(TARGET coons_apps_tests)
   target_compile_definitions(coons_apps_tests PRIVATE COONS_CLI="$<TARGET_FILE:coons>")
 endif()
 
+# Golden images are rewritten by this tool (`make golden`), never by a test mode. Built with
+# the tests, not registered in ctest.
+if(TARGET coons_render_tests)
+  add_executable(coons_update_golden render/update_golden.cpp)
+  target_link_libraries(coons_update_golden PRIVATE coons_render coons_io coons_options)
+  target_include_directories(coons_update_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
+  target_compile_definitions(coons_update_golden PRIVATE COONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 # Optional suites with their own CMakeLists (e.g. the OpenCASCADE cross-checks).
 file(GLOB extra_suites CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(f ${extra_suites})

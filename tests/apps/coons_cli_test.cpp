@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -69,6 +71,21 @@ TEST(CoonsCli, ExportDemoToObjAndStl) {
   EXPECT_EQ(fromStl->TriangleCount(), mesh->TriangleCount());
 }
 
+// sRGB encoding (IEC 61966-2-1), written out here rather than taken from the renderer.
+double SrgbEncode(double v) {
+  v = std::clamp(v, 0.0, 1.0);
+  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+double SrgbDecode(double e) {
+  return e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+}
+
+bool IsWhite(const kernel::Image& img, int x, int y) {
+  for (int c = 0; c < img.channels; ++c)
+    if (img.At(x, y, c) != 255) return false;
+  return true;
+}
+
 TEST(CoonsCli, RenderDemoToPng) {
   const std::string png = (Scratch() / "demo.png").string();
   CliRun r = RunCli("render " + kDemo + " -o " + png + " --size 320x240");
@@ -77,16 +94,134 @@ TEST(CoonsCli, RenderDemoToPng) {
   ASSERT_TRUE(img.ok()) << img.error().ToString();
   EXPECT_EQ(img->width, 320);
   EXPECT_EQ(img->height, 240);
-  // Not a single colour: the model covers part of the background.
-  std::size_t differing = 0;
-  const int c = img->channels;
-  for (std::size_t i = 0; i < img->pixels.size(); i += c)
-    for (int k = 0; k < std::min(c, 3); ++k)
-      if (img->pixels[i + k] != img->pixels[k]) {
-        ++differing;
-        break;
-      }
-  EXPECT_GT(differing, 320u * 240u / 20);
+  ASSERT_EQ(img->channels, 4);
+  // Without --camera the model is framed with a margin of 6 % of the view on each side
+  // (FramePoints(..., 0.06)): every vertex projects inside the central 88 %, so the outer
+  // 6 % frame of the image is background, white and opaque, exactly. One pixel of slack
+  // for the pixel whose centre sits on the margin line.
+  const int mx = static_cast<int>(0.06 * 320) - 1, my = static_cast<int>(0.06 * 240) - 1;
+  std::size_t notWhite = 0;
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < 320; ++x)
+      if ((x < mx || x >= 320 - mx || y < my || y >= 240 - my) && !IsWhite(*img, x, y))
+        ++notWhite;
+  EXPECT_EQ(notWhite, 0u);
+  // The framing is tight: the camera distance is the least that fits every vertex, so some
+  // vertex projects onto a margin line and the model reaches it (within 3 pixels).
+  auto columnHasModel = [&](int x) {
+    for (int y = 0; y < 240; ++y)
+      if (!IsWhite(*img, x, y)) return true;
+    return false;
+  };
+  auto rowHasModel = [&](int y) {
+    for (int x = 0; x < 320; ++x)
+      if (!IsWhite(*img, x, y)) return true;
+    return false;
+  };
+  EXPECT_TRUE(columnHasModel(mx + 3) || columnHasModel(320 - mx - 4) || rowHasModel(my + 3) ||
+              rowHasModel(240 - my - 4));
+  // Both materials appear: the orange part ([0.85, 0.33, 0.18]: red well above blue) and the
+  // steel-blue plate (#4682b4: blue well above red), whatever the lighting.
+  std::size_t orange = 0, blue = 0;
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < 320; ++x) {
+      const int red = img->At(x, y, 0), b = img->At(x, y, 2);
+      if (red > b + 40) ++orange;
+      if (b > red + 40) ++blue;
+    }
+  EXPECT_GT(orange, 320u * 240u / 50);
+  EXPECT_GT(blue, 320u * 240u / 50);
+}
+
+// A sphere seen along -x through an orthographic camera, where every pixel can be
+// predicted: the silhouette from the tessellation rule, the centre colour from the lighting
+// rig of `coons render` and the material of uncoloured parts.
+TEST(CoonsCli, RenderSphereHasPredictedSilhouetteAndShading) {
+  const std::string scene = WriteScene("ball.scad", "sphere(r = 10, $fn = 64);\n");
+  const std::string png = (Scratch() / "ball.png").string();
+  const int n = 101;  // odd: pixel 50 is centred on the view axis
+  const double fov = 30.0, dist = 50.0, r = 10.0;
+  CliRun run = RunCli("render " + scene + " -o " + png + " --size 101x101 --ortho --fov 30" +
+                      " --camera 50,0,0,0,0,0,0,0,1");
+  ASSERT_EQ(run.code, 0) << run.output;
+  auto img = io::ReadPng(png);
+  ASSERT_TRUE(img.ok()) << img.error().ToString();
+  ASSERT_EQ(img->width, n);
+  ASSERT_EQ(img->height, n);
+  ASSERT_EQ(img->channels, 4);
+
+  // --camera with --ortho: the view height is 2 d tan(fov / 2), d the eye's distance to the
+  // model's box centre (the origin: the tessellation is symmetric). Pixel (x, y) has its
+  // centre at world (y, z) = ((x - 50) s, (50 - y) s) with s = height / 101.
+  const double s = 2.0 * dist * std::tan(0.5 * fov * kernel::kPi / 180.0) / n;
+  // OpenSCAD's sphere rule: $fn = 64 fragments, 32 rings at polar angles (i + 1/2) 180/32
+  // degrees, vertices at azimuths 360 j / 64. The outermost points seen from +x: the
+  // vertices at azimuth 90 degrees on the two rings next to the equator, and the top ring,
+  // both at distance r cos(180/64 degrees) from the axis, so the silhouette's half-extents
+  // along the centre row and column are r cos(pi/64) = 9.988 (37.65 pixels: no pixel
+  // centre within a third of a pixel of the edge).
+  const double halfExtent = r * std::cos(kernel::kPi / 64);
+  const int half = static_cast<int>(halfExtent / s);
+  ASSERT_EQ(half, 37);
+  ASSERT_GT(halfExtent / s - half, 0.3);
+  ASSERT_LT(halfExtent / s - half, 0.7);
+  int rowCount = 0, columnCount = 0;
+  for (int i = 0; i < n; ++i) {
+    rowCount += !IsWhite(*img, i, 50);
+    columnCount += !IsWhite(*img, 50, i);
+  }
+  EXPECT_EQ(rowCount, 2 * half + 1);
+  EXPECT_EQ(columnCount, 2 * half + 1);
+  EXPECT_FALSE(IsWhite(*img, 50 - half, 50));
+  EXPECT_FALSE(IsWhite(*img, 50 + half, 50));
+  EXPECT_TRUE(IsWhite(*img, 50 - half - 1, 50));
+  EXPECT_TRUE(IsWhite(*img, 50 + half + 1, 50));
+  // Every pixel centre outside the sphere's disc (radius r) is background, exactly white;
+  // every one inside radius r cos(pi/32) is the sphere's (each face plane of the polytope is
+  // at least r cos(pi/32) from the centre: a face spans pi/32 in latitude and 2 pi/64 in
+  // longitude, so its vertices lie within pi/64 + pi/64 of its middle).
+  int wrongOutside = 0, wrongInside = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double rho = std::hypot((x - 50) * s, (50 - y) * s);
+      if (rho > r && !IsWhite(*img, x, y)) ++wrongOutside;
+      if (rho < r * std::cos(kernel::kPi / 32) && IsWhite(*img, x, y)) ++wrongInside;
+    }
+  EXPECT_EQ(wrongOutside, 0);
+  EXPECT_EQ(wrongInside, 0);
+
+  // The centre pixel sees the midpoint of the vertical edge at azimuth 0 between the rings
+  // next to the equator. The mesh is symmetric under the half turn about x that swaps those
+  // two vertices, so their interpolated (Phong) normal there is exactly +x, towards the eye.
+  // In camera coordinates (right = +y, up = +z, back = +x) the render command's rig is: key
+  // light towards (-0.45, 0.75, 0.5) with intensity 0.85, white; fill towards (0.7, -0.15,
+  // 0.6), 0.3 x (0.85, 0.9, 1); ambient (0.18, 0.18, 0.2). Uncoloured parts are #f9d72c
+  // with specular 0.25, shininess 40 (Blinn-Phong: H = normalize(L + V), V = +x).
+  const double base[3] = {SrgbDecode(0xf9 / 255.0), SrgbDecode(0xd7 / 255.0),
+                          SrgbDecode(0x2c / 255.0)};
+  const double ambient[3] = {0.18, 0.18, 0.2};
+  struct Rig {
+    double l[3], radiance[3];
+  };
+  const Rig lights[2] = {{{-0.45, 0.75, 0.5}, {0.85, 0.85, 0.85}},
+                         {{0.7, -0.15, 0.6}, {0.3 * 0.85, 0.3 * 0.9, 0.3 * 1.0}}};
+  double expected[3];
+  for (int c = 0; c < 3; ++c) expected[c] = ambient[c] * base[c];
+  for (const Rig& light : lights) {
+    const double len = std::sqrt(light.l[0] * light.l[0] + light.l[1] * light.l[1] +
+                                 light.l[2] * light.l[2]);
+    const double ndl = light.l[2] / len;  // N = (0, 0, 1) in camera coordinates
+    const double hx = light.l[0] / len, hy = light.l[1] / len, hz = ndl + 1.0;
+    const double ndh = hz / std::sqrt(hx * hx + hy * hy + hz * hz);
+    for (int c = 0; c < 3; ++c)
+      expected[c] += light.radiance[c] * (base[c] * ndl + 0.25 * std::pow(ndh, 40.0));
+  }
+  for (int c = 0; c < 3; ++c) {
+    const int code = static_cast<int>(std::lround(255.0 * SrgbEncode(expected[c])));
+    // One code of slack for float arithmetic in the renderer.
+    EXPECT_NEAR(img->At(50, 50, c), code, 1) << "channel " << c;
+  }
+  EXPECT_EQ(img->At(50, 50, 3), 255);
 }
 
 TEST(CoonsCli, InfoPrintsMeasures) {
@@ -140,18 +275,54 @@ TEST(CoonsCli, UnknownOutputExtensionLeavesNothing) {
 }
 
 TEST(CoonsCli, VoxelizeWritesAValidBlockyMesh) {
-  const std::string scene =
-      WriteScene("vox.scad", "difference() { cube(10, center = true); sphere(6.5, $fn = 32); }\n");
+  // A frame: the cube [0, 8]^3 with a square hole [2, 6]^2 through it along z. Its bounding
+  // box is [0, 8]^3, so --res 8 gives unit voxels whose planes hold every face: no voxel is
+  // partial; 8^3 - 4 * 4 * 8 = 384 are full and the 128 of the hole empty.
+  const std::string scene = WriteScene(
+      "vox.scad", "difference() { cube(8); translate([2, 2, -1]) cube([4, 4, 10]); }\n");
   const std::string out = (Scratch() / "vox.obj").string();
-  CliRun r = RunCli("voxelize " + scene + " --res 16 -o " + out);
+  CliRun r = RunCli("voxelize " + scene + " --res 8 -o " + out);
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("full"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("grid:      8 x 8 x 8 voxels of size 1\n"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("voxels:    full 384, empty 128, partial 0\n"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("volume:    full 384, full+partial 384\n"), std::string::npos)
+      << r.output;
   auto mesh = io::ReadMesh(out);
   ASSERT_TRUE(mesh.ok()) << mesh.error().ToString();
   kernel::MeshReport report = kernel::CheckMesh(*mesh);
   EXPECT_TRUE(report.Valid()) << report.Summary();
-  EXPECT_GT(kernel::SignedVolume(*mesh), 0.0);
-  EXPECT_LT(kernel::SignedVolume(*mesh), 1000.0);
+  // No edge or corner contacts: every vertex on a grid point, the volume exactly 384.
+  EXPECT_EQ(kernel::SignedVolume(*mesh), 384.0);
+  EXPECT_EQ(kernel::Genus(*mesh), 1);
+  // Unit squares between solid and empty voxels, two triangles each: four outer walls of
+  // 8 x 8, top and bottom of 64 - 16, four hole walls of 4 x 8: 256 + 96 + 128 = 480.
+  EXPECT_EQ(mesh->TriangleCount(), 2u * 480);
+
+  // A sphere of radius 5 ($fn = 32: 16 rings) at --res 10. Full voxels lie inside the
+  // polyhedron, full + partial cover it. The polyhedron lies inside the ball of radius 5 and
+  // contains the ball of radius 5 cos(pi/16) (a face spans pi/16 in latitude and 2 pi/32 in
+  // longitude: its vertices lie within pi/32 + pi/32 of its middle), so
+  //   full <= 4/3 pi 5^3   and   full + partial >= 4/3 pi (5 cos(pi/16))^3.
+  const std::string ball = WriteScene("ball.scad", "sphere(r = 5, $fn = 32);\n");
+  CliRun b = RunCli("voxelize " + ball + " --res 10 -o " + out);
+  ASSERT_EQ(b.code, 0) << b.output;
+  const std::size_t at = b.output.find("volume:    full ");
+  ASSERT_NE(at, std::string::npos) << b.output;
+  double full = 0, covering = 0;
+  ASSERT_EQ(std::sscanf(b.output.c_str() + at, "volume:    full %lf, full+partial %lf", &full,
+                        &covering),
+            2)
+      << b.output;
+  const double outer = 4.0 / 3.0 * kernel::kPi * 125.0;
+  const double inner = outer * std::pow(std::cos(kernel::kPi / 16), 3);
+  EXPECT_LE(full, outer);
+  EXPECT_GE(covering, inner);
+  auto blocky = io::ReadMesh(out);
+  ASSERT_TRUE(blocky.ok()) << blocky.error().ToString();
+  EXPECT_TRUE(kernel::CheckMesh(*blocky).Valid());
+
   EXPECT_EQ(RunCli("voxelize " + scene + " --res 0 -o " + out).code, 2);
 }
 
@@ -171,22 +342,34 @@ TEST(CoonsCli, BspEngineAgreesWithExactOnTheDemo) {
 
 TEST(CoonsCli, SnapToleranceOptionControlsNearCoplanarSnapping) {
   // OpenSCAD's issue 517, shifted: a cube minus a copy rotated 120 degrees about its
-  // diagonal and moved 3 along x. Snapped, the remainder is a clean slab of 12 triangles;
-  // unsnapped, slivers along the four nearly shared faces round to zero-area triangles,
-  // which the rounding repair removes (removing a flat tip where no flip can), leaving more
-  // triangles.
+  // diagonal and moved 3 along x. The rotation permutes the axes (x -> y -> z -> x), so it
+  // maps the cube [-5, 5]^3 onto itself up to rounding; moved, it is [-2, 8] x [-5, 5]^2 and
+  // the difference is the slab [-5, -2] x [-5, 5]^2: volume 3 * 10 * 10 = 300, area
+  // 2 * 100 + 4 * 30 = 320, six rectangles of two triangles each = 12 triangles. Snapped,
+  // the result is exactly that slab. Unsnapped, the rotated faces sit a few ulps off the
+  // four nearly shared faces; the exact difference keeps ulp-thin slivers there, which
+  // rounding turns into near-flat sheets that the repair keeps valid: still volume 300 to
+  // the printed precision, but more than the slab's 12 triangles. (How many more depends
+  // on where rounding leaves the sliver vertices; it is not derived here.)
   const fs::path scene = Scratch() / "issue517_shifted.scad";
   std::ofstream(scene) << "difference() { cube(10, true); translate([3, 0, 0]) rotate(120, "
                           "[1, 1, 1]) cube(10, true); }\n";
   CliRun snapped = RunCli("info " + scene.string());
   ASSERT_EQ(snapped.code, 0) << snapped.output;
-  EXPECT_NE(snapped.output.find("triangles:      12"), std::string::npos) << snapped.output;
+  EXPECT_NE(snapped.output.find("triangles:      12\n"), std::string::npos) << snapped.output;
+  EXPECT_NE(snapped.output.find("volume:         300\n"), std::string::npos) << snapped.output;
+  EXPECT_NE(snapped.output.find("area:           320\n"), std::string::npos) << snapped.output;
+  EXPECT_NE(snapped.output.find("bbox:           [-5, -5, -5] .. [-2, 5, 5]\n"),
+            std::string::npos)
+      << snapped.output;
   EXPECT_NE(snapped.output.find("valid:          yes"), std::string::npos) << snapped.output;
   EXPECT_EQ(snapped.output.find("[warning]"), std::string::npos) << snapped.output;
   CliRun raw = RunCli("info --snap-tolerance 0 " + scene.string());
   ASSERT_EQ(raw.code, 0) << raw.output;
-  EXPECT_NE(raw.output.find("triangles:      16"), std::string::npos) << raw.output;
-  EXPECT_NE(raw.output.find("volume:         300"), std::string::npos) << raw.output;
+  const std::size_t tri = raw.output.find("triangles:");
+  ASSERT_NE(tri, std::string::npos) << raw.output;
+  EXPECT_GT(std::stoul(raw.output.substr(tri + 10)), 12u) << raw.output;
+  EXPECT_NE(raw.output.find("volume:         300\n"), std::string::npos) << raw.output;
   EXPECT_NE(raw.output.find("valid:          yes"), std::string::npos) << raw.output;
   CliRun bad = RunCli("info --snap-tolerance -1 " + scene.string());
   EXPECT_EQ(bad.code, 2);

@@ -88,6 +88,40 @@ void ExpectValidMesh(const Mesh& m, long genus, std::size_t components) {
   EXPECT_EQ(ConnectedComponents(m), components);
 }
 
+// The volume a voxel mesh must enclose, and how far the split offsets may move it. Vertices
+// of VoxelsToMesh lie on grid points or edge midpoints (multiples of h/2 from the origin)
+// unless a contact split moved them by `offset` cells along each axis, at most sqrt(3)
+// offset h. The volume sum over triangles is linear in each vertex, and moving vertex v by d
+// changes it by d . (1/3) sum of the area vectors of its triangles: at most |d| / 3 times
+// the area of the (at most 12) unit squares around a grid point, 12 h^2. So each moved
+// vertex changes the volume by at most 4 sqrt(3) offset h^3 (plus second-order terms where
+// two moved vertices share a triangle, covered by the 1 % slack).
+void ExpectVoxelVolume(const Mesh& m, const VoxelGrid& g, bool includePartial, double offset) {
+  const double h = g.CellSize();
+  std::size_t moved = 0;
+  for (const Vec3& p : m.positions) {
+    const Vec3 q = 2.0 * (p - g.Origin()) / h;
+    if (std::abs(q.x - std::round(q.x)) > 1e-9 || std::abs(q.y - std::round(q.y)) > 1e-9 ||
+        std::abs(q.z - std::round(q.z)) > 1e-9)
+      ++moved;
+  }
+  if (offset == 0.0) EXPECT_EQ(moved, 0u);
+  const double bound = 1.01 * moved * 4.0 * std::sqrt(3.0) * offset * h * h * h;
+  const double expected = g.Volume(includePartial);
+  EXPECT_NEAR(SignedVolume(m), expected, bound + 1e-12 * expected)
+      << moved << " vertices moved by the split offset";
+}
+
+// Closest and farthest distances from the origin to the points of a box.
+double NearestDistance(const AABB& b) {
+  const Vec3 c = glm::clamp(Vec3(0.0), b.min, b.max);
+  return glm::length(c);
+}
+double FarthestDistance(const AABB& b) {
+  const Vec3 f = glm::max(glm::abs(b.min), glm::abs(b.max));
+  return glm::length(f);
+}
+
 TEST(VoxelizeTest, RejectsBadInput) {
   Mesh box = BoxMesh(Vec3(0), Vec3(1));
   for (int res : {0, -3, kMaxVoxelResolution + 1}) {
@@ -205,7 +239,8 @@ TEST(VoxelizeTest, SolidsTouchingAlongAnEdgeAreAccepted) {
   auto mesh = VoxelsToMesh(*g);
   ASSERT_TRUE(mesh.ok());
   ExpectValidMesh(*mesh, 0, 2);
-  EXPECT_NEAR(SignedVolume(*mesh), 2.0, 1e-2);
+  ExpectVoxelVolume(*mesh, *g, true, VoxelMeshOptions{}.splitOffset);
+  EXPECT_EQ(g->Volume(true), 2.0);
 }
 
 TEST(VoxelizeTest, OctreeCollapsesUniformRegions) {
@@ -219,30 +254,65 @@ TEST(VoxelizeTest, OctreeCollapsesUniformRegions) {
   ExpectOctreeConsistent(odd);
 }
 
-TEST(VoxelizeTest, SphereVolumeConvergesWithResolution) {
+TEST(VoxelizeTest, SphereVoxelsMatchTheirDistanceFromTheCentre) {
   const double r = 1.0;
   Mesh s = SphereMesh(r, 128, 64);
   const double meshVolume = SignedVolume(s);
-  const double exact = 4.0 / 3.0 * kPi * r * r * r;
-  ASSERT_NEAR(meshVolume, exact, 2e-3 * exact);
+  // The polyhedron lies in the closed ball of radius r (its vertices are on the sphere) and
+  // contains the open ball of radius rIn, the least distance from the centre to a face plane
+  // (each face lies in such a plane, so no surface point is closer than rIn).
+  double rIn = r;
+  for (const Triangle& t : s.triangles) {
+    const Vec3 a = s.positions[t[0]], b = s.positions[t[1]], c = s.positions[t[2]];
+    const Vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    rIn = std::min(rIn, std::abs(glm::dot(n, a)));
+  }
+  ASSERT_GT(rIn, 0.998 * r);
   double previousPartial = INFINITY;
   for (int res : {8, 16, 32, 64}) {
     auto g = Voxelize(s, Res(res));
     ASSERT_TRUE(g.ok());
     ExpectOctreeConsistent(*g);
-    const double h = g->CellSize();
+    // The documented grid: corner at the bounding box's minimum, cell = longest extent / res.
+    const AABB box = Bounds(s);
+    EXPECT_EQ(g->Origin(), box.min);
+    const Vec3 size = box.Size();
+    EXPECT_EQ(g->CellSize(), std::max({size.x, size.y, size.z}) / res);
     EXPECT_EQ(g->Counts().Total(), static_cast<std::size_t>(res) * res * res);
+    // Per voxel, from the voxel rule (partial iff a triangle meets the interior, else the
+    // centre test): a voxel inside the ball of radius rIn meets no triangle and its centre is
+    // inside, so it is full; one outside the ball of radius r is empty; a voxel whose centre
+    // is inside rIn is not empty, one whose centre is outside r is not full.
+    std::size_t mustBeFull = 0, mustBeEmpty = 0, wrong = 0;
+    for (int k = 0; k < res; ++k)
+      for (int j = 0; j < res; ++j)
+        for (int i = 0; i < res; ++i) {
+          const AABB cell = g->CellBox(i, j, k);
+          const double centre = glm::length(cell.Center());
+          const VoxelState st = g->At(i, j, k);
+          if (FarthestDistance(cell) < rIn) {
+            ++mustBeFull;
+            wrong += st != VoxelState::kFull;
+          } else if (NearestDistance(cell) > r) {
+            ++mustBeEmpty;
+            wrong += st != VoxelState::kEmpty;
+          }
+          if (centre < rIn) wrong += st == VoxelState::kEmpty;
+          if (centre > r) wrong += st == VoxelState::kFull;
+        }
+    EXPECT_EQ(wrong, 0u) << "res " << res;
+    EXPECT_GE(g->Counts().full, mustBeFull);
+    EXPECT_GE(g->Counts().empty, mustBeEmpty);
+    // The rest are the voxels that straddle the shell between rIn and r: at most these can
+    // be partial, and the bound is tight enough to see one voxel go missing.
+    EXPECT_LE(g->Counts().partial, g->Counts().Total() - mustBeFull - mustBeEmpty);
     // Full voxels are inside, full + partial cover the solid.
     EXPECT_LE(g->Volume(false), meshVolume);
     EXPECT_GE(g->Volume(true), meshVolume);
-    // Partial voxels lie within sqrt(3) h of the surface: their volume is at most the shell.
+    // The partial shell has thickness about sqrt(3) h: it halves (at least to 0.6) as h does.
     const double partial = g->Volume(true) - g->Volume(false);
-    EXPECT_LE(partial, 4 * kPi * r * r * 2 * std::sqrt(3.0) * h * 1.2);
     EXPECT_LT(partial, 0.6 * previousPartial);
     previousPartial = partial;
-    // The midpoint estimate converges to the sphere.
-    const double estimate = g->Volume(false) + 0.5 * partial;
-    EXPECT_NEAR(estimate, exact, 4 * kPi * r * r * std::sqrt(3.0) * h + 2e-3 * exact);
   }
 }
 
@@ -271,8 +341,10 @@ TEST(VoxelizeTest, ExportedSphereAndTorusAreValid) {
     auto m = VoxelsToMesh(*gs, {.includePartial = partial});
     ASSERT_TRUE(m.ok());
     ExpectValidMesh(*m, 0, 1);
-    const double h = gs->CellSize();
-    EXPECT_NEAR(SignedVolume(*m), gs->Volume(partial), 1e-2 * h * h * h);
+    ExpectVoxelVolume(*m, *gs, partial, VoxelMeshOptions{}.splitOffset);
+    auto flat = VoxelsToMesh(*gs, {.includePartial = partial, .splitOffset = 0.0});
+    ASSERT_TRUE(flat.ok());
+    ExpectVoxelVolume(*flat, *gs, partial, 0.0);
   }
   auto gt = Voxelize(TorusMesh(2.0, 0.7, 48, 24), Res(32));
   ASSERT_TRUE(gt.ok());
@@ -297,7 +369,7 @@ TEST(VoxelizeTest, EdgeAndCornerContactsAreSplit) {
     auto m = VoxelsToMesh(*g);
     ASSERT_TRUE(m.ok());
     ExpectValidMesh(*m, 0, 2);
-    EXPECT_NEAR(SignedVolume(*m), 2.0, 1e-2);
+    ExpectVoxelVolume(*m, *g, true, VoxelMeshOptions{}.splitOffset);
     // Without the offset the topology is still 2-manifold (only the touching is reported).
     auto flat = VoxelsToMesh(*g, {.splitOffset = 0.0});
     ASSERT_TRUE(flat.ok());
@@ -313,7 +385,8 @@ TEST(VoxelizeTest, EdgeAndCornerContactsAreSplit) {
   auto mc = VoxelsToMesh(cavities);
   ASSERT_TRUE(mc.ok());
   ExpectValidMesh(*mc, 0, 2);
-  EXPECT_NEAR(SignedVolume(*mc), 46.0, 1e-2);
+  EXPECT_EQ(cavities.Volume(true), 46.0);  // 4 * 4 * 3 - 2
+  ExpectVoxelVolume(*mc, cavities, true, VoxelMeshOptions{}.splitOffset);
 }
 
 TEST(VoxelizeTest, CheckerboardGivesValidMesh) {
@@ -321,9 +394,11 @@ TEST(VoxelizeTest, CheckerboardGivesValidMesh) {
   auto m = VoxelsToMesh(g);
   ASSERT_TRUE(m.ok());
   ExpectValidMesh(*m, 0, 32);
-  // Every corner of every voxel is split and pulled in by 1e-3 cells: about 3e-3 of the
-  // volume of each voxel is lost.
-  EXPECT_NEAR(SignedVolume(*m), 32.0, 32 * 5e-3);
+  // Every corner of every voxel is split and pulled in by 1e-3 cells.
+  EXPECT_EQ(g.Volume(true), 32.0);
+  ExpectVoxelVolume(*m, g, true, VoxelMeshOptions{}.splitOffset);
+  // The split copies move towards their own voxels: the volume can only shrink.
+  EXPECT_LT(SignedVolume(*m), 32.0);
 }
 
 TEST(VoxelizeTest, RandomVoxelSetsGiveValidMeshes) {
@@ -343,7 +418,12 @@ TEST(VoxelizeTest, RandomVoxelSetsGiveValidMeshes) {
     ASSERT_TRUE(m.ok());
     MeshReport r = CheckMesh(*m);
     EXPECT_TRUE(r.Valid()) << "trial " << trial << ": " << r.Summary();
-    EXPECT_NEAR(SignedVolume(*m), g->Volume(true), 0.05 * g->Volume(true));
+    EXPECT_EQ(g->Volume(true), full * 0.25 * 0.25 * 0.25);
+    ExpectVoxelVolume(*m, *g, true, VoxelMeshOptions{}.splitOffset);
+    // Without the offset every vertex is on the lattice and the volume is exact.
+    auto flat = VoxelsToMesh(*g, {.splitOffset = 0.0});
+    ASSERT_TRUE(flat.ok());
+    ExpectVoxelVolume(*flat, *g, true, 0.0);
   }
 }
 
