@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "coons/curves/conics.h"
+#include "curves/test_util.h"
 
 namespace coons::curves {
 namespace {
@@ -26,6 +28,18 @@ TEST(Continuity, EnforcedC1AndC2AreMeasuredAsSuch) {
   EXPECT_TRUE(j[0].c2 && j[0].g2);
   EXPECT_LT(j[0].d2Ratio, 1e-14);
   EXPECT_EQ(j[0].parametricOrder(), 2);
+  // Independently of CheckJoints: one-sided five-point estimates from the evaluated points
+  // (exact on cubics up to rounding) at the end of a and the start of each continuation.
+  auto at = [](const BezierCurve& c) { return [&c](double u) { return c.Point(u).value(); }; };
+  const double h = 1.0 / 8;
+  const auto end = testing::OneSidedDerivatives(at(a), 1.0, -1, h);
+  const auto s1 = testing::OneSidedDerivatives(at(c1), 0.0, +1, h);
+  const auto s2 = testing::OneSidedDerivatives(at(c2), 0.0, +1, h);
+  const double m = std::max({end.maxNorm, s1.maxNorm, s2.maxNorm});
+  EXPECT_LE(glm::length(end.d1 - s1.d1), 2 * testing::D1RoundingBound(m, h));
+  EXPECT_GT(glm::length(end.d2 - s1.d2), 1.0);  // C1 only: Q2 was free
+  EXPECT_LE(glm::length(end.d1 - s2.d1), 2 * testing::D1RoundingBound(m, h));
+  EXPECT_LE(glm::length(end.d2 - s2.d2), 2 * testing::D2RoundingBound(m, h));
   // Q2 from the formula: P1 - 4 P2 + 4 P3.
   EXPECT_EQ(c2.ControlPoints()[2], Vec3(1, 2, 0) - 4.0 * Vec3(3, 2, 1) + 4.0 * Vec3(4, 0, 0));
   auto quad = B({{0, 0, 0}, {1, 1, 0}, {2, 0, 0}});

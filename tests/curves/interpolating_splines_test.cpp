@@ -2,15 +2,47 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "coons/curves/continuity.h"
 #include "coons/curves/hermite.h"
+#include "curves/test_util.h"
 
 namespace coons::curves {
 namespace {
 
 const std::vector<Vec3> kPts{{0, 0, 0}, {1, 2, 0}, {3, 3, 1}, {4, 0, 0}, {6, 1, -1}, {7, 4, 0}};
+
+using testing::D1RoundingBound;
+using testing::D2RoundingBound;
+using testing::OneSided;
+using testing::OneSidedDerivatives;
+
+// Left and right derivative estimates of `c` at parameter t from its points alone (see
+// OneSidedDerivatives), with the rounding bounds of the difference of the two sides.
+struct Sides {
+  OneSided left, right;
+  double d1Tol = 0.0, d2Tol = 0.0;
+};
+
+template <class Curve>
+Sides SidesAt(const Curve& c, double t, double h) {
+  auto f = [&c](double u) { return c.Point(u).value(); };
+  Sides s{OneSidedDerivatives(f, t, -1, h), OneSidedDerivatives(f, t, +1, h)};
+  const double m = std::max(s.left.maxNorm, s.right.maxNorm);
+  s.d1Tol = 2.0 * D1RoundingBound(m, h);
+  s.d2Tol = 2.0 * D2RoundingBound(m, h);
+  return s;
+}
+
+// Hermite segment derivatives at its ends (p(s) = h00 p0 + h10 m0 + h01 p1 + h11 m1).
+Vec3 HermiteD2AtStart(const Vec3& p0, const Vec3& m0, const Vec3& p1, const Vec3& m1) {
+  return -6.0 * p0 - 4.0 * m0 + 6.0 * p1 - 2.0 * m1;
+}
+Vec3 HermiteD2AtEnd(const Vec3& p0, const Vec3& m0, const Vec3& p1, const Vec3& m1) {
+  return 6.0 * p0 + 2.0 * m0 - 6.0 * p1 + 4.0 * m1;
+}
 
 TEST(CardinalSpline, InterpolatesAndMatchesHermiteMatrixForm) {
   const double tension = 0.3;
@@ -31,6 +63,18 @@ TEST(CardinalSpline, InterpolatesAndMatchesHermiteMatrixForm) {
   for (const auto& j : joints) {
     EXPECT_TRUE(j.c1);
     EXPECT_FALSE(j.c2);  // a cardinal spline is only C1
+  }
+  // The same from the points alone: at the knots (parameters 1 and 2, points P2 and P3) the
+  // first derivatives agree and the second derivatives jump by exactly what the Hermite
+  // form of the two segments gives, with tangents m_k = (1 - tension)/2 (P_k+1 - P_k-1).
+  auto m = [&](int k) { return (1 - tension) / 2 * (kPts[k + 1] - kPts[k - 1]); };
+  for (int k = 2; k <= 3; ++k) {
+    const Sides s = SidesAt(c, k - 1.0, 1.0 / 8);
+    EXPECT_LE(glm::length(s.left.d1 - s.right.d1), s.d1Tol) << k;
+    const Vec3 jump = HermiteD2AtStart(kPts[k], m(k), kPts[k + 1], m(k + 1)) -
+                      HermiteD2AtEnd(kPts[k - 1], m(k - 1), kPts[k], m(k));
+    EXPECT_GT(glm::length(jump), 1.0);
+    EXPECT_LE(glm::length((s.right.d2 - s.left.d2) - jump), s.d2Tol) << k;
   }
   EXPECT_FALSE(CardinalSpline(std::span(kPts).first(3), 0).ok());
   EXPECT_FALSE(CardinalSpline(kPts, NAN).ok());
@@ -88,6 +132,17 @@ TEST(KochanekBartels, ZeroParametersIsCatmullRomAndContinuityBreaksC1) {
     EXPECT_TRUE(j.c0);
     EXPECT_FALSE(j.g1);  // continuity != 0 makes a corner
   }
+  // From the points alone: with continuity c (tension and bias 0) the curve arrives at P_k
+  // with (1 + c)/2 (P_k - P_k-1) + (1 - c)/2 (P_k+1 - P_k) and leaves with the weights
+  // swapped (Kochanek and Bartels 1984), so c = 0.5 makes a corner.
+  for (int k = 2; k <= 3; ++k) {
+    const Sides s = SidesAt(kc, k - 1.0, 1.0 / 8);
+    const Vec3 in = 0.75 * (kPts[k] - kPts[k - 1]) + 0.25 * (kPts[k + 1] - kPts[k]);
+    const Vec3 out = 0.25 * (kPts[k] - kPts[k - 1]) + 0.75 * (kPts[k + 1] - kPts[k]);
+    EXPECT_LE(glm::length(s.left.d1 - in), s.d1Tol) << k;
+    EXPECT_LE(glm::length(s.right.d1 - out), s.d1Tol) << k;
+    EXPECT_GT(glm::length(glm::cross(glm::normalize(in), glm::normalize(out))), 0.1) << k;
+  }
   // Tension 1 gives zero tangents at the keys.
   KochanekBartelsKey t1{1.0, 0.0, 0.0};
   auto kt = KochanekBartelsSpline(kPts, std::span(&t1, 1)).value();
@@ -109,6 +164,23 @@ TEST(CubicSpline, NaturalIsC2WithZeroEndCurvature) {
   }
   EXPECT_NEAR(glm::length(c.Derivatives(0.0, 2).value()[2]), 0, 1e-13);
   EXPECT_NEAR(glm::length(c.Derivatives(5.0, 2).value()[2]), 0, 1e-13);
+  // Independently of the library's derivatives and CheckKnots: one-sided estimates from the
+  // evaluated points (exact on cubic pieces up to rounding) agree in the first and second
+  // derivative at every interior knot, and the second derivative vanishes at both ends.
+  const double h = 1.0 / 8;
+  double largestD2 = 0.0;
+  for (int k = 1; k <= 4; ++k) {
+    const Sides s = SidesAt(c, k, h);
+    EXPECT_LE(glm::length(s.left.d1 - s.right.d1), s.d1Tol) << "knot " << k;
+    EXPECT_LE(glm::length(s.left.d2 - s.right.d2), s.d2Tol) << "knot " << k;
+    largestD2 = std::max(largestD2, glm::length(s.left.d2));
+  }
+  EXPECT_GT(largestD2, 1.0);  // the curve does bend: the checks above are not 0 = 0
+  auto f = [&c](double u) { return c.Point(u).value(); };
+  const OneSided start = OneSidedDerivatives(f, 0.0, +1, h);
+  const OneSided end = OneSidedDerivatives(f, 5.0, -1, h);
+  EXPECT_LE(glm::length(start.d2), D2RoundingBound(start.maxNorm, h));
+  EXPECT_LE(glm::length(end.d2), D2RoundingBound(end.maxNorm, h));
 }
 
 TEST(CubicSpline, NaturalReproducesAStraightLineAndClampedAParabola) {
@@ -140,6 +212,23 @@ TEST(CubicSpline, PeriodicIsClosedC2) {
   EXPECT_TRUE(seam.c2) << seam.d2Ratio;
   const auto knots = CheckKnots(c).value();
   for (const auto& j : knots) EXPECT_TRUE(j.c2);
+  // From the points alone: every chord of the diamond is sqrt(2), so the knots are at
+  // k sqrt(2); first and second derivatives agree across each, and across the seam (the
+  // end seen from the left against the start seen from the right).
+  const double chord = std::sqrt(2.0), h = chord / 8;
+  EXPECT_NEAR(c.Domain().t1, 4 * chord, 1e-14);
+  for (int k = 1; k <= 3; ++k) {
+    const Sides s = SidesAt(c, k * chord, h);
+    EXPECT_LE(glm::length(s.left.d1 - s.right.d1), s.d1Tol) << "knot " << k;
+    EXPECT_LE(glm::length(s.left.d2 - s.right.d2), s.d2Tol) << "knot " << k;
+  }
+  auto f = [&c](double u) { return c.Point(u).value(); };
+  const OneSided end = OneSidedDerivatives(f, c.Domain().t1, -1, h);
+  const OneSided start = OneSidedDerivatives(f, 0.0, +1, h);
+  const double m = std::max(end.maxNorm, start.maxNorm);
+  EXPECT_LE(glm::length(end.d1 - start.d1), 2 * D1RoundingBound(m, h));
+  EXPECT_LE(glm::length(end.d2 - start.d2), 2 * D2RoundingBound(m, h));
+  EXPECT_GT(glm::length(start.d2), 0.1);
   EXPECT_FALSE(CubicSpline(std::span(p).first(2), o).ok());
 }
 
