@@ -231,6 +231,12 @@ TEST(CoonsCli, InfoPrintsMeasures) {
   EXPECT_NE(r.output.find("components:     2"), std::string::npos);
   EXPECT_NE(r.output.find("genus:          5"), std::string::npos);  // three crossing bores
   EXPECT_NE(r.output.find("valid:          yes"), std::string::npos);
+  // The plate (36 x 36 x 2 centred at z = -12) spans x, y in [-18, 18] and z down to -13;
+  // the part's top is the cube's face z = 10 (inside the sphere of radius 13.5 off the bore:
+  // e.g. (7, 0, 10) is 12.2 from the centre).
+  EXPECT_NE(r.output.find("bbox:           [-18, -18, -13] .. [18, 18, 10]\n"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(CoonsCli, BadInputIsExitOneWithLocatedMessage) {
