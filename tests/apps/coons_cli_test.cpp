@@ -103,8 +103,7 @@ TEST(CoonsCli, RenderDemoToPng) {
   std::size_t notWhite = 0;
   for (int y = 0; y < 240; ++y)
     for (int x = 0; x < 320; ++x)
-      if ((x < mx || x >= 320 - mx || y < my || y >= 240 - my) && !IsWhite(*img, x, y))
-        ++notWhite;
+      if ((x < mx || x >= 320 - mx || y < my || y >= 240 - my) && !IsWhite(*img, x, y)) ++notWhite;
   EXPECT_EQ(notWhite, 0u);
   // The framing is tight: the camera distance is the least that fits every vertex, so some
   // vertex projects onto a margin line and the model reaches it (within 3 pixels).
@@ -208,8 +207,8 @@ TEST(CoonsCli, RenderSphereHasPredictedSilhouetteAndShading) {
   double expected[3];
   for (int c = 0; c < 3; ++c) expected[c] = ambient[c] * base[c];
   for (const Rig& light : lights) {
-    const double len = std::sqrt(light.l[0] * light.l[0] + light.l[1] * light.l[1] +
-                                 light.l[2] * light.l[2]);
+    const double len =
+        std::sqrt(light.l[0] * light.l[0] + light.l[1] * light.l[1] + light.l[2] * light.l[2]);
     const double ndl = light.l[2] / len;  // N = (0, 0, 1) in camera coordinates
     const double hx = light.l[0] / len, hy = light.l[1] / len, hz = ndl + 1.0;
     const double ndh = hz / std::sqrt(hx * hx + hy * hy + hz * hz);
@@ -234,8 +233,7 @@ TEST(CoonsCli, InfoPrintsMeasures) {
   // The plate (36 x 36 x 2 centred at z = -12) spans x, y in [-18, 18] and z down to -13;
   // the part's top is the cube's face z = 10 (inside the sphere of radius 13.5 off the bore:
   // e.g. (7, 0, 10) is 12.2 from the centre).
-  EXPECT_NE(r.output.find("bbox:           [-18, -18, -13] .. [18, 18, 10]\n"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("bbox:           [-18, -18, -13] .. [18, 18, 10]\n"), std::string::npos)
       << r.output;
 }
 
@@ -284,8 +282,8 @@ TEST(CoonsCli, VoxelizeWritesAValidBlockyMesh) {
   // A frame: the cube [0, 8]^3 with a square hole [2, 6]^2 through it along z. Its bounding
   // box is [0, 8]^3, so --res 8 gives unit voxels whose planes hold every face: no voxel is
   // partial; 8^3 - 4 * 4 * 8 = 384 are full and the 128 of the hole empty.
-  const std::string scene = WriteScene(
-      "vox.scad", "difference() { cube(8); translate([2, 2, -1]) cube([4, 4, 10]); }\n");
+  const std::string scene =
+      WriteScene("vox.scad", "difference() { cube(8); translate([2, 2, -1]) cube([4, 4, 10]); }\n");
   const std::string out = (Scratch() / "vox.obj").string();
   CliRun r = RunCli("voxelize " + scene + " --res 8 -o " + out);
   ASSERT_EQ(r.code, 0) << r.output;
@@ -317,9 +315,9 @@ TEST(CoonsCli, VoxelizeWritesAValidBlockyMesh) {
   const std::size_t at = b.output.find("volume:    full ");
   ASSERT_NE(at, std::string::npos) << b.output;
   double full = 0, covering = 0;
-  ASSERT_EQ(std::sscanf(b.output.c_str() + at, "volume:    full %lf, full+partial %lf", &full,
-                        &covering),
-            2)
+  ASSERT_EQ(
+      std::sscanf(b.output.c_str() + at, "volume:    full %lf, full+partial %lf", &full, &covering),
+      2)
       << b.output;
   const double outer = 4.0 / 3.0 * kernel::kPi * 125.0;
   const double inner = outer * std::pow(std::cos(kernel::kPi / 16), 3);
@@ -365,8 +363,7 @@ TEST(CoonsCli, SnapToleranceOptionControlsNearCoplanarSnapping) {
   EXPECT_NE(snapped.output.find("triangles:      12\n"), std::string::npos) << snapped.output;
   EXPECT_NE(snapped.output.find("volume:         300\n"), std::string::npos) << snapped.output;
   EXPECT_NE(snapped.output.find("area:           320\n"), std::string::npos) << snapped.output;
-  EXPECT_NE(snapped.output.find("bbox:           [-5, -5, -5] .. [-2, 5, 5]\n"),
-            std::string::npos)
+  EXPECT_NE(snapped.output.find("bbox:           [-5, -5, -5] .. [-2, 5, 5]\n"), std::string::npos)
       << snapped.output;
   EXPECT_NE(snapped.output.find("valid:          yes"), std::string::npos) << snapped.output;
   EXPECT_EQ(snapped.output.find("[warning]"), std::string::npos) << snapped.output;

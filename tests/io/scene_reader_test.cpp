@@ -191,8 +191,9 @@ TEST(SceneReader, DemoSceneEvaluatesToAValidSolid) {
   const double hi = DemoPartVolume(rSphere, rCyl * std::cos(kernel::kPi / 48), 1000);
   // Quadrature margin: twice the change from halving the grid.
   const double margin =
-      2.0 * std::max(std::abs(lo - DemoPartVolume(rSphere * std::cos(kernel::kPi / 32), rCyl, 500)),
-                     std::abs(hi - DemoPartVolume(rSphere, rCyl * std::cos(kernel::kPi / 48), 500)));
+      2.0 *
+      std::max(std::abs(lo - DemoPartVolume(rSphere * std::cos(kernel::kPi / 32), rCyl, 500)),
+               std::abs(hi - DemoPartVolume(rSphere, rCyl * std::cos(kernel::kPi / 48), 500)));
   ASSERT_LT(margin, 2.0);
   ASSERT_LT(hi - lo, 0.02 * hi);  // the bound is tight: the polygons are fine
   const double volume = kernel::SignedVolume(model->mesh);

@@ -3,8 +3,8 @@
 // renders with tests/render/golden/*.png) and update_golden.cpp (the `coons_update_golden`
 // tool that rewrites those files). One list, so the tool cannot drift from the test.
 
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>

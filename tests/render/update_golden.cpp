@@ -14,8 +14,8 @@
 int main(int argc, char** argv) {
   using namespace coons;
   using namespace coons::render::testing;
-  if (argc > 2 || (argc == 2 && (std::string(argv[1]) == "-h" ||
-                                 std::string(argv[1]) == "--help"))) {
+  if (argc > 2 ||
+      (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))) {
     std::fprintf(argc == 2 ? stdout : stderr,
                  "Usage: coons_update_golden [DIR]\n"
                  "Renders the golden-image test cases and writes DIR/<name>.png (default %s).\n"
