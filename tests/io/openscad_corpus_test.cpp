@@ -2,6 +2,7 @@
 // through the reader and the evaluator. Skips when the corpus is absent.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,6 +12,7 @@
 #include "coons/csg/evaluate.h"
 #include "coons/io/scene_reader.h"
 #include "coons/kernel/mesh_checks.h"
+#include "coons/kernel/mesh_measures.h"
 
 namespace coons::io {
 namespace {
@@ -151,6 +153,56 @@ TEST(OpenScadCorpus, TierOneFilesEvaluateAsExpected) {
   EXPECT_EQ(failed, static_cast<int>(kFailing.size()));
   RecordProperty("valid", valid);
   RecordProperty("evaluated_with_defects", other);
+}
+
+// OpenSCAD's regression suite keeps, for some inputs, the tree OpenSCAD itself flattens them
+// to (tests/regression/dump/<name>-expected.csg: every default resolved, every transform a
+// multmatrix). A peer's reading of the same file: evaluating the dump must give what
+// evaluating the .scad gives, the same triangles (the same fragment counts and the same
+// primitives) and the same volume. OpenSCAD prints 6 significant digits, so dumped
+// coordinates are within 5e-7 relative of the exact ones: the volume agrees to 1e-5.
+TEST(OpenScadCorpus, TierOneScenesMatchOpenScadsOwnDumps) {
+  if (!fs::exists(kCorpus / "manifest.tsv")) GTEST_SKIP() << "no corpus at " << kCorpus;
+  std::ifstream in(kCorpus / "manifest.tsv");
+  std::string line;
+  std::getline(in, line);  // header
+  int compared = 0, bothFail = 0;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string path, tier, area, features, expected;
+    std::getline(row, path, '\t');
+    std::getline(row, tier, '\t');
+    std::getline(row, area, '\t');
+    std::getline(row, features, '\t');
+    std::getline(row, expected, '\t');
+    if (tier != "1" || !expected.ends_with(".csg")) continue;
+    const std::string name = fs::path(path).stem().string();
+    SCOPED_TRACE(name);
+    auto evaluate = [](const fs::path& p) {
+      auto scene = ReadScene(p.string());
+      return scene.ok() ? csg::Evaluate(scene->root) : Result<csg::Model>(scene.error());
+    };
+    Result<csg::Model> mine = evaluate(kCorpus / path);
+    Result<csg::Model> theirs = evaluate(kCorpus / expected);
+    if (kFailing.count(name)) {
+      EXPECT_FALSE(mine.ok());
+      ASSERT_FALSE(theirs.ok());
+      EXPECT_EQ(theirs.error().code(), kFailing.at(name)) << theirs.error().ToString();
+      ++bothFail;
+      continue;
+    }
+    ASSERT_TRUE(mine.ok()) << mine.error().ToString();
+    ASSERT_TRUE(theirs.ok()) << theirs.error().ToString();
+    EXPECT_EQ(mine->mesh.TriangleCount(), theirs->mesh.TriangleCount());
+    const double v = kernel::SignedVolume(mine->mesh);
+    EXPECT_NEAR(kernel::SignedVolume(theirs->mesh), v, 1e-5 * std::abs(v) + 1e-12);
+    ++compared;
+  }
+  // 23 dumps of tier-1 inputs: 18 evaluate; 5 fail in both forms (minkowski and hull are
+  // not supported, and an infinite cube size is bad input).
+  EXPECT_EQ(compared, 18);
+  EXPECT_EQ(bothFail, 5);
+  RecordProperty("compared", compared);
 }
 
 TEST(OpenScadCorpus, MustFailInputsFailToParse) {
