@@ -12,6 +12,7 @@
 #include "coons/io/png.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
+#include "io/demo_volume.h"
 
 namespace coons {
 namespace {
@@ -339,7 +340,9 @@ TEST(CoonsCli, BspEngineAgreesWithExactOnTheDemo) {
     std::size_t at = out.find("volume:");
     return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 7));
   };
-  EXPECT_GT(volume(exact.output), 0.0);
+  const test::VolumeBounds bounds = test::DemoVolumeBounds();  // from the primitives
+  EXPECT_GE(volume(exact.output), bounds.lo) << exact.output;
+  EXPECT_LE(volume(exact.output), bounds.hi) << exact.output;
   EXPECT_NEAR(volume(bsp.output), volume(exact.output), 1e-6 * volume(exact.output));
   EXPECT_EQ(RunCli("info --engine nosuch " + kDemo).code, 2);
 }

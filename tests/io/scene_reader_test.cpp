@@ -11,6 +11,7 @@
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/tessellate/primitives.h"
+#include "io/demo_volume.h"
 
 namespace coons::io {
 namespace {
@@ -137,30 +138,6 @@ TEST(SceneReader, UnknownArgumentsAreWarnings) {
             "w.scad:1:25: cube(): unknown argument 'colour' ignored");
 }
 
-// Volume of the demo's smooth part: the cube [-10, 10]^3 meet the ball of radius R, minus the
-// three axis cylinders of radius r. Along each line parallel to y the solid is the interval
-// |y| < min(10, sqrt(R^2 - x^2 - z^2)) minus |y| < sqrt(r^2 - x^2) (the z cylinder) and
-// |y| < sqrt(r^2 - z^2) (the x cylinder), or nothing inside the y cylinder (x^2 + z^2 < r^2):
-// the y extent is exact and the midpoint rule on an n x n grid integrates over x and z.
-double DemoPartVolume(double R, double r, int n) {
-  const double h = 20.0 / n;
-  double total = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double x = -10.0 + (i + 0.5) * h;
-    for (int k = 0; k < n; ++k) {
-      const double z = -10.0 + (k + 0.5) * h;
-      const double q = R * R - x * x - z * z;
-      if (x * x + z * z < r * r || q <= 0.0) continue;
-      const double a = std::min(10.0, std::sqrt(q));
-      double b = 0.0;
-      if (std::abs(x) < r) b = std::sqrt(r * r - x * x);
-      if (std::abs(z) < r) b = std::max(b, std::sqrt(r * r - z * z));
-      if (a > b) total += 2.0 * (a - b);
-    }
-  }
-  return total * h * h;
-}
-
 TEST(SceneReader, DemoSceneEvaluatesToAValidSolid) {
   auto scene = ReadScene(std::string(COONS_SOURCE_DIR) + "/examples/demo.scad");
   ASSERT_TRUE(scene.ok()) << scene.error().ToString();
@@ -180,25 +157,12 @@ TEST(SceneReader, DemoSceneEvaluatesToAValidSolid) {
   EXPECT_EQ(kernel::ConnectedComponents(model->mesh), 2u);
   // Three perpendicular bores through a solid block: genus 5 (two components of genus 0 and 5).
   EXPECT_EQ(kernel::Genus(model->mesh), 5);
-  // Volume: the plate is 36 x 36 x 2 = 2592. The part uses polygons inscribed in the smooth
-  // primitives: the $fn = 48 cylinders lie between radius 6 cos(pi/48) and 6; the $fn = 64
-  // sphere (32 rings) between 13.5 cos(pi/32) (a face spans pi/32 in latitude and 2 pi/64 in
-  // longitude, so its vertices lie within pi/64 + pi/64 of its middle) and 13.5. The part
-  // grows with the sphere and shrinks with the cylinders, so its volume lies between the
-  // smooth volumes with the small sphere and big cylinders and vice versa.
-  const double rSphere = 13.5, rCyl = 6.0;
-  const double lo = DemoPartVolume(rSphere * std::cos(kernel::kPi / 32), rCyl, 1000);
-  const double hi = DemoPartVolume(rSphere, rCyl * std::cos(kernel::kPi / 48), 1000);
-  // Quadrature margin: twice the change from halving the grid.
-  const double margin =
-      2.0 *
-      std::max(std::abs(lo - DemoPartVolume(rSphere * std::cos(kernel::kPi / 32), rCyl, 500)),
-               std::abs(hi - DemoPartVolume(rSphere, rCyl * std::cos(kernel::kPi / 48), 500)));
-  ASSERT_LT(margin, 2.0);
-  ASSERT_LT(hi - lo, 0.02 * hi);  // the bound is tight: the polygons are fine
+  // Volume: between the bounds derived from the primitives (see demo_volume.h).
+  const test::VolumeBounds bounds = test::DemoVolumeBounds();
+  ASSERT_LT(bounds.hi - bounds.lo, 0.02 * bounds.hi);  // tight: the polygons are fine
   const double volume = kernel::SignedVolume(model->mesh);
-  EXPECT_GE(volume, 2592.0 + lo - margin);
-  EXPECT_LE(volume, 2592.0 + hi + margin);
+  EXPECT_GE(volume, bounds.lo);
+  EXPECT_LE(volume, bounds.hi);
   // cube, sphere, the three (identical) cylinders as one source, and the plate.
   EXPECT_EQ(model->sources.size(), 4u);
 }
