@@ -324,6 +324,42 @@ TEST(CoonsCli, VoxelizeWritesAValidBlockyMesh) {
   const double inner = outer * std::pow(std::cos(kernel::kPi / 16), 3);
   EXPECT_LE(full, outer);
   EXPECT_GE(covering, inner);
+  // Voxel by voxel. The mesh's box is [-R, R]^3 with R = 5 cos(pi/32) (the rings next to the
+  // equator and the polar rings are pi/32 off, and 32 fragments put vertices on both axes),
+  // so the grid is 10^3 voxels of h = 2R/10 from -R. A voxel inside the ball of radius
+  // 5 cos(pi/16) meets no face and has its centre inside: full. One outside the ball of
+  // radius 5 is empty. Full ones have their centre inside radius 5.
+  const double R = 5.0 * std::cos(kernel::kPi / 32), h = 2.0 * R / 10.0;
+  const double rIn = 5.0 * std::cos(kernel::kPi / 16);
+  std::size_t mustFull = 0, mustEmpty = 0, centresIn = 0;
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 10; ++i) {
+        double nearest = 0.0, farthest = 0.0, centre = 0.0;
+        for (int a : {i, j, k}) {
+          const double lo = -R + a * h, hi = lo + h, c = lo + h / 2;
+          const double n = lo > 0 ? lo : hi < 0 ? -hi : 0.0;
+          const double f = std::max(std::abs(lo), std::abs(hi));
+          nearest += n * n;
+          farthest += f * f;
+          centre += c * c;
+        }
+        mustFull += std::sqrt(farthest) < rIn;
+        mustEmpty += std::sqrt(nearest) > 5.0;
+        centresIn += std::sqrt(centre) < 5.0;
+      }
+  std::size_t nFull = 0, nEmpty = 0, nPartial = 0;
+  const std::size_t counts = b.output.find("voxels:    full ");
+  ASSERT_NE(counts, std::string::npos) << b.output;
+  ASSERT_EQ(std::sscanf(b.output.c_str() + counts, "voxels:    full %zu, empty %zu, partial %zu",
+                        &nFull, &nEmpty, &nPartial),
+            3);
+  EXPECT_EQ(nFull + nEmpty + nPartial, 1000u);
+  EXPECT_GE(nFull, mustFull);
+  EXPECT_GE(nEmpty, mustEmpty);
+  EXPECT_LE(nFull, centresIn);
+  EXPECT_NEAR(full, nFull * h * h * h, 1e-9 * full);
+  EXPECT_NEAR(covering, (nFull + nPartial) * h * h * h, 1e-9 * covering);
   auto blocky = io::ReadMesh(out);
   ASSERT_TRUE(blocky.ok()) << blocky.error().ToString();
   EXPECT_TRUE(kernel::CheckMesh(*blocky).Valid());
