@@ -2,12 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "coons/csg/evaluate.h"
+#include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/tessellate/primitives.h"
+#include "io/demo_volume.h"
 
 namespace coons::io {
 namespace {
@@ -139,8 +143,26 @@ TEST(SceneReader, DemoSceneEvaluatesToAValidSolid) {
   ASSERT_TRUE(scene.ok()) << scene.error().ToString();
   auto model = csg::Evaluate(scene->root);
   ASSERT_TRUE(model.ok()) << model.error().ToString();
+  // Closed, 2-manifold, oriented outward, no degenerate triangles, no self-intersections.
+  const kernel::MeshReport report = kernel::CheckMesh(model->mesh);
+  EXPECT_TRUE(report.selfIntersectionsChecked);
+  EXPECT_TRUE(report.Closed()) << report.Summary();
+  EXPECT_TRUE(report.VertexManifold()) << report.Summary();
+  EXPECT_TRUE(report.Oriented()) << report.Summary();
+  EXPECT_TRUE(report.Outward()) << report.Summary();
+  EXPECT_EQ(report.degenerateCount, 0u) << report.Summary();
+  EXPECT_EQ(report.selfIntersectionCount, 0u) << report.Summary();
+  EXPECT_TRUE(report.Valid()) << report.Summary();
+  // The drilled part and the plate (z in [-13, -11], below the part's z >= -10).
   EXPECT_EQ(kernel::ConnectedComponents(model->mesh), 2u);
-  EXPECT_GT(kernel::SignedVolume(model->mesh), 36.0 * 36.0 * 2.0);
+  // Three perpendicular bores through a solid block: genus 5 (two components of genus 0 and 5).
+  EXPECT_EQ(kernel::Genus(model->mesh), 5);
+  // Volume: between the bounds derived from the primitives (see demo_volume.h).
+  const test::VolumeBounds bounds = test::DemoVolumeBounds();
+  ASSERT_LT(bounds.hi - bounds.lo, 0.02 * bounds.hi);  // tight: the polygons are fine
+  const double volume = kernel::SignedVolume(model->mesh);
+  EXPECT_GE(volume, bounds.lo);
+  EXPECT_LE(volume, bounds.hi);
   // cube, sphere, the three (identical) cylinders as one source, and the plate.
   EXPECT_EQ(model->sources.size(), 4u);
 }
