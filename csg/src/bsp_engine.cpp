@@ -2,6 +2,7 @@
 #include "coons/csg/boolean_engine.h"
 #include "coons/kernel/bsp_boolean.h"
 #include "coons/kernel/mesh_checks.h"
+#include "progress_reporter.h"
 
 namespace coons::csg {
 namespace {
@@ -25,16 +26,23 @@ class BspEngine final : public BooleanEngine {
     options_.splitCandidates = 8;
   }
   std::string Name() const override { return "bsp"; }
+  using BooleanEngine::Boolean;
 
   Result<SolidPtr> FromMesh(const kernel::Mesh& mesh) override {
     if (!kernel::IsClosed(mesh)) return MakeError(ErrorCode::kGeometry, "operand is not closed");
     return SolidPtr(std::make_shared<const MeshSolid>(mesh));
   }
 
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands) override {
+  // Progress: one item per operand after the first, all alike (a left fold).
+  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands,
+                           const ProgressCallback& progress) override {
     if (operands.empty()) return SolidPtr(std::make_shared<const MeshSolid>(kernel::Mesh{}));
+    detail::ProgressReporter reporter(progress);
+    const detail::ProgressRange range(reporter);
+    const std::size_t total = operands.size() - 1;
     kernel::Mesh acc = MeshOf(operands[0]);
     for (std::size_t i = 1; i < operands.size(); ++i) {
+      range.Task(kernel::ToString(op), i - 1, total, static_cast<double>(i - 1) / total);
       const kernel::Mesh& b = MeshOf(operands[i]);
       if (b.Empty()) {
         if (op == kernel::BooleanOp::kIntersection) acc = kernel::Mesh{};
@@ -46,6 +54,7 @@ class BspEngine final : public BooleanEngine {
       }
       COONS_ASSIGN_OR_RETURN(acc, kernel::BspBoolean(acc, b, op, options_));
     }
+    range.Task(kernel::ToString(op), total, total, 1.0);
     return SolidPtr(std::make_shared<const MeshSolid>(std::move(acc)));
   }
 

@@ -14,6 +14,7 @@
 #include "coons/kernel/overloaded.h"
 #include "coons/kernel/weld.h"
 #include "coons/tessellate/primitives.h"
+#include "evaluation_progress.h"
 
 namespace coons::csg {
 namespace detail {
@@ -100,8 +101,12 @@ std::size_t CountSteps(const NodePtr& node) {
 class Evaluator {
  public:
   Evaluator(BooleanEngine& engine, const EvaluateOptions& options, std::size_t totalSteps,
-            EvalCache::Impl& cache)
-      : engine_(engine), options_(options), total_(totalSteps), cache_(cache) {}
+            EvalCache::Impl& cache, const NodePtr& root)
+      : engine_(engine),
+        options_(options),
+        total_(totalSteps),
+        cache_(cache),
+        progress_(root, options.progress, totalSteps) {}
 
   Result<Value> Eval(const NodePtr& node, const std::string& label, const kernel::Transform& xf,
                      const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
@@ -112,7 +117,7 @@ class Evaluator {
           StructurallyEqual(e.node, node)) {
         ++cache_.stats.hits;
         done_ += CountSteps(node) - 1;
-        Step();
+        Step(*node, true, path);
         return e.value;
       }
     }
@@ -120,7 +125,7 @@ class Evaluator {
     path.push_back(label);
     Result<Value> r = EvalKind(node, xf, color, path);
     path.pop_back();
-    Step();
+    Step(*node, false, path);
     if (!r.ok()) return std::move(r).error().At(node->loc()).WithParent(label);
     cache_.entries[key].push_back({node, xf, color, engine_.Name(), *r});
     return r;
@@ -130,9 +135,17 @@ class Evaluator {
   std::vector<Error> TakeWarnings() { return std::move(warnings_); }
 
   Result<kernel::Mesh> Finish(Value v) {
-    if (!v.IsSolid()) return std::move(v.mesh);
-    COONS_ASSIGN_OR_RETURN(BooleanEngine::Rounded r, engine_.ToMeshWithRounding(v.solid));
-    return RepairRounding(std::move(r.mesh), r.movedVertices);
+    const detail::ProgressRange finish = progress_.Finish();
+    if (!v.IsSolid()) {
+      finish.At(1.0);
+      return std::move(v.mesh);
+    }
+    COONS_ASSIGN_OR_RETURN(BooleanEngine::Rounded r,
+                           engine_.ToMeshWithRounding(v.solid, progress_.RoundingCallback(0.5)));
+    finish.Phase(phase::kChecks, 0.5);
+    Result<kernel::Mesh> repaired = RepairRounding(std::move(r.mesh), r.movedVertices, finish);
+    finish.At(1.0);
+    return repaired;
   }
 
   // Rounding the exact result to doubles can make distinct vertices coincide (features
@@ -144,7 +157,8 @@ class Evaluator {
   // tests only those (operands are taken to be free of self-intersections, as corefinement
   // requires; ToSolid does not test them either).
   Result<kernel::Mesh> RepairRounding(kernel::Mesh mesh,
-                                      const std::optional<std::vector<std::uint8_t>>& moved) {
+                                      const std::optional<std::vector<std::uint8_t>>& moved,
+                                      const detail::ProgressRange& progress) {
     kernel::MeshCheckOptions first;
     if (moved && moved->size() == mesh.positions.size()) {
       first.selfIntersectionCandidates.assign(mesh.triangles.size(), 0);
@@ -156,6 +170,7 @@ class Evaluator {
     }
     kernel::MeshReport before = kernel::CheckMesh(mesh, first);
     if (before.Valid()) return mesh;
+    progress.Phase(phase::kRoundingRepair, 0.75);
     // The repairs below compare complete defect counts.
     if (!first.selfIntersectionCandidates.empty()) before = kernel::CheckMesh(mesh);
     auto defects = [](const kernel::MeshReport& r) {
@@ -243,9 +258,9 @@ class Evaluator {
   std::vector<std::string> TakeRepairs() { return std::move(repairs_); }
 
  private:
-  void Step() {
+  void Step(const Node& node, bool cacheHit, const std::vector<std::string>& path) {
     ++done_;
-    if (options_.progress) options_.progress(done_, total_);
+    progress_.NodeDone(node, cacheHit, done_, path);
   }
 
   Result<Value> Leaf(const NodePtr& node, Result<kernel::Mesh> mesh, const kernel::Transform& xf,
@@ -401,13 +416,15 @@ class Evaluator {
       if (!values[i].Empty()) keep.push_back(i);
     if (keep.empty()) return Value{};
     if (keep.size() == 1) return std::move(values[keep[0]]);
+    progress_.Phase(phase::kChecks, path);
     std::vector<SolidPtr> solids;
     for (std::size_t k : keep) {
       COONS_ASSIGN_OR_RETURN(
           SolidPtr s, ToSolid(values[k], children[indices[k]], indices[k], kernel::ToString(op)));
       solids.push_back(std::move(s));
     }
-    COONS_ASSIGN_OR_RETURN(SolidPtr result, engine_.Boolean(op, solids));
+    COONS_ASSIGN_OR_RETURN(SolidPtr result,
+                           engine_.Boolean(op, solids, progress_.EngineCallback(*node, path)));
     Value out;
     out.solid = std::move(result);
     return out;
@@ -422,6 +439,7 @@ class Evaluator {
   std::vector<Error> warnings_;
   std::unordered_set<const Node*> checkedMeshes_;
   std::vector<std::string> repairs_;
+  detail::EvaluationProgress progress_;
 };
 
 }  // namespace
@@ -430,7 +448,7 @@ Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const Evaluat
   Model model;
   if (!root) return model;
   std::shared_ptr<EvalCache> cache = options.cache ? options.cache : std::make_shared<EvalCache>();
-  Evaluator ev(engine, options, CountSteps(root), cache->impl());
+  Evaluator ev(engine, options, CountSteps(root), cache->impl(), root);
   std::vector<std::string> path;
   COONS_ASSIGN_OR_RETURN(Value v,
                          ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));

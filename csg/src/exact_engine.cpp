@@ -17,11 +17,13 @@
 #include "coons/kernel/aabb.h"
 #include "coons/kernel/disjoint_sets.h"
 #include "exact_mesh.h"
+#include "progress_reporter.h"
 
 namespace coons::csg {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
+using detail::ProgressRange;
 using exact::FaceIndex;
 using exact::Grown;
 using exact::HalfedgeIndex;
@@ -85,6 +87,26 @@ void ForgetMovedPlanes(const SM& work, const SM& orig, SourceMap plane) {
   }
 }
 
+// Corefinement's own stages (intersection filtering, edge-face and coplanar-face intersections,
+// face triangulation, output), reported as slices of one range. The slices' widths are rough
+// shares of the time on coplanar-heavy inputs (the Menger sponge).
+class CorefinementProgress {
+ public:
+  enum Stage { kFiltering, kEdgeFace, kCoplanar, kTriangulating, kOutput };
+  explicit CorefinementProgress(const ProgressRange& range) : range_(range) {}
+  void Start(Stage stage, std::size_t steps) {
+    range_.At(kBounds[stage]);
+    counter_ = detail::StepCounter(range_.Part(kBounds[stage], kBounds[stage + 1]), steps);
+  }
+  void Step() { counter_.Step(); }
+  void End(Stage stage) { range_.At(kBounds[stage + 1]); }
+
+ private:
+  static constexpr double kBounds[] = {0.0, 0.2, 0.45, 0.6, 0.9, 1.0};
+  ProgressRange range_;
+  detail::StepCounter counter_;
+};
+
 // Carries each face's source and plane ids onto the sub-faces corefinement cuts it into and
 // onto the faces copied into the output mesh, and marks the faces it cuts or creates as
 // fresh (for MergeCoplanarFaces). Constructing it prepares the two working copies: the
@@ -93,8 +115,10 @@ void ForgetMovedPlanes(const SM& work, const SM& orig, SourceMap plane) {
 // it before corefinement) loses its plane id, since it may have left its plane.
 class ProvenanceVisitor : public PMP::Corefinement::Default_visitor<SM> {
  public:
-  ProvenanceVisitor(SM& a, const SM& origA, SM& b, const SM& origB, SM& out)
-      : a_(&a), b_(&b), maps_{Of(a), Of(b), Of(out)} {
+  // `progress` (may be null) receives corefinement's stages.
+  ProvenanceVisitor(SM& a, const SM& origA, SM& b, const SM& origB, SM& out,
+                    CorefinementProgress* progress)
+      : a_(&a), b_(&b), maps_{Of(a), Of(b), Of(out)}, progress_(progress) {
     Distrust(a, origA, maps_[0]);
     Distrust(b, origB, maps_[1]);
     std::uint64_t next = 0;
@@ -135,6 +159,24 @@ class ProvenanceVisitor : public PMP::Corefinement::Default_visitor<SM> {
     t.fresh[to] = f.fresh[from];
   }
 
+  // Progress tracking (CGAL calls these on a const visitor).
+  using Stage = CorefinementProgress::Stage;
+  void start_filtering_intersections() const { Start(Stage::kFiltering, 0); }
+  void end_filtering_intersections() const { End(Stage::kFiltering); }
+  void start_handling_edge_face_intersections(std::size_t n) const { Start(Stage::kEdgeFace, n); }
+  void edge_face_intersections_step() const { Step(); }
+  void end_handling_edge_face_intersections() const { End(Stage::kEdgeFace); }
+  void start_handling_intersection_of_coplanar_faces(std::size_t n) const {
+    Start(Stage::kCoplanar, n);
+  }
+  void intersection_of_coplanar_faces_step() const { Step(); }
+  void end_handling_intersection_of_coplanar_faces() const { End(Stage::kCoplanar); }
+  void start_triangulating_faces(std::size_t n) const { Start(Stage::kTriangulating, n); }
+  void triangulating_faces_step() const { Step(); }
+  void end_triangulating_faces() const { End(Stage::kTriangulating); }
+  void start_building_output() const { Start(Stage::kOutput, 0); }
+  void end_building_output() const { End(Stage::kOutput); }
+
  private:
   struct Maps {
     SourceMap source, plane;
@@ -150,10 +192,20 @@ class ProvenanceVisitor : public PMP::Corefinement::Default_visitor<SM> {
     ForgetMovedPlanes(work, orig, m.plane);
   }
   Maps& MapsOf(const SM& tm) { return &tm == a_ ? maps_[0] : &tm == b_ ? maps_[1] : maps_[2]; }
+  void Start(Stage stage, std::size_t steps) const {
+    if (progress_) progress_->Start(stage, steps);
+  }
+  void Step() const {
+    if (progress_) progress_->Step();
+  }
+  void End(Stage stage) const {
+    if (progress_) progress_->End(stage);
+  }
 
   const SM* a_;
   const SM* b_;
   Maps maps_[3];
+  CorefinementProgress* progress_;
   std::uint32_t pendingSource_ = 0;
   std::uint32_t pendingPlane_ = exact::kNoPlane;
 };
@@ -231,6 +283,8 @@ class ExactEngine final : public BooleanEngine {
  public:
   explicit ExactEngine(const ExactEngineOptions& options) : options_(options) {}
   std::string Name() const override { return "exact"; }
+  using BooleanEngine::Boolean;
+  using BooleanEngine::ToMeshWithRounding;
 
   Result<SolidPtr> FromMesh(const kernel::Mesh& mesh) override {
     SM sm;
@@ -254,21 +308,35 @@ class ExactEngine final : public BooleanEngine {
     return SolidPtr(std::make_shared<const ExactSolid>(std::move(sm)));
   }
 
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands) override {
+  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands,
+                           const ProgressCallback& progress) override {
     using kernel::BooleanOp;
     if (operands.empty()) return SolidPtr(EmptySolid());
+    detail::ProgressReporter reporter(progress);
+    const ProgressRange range(reporter);
     std::vector<ExactPtr> solids;
     for (const SolidPtr& s : operands)
       solids.push_back(std::static_pointer_cast<const ExactSolid>(s));
-    if (op == BooleanOp::kDifference) {
-      // One pass: the first operand minus the union of all the others.
-      if (solids.size() == 1) return SolidPtr(solids[0]);
+    ExactPtr result = solids[0];
+    if (op == BooleanOp::kDifference && solids.size() > 1) {
+      // One pass: the first operand minus the union of all the others. The final difference
+      // weighs as much as one level of the union's reduction.
       std::vector<ExactPtr> rest(solids.begin() + 1, solids.end());
-      COONS_ASSIGN_OR_RETURN(ExactPtr cutter, Reduce(BooleanOp::kUnion, std::move(rest)));
-      COONS_ASSIGN_OR_RETURN(ExactPtr result, Combine(BooleanOp::kDifference, solids[0], cutter));
-      return SolidPtr(result);
+      const double levels = ReductionLevels(rest.size());
+      const double split = rest.size() > 1 ? levels / (levels + 1.0) : 0.0;
+      ExactPtr cutter = rest[0];
+      if (rest.size() > 1) {
+        COONS_ASSIGN_OR_RETURN(cutter, Reduce(BooleanOp::kUnion, std::move(rest),
+                                              "subtrahend union", range.Part(0, split)));
+      }
+      range.Task("difference", 0, 1, split);
+      COONS_ASSIGN_OR_RETURN(
+          result, Combine(BooleanOp::kDifference, solids[0], cutter, range.Part(split, 1.0)));
+      range.Task("difference", 1, 1, 1.0);
+    } else if (op != BooleanOp::kDifference) {
+      COONS_ASSIGN_OR_RETURN(result, Reduce(op, std::move(solids), kernel::ToString(op), range));
     }
-    COONS_ASSIGN_OR_RETURN(ExactPtr result, Reduce(op, std::move(solids)));
+    range.At(1.0);
     return SolidPtr(result);
   }
 
@@ -299,15 +367,20 @@ class ExactEngine final : public BooleanEngine {
     return std::move(r.mesh);
   }
 
-  Result<Rounded> ToMeshWithRounding(const SolidPtr& solid) override {
+  Result<Rounded> ToMeshWithRounding(const SolidPtr& solid,
+                                     const ProgressCallback& progress) override {
+    detail::ProgressReporter reporter(progress);
+    const ProgressRange range(reporter);
     const ExactSolid& s = Cast(solid);
     SM converted;
     const SM* surface = s.surface();
     if (!surface) {
+      range.Phase(phase::kNefFallback);
       COONS_ASSIGN_OR_RETURN(converted, exact::NefToMesh(*s.nef()));
       surface = &converted;
     }
     // Slivers go before rounding, on a copy (the solid is immutable), if there are any.
+    range.Phase(phase::kSliverRemoval, 0.1);
     const double tol = SnapTolerance(s.box(), s.box());
     if (exact::HasSlivers(*surface, tol)) {
       SM thinned = *surface;
@@ -315,6 +388,7 @@ class ExactEngine final : public BooleanEngine {
       converted = std::move(thinned);
       surface = &converted;
     }
+    range.Phase(phase::kRounding, 0.5);
     const SM& sm = *surface;
     SourceMap src = Sources(sm);
     kernel::Mesh out;
@@ -352,6 +426,7 @@ class ExactEngine final : public BooleanEngine {
     // A corefinement result is free of self-intersections when its operands are. A
     // converted Nef solid is not: the copies of a split non-manifold edge coincide.
     if (!s.IsNef()) r.movedVertices = std::move(moved);
+    range.At(1.0);
     return r;
   }
 
@@ -359,17 +434,41 @@ class ExactEngine final : public BooleanEngine {
   // Balanced reduction: operands are combined pairwise, level by level, so that the meshes
   // that meet stay of similar size (a left fold would corefine a growing result with every
   // small operand in turn). The pairing depends only on the operand order.
-  Result<ExactPtr> Reduce(kernel::BooleanOp op, std::vector<ExactPtr> level) {
-    while (level.size() > 1) {
+  // Progress: task `task`, one item per pairwise boolean; each level of the reduction weighs
+  // alike (a level combines all the geometry once), each pair in it by its triangles.
+  Result<ExactPtr> Reduce(kernel::BooleanOp op, std::vector<ExactPtr> level, std::string_view task,
+                          const ProgressRange& progress) {
+    const std::size_t total = level.size() - 1;
+    const double levels = ReductionLevels(level.size());
+    std::size_t done = 0;
+    progress.Task(task, 0, total);
+    for (int l = 0; level.size() > 1; ++l) {
+      const ProgressRange levelRange = progress.Part(l / levels, (l + 1) / levels);
+      std::vector<double> weight(level.size() / 2 + 1, 0.0);  // prefix sums of pair sizes
+      if (progress.enabled()) {
+        for (std::size_t i = 0; i + 1 < level.size(); i += 2)
+          weight[i / 2 + 1] = weight[i / 2] + static_cast<double>(level[i]->TriangleCount() +
+                                                                  level[i + 1]->TriangleCount());
+      }
+      const double sum = std::max(weight.back(), 1.0);
       std::vector<ExactPtr> next;
       for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
-        COONS_ASSIGN_OR_RETURN(ExactPtr c, Combine(op, level[i], level[i + 1]));
+        const ProgressRange pair = levelRange.Part(weight[i / 2] / sum, weight[i / 2 + 1] / sum);
+        COONS_ASSIGN_OR_RETURN(ExactPtr c, Combine(op, level[i], level[i + 1], pair));
         next.push_back(std::move(c));
+        pair.Task(task, ++done, total, 1.0);
       }
       if (level.size() % 2) next.push_back(level.back());
       level = std::move(next);
     }
     return level[0];
+  }
+
+  // Levels of Reduce on `n` operands (at least 1, so that it can divide).
+  static double ReductionLevels(std::size_t n) {
+    int levels = 0;
+    for (; n > 1; n = (n + 1) / 2) ++levels;
+    return std::max(levels, 1);
   }
 
   // Components of one operand whose boxes meet no component of the other are disjoint from
@@ -382,7 +481,8 @@ class ExactEngine final : public BooleanEngine {
   // by the snap tolerance `tol` of the whole operands, which the parts' operation also uses,
   // so that snapping sees every face it would have seen.
   std::optional<ExactPtr> CombineOverlappingParts(kernel::BooleanOp op, const ExactPtr& a,
-                                                  const ExactPtr& b, double tol) {
+                                                  const ExactPtr& b, double tol,
+                                                  const ProgressRange& progress) {
     const Components ca = FindComponents(a->mesh()), cb = FindComponents(b->mesh());
     if (ca.box.size() + cb.box.size() <= 2) return std::nullopt;
     using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
@@ -403,8 +503,9 @@ class ExactEngine final : public BooleanEngine {
       AppendDisjoint(m, s.mesh(), [&](FaceIndex f) { return hit[c.of[f]] == want; });
       return m;
     };
-    Result<ExactPtr> core = Combine(op, std::make_shared<const ExactSolid>(part(*a, ca, hitA, 1)),
-                                    std::make_shared<const ExactSolid>(part(*b, cb, hitB, 1)), tol);
+    Result<ExactPtr> core =
+        Combine(op, std::make_shared<const ExactSolid>(part(*a, ca, hitA, 1)),
+                std::make_shared<const ExactSolid>(part(*b, cb, hitB, 1)), progress, tol);
     if (!core.ok() || (*core)->IsNef()) return std::nullopt;
     SM out = (*core)->mesh();
     using kernel::BooleanOp;
@@ -416,16 +517,23 @@ class ExactEngine final : public BooleanEngine {
   }
 
   Result<ExactPtr> ViaNef(kernel::BooleanOp op, const exact::NefOperand& a,
-                          const exact::NefOperand& b) {
+                          const exact::NefOperand& b, const ProgressRange& progress) {
+    progress.Phase(phase::kNefFallback, kCorefinementStart);
     COONS_ASSIGN_OR_RETURN(exact::NefResult r, exact::NefBoolean(op, a, b));
     if (r.nef) return std::make_shared<const ExactSolid>(std::move(r.nef));
+    progress.Phase(phase::kCoplanarMerging, kMergingStart);
     exact::MergeCoplanarFaces(*r.mesh);
     return std::make_shared<const ExactSolid>(std::move(*r.mesh));
   }
 
+  // Where the phases of one Combine start, as fractions of its progress range.
+  static constexpr double kCorefinementStart = 0.05;
+  static constexpr double kMergingStart = 0.85;
+
   // `snapTolerance`: set only by CombineOverlappingParts for its inner call, with the outer
   // operands' tolerance; their snapping is done already.
   Result<ExactPtr> Combine(kernel::BooleanOp op, ExactPtr a, ExactPtr b,
+                           const ProgressRange& progress,
                            std::optional<double> snapTolerance = std::nullopt) {
     using kernel::BooleanOp;
     // Empty operands and disjoint boxes need no intersection work.
@@ -443,6 +551,7 @@ class ExactEngine final : public BooleanEngine {
     // Nef solids snap through their boundary meshes; a moved Nef operand is rebuilt from its
     // snapped boundary.
     if (!snapTolerance && a->surface() && b->surface()) {
+      progress.Phase(phase::kSnapping);
       SM mb = *b->surface();
       if (exact::SnapNearCoplanar(mb, *a->surface(), tol) > 0) {
         if (b->IsNef()) {
@@ -461,13 +570,17 @@ class ExactEngine final : public BooleanEngine {
       return std::make_shared<const ExactSolid>(std::move(merged));
     }
     // A non-manifold operand stays in the Nef world: corefinement needs 2-manifold input.
-    if (a->IsNef() || b->IsNef()) return ViaNef(op, a->AsNefOperand(), b->AsNefOperand());
-    if (std::optional<ExactPtr> r = CombineOverlappingParts(op, a, b, tol)) return std::move(*r);
+    if (a->IsNef() || b->IsNef()) return ViaNef(op, a->AsNefOperand(), b->AsNefOperand(), progress);
+    progress.Phase(phase::kCorefinement, kCorefinementStart);
+    if (std::optional<ExactPtr> r = CombineOverlappingParts(op, a, b, tol, progress))
+      return std::move(*r);
     // Corefinement refines both inputs in place; the solids are immutable, so work on copies.
     SM ma = a->mesh(), mb = b->mesh(), out;
     const exact::NefOperand nefB = b->AsNefOperand();
     Sources(out);
-    ProvenanceVisitor visitor(ma, a->mesh(), mb, b->mesh(), out);
+    CorefinementProgress stages(progress.Part(kCorefinementStart, kMergingStart));
+    ProvenanceVisitor visitor(ma, a->mesh(), mb, b->mesh(), out,
+                              progress.enabled() ? &stages : nullptr);
     bool ok = false;
     switch (op) {
       case BooleanOp::kUnion:
@@ -492,7 +605,8 @@ class ExactEngine final : public BooleanEngine {
       PMP::non_manifold_vertices(out, std::back_inserter(pinched));
       ok = pinched.empty();
     }
-    if (!ok) return ViaNef(op, a->AsNefOperand(), nefB);
+    if (!ok) return ViaNef(op, a->AsNefOperand(), nefB, progress);
+    progress.Phase(phase::kCoplanarMerging, kMergingStart);
     exact::CanonicalOrder(out);
     exact::MergeCoplanarFaces(out);
     return std::make_shared<const ExactSolid>(std::move(out));

@@ -12,9 +12,10 @@ class CountingEngine final : public BooleanEngine {
  public:
   std::string Name() const override { return inner_->Name(); }
   Result<SolidPtr> FromMesh(const kernel::Mesh& m) override { return inner_->FromMesh(m); }
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& s) override {
+  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& s,
+                           const ProgressCallback& progress) override {
     ++booleans;
-    return inner_->Boolean(op, s);
+    return inner_->Boolean(op, s, progress);
   }
   Result<SolidPtr> Transform(const SolidPtr& s, const kernel::Transform& xf) override {
     return inner_->Transform(s, xf);

@@ -192,10 +192,10 @@ TEST(Evaluate, MirrorKeepsSolidsOutward) {
 TEST(Evaluate, ProgressIsReportedForEveryNode) {
   std::size_t last = 0, total = 0;
   EvaluateOptions opts;
-  opts.progress = [&](std::size_t d, std::size_t t) {
-    EXPECT_GT(d, last);
-    last = d;
-    total = t;
+  opts.progress = [&](const Progress& p) {
+    EXPECT_GE(p.step, last);
+    last = p.step;
+    total = p.steps;
   };
   NodePtr tree = Union({Cube({1, 1, 1}), Translate({0.5, 0, 0}, {Cube({1, 1, 1})})});
   ASSERT_TRUE(Evaluate(tree, opts).ok());

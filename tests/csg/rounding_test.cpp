@@ -89,8 +89,9 @@ class DefectiveEngine final : public BooleanEngine {
  public:
   std::string Name() const override { return "defective"; }
   Result<SolidPtr> FromMesh(const kernel::Mesh& m) override { return inner_->FromMesh(m); }
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& s) override {
-    return inner_->Boolean(op, s);
+  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& s,
+                           const ProgressCallback& progress) override {
+    return inner_->Boolean(op, s, progress);
   }
   Result<SolidPtr> Transform(const SolidPtr& s, const kernel::Transform& xf) override {
     return inner_->Transform(s, xf);

@@ -3,6 +3,8 @@
 // it runs, it stores its exit code in `exitCode` (0 ok, 1 bad input, 2 usage, 3 internal).
 
 #include <CLI/CLI.hpp>
+#include <map>
+#include <string>
 
 #include "model_loader.h"
 
@@ -22,8 +24,8 @@ inline CLI::App* AddSubcommand(CLI::App& app, const std::string& name, const std
   return cmd;
 }
 
-/// Adds the shared input options: the positional input file (which must exist), --engine and
-/// --snap-tolerance.
+/// Adds the shared input options: the positional input file (which must exist), --engine,
+/// --snap-tolerance and --progress.
 inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
   cmd->add_option("input", input.path, "Input scene or mesh file")
       ->required()
@@ -37,6 +39,14 @@ inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
                   "the operands' size, so that faces a rotation left a few ulps apart coincide "
                   "exactly (default 1e-12; 0 disables; at most 1e-3)")
       ->check(CLI::Range(0.0, 1e-3));
+  cmd->add_option("--progress", input.progress,
+                  "When to show progress on stderr, one line redrawn in place: auto (on a "
+                  "terminal, for work that runs past 0.5 s; the default), always (on a pipe or "
+                  "file too, from the start) or never")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, ProgressMode>{{"auto", ProgressMode::kAuto},
+                                              {"always", ProgressMode::kAlways},
+                                              {"never", ProgressMode::kNever}}));
 }
 
 void AddExportCommand(CLI::App& app, int& exitCode);

@@ -1,11 +1,10 @@
 #include "model_loader.h"
 
-#include <unistd.h>
-
-#include <chrono>
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
+#include <string>
+#include <string_view>
 
 #include "commands.h"
 #include "coons/csg/evaluate.h"
@@ -15,32 +14,25 @@
 namespace coons::app {
 namespace {
 
-// Progress on stderr, redrawn in place, only for a terminal and only for work that takes
-// long enough to be worth showing.
-class Progress {
- public:
-  explicit Progress(bool enabled) : enabled_(enabled && ::isatty(STDERR_FILENO)) {}
-  ~Progress() {
-    if (shown_) std::fprintf(stderr, "\r%60s\r", "");
+// The detail of the evaluation's progress line, e.g.
+// "difference: subtrahend union 130/271, corefinement (547/549 nodes)".
+std::string Describe(const csg::Progress& p) {
+  std::string text;
+  if (!p.nodePath.empty()) {
+    std::string_view node = p.nodePath.back();
+    if (!node.empty() && node[0] == '[')
+      node.remove_prefix(std::min(node.size(), node.find(' ') + 1));
+    text.append(node).append(": ");
   }
-  void Update(std::size_t done, std::size_t total) {
-    if (!enabled_) return;
-    auto now = std::chrono::steady_clock::now();
-    if (now - start_ < std::chrono::milliseconds(300) && done < total) return;
-    if (now - last_ < std::chrono::milliseconds(100) && done < total) return;
-    last_ = now;
-    shown_ = true;
-    std::fprintf(stderr, "\rcoons: evaluating CSG %zu/%zu (%3.0f%%)", done, total,
-                 total ? 100.0 * done / total : 100.0);
-    std::fflush(stderr);
+  if (!p.task.empty()) {
+    text.append(p.task);
+    if (p.total > 0) text += " " + std::to_string(p.done) + "/" + std::to_string(p.total);
+    if (!p.phase.empty()) text += ", ";
   }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point last_{};
-};
+  text.append(p.phase);
+  text += " (" + std::to_string(p.step) + "/" + std::to_string(p.steps) + " nodes)";
+  return text;
+}
 
 }  // namespace
 
@@ -70,20 +62,25 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
                                                       std::to_string(options.snapTolerance) + ")");
   }
   eval.exact.snapTolerance = options.snapTolerance;
-  Progress progress(options.progress);
-  eval.progress = [&](std::size_t done, std::size_t total) { progress.Update(done, total); };
+  ProgressLine line(options.progress);
+  if (line.enabled()) {
+    eval.progress = [&line](const csg::Progress& p) {
+      if (line.Due()) line.Update("evaluating", p.fraction, Describe(p));
+    };
+  }
   COONS_ASSIGN_OR_RETURN(csg::Model evaluated, csg::Evaluate(scene.root, eval));
+  line.Clear();
   for (const Error& w : evaluated.warnings) std::cerr << w.ToString() << " [warning]\n";
   model.mesh = std::move(evaluated.mesh);
   for (const csg::SourceInfo& s : evaluated.sources) model.sourceColors.push_back(s.color);
   return model;
 }
 
-std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode, bool progress) {
+std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode) {
   LoadOptions load;
   load.engine = input.engine;
   load.snapTolerance = input.snapTolerance;
-  load.progress = progress;
+  load.progress = input.progress;
   auto model = LoadModel(input.path, load);
   if (!model.ok()) {
     exitCode = ReportError(model.error());

@@ -9,6 +9,7 @@
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
+#include "progress_line.h"
 
 namespace coons::app {
 
@@ -18,8 +19,8 @@ struct LoadOptions {
   /// Near-coplanar snapping of the exact engine, relative to the operands' size
   /// (csg::ExactEngineOptions::snapTolerance); 0 disables it. Must be finite and >= 0.
   double snapTolerance = 1e-12;
-  /// Print progress to stderr when it is a terminal.
-  bool progress = true;
+  /// When to draw the evaluation's progress on stderr (see ProgressLine).
+  ProgressMode progress = ProgressMode::kAuto;
 };
 
 /// An evaluated model: the final mesh and, per source id, the colour the scene gave that leaf
@@ -34,12 +35,13 @@ struct ModelInput {
   std::string path;
   std::string engine = "exact";
   double snapTolerance = 1e-12;
+  /// --progress: when to draw progress (evaluation, rendering) on stderr.
+  ProgressMode progress = ProgressMode::kAuto;
 };
 
 /// Loads `input` (see LoadModel); on failure prints the error, stores its exit code in
 /// `exitCode` and returns nullopt.
-std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode,
-                                        bool progress = true);
+std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode);
 
 /// Reads `path` and evaluates it to a mesh. The format comes from the extension.
 /// Errors carry file:line:col where the input has one.

@@ -1,8 +1,5 @@
 // coons render IN -o OUT.png
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -184,8 +181,7 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::IsMember({8, 16}));
 
   cmd->callback([o, &exitCode]() {
-    const bool tty = isatty(STDERR_FILENO) != 0;
-    auto model = LoadOrReport(o->model, exitCode, tty);
+    auto model = LoadOrReport(o->model, exitCode);
     if (!model) return;
     render::RenderOptions ro;
     ParseSize(o->size, ro.width, ro.height);
@@ -267,14 +263,10 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
       scene.lights[0].direction = -glm::normalize(-0.45 * right + 0.75 * up - 0.5 * fwd);
       scene.lights[1].direction = -glm::normalize(0.7 * right - 0.15 * up - 0.6 * fwd);
     }
-    if (tty) {
-      ro.progress = [](double f) {
-        std::fprintf(stderr, "\rrendering %3d%%", static_cast<int>(f * 100.0 + 0.5));
-        if (f >= 1.0) std::fprintf(stderr, "\r              \r");
-        std::fflush(stderr);
-      };
-    }
+    ProgressLine line(o->model.progress);
+    if (line.enabled()) ro.progress = [&line](double f) { line.Update("rendering", f); };
     auto image = render::RenderLinear(scene, ro);
+    line.Clear();
     if (!image.ok()) {
       exitCode = ReportError(Error(image.error()).At(FileLoc{o->model.path, 0, 0}));
       return;

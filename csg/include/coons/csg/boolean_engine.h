@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "coons/csg/progress.h"
 #include "coons/kernel/boolean_op.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
@@ -25,7 +26,8 @@ class Solid {
 using SolidPtr = std::shared_ptr<const Solid>;
 
 /// A boolean engine. Engines are stateless apart from caches and may be shared across
-/// threads only where they say so.
+/// threads only where they say so. An engine overrides the Boolean and ToMeshWithRounding that
+/// take a ProgressCallback (and says `using BooleanEngine::Boolean;` to keep the shorter one).
 class BooleanEngine {
  public:
   virtual ~BooleanEngine() = default;
@@ -37,7 +39,14 @@ class BooleanEngine {
   virtual Result<SolidPtr> FromMesh(const kernel::Mesh& mesh) = 0;
   /// Applies `op` to the operands in order (difference: first minus the rest).
   /// Errors: kGeometry when the operation cannot be carried out on these operands.
-  virtual Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands) = 0;
+  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands) {
+    return Boolean(op, operands, ProgressCallback());
+  }
+  /// Boolean that reports its progress to `progress` (may be empty): fractions of this one
+  /// call, the task ("union", "subtrahend union", "difference", ...), the pairwise booleans
+  /// done, and phases (coons::csg::phase). The result is the same with or without it.
+  virtual Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands,
+                                   const ProgressCallback& progress) = 0;
   /// Applies an affine transform (exactly, for the exact engine); orientation-reversing
   /// transforms keep the solid outward. Errors: kInvalidArgument for a singular transform.
   virtual Result<SolidPtr> Transform(const SolidPtr& solid, const kernel::Transform& xf) = 0;
@@ -53,11 +62,17 @@ class BooleanEngine {
     /// triangles with a moved vertex can intersect others after rounding. Unset: unknown.
     std::optional<std::vector<std::uint8_t>> movedVertices;
   };
-  /// ToMesh that also reports which vertices rounding moved (see Rounded). The default
-  /// reports nothing (movedVertices unset). Errors: as ToMesh.
-  virtual Result<Rounded> ToMeshWithRounding(const SolidPtr& solid) {
+  /// ToMesh that also reports which vertices rounding moved (see Rounded), and its progress
+  /// to `progress` (may be empty; phases such as sliver removal and rounding). The default
+  /// reports neither (movedVertices unset). Errors: as ToMesh.
+  virtual Result<Rounded> ToMeshWithRounding(const SolidPtr& solid,
+                                             const ProgressCallback& progress) {
+    (void)progress;
     COONS_ASSIGN_OR_RETURN(kernel::Mesh mesh, ToMesh(solid));
     return Rounded{std::move(mesh), std::nullopt};
+  }
+  Result<Rounded> ToMeshWithRounding(const SolidPtr& solid) {
+    return ToMeshWithRounding(solid, ProgressCallback());
   }
 };
 

@@ -9,6 +9,7 @@
 
 #include "coons/csg/boolean_engine.h"
 #include "coons/csg/node.h"
+#include "coons/csg/progress.h"
 #include "coons/kernel/error.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
@@ -53,8 +54,12 @@ struct EvaluateOptions {
   /// Optional cache to reuse across evaluations; without one, each evaluation uses its own
   /// (which still evaluates identical subtrees once).
   std::shared_ptr<EvalCache> cache;
-  /// Called after each leaf and each boolean with (steps done, steps total). Optional.
-  std::function<void(std::size_t, std::size_t)> progress;
+  /// Optional. Receives the evaluation's progress (see Progress): after each node (step of
+  /// steps), and inside long operations the engine's tasks and phases (a boolean's pairwise
+  /// operations, corefinement, coplanar merging, ...) and the final rounding (task
+  /// "rounding"), with one overall fraction that never decreases and reaches 1 at the end.
+  /// The model is the same with or without it.
+  ProgressCallback progress;
 };
 
 /// Where each output triangle came from, indexed by the triangle's source id: one entry per
