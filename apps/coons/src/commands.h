@@ -3,8 +3,8 @@
 // it runs, it stores its exit code in `exitCode` (0 ok, 1 bad input, 2 usage, 3 internal).
 
 #include <CLI/CLI.hpp>
-#include <map>
 #include <string>
+#include <utility>
 
 #include "model_loader.h"
 
@@ -43,10 +43,22 @@ inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
                   "When to show progress on stderr, one line redrawn in place: auto (on a "
                   "terminal, for work that runs past 0.5 s; the default), always (on a pipe or "
                   "file too, from the start) or never")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, ProgressMode>{{"auto", ProgressMode::kAuto},
-                                              {"always", ProgressMode::kAlways},
-                                              {"never", ProgressMode::kNever}}));
+      ->transform(CLI::Validator(
+          [](std::string& s) {
+            static const std::pair<const char*, ProgressMode> kModes[] = {
+                {"auto", ProgressMode::kAuto},
+                {"always", ProgressMode::kAlways},
+                {"never", ProgressMode::kNever}};
+            for (const auto& [name, mode] : kModes) {
+              if (s == name) {
+                s = std::to_string(static_cast<int>(mode));  // CLI11 reads enums as numbers
+                return std::string();
+              }
+            }
+            return "must be auto, always or never (got '" + s + "')";
+          },
+          ""))
+      ->option_text("auto|always|never");
 }
 
 void AddExportCommand(CLI::App& app, int& exitCode);
