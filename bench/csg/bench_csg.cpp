@@ -4,13 +4,16 @@
 // can join them with manifold-3d's lines from the same session.
 //
 // Usage: bench_csg [--only REGEX] [--repeats N] [--budget-s S] [--warmup N]
-//                  [--inputs DIR] [--peer FILE.jsonl] [--profile] [--list]
+//                  [--inputs DIR] [--peer FILE.jsonl] [--profile] [--progress] [--list]
 //   --inputs   folder with export-inputs.mjs' OBJ files (manifold's own sphere meshes)
 //   --peer     manifold-bench.mjs output of the same session: each case is checked against it
 //              (genus exactly, volume to 1e-6 relative) and gets "check": "PASS" / "FAIL"
 //   --profile  one extra, separately timed run through the BooleanEngine interface, split into
 //              phases (leaf meshes, conversion to the exact engine, boolean, rounding to a
 //              mesh), printed as a second line {"case", "phases"}
+//   --progress every run reports progress to a callback that counts the reports and reads the
+//              clock, as the CLI's progress line does before it decides to redraw; the line
+//              gets "progress_reports" (per run). Compare with a run without it for the cost.
 //   --warmup N exactly N warm-up runs (default: at least 1, up to 5 while under 1 s, as the JS
 //              runner does); use --warmup 0 --repeats 1 for the cases that take minutes.
 //
@@ -80,6 +83,7 @@ struct Options {
   std::string inputsDir;
   std::string peerFile;
   bool profile = false;
+  bool progress = false;
   bool list = false;
 };
 
@@ -107,6 +111,8 @@ bool ParseArgs(int argc, char** argv, Options& o) {
       o.peerFile = value();
     else if (a == "--profile")
       o.profile = true;
+    else if (a == "--progress")
+      o.progress = true;
     else if (a == "--list")
       o.list = true;
     else {
@@ -205,7 +211,19 @@ bool RunCase(const bench::CsgCase& c, const Options& o, const std::map<std::stri
   const double buildMs = MsSince(t0);
   const csg::NodePtr root = built->root;
 
-  auto run = [&]() { return csg::Evaluate(root); };
+  std::size_t reports = 0;
+  Clock::time_point lastReport{};
+  csg::EvaluateOptions eval;
+  if (o.progress) {
+    eval.progress = [&](const csg::Progress&) {
+      ++reports;
+      lastReport = Clock::now();
+    };
+  }
+  auto run = [&]() {
+    reports = 0;
+    return csg::Evaluate(root, eval);
+  };
   // Warm-up: at least one run, more while under 1 s in total (as manifold-bench.mjs).
   const auto ws = Clock::now();
   for (int wu = 0;; ++wu) {
@@ -263,6 +281,7 @@ bool RunCase(const bench::CsgCase& c, const Options& o, const std::map<std::stri
   line["median_ms"] = Round3(Median(times));
   line["min_ms"] = Round3(*std::min_element(times.begin(), times.end()));
   line["repeats"] = times.size();
+  if (o.progress) line["progress_reports"] = reports;
   line["build_inputs_ms"] = std::round(buildMs * 10) / 10;
   line["loadavg_1m"] = LoadAvg();
   if (!c.exact.is_null()) line["exact"] = c.exact;
