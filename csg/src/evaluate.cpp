@@ -104,7 +104,6 @@ class Evaluator {
             EvalCache::Impl& cache, const NodePtr& root)
       : engine_(engine),
         options_(options),
-        total_(totalSteps),
         cache_(cache),
         progress_(root, options.progress, totalSteps) {}
 
@@ -140,8 +139,9 @@ class Evaluator {
       finish.At(1.0);
       return std::move(v.mesh);
     }
-    COONS_ASSIGN_OR_RETURN(BooleanEngine::Rounded r,
-                           engine_.ToMeshWithRounding(v.solid, progress_.RoundingCallback(0.5)));
+    COONS_ASSIGN_OR_RETURN(
+        BooleanEngine::Rounded r,
+        engine_.ToMeshWithRounding(v.solid, detail::ForwardTo(finish.Part(0.0, 0.5), "rounding")));
     finish.Phase(phase::kChecks, 0.5);
     Result<kernel::Mesh> repaired = RepairRounding(std::move(r.mesh), r.movedVertices, finish);
     finish.At(1.0);
@@ -423,8 +423,9 @@ class Evaluator {
           SolidPtr s, ToSolid(values[k], children[indices[k]], indices[k], kernel::ToString(op)));
       solids.push_back(std::move(s));
     }
-    COONS_ASSIGN_OR_RETURN(SolidPtr result,
-                           engine_.Boolean(op, solids, progress_.EngineCallback(*node, path)));
+    COONS_ASSIGN_OR_RETURN(
+        SolidPtr result,
+        engine_.Boolean(op, solids, detail::ForwardTo(progress_.NodeRange(*node, path))));
     Value out;
     out.solid = std::move(result);
     return out;
@@ -432,7 +433,6 @@ class Evaluator {
 
   BooleanEngine& engine_;
   const EvaluateOptions& options_;
-  std::size_t total_;
   std::size_t done_ = 0;
   EvalCache::Impl& cache_;
   std::unordered_map<const Node*, std::uint64_t> hashes_;

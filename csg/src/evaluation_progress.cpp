@@ -58,11 +58,11 @@ void EvaluationProgress::NodeDone(const Node& node, bool cacheHit, std::size_t s
   Current(0.0).At(0.0);
 }
 
-ProgressCallback EvaluationProgress::EngineCallback(const Node& node,
-                                                    const std::vector<std::string>& path) {
+ProgressRange EvaluationProgress::NodeRange(const Node& node,
+                                            const std::vector<std::string>& path) {
   if (!enabled()) return {};
   reporter_.state().nodePath = path;
-  return [range = Current(Own(node))](const Progress& p) { range.Forward(p); };
+  return Current(Own(node));
 }
 
 void EvaluationProgress::Phase(std::string_view name, const std::vector<std::string>& path) {
@@ -78,15 +78,6 @@ ProgressRange EvaluationProgress::Finish() {
   ProgressRange range = Current(total_ - tree_);
   range.Task("rounding", 0, 0);
   return range;
-}
-
-ProgressCallback EvaluationProgress::RoundingCallback(double share) {
-  if (!enabled()) return {};
-  return [range = Finish().Part(0.0, share)](const Progress& p) {
-    Progress q = p;
-    q.task = "rounding";
-    range.Forward(q);
-  };
 }
 
 }  // namespace coons::csg::detail

@@ -29,15 +29,12 @@ class EvaluationProgress {
   /// `node` is evaluated, the `step`th node: its own work, or, for a cache hit, its subtree's.
   void NodeDone(const Node& node, bool cacheHit, std::size_t step,
                 const std::vector<std::string>& path);
-  /// A callback for the engine call that evaluates `node` (at `path`): its reports fill the
-  /// node's share of the fraction. Empty when progress is off.
-  ProgressCallback EngineCallback(const Node& node, const std::vector<std::string>& path);
+  /// The share of the fraction of `node`'s own work (its boolean), at `path`.
+  ProgressRange NodeRange(const Node& node, const std::vector<std::string>& path);
   /// Phase `name` of the node at `path`, at the current fraction.
   void Phase(std::string_view name, const std::vector<std::string>& path);
-  /// The slice of the fraction for rounding the result (task "rounding").
+  /// The slice of the fraction for rounding the result (task "rounding"); the tree is done.
   ProgressRange Finish();
-  /// A callback for the engine's rounding, into the first `share` of Finish().
-  ProgressCallback RoundingCallback(double share);
 
  private:
   double Own(const Node& node) const;

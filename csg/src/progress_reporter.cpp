@@ -56,4 +56,14 @@ void ProgressRange::Forward(const Progress& p) const {
   reporter_->Report(Map(p.fraction));
 }
 
+ProgressCallback ForwardTo(const ProgressRange& range, std::string_view task) {
+  if (!range.enabled()) return {};
+  return [range, task](const Progress& p) {
+    if (task.empty()) return range.Forward(p);
+    Progress q = p;
+    q.task = task;
+    range.Forward(q);
+  };
+}
+
 }  // namespace coons::csg::detail

@@ -65,6 +65,11 @@ class ProgressRange {
   double hi_ = 1.0;
 };
 
+/// A callback that forwards a sub-job's reports (an engine call's) into `range`, its task
+/// replaced by `task` when that is not empty. Empty when `range` is disabled, so that the
+/// sub-job computes nothing for progress.
+ProgressCallback ForwardTo(const ProgressRange& range, std::string_view task = {});
+
 /// Reports a counted loop of `total` steps into `range` every 1/`reports` of it, at the
 /// cost of an increment and a comparison per step.
 class StepCounter {

@@ -17,20 +17,21 @@ namespace {
 // The detail of the evaluation's progress line, e.g.
 // "difference: subtrahend union 130/271, corefinement (547/549 nodes)".
 std::string Describe(const csg::Progress& p) {
+  std::string what(p.task);
+  if (!p.task.empty() && p.total > 0)
+    what += " " + std::to_string(p.done) + "/" + std::to_string(p.total);
+  if (!p.phase.empty()) what += (what.empty() ? "" : ", ") + std::string(p.phase);
   std::string text;
   if (!p.nodePath.empty()) {
     std::string_view node = p.nodePath.back();
-    if (!node.empty() && node[0] == '[')
+    if (!node.empty() && node[0] == '[')  // "[1] difference": the operand index
       node.remove_prefix(std::min(node.size(), node.find(' ') + 1));
-    text.append(node).append(": ");
+    text.append(node);
+    if (!what.empty()) text += ": ";
   }
-  if (!p.task.empty()) {
-    text.append(p.task);
-    if (p.total > 0) text += " " + std::to_string(p.done) + "/" + std::to_string(p.total);
-    if (!p.phase.empty()) text += ", ";
-  }
-  text.append(p.phase);
-  text += " (" + std::to_string(p.step) + "/" + std::to_string(p.steps) + " nodes)";
+  text += what;
+  text += (text.empty() ? "(" : " (") + std::to_string(p.step) + "/" + std::to_string(p.steps) +
+          " nodes)";
   return text;
 }
 
