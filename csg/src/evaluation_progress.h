@@ -15,7 +15,8 @@ namespace coons::csg::detail {
 
 /// Weights: a pairwise boolean weighs 1 (an operation of k operands k - 1), a leaf kLeaf,
 /// rounding the result kFinish times the tree's weight (at least kFinish). Rough shares of
-/// the time on boolean-heavy scenes; only the fraction depends on them.
+/// the time on boolean-heavy scenes (on the Menger sponge of level 3 the fraction stays within
+/// about 10 points of the share of the time elapsed); only the fraction depends on them.
 class EvaluationProgress {
  public:
   static constexpr double kLeaf = 0.02;

@@ -88,8 +88,8 @@ void ForgetMovedPlanes(const SM& work, const SM& orig, SourceMap plane) {
 }
 
 // Corefinement's own stages (intersection filtering, edge-face and coplanar-face intersections,
-// face triangulation, output), reported as slices of one range. The slices' widths are rough
-// shares of the time on coplanar-heavy inputs (the Menger sponge).
+// face triangulation, output), reported as slices of one range. The slices' widths are guesses
+// at their shares of the time; only the fraction depends on them.
 class CorefinementProgress {
  public:
   enum Stage { kFiltering, kEdgeFace, kCoplanar, kTriangulating, kOutput };
