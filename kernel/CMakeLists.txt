@@ -1,4 +1,4 @@
-# CGAL is used privately (self-intersection test) and never appears in a public header.
-coons_module(kernel PUBLIC_DEPS glm::glm PRIVATE_DEPS CGAL::CGAL)
-# As in csg/CMakeLists.txt: CGAL's inline code must be compiled alike in every target.
-target_compile_definitions(coons_kernel PRIVATE CGAL_HAS_NO_THREADS)
+# The kernel depends on GLM only: its exact predicates are its own (predicates.h).
+coons_module(kernel PUBLIC_DEPS glm::glm)
+# Error-free transformations (TwoSum) must be evaluated as written: no contraction into FMA.
+set_source_files_properties(src/predicates.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,21 +1,16 @@
-// Exact coplanarity tests on double coordinates. CGAL stays in this translation unit.
+// Exact coplanarity tests on double coordinates.
 #include "coons/kernel/coplanarity.h"
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <cstdint>
 #include <unordered_map>
 
+#include "coons/kernel/predicates.h"
+
 namespace coons::kernel {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-K::Point_3 P(const Vec3& p) { return K::Point_3(p.x, p.y, p.z); }
-
 bool Coplanar(const Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-  return CGAL::orientation(P(m.positions[a]), P(m.positions[b]), P(m.positions[c]),
-                           P(m.positions[d])) == CGAL::COPLANAR;
+  return Orient3d(m.positions[a], m.positions[b], m.positions[c], m.positions[d]) == Sign::kZero;
 }
 
 }  // namespace

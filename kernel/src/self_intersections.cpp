@@ -1,28 +1,23 @@
-// Exact self-intersection test. CGAL stays in this translation unit.
+// Exact self-intersection test: a bounding-volume hierarchy finds the pairs of triangles
+// whose boxes meet, exact predicates decide them.
 #include "self_intersections.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
-#include <CGAL/intersections.h>
-
 #include <algorithm>
-#include <cmath>
 
+#include "box_tree.h"
 #include "coons/kernel/aabb.h"
 #include "coons/kernel/mesh_checks.h"
+#include "coons/kernel/predicates.h"
+#include "coons/kernel/triangle_intersection.h"
 #include "coons/kernel/weld.h"
 
 namespace coons::kernel {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = K::Point_3;
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
-
 // Do triangles t and u (of the same mesh) intersect anywhere other than in the vertices
 // and edges they share? Shared vertices are recognized by index; callers pass indices in
 // which vertices at the same position are one.
-bool Intersect(const std::vector<Point>& p, const Triangle& t, const Triangle& u) {
+bool Intersect(const std::vector<Vec3>& p, const Triangle& t, const Triangle& u) {
   int shared = 0;
   int ti[3], ui[3];  // for each vertex of t: index in u or -1
   for (int i = 0; i < 3; ++i) {
@@ -36,8 +31,7 @@ bool Intersect(const std::vector<Point>& p, const Triangle& t, const Triangle& u
         ui[j] = i;
       }
   for (int i = 0; i < 3; ++i) shared += ti[i] >= 0;
-  K::Triangle_3 T(p[t[0]], p[t[1]], p[t[2]]), U(p[u[0]], p[u[1]], p[u[2]]);
-  if (shared == 0) return CGAL::do_intersect(T, U);
+  if (shared == 0) return TrianglesIntersect(p[t[0]], p[t[1]], p[t[2]], p[u[0]], p[u[1]], p[u[2]]);
   if (shared == 3) return true;  // the same triangle twice
   if (shared == 2) {
     // They meet only on the shared edge unless coplanar and folded onto each other.
@@ -49,20 +43,15 @@ bool Intersect(const std::vector<Point>& p, const Triangle& t, const Triangle& u
         pt = static_cast<int>(t[i]);
       if (ui[i] < 0) qu = static_cast<int>(u[i]);
     }
-    if (CGAL::orientation(p[a], p[b], p[pt], p[qu]) != CGAL::COPLANAR) return false;
-    return CGAL::coplanar_orientation(p[a], p[b], p[pt], p[qu]) == CGAL::POSITIVE;
+    return TrianglesMeetBeyondEdge(p[a], p[b], p[pt], p[qu]);
   }
-  // One shared vertex v: the triangles overlap beyond v exactly when the edge opposite v in
-  // either triangle meets the other triangle (the intersection is convex and contains v, so
-  // any further point leads to a vertex of it on one of those two edges).
-  int vt = 0, vu = 0;
+  int vt = 0, vu = 0;  // the shared vertex in t and in u
   for (int i = 0; i < 3; ++i) {
     if (ti[i] >= 0) vt = i;
     if (ui[i] >= 0) vu = i;
   }
-  K::Segment_3 st(p[t[(vt + 1) % 3]], p[t[(vt + 2) % 3]]);
-  K::Segment_3 su(p[u[(vu + 1) % 3]], p[u[(vu + 2) % 3]]);
-  return CGAL::do_intersect(st, U) || CGAL::do_intersect(su, T);
+  return TrianglesMeetBeyondVertex(p[t[vt]], p[t[(vt + 1) % 3]], p[t[(vt + 2) % 3]],
+                                   p[u[(vu + 1) % 3]], p[u[(vu + 2) % 3]]);
 }
 
 }  // namespace
@@ -90,9 +79,7 @@ std::vector<std::pair<std::size_t, std::size_t>> internal::FindSelfIntersections
     if (countOut) *countOut = 0;
     return all;
   }
-  std::vector<Point> pts;
-  pts.reserve(mesh.positions.size());
-  for (const Vec3& v : mesh.positions) pts.emplace_back(v.x, v.y, v.z);
+  const std::vector<Vec3>& pts = mesh.positions;
   // Vertices at the same position count as one: parts that touch at a common vertex or
   // along a common edge, each with its own copy of the vertices (as booleans leave touching
   // parts, and as a 2-manifold mesh must hold them), meet there without intersecting.
@@ -107,46 +94,40 @@ std::vector<std::pair<std::size_t, std::size_t>> internal::FindSelfIntersections
       if (candidates[i])
         for (std::uint32_t v : mesh.triangles[i]) reach.Extend(mesh.positions[v]);
   }
-  std::vector<Box> boxes, marked;
-  boxes.reserve(restricted ? 0 : mesh.triangles.size());
+  std::vector<AABB> boxes;
+  std::vector<std::size_t> triangleOf;  // box index -> triangle index, increasing
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const Triangle& t = mesh.triangles[i];
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
-    if (restricted && !candidates[i]) {
-      AABB box;
-      for (std::uint32_t v : t) box.Extend(mesh.positions[v]);
-      if (!box.Overlaps(reach)) continue;
-    }
-    if (CGAL::collinear(pts[t[0]], pts[t[1]], pts[t[2]])) continue;  // reported as degenerate
-    auto bb = pts[t[0]].bbox() + pts[t[1]].bbox() + pts[t[2]].bbox();
-    boxes.emplace_back(bb, i);
-    if (restricted && candidates[i]) marked.push_back(boxes.back());
+    AABB box;
+    for (std::uint32_t v : t) box.Extend(pts[v]);
+    if (restricted && !candidates[i] && !box.Overlaps(reach)) continue;
+    if (Collinear(pts[t[0]], pts[t[1]], pts[t[2]])) continue;  // reported as degenerate
+    boxes.push_back(box);
+    triangleOf.push_back(i);
   }
+  const internal::BoxTree tree(boxes);
   auto test = [&](std::size_t i, std::size_t j) {
     if (Intersect(pts, tris[i], tris[j])) all.emplace_back(std::min(i, j), std::max(i, j));
   };
-  // The size below which the box sweep scans instead of recursing: CGAL's default of 10 is
-  // several times slower on meshes of 10^4..10^5 triangles than the 2 sqrt(n) CGAL's own
-  // corefinement uses.
-  const std::ptrdiff_t cutoff = std::max<std::ptrdiff_t>(
-      10, static_cast<std::ptrdiff_t>(2.0 * std::sqrt(static_cast<double>(boxes.size()))));
-  if (restricted) {
-    // Marked boxes against all boxes: a pair of two marked triangles comes up twice (once
-    // from each side) and is tested once; a triangle meets its own box and is skipped.
-    CGAL::box_intersection_d(
-        marked.begin(), marked.end(), boxes.begin(), boxes.end(),
-        [&](const Box& a, const Box& b) {
-          const std::size_t i = a.info(), j = b.info();
-          if (i == j || (candidates[j] && j < i)) return;
-          test(i, j);
-        },
-        cutoff);
+  if (!restricted) {
+    tree.ForEachOverlappingPair(
+        [&](std::uint32_t h, std::uint32_t k) { test(triangleOf[h], triangleOf[k]); });
   } else {
-    CGAL::box_self_intersection_d(
-        boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) { test(a.info(), b.info()); },
-        cutoff);
+    // Marked boxes against all boxes: a marked triangle with each unmarked partner, and a
+    // pair of two marked triangles once, from the side of its lower index.
+    std::vector<std::uint32_t> hits;
+    for (std::uint32_t k = 0; k < tree.Size(); ++k) {
+      const std::size_t i = triangleOf[k];
+      if (!candidates[i]) continue;
+      tree.Query(boxes[k], hits);
+      for (std::uint32_t h : hits) {
+        const std::size_t j = triangleOf[h];
+        if (h != k && !(candidates[j] && h < k)) test(i, j);
+      }
+    }
   }
-  // The box sweep's order depends on its internal partitioning; sort for a stable answer.
+  // The traversal order follows the tree; sort for the documented order.
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
   if (countOut) *countOut = all.size();

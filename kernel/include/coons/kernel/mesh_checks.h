@@ -21,8 +21,8 @@ struct Edge {
 struct MeshCheckOptions {
   /// A triangle whose area is <= areaTolerance * (bbox diagonal)^2 counts as degenerate.
   double areaTolerance = 1e-14;
-  /// Run the (CGAL, O(n log n)) self-intersection test. Off skips it and leaves
-  /// selfIntersections empty.
+  /// Run the (exact, O(n log n) for well-spread meshes) self-intersection test. Off skips it and
+  /// leaves selfIntersections empty.
   bool selfIntersections = true;
   /// At most this many offending items are listed per defect (counts are always complete).
   std::size_t maxListed = 16;
@@ -94,10 +94,10 @@ bool IsConsistentlyOriented(const Mesh& mesh);
 bool IsOutward(const Mesh& mesh);
 
 /// Indices of the triangle pairs that intersect other than along shared vertices or edges,
-/// computed with exact predicates (CGAL). Vertices at the same position count as shared, so
-/// parts touching at a common vertex or along a common edge do not intersect there;
-/// coplanar overlaps and crossings still do. At most `maxPairs` are returned; `countOut`, if
-/// given, receives the complete count. Precondition: mesh.IndicesValid().
+/// computed with exact predicates (predicates.h, triangle_intersection.h). Vertices at the same
+/// position count as shared, so parts touching at a common vertex or along a common edge do not
+/// intersect there; coplanar overlaps and crossings still do. At most `maxPairs` are returned;
+/// `countOut`, if given, receives the complete count. Precondition: mesh.IndicesValid().
 std::vector<std::pair<std::size_t, std::size_t>> FindSelfIntersections(
     const Mesh& mesh, std::size_t maxPairs = 16, std::size_t* countOut = nullptr);
 

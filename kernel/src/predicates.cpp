@@ -1,0 +1,119 @@
+// The exact stages of the predicates (the filters are inline in predicates.h): expansion
+// arithmetic where it cannot underflow or overflow, big integers elsewhere.
+#include "coons/kernel/predicates.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+
+#include "big_integer.h"
+#include "expansion.h"
+
+namespace coons::kernel {
+namespace {
+
+using internal::BigInteger;
+using internal::Expansion;
+
+// Non-zero inputs within [kLow, kHigh] in magnitude are multiples of 2^-352 below 2^300, so
+// every product of up to three of their differences is a multiple of 2^-1056 below 2^910:
+// expansion arithmetic neither underflows nor overflows.
+constexpr double kLow = 0x1p-300;
+constexpr double kHigh = 0x1p300;
+
+Sign ToSign(int s) { return static_cast<Sign>(s); }
+
+template <std::size_t N>
+bool ExpansionSafe(const double (&v)[N]) {
+  return std::all_of(v, v + N, [](double x) {
+    const double a = std::fabs(x);
+    return a == 0.0 || (a >= kLow && a <= kHigh);
+  });
+}
+
+// The inputs as integers: v[i] == out[i] * 2^base for a common base, the least exponent of
+// the inputs' last mantissa bits.
+template <std::size_t N>
+void ToIntegers(const double (&v)[N], BigInteger (&out)[N]) {
+  std::int64_t mantissa[N];
+  int exponent[N];
+  int base = INT_MAX;
+  for (std::size_t i = 0; i < N; ++i) {
+    int e = 0;
+    const double f = std::frexp(v[i], &e);  // v = f 2^e, 0.5 <= |f| < 1
+    mantissa[i] = static_cast<std::int64_t>(std::ldexp(f, 53));
+    exponent[i] = e - 53;
+    if (mantissa[i] != 0) base = std::min(base, exponent[i]);
+  }
+  for (std::size_t i = 0; i < N; ++i)
+    out[i] = mantissa[i] == 0 ? BigInteger() : BigInteger(mantissa[i], exponent[i] - base);
+}
+
+// --- Orient2d: det[b - a, c - a] with v = {ax, ay, bx, by, cx, cy}.
+
+Sign Orient2dExpansion(const double (&v)[6]) {
+  const auto ux = internal::Difference(v[2], v[0]), uy = internal::Difference(v[3], v[1]);
+  const auto vx = internal::Difference(v[4], v[0]), vy = internal::Difference(v[5], v[1]);
+  return ToSign(
+      internal::Sum(internal::Product(ux, vy), internal::Negated(internal::Product(uy, vx)))
+          .Sign());
+}
+
+Sign Orient2dInteger(const double (&v)[6]) {
+  BigInteger n[6];
+  ToIntegers(v, n);
+  return ToSign(((n[2] - n[0]) * (n[5] - n[1]) - (n[3] - n[1]) * (n[4] - n[0])).Sign());
+}
+
+// --- Orient3d: det[b - a, c - a, d - a] with v = {a, b, c, d} as 12 coordinates.
+
+Sign Orient3dExpansion(const double (&v)[12]) {
+  Expansion<2> u[3], w[3], t[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = internal::Difference(v[3 + k], v[k]);
+    w[k] = internal::Difference(v[6 + k], v[k]);
+    t[k] = internal::Difference(v[9 + k], v[k]);
+  }
+  auto minor = [&](int i, int j) {  // w_i t_j - w_j t_i
+    return internal::Sum(internal::Product(w[i], t[j]),
+                         internal::Negated(internal::Product(w[j], t[i])));
+  };
+  const auto x = internal::Product(minor(1, 2), u[0]);
+  const auto y = internal::Product(minor(2, 0), u[1]);
+  const auto z = internal::Product(minor(0, 1), u[2]);
+  return ToSign(internal::Sum(internal::Sum(x, y), z).Sign());
+}
+
+Sign Orient3dInteger(const double (&v)[12]) {
+  BigInteger n[12];
+  ToIntegers(v, n);
+  BigInteger u[3], w[3], t[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = n[3 + k] - n[k];
+    w[k] = n[6 + k] - n[k];
+    t[k] = n[9 + k] - n[k];
+  }
+  const BigInteger det = u[0] * (w[1] * t[2] - w[2] * t[1]) + u[1] * (w[2] * t[0] - w[0] * t[2]) +
+                         u[2] * (w[0] * t[1] - w[1] * t[0]);
+  return ToSign(det.Sign());
+}
+
+}  // namespace
+
+Sign internal::Orient2dExact(double ax, double ay, double bx, double by, double cx, double cy) {
+  const double v[6] = {ax, ay, bx, by, cx, cy};
+  return ExpansionSafe(v) ? Orient2dExpansion(v) : Orient2dInteger(v);
+}
+
+Sign internal::Orient3dExact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const double v[12] = {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z};
+  return ExpansionSafe(v) ? Orient3dExpansion(v) : Orient3dInteger(v);
+}
+
+bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return OrientProjected(a, b, c, 0) == Sign::kZero && OrientProjected(a, b, c, 1) == Sign::kZero &&
+         OrientProjected(a, b, c, 2) == Sign::kZero;
+}
+
+}  // namespace coons::kernel
