@@ -19,6 +19,11 @@ option(COONS_CROSSCHECK "Build the OpenCASCADE cross-check tests" OFF)
 find_package(glm REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
+# The libraries CGAL's number types link, named as targets in coons_csg's installed link
+# interface (CoonsConfig.cmake finds them the same way).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(OpenSubdiv REQUIRED MODULE)
 find_package(OpenMesh REQUIRED CONFIG)
@@ -62,14 +67,13 @@ if(COONS_BENCH)
   add_subdirectory(bench)
 endif()
 
-# --- Install and package config so that find_package(Coons) works.
+# --- Install and package config so that find_package(Coons [COMPONENTS ...]) works. Each
+# module installs its own export set (cmake/CoonsModule.cmake); the config loads the asked
+# components and finds the packages their link interfaces name, no more.
 include(CMakePackageConfigHelpers)
-install(TARGETS coons_options EXPORT CoonsTargets)
-install(EXPORT CoonsTargets NAMESPACE Coons:: DESTINATION lib/cmake/Coons)
 configure_package_config_file(cmake/CoonsConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/CoonsConfig.cmake INSTALL_DESTINATION lib/cmake/Coons)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CoonsConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CoonsConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/CoonsConfigVersion.cmake DESTINATION lib/cmake/Coons)
-install(FILES cmake/FindOpenSubdiv.cmake DESTINATION lib/cmake/Coons)

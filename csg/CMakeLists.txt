@@ -1,5 +1,7 @@
-# CGAL (exact booleans) stays inside csg/src.
-coons_module(csg PUBLIC_DEPS coons_tessellate coons_kernel PRIVATE_DEPS CGAL::CGAL TBB::tbb)
+# CGAL (exact booleans) stays inside csg/src. Its headers are a build-time dependency only;
+# what the compiled code links (GMP, MPFR, TBB) is in the installed link interface.
+coons_module(csg PUBLIC_DEPS coons_tessellate coons_kernel
+  PRIVATE_DEPS $<BUILD_INTERFACE:CGAL::CGAL> PkgConfig::MPFR PkgConfig::GMP TBB::tbb)
 # One thread at a time uses the exact engine (boolean_engine.h): without CGAL's thread support
 # its lazy exact numbers skip a std::call_once (a futex system call in glibc) per exact
 # evaluation, which was a quarter of the coplanar-heavy booleans' time. Same definition in

@@ -87,9 +87,10 @@ bool SegmentIntersectsTriangle(const Vec3& p, const Vec3& q, const Vec3& a, cons
 
 bool TrianglesIntersect(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, const Vec3& q,
                         const Vec3& r) {
-  const PlaneSide abcSide(a, b, c), pqrSide(p, q, r);
+  const PlaneSide abcSide(a, b, c);
   const Sign ofPqr[3] = {abcSide(p), abcSide(q), abcSide(r)};
   if (AllSameNonZero(ofPqr)) return false;
+  const PlaneSide pqrSide(p, q, r);
   const Sign ofAbc[3] = {pqrSide(a), pqrSide(b), pqrSide(c)};
   if (AllSameNonZero(ofAbc)) return false;
   const Vec3* t[3] = {&a, &b, &c};
@@ -119,13 +120,14 @@ bool TrianglesMeetBeyondVertex(const Vec3& v, const Vec3& a, const Vec3& b, cons
   // on one of the far edges ab, pq. If a far edge lies strictly on one side of the other
   // triangle's plane, the triangles meet in v alone. The filters decide that for most
   // pairs; exact evaluation (costly where points are coplanar) only for what they leave.
-  const PlaneSide sideOfU(v, p, q), sideOfT(v, a, b);
+  const PlaneSide sideOfU(v, p, q);
   Sign s[4];
   bool known[4] = {sideOfU.TryFast(a, s[0]), sideOfU.TryFast(b, s[1]), false, false};
   auto apart = [&](int i) {
     return known[i] && known[i + 1] && s[i] != Sign::kZero && s[i] == s[i + 1];
   };
   if (apart(0)) return false;
+  const PlaneSide sideOfT(v, a, b);
   known[2] = sideOfT.TryFast(p, s[2]);
   known[3] = sideOfT.TryFast(q, s[3]);
   if (apart(2)) return false;
