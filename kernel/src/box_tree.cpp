@@ -1,6 +1,7 @@
 #include "box_tree.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -21,16 +22,20 @@ std::uint64_t SpreadBits(std::uint32_t v) {
   return x;
 }
 
-float Down(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity())
-                                    : f;
+// The neighbouring float below f (f not NaN), by its bits.
+float NextDown(float f) {
+  if (f == 0.0f) return -std::numeric_limits<float>::denorm_min();
+  const auto bits = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? bits - 1 : bits + 1);
 }
 
-float Up(double x) {
+// The largest float <= x and the smallest float >= x.
+float Down(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  return static_cast<double>(f) > x ? NextDown(f) : f;
 }
+
+float Up(double x) { return -Down(-x); }
 
 }  // namespace
 
@@ -51,12 +56,8 @@ BoxTree::BoxTree(const std::vector<AABB>& boxes) {
   // the bounds of all centres: consecutive runs are compact, so halving the sequence
   // recursively gives a tree without a selection per level. Ties in the code are broken by
   // index: the order depends on the boxes only.
-  std::vector<Box> byIndex(boxes.size());
   AABB centres;
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    byIndex[i] = Outward(boxes[i]);
-    centres.Extend(boxes[i].min + boxes[i].max);
-  }
+  for (const AABB& b : boxes) centres.Extend(b.min + b.max);
   const Vec3 size = centres.max - centres.min;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(boxes.size());
   for (std::uint32_t i = 0; i < keyed.size(); ++i) {
@@ -73,7 +74,7 @@ BoxTree::BoxTree(const std::vector<AABB>& boxes) {
   leafBoxes_.reserve(keyed.size());
   for (const auto& [code, i] : keyed) {
     order_.push_back(i);
-    leafBoxes_.push_back(byIndex[i]);
+    leafBoxes_.push_back(Outward(boxes[i]));
   }
   nodes_.reserve(2 * boxes.size() / kLeafSize + 2);
   Build(0, static_cast<std::uint32_t>(order_.size()));

@@ -95,7 +95,9 @@ std::vector<std::pair<std::size_t, std::size_t>> internal::FindSelfIntersections
         for (std::uint32_t v : mesh.triangles[i]) reach.Extend(mesh.positions[v]);
   }
   std::vector<AABB> boxes;
-  std::vector<std::size_t> triangleOf;  // box index -> triangle index, increasing
+  std::vector<std::uint32_t> triangleOf;  // box index -> triangle index, increasing
+  boxes.reserve(mesh.triangles.size());   // no regrowth: fresh memory is costly
+  triangleOf.reserve(mesh.triangles.size());
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const Triangle& t = mesh.triangles[i];
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
@@ -104,7 +106,7 @@ std::vector<std::pair<std::size_t, std::size_t>> internal::FindSelfIntersections
     if (restricted && !candidates[i] && !box.Overlaps(reach)) continue;
     if (Collinear(pts[t[0]], pts[t[1]], pts[t[2]])) continue;  // reported as degenerate
     boxes.push_back(box);
-    triangleOf.push_back(i);
+    triangleOf.push_back(static_cast<std::uint32_t>(i));
   }
   const internal::BoxTree tree(boxes);
   auto test = [&](std::size_t i, std::size_t j) {

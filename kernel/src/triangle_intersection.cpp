@@ -1,7 +1,8 @@
 // Exact triangle-triangle and segment-triangle tests. Two closed convex polygons that meet
 // have a point of their intersection on an edge of one of them (the intersection is convex;
-// its extreme points lie on the polygons' boundaries), so both tests reduce to closed
-// segment-triangle tests after the plane-side rejections, which decide nearly every pair.
+// its extreme points lie on the polygons' boundaries), so the triangle tests reduce to
+// closed segment-triangle tests after the plane-side rejections, which decide nearly every
+// pair; coplanar pairs are decided in a projection by separating axes.
 #include "coons/kernel/triangle_intersection.h"
 
 #include <cmath>
@@ -26,38 +27,45 @@ int ProjectionAxis(const Vec3& a, const Vec3& b, const Vec3& c) {
   return -1;
 }
 
-// x on the closed segment pq, given that the three are collinear in the projection.
-bool OnSegment(const Vec3& p, const Vec3& q, const Vec3& x, int axis) {
-  for (int k = 1; k <= 2; ++k) {
-    const int i = (axis + k) % 3;
-    if (x[i] < std::min(p[i], q[i]) || x[i] > std::max(p[i], q[i])) return false;
+// Whether the line through a and b (projected along axis) leaves every point of `others`
+// strictly on the side of sign -inside. With inside = 0: strictly on one side, either one.
+bool Separates(const Vec3& a, const Vec3& b, int inside, const Vec3* const* others, int n,
+               int axis) {
+  int side = -inside;
+  for (int k = 0; k < n; ++k) {
+    const int o = Value(OrientProjected(a, b, *others[k], axis));
+    if (o == 0 || (side != 0 && o != side)) return false;
+    side = o;
   }
   return true;
 }
 
-// Closed segments pq and rs of one plane, projected along axis, meet.
-bool SegmentsMeet(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s, int axis) {
-  const int o1 = Value(OrientProjected(p, q, r, axis)), o2 = Value(OrientProjected(p, q, s, axis));
-  const int o3 = Value(OrientProjected(r, s, p, axis)), o4 = Value(OrientProjected(r, s, q, axis));
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && OnSegment(p, q, r, axis)) || (o2 == 0 && OnSegment(p, q, s, axis)) ||
-         (o3 == 0 && OnSegment(r, s, p, axis)) || (o4 == 0 && OnSegment(r, s, q, axis));
-}
-
-// x in the closed triangle abc of its plane, projected along axis.
-bool InTriangle(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, int axis) {
-  const int s = Value(OrientProjected(a, b, c, axis));
-  return Value(OrientProjected(a, b, x, axis)) * s >= 0 &&
-         Value(OrientProjected(b, c, x, axis)) * s >= 0 &&
-         Value(OrientProjected(c, a, x, axis)) * s >= 0;
-}
-
+// Closed convex polygons of one plane are disjoint exactly when the line through an edge of
+// one of them leaves the other strictly outside (separating axes). For the segment pq (an
+// edge whose line has no inside; p == q allowed) and the triangle abc, projected along the
+// triangle's axis.
 bool CoplanarSegmentTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
                              const Vec3& c) {
   const int axis = ProjectionAxis(a, b, c);
-  return InTriangle(p, a, b, c, axis) || InTriangle(q, a, b, c, axis) ||
-         SegmentsMeet(p, q, a, b, axis) || SegmentsMeet(p, q, b, c, axis) ||
-         SegmentsMeet(p, q, c, a, axis);
+  const int s = Value(OrientProjected(a, b, c, axis));
+  const Vec3* segment[2] = {&p, &q};
+  const Vec3* triangle[3] = {&a, &b, &c};
+  if (!(p == q) && Separates(p, q, 0, triangle, 3, axis)) return false;
+  return !Separates(a, b, s, segment, 2, axis) && !Separates(b, c, s, segment, 2, axis) &&
+         !Separates(c, a, s, segment, 2, axis);
+}
+
+// The same for two triangles of one plane.
+bool CoplanarTriangles(const Vec3* const (&t)[3], const Vec3* const (&u)[3]) {
+  const int axis = ProjectionAxis(*t[0], *t[1], *t[2]);
+  const int st = Value(OrientProjected(*t[0], *t[1], *t[2], axis));
+  const int su = Value(OrientProjected(*u[0], *u[1], *u[2], axis));
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    if (Separates(*t[i], *t[j], st, u, 3, axis) || Separates(*u[i], *u[j], su, t, 3, axis))
+      return false;
+  }
+  return true;
 }
 
 // SegmentIntersectsTriangle with the sides of p and q of the plane abc given.
@@ -95,6 +103,8 @@ bool TrianglesIntersect(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
   if (AllSameNonZero(ofAbc)) return false;
   const Vec3* t[3] = {&a, &b, &c};
   const Vec3* u[3] = {&p, &q, &r};
+  if (ofPqr[0] == Sign::kZero && ofPqr[1] == Sign::kZero && ofPqr[2] == Sign::kZero)
+    return CoplanarTriangles(t, u);
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
     if (SegmentTriangle(*t[i], *t[j], p, q, r, ofAbc[i], ofAbc[j])) return true;
