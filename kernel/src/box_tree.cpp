@@ -9,7 +9,9 @@ namespace coons::kernel::internal {
 namespace {
 
 constexpr std::uint32_t kLeafSize = 4;
-constexpr int kMaxDepth = 40;  // ranges are halved: the depth stays below 33
+// Each split on a code bit lengthens the common prefix of a range (at most 63 times), a split
+// in the middle halves it (at most 32 times): no path is longer.
+constexpr int kMaxDepth = 63 + 32;
 
 // The low 21 bits of v spread to every third bit.
 std::uint64_t SpreadBits(std::uint32_t v) {
@@ -76,11 +78,12 @@ BoxTree::BoxTree(const std::vector<AABB>& boxes) {
     order_.push_back(i);
     leafBoxes_.push_back(Outward(boxes[i]));
   }
-  nodes_.reserve(2 * boxes.size() / kLeafSize + 2);
-  Build(0, static_cast<std::uint32_t>(order_.size()));
+  nodes_.reserve(2 * boxes.size());  // at most 2n - 1 nodes; reserving touches no memory
+  Build(keyed, 0, static_cast<std::uint32_t>(order_.size()));
 }
 
-void BoxTree::Build(std::uint32_t begin, std::uint32_t end) {
+void BoxTree::Build(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed,
+                    std::uint32_t begin, std::uint32_t end) {
   const std::uint32_t self = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back({});
   nodes_[self].begin = begin;
@@ -91,10 +94,22 @@ void BoxTree::Build(std::uint32_t begin, std::uint32_t end) {
     nodes_[self].box = box;
     return;
   }
-  const std::uint32_t mid = begin + (end - begin) / 2;
-  Build(begin, mid);
+  // Split where the highest bit in which the range's codes differ changes (a spatial split
+  // of the Z-curve cell); in the middle when the codes are all equal.
+  std::uint32_t mid = begin + (end - begin) / 2;
+  const std::uint64_t first = keyed[begin].first, last = keyed[end - 1].first;
+  if (first != last) {
+    const int common = std::countl_zero(first ^ last);
+    std::uint32_t lo = begin, hi = end - 1;  // keyed[lo] shares the prefix, keyed[hi] not
+    while (hi - lo > 1) {
+      const std::uint32_t m = lo + (hi - lo) / 2;
+      (std::countl_zero(first ^ keyed[m].first) > common ? lo : hi) = m;
+    }
+    mid = hi;
+  }
+  Build(keyed, begin, mid);
   nodes_[self].right = static_cast<std::uint32_t>(nodes_.size());
-  Build(mid, end);
+  Build(keyed, mid, end);
   Box box = nodes_[self + 1].box;
   Extend(box, nodes_[nodes_[self].right].box);
   nodes_[self].box = box;

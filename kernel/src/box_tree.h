@@ -13,7 +13,8 @@ namespace coons::kernel::internal {
 
 class BoxTree {
  public:
-  /// Builds the hierarchy: the boxes in Morton order of their centres, halved recursively.
+  /// Builds the hierarchy: the boxes in Morton order of their centres, split recursively where
+  /// the codes' leading bits change.
   explicit BoxTree(const std::vector<AABB>& boxes);
 
   /// Replaces `hits` with the indices (into the constructor's boxes) of every box that may
@@ -44,7 +45,8 @@ class BoxTree {
     return a.min[0] <= b.max[0] && b.min[0] <= a.max[0] && a.min[1] <= b.max[1] &&
            b.min[1] <= a.max[1] && a.min[2] <= b.max[2] && b.min[2] <= a.max[2];
   }
-  void Build(std::uint32_t begin, std::uint32_t end);
+  void Build(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed, std::uint32_t begin,
+             std::uint32_t end);
 
   std::vector<std::uint32_t> order_;  // box indices, grouped by leaf
   std::vector<Box> leafBoxes_;        // the boxes in order_'s order
