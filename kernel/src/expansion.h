@@ -1,7 +1,7 @@
 #pragma once
 // Floating-point expansion arithmetic (private to kernel): a real number held exactly as a
 // sum of doubles of increasing magnitude that do not overlap, so that its sign is the sign of
-// its largest component. The error-free transformations TwoSum and TwoProduct (with FMA)
+// its largest component. The error-free transformations TwoSum and TwoProduct (FMA or Dekker)
 // make every operation exact provided no intermediate overflows or underflows; the caller
 // (predicates.cpp) guarantees that by the range of its inputs. Round-to-nearest-even IEEE
 // double arithmetic without contraction (predicates.cpp is compiled with -ffp-contract=off)
@@ -18,10 +18,25 @@ inline void TwoSum(double a, double b, double& x, double& y) {
   y = (a - aVirtual) + (b - bVirtual);
 }
 
-/// x + y == a * b exactly, with x = fl(a * b).
+/// x + y == a * b exactly, with x = fl(a * b): the round-off from a fused multiply-add where
+/// the target has one (a library call otherwise, several times slower than Dekker's product
+/// of Veltkamp halves, which is exact in the same range).
 inline void TwoProduct(double a, double b, double& x, double& y) {
   x = a * b;
+#if defined(__FMA__) || defined(__aarch64__)
   y = std::fma(a, b, -x);
+#else
+  constexpr double kSplitter = 134217729.0;  // 2^27 + 1
+  auto split = [](double v, double& high, double& low) {
+    const double c = kSplitter * v;
+    high = c - (c - v);
+    low = v - high;
+  };
+  double ah, al, bh, bl;
+  split(a, ah, al);
+  split(b, bh, bl);
+  y = al * bl - (((x - ah * bh) - al * bh) - ah * bl);
+#endif
 }
 
 /// An expansion of at most N components, c[0] smallest; never empty (zero is {0}).

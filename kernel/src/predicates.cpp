@@ -102,11 +102,20 @@ Sign Orient3dInteger(const double (&v)[12]) {
 }  // namespace
 
 Sign internal::Orient2dExact(double ax, double ay, double bx, double by, double cx, double cy) {
+  const double ux = bx - ax, uy = by - ay, wx = cx - ax, wy = cy - ay;
+  if ((ux == 0.0 || wy == 0.0) && (uy == 0.0 || wx == 0.0)) return Sign::kZero;
   const double v[6] = {ax, ay, bx, by, cx, cy};
   return ExpansionSafe(v) ? Orient2dExpansion(v) : Orient2dInteger(v);
 }
 
 Sign internal::Orient3dExact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 u = b - a, w = c - a, t = d - a;
+  auto zero = [](double f, double p1, double p2, double q1, double q2) {
+    return f == 0.0 || ((p1 == 0.0 || p2 == 0.0) && (q1 == 0.0 || q2 == 0.0));
+  };
+  if (zero(u.x, w.y, t.z, w.z, t.y) && zero(u.y, w.z, t.x, w.x, t.z) &&
+      zero(u.z, w.x, t.y, w.y, t.x))
+    return Sign::kZero;
   const double v[12] = {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z};
   return ExpansionSafe(v) ? Orient3dExpansion(v) : Orient3dInteger(v);
 }

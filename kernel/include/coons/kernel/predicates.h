@@ -7,9 +7,9 @@
 //     determinant times a constant, plus a term for underflow); if |value| exceeds the bound,
 //     its sign is the exact sign (nearly every call ends here, at the cost of a few flops);
 //  2. otherwise an exact evaluation by floating-point expansion arithmetic (error-free
-//     TwoSum / TwoProduct with FMA, zero-eliminating expansion sums), exact whenever no
-//     intermediate can underflow or overflow, which holds when every non-zero input lies in
-//     [2^-300, 2^300] in magnitude;
+//     TwoSum / TwoProduct with FMA or Dekker's product, zero-eliminating expansion sums), exact
+//     whenever no intermediate can underflow or overflow, which holds when every non-zero input
+//     lies in [2^-300, 2^300] in magnitude;
 //  3. inputs outside that range are evaluated with arbitrary-precision integers (every double
 //     is an integer times a power of two), so the answer is exact for all finite doubles.
 // Preconditions: inputs are finite (NaN or infinity gives an unspecified sign). Thread-safe,
@@ -82,7 +82,10 @@ inline constexpr double kPredicateTiny = 0x1p-1074;   // absolute underflow erro
 inline constexpr double kOrient2dBound = 4.0 * kPredicateEpsilon;
 inline constexpr double kOrient3dBound = 8.0 * kPredicateEpsilon;
 
-/// The exact stages (expansions, then big integers) of Orient2d and Orient3d.
+/// The exact stages of Orient2d and Orient3d: a test for determinants that are zero
+/// structurally (each term has a zero factor: differences of doubles are zero exactly when
+/// the doubles are equal, e.g. points in an axis-parallel plane, as box faces and the flat
+/// caps of tessellated primitives are), then expansions, then big integers.
 Sign Orient2dExact(double ax, double ay, double bx, double by, double cx, double cy);
 Sign Orient3dExact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
@@ -101,10 +104,6 @@ inline Sign Orient2d(double ax, double ay, double bx, double by, double cx, doub
                        16.0 * internal::kPredicateTiny;
   // Non-finite values (overflow) fail both comparisons and go to the exact stage.
   if (det > bound || -det > bound) return internal::SignOf(det);
-  // Exactly zero when each product has a zero factor (differences of doubles are zero
-  // exactly when the doubles are equal): points on an axis-parallel line.
-  const double ux = bx - ax, uy = by - ay, wx = cx - ax, wy = cy - ay;
-  if ((ux == 0.0 || wy == 0.0) && (uy == 0.0 || wx == 0.0)) return Sign::kZero;
   return internal::Orient2dExact(ax, ay, bx, by, cx, cy);
 }
 
@@ -125,22 +124,9 @@ inline bool PlaneSide::TryFast(const Vec3& d, Sign& sign) const {
   // Underflowing products err by an absolute amount, which the u factors then scale.
   const double bound = internal::kOrient3dBound * permanent +
                        64.0 * internal::kPredicateTiny * (au.x + au.y + au.z + 1.0);
-  if (det > bound || -det > bound) {
-    sign = internal::SignOf(det);
-    return true;
-  }
-  // Exactly zero when every term has a zero factor (differences of doubles are zero exactly
-  // when the doubles are equal): e.g. four points in an axis-parallel plane, as the faces
-  // of boxes and the flat caps of tessellated primitives are.
-  auto zero = [](double u, double p1, double p2, double q1, double q2) {
-    return u == 0.0 || ((p1 == 0.0 || p2 == 0.0) && (q1 == 0.0 || q2 == 0.0));
-  };
-  if (zero(u.x, w_.y, t_.z, w_.z, t_.y) && zero(u.y, w_.z, t_.x, w_.x, t_.z) &&
-      zero(u.z, w_.x, t_.y, w_.y, t_.x)) {
-    sign = Sign::kZero;
-    return true;
-  }
-  return false;
+  if (!(det > bound || -det > bound)) return false;
+  sign = internal::SignOf(det);
+  return true;
 }
 
 inline Sign PlaneSide::operator()(const Vec3& d) const {
@@ -150,7 +136,21 @@ inline Sign PlaneSide::operator()(const Vec3& d) const {
 
 inline bool TryOrient3dFast(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
                             Sign& sign) {
-  return PlaneSide(a, b, c).TryFast(d, sign);
+  // det[b - a, c - a, d - a] = (b - a) . ((c - a) x (d - a)); the bound as in PlaneSide.
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double wx = c.x - a.x, wy = c.y - a.y, wz = c.z - a.z;
+  const double tx = d.x - a.x, ty = d.y - a.y, tz = d.z - a.z;
+  const double p0 = wy * tz, q0 = wz * ty, p1 = wz * tx, q1 = wx * tz, p2 = wx * ty, q2 = wy * tx;
+  const double det = ux * (p0 - q0) + uy * (p1 - q1) + uz * (p2 - q2);
+  const double au = std::fabs(ux), av = std::fabs(uy), aw = std::fabs(uz);
+  const double permanent = au * (std::fabs(p0) + std::fabs(q0)) +
+                           av * (std::fabs(p1) + std::fabs(q1)) +
+                           aw * (std::fabs(p2) + std::fabs(q2));
+  const double bound =
+      internal::kOrient3dBound * permanent + 64.0 * internal::kPredicateTiny * (au + av + aw + 1.0);
+  if (!(det > bound || -det > bound)) return false;
+  sign = internal::SignOf(det);
+  return true;
 }
 
 inline Sign Orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
