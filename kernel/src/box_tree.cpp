@@ -67,7 +67,8 @@ BoxTree::BoxTree(const std::vector<AABB>& boxes) {
     std::uint64_t code = 0;
     for (int k = 0; k < 3; ++k) {
       const double t = size[k] > 0.0 ? (c[k] - centres.min[k]) / size[k] : 0.0;
-      code |= SpreadBits(static_cast<std::uint32_t>(std::clamp(t, 0.0, 1.0) * 2097151.0)) << k;
+      const double q = t >= 0.0 ? std::min(t, 1.0) : 0.0;  // NaN (from a NaN or infinite box) to 0
+      code |= SpreadBits(static_cast<std::uint32_t>(q * 2097151.0)) << k;
     }
     keyed[i] = {code, i};
   }
