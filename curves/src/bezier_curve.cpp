@@ -8,7 +8,7 @@
 namespace coons::curves {
 
 using detail::Finite;
-using detail::Fmt;
+using detail::FormatNumber;
 using detail::Invalid;
 
 double Bernstein(int i, int n, double t) {
@@ -49,10 +49,10 @@ Result<BezierCurve> BezierCurve::Create2D(const std::vector<Vec2>& controlPoints
 
 namespace {
 Result<double> CheckUnit(double t, DomainPolicy policy) {
-  if (!std::isfinite(t)) return Invalid("parameter is " + Fmt(t));
+  if (!std::isfinite(t)) return Invalid("parameter is " + FormatNumber(t));
   if (t >= 0.0 && t <= 1.0) return t;
   if (policy == DomainPolicy::kError)
-    return Invalid("parameter " + Fmt(t) + " outside the domain [0, 1]");
+    return Invalid("parameter " + FormatNumber(t) + " outside the domain [0, 1]");
   return std::clamp(t, 0.0, 1.0);
 }
 }  // namespace
@@ -120,7 +120,8 @@ Result<std::vector<Vec3>> BezierCurve::Derivatives(double t, int order, DomainPo
 }
 
 Result<std::pair<BezierCurve, BezierCurve>> BezierCurve::Split(double t) const {
-  if (!(t > 0.0 && t < 1.0)) return Invalid("split parameter " + Fmt(t) + " not in (0, 1)");
+  if (!(t > 0.0 && t < 1.0))
+    return Invalid("split parameter " + FormatNumber(t) + " not in (0, 1)");
   const int n = Degree();
   std::vector<Vec4> q(n + 1), left(n + 1), right(n + 1);
   for (int i = 0; i <= n; ++i) q[i] = Vec4(points_[i] * Weight(i), Weight(i));
@@ -163,7 +164,7 @@ BezierCurve BezierCurve::Elevated() const {
 }
 
 Result<BSplineCurve> BezierCurve::ToBSpline(double t0, double t1) const {
-  if (!(t0 < t1)) return Invalid("t0 (" + Fmt(t0) + ") >= t1 (" + Fmt(t1) + ")");
+  if (!(t0 < t1)) return Invalid("t0 (" + FormatNumber(t0) + ") >= t1 (" + FormatNumber(t1) + ")");
   const int n = Degree();
   std::vector<double> knots(2 * (n + 1), t0);
   std::fill(knots.begin() + n + 1, knots.end(), t1);

@@ -14,7 +14,8 @@ using detail::EvalPolyD1;
 using detail::SpanPoly;
 
 using detail::Finite;
-using detail::Fmt;
+using detail::FormatNumber;
+using detail::FormatPoint;
 using detail::Invalid;
 
 namespace {
@@ -22,7 +23,7 @@ namespace {
 Status ValidatePointsAndWeights(const std::vector<Vec3>& points, const std::vector<double>& w) {
   for (size_t i = 0; i < points.size(); ++i) {
     if (!Finite(points[i]))
-      return Invalid("controlPoint[" + std::to_string(i) + "] is " + Fmt(points[i]));
+      return Invalid("controlPoint[" + std::to_string(i) + "] is " + FormatPoint(points[i]));
   }
   if (!w.empty()) {
     if (w.size() != points.size()) {
@@ -30,9 +31,10 @@ Status ValidatePointsAndWeights(const std::vector<Vec3>& points, const std::vect
                      ") != number of control points (" + std::to_string(points.size()) + ")");
     }
     for (size_t i = 0; i < w.size(); ++i) {
-      if (!std::isfinite(w[i])) return Invalid("weight[" + std::to_string(i) + "] is " + Fmt(w[i]));
+      if (!std::isfinite(w[i]))
+        return Invalid("weight[" + std::to_string(i) + "] is " + FormatNumber(w[i]));
       if (!(w[i] > 0.0))
-        return Invalid("weight[" + std::to_string(i) + "] (" + Fmt(w[i]) + ") is not > 0");
+        return Invalid("weight[" + std::to_string(i) + "] (" + FormatNumber(w[i]) + ") is not > 0");
     }
   }
   return {};
@@ -76,7 +78,7 @@ Result<BSplineCurve> BSplineCurve::CreateClampedUniform(int degree, std::vector<
                                                         std::vector<double> weights, double t0,
                                                         double t1) {
   if (!(t0 < t1) || !std::isfinite(t0) || !std::isfinite(t1))
-    return Invalid("t0 (" + Fmt(t0) + ") >= t1 (" + Fmt(t1) + ") or not finite");
+    return Invalid("t0 (" + FormatNumber(t0) + ") >= t1 (" + FormatNumber(t1) + ") or not finite");
   if (degree < 1 || degree > kMaxDegree || static_cast<int>(controlPoints.size()) <= degree) {
     return Create(degree, {}, std::move(controlPoints), std::move(weights));  // reports the rule
   }
@@ -123,12 +125,12 @@ kernel::AABB BSplineCurve::ControlBox() const {
 }
 
 Result<double> BSplineCurve::ResolveParameter(double t, DomainPolicy policy) const {
-  if (!std::isfinite(t)) return Invalid("parameter is " + Fmt(t));
+  if (!std::isfinite(t)) return Invalid("parameter is " + FormatNumber(t));
   const Interval d = Domain();
   if (d.Contains(t)) return t;
   if (policy == DomainPolicy::kError) {
-    return Invalid("parameter " + Fmt(t) + " outside the domain [" + Fmt(d.t0) + ", " + Fmt(d.t1) +
-                   "]");
+    return Invalid("parameter " + FormatNumber(t) + " outside the domain [" + FormatNumber(d.t0) +
+                   ", " + FormatNumber(d.t1) + "]");
   }
   if (periodic_) {
     double r = std::fmod(t - d.t0, d.Length());
@@ -277,7 +279,7 @@ Result<BSplineCurve> BSplineCurve::FromHomogeneous(int degree, std::vector<doubl
   for (size_t i = 0; i < homogeneous.size(); ++i) {
     const double wi = homogeneous[i].w;
     if (!(wi > 0.0) || !std::isfinite(wi))
-      return Invalid("weight[" + std::to_string(i) + "] (" + Fmt(wi) + ") is not > 0");
+      return Invalid("weight[" + std::to_string(i) + "] (" + FormatNumber(wi) + ") is not > 0");
     pts[i] = Vec3(homogeneous[i]) / wi;
     if (rational) w[i] = wi;
   }

@@ -7,7 +7,7 @@
 
 namespace coons::curves {
 
-using detail::Fmt;
+using detail::FormatNumber;
 using detail::Invalid;
 
 namespace {
@@ -120,12 +120,12 @@ double Binom(int n, int k) {
 Result<BSplineCurve> InsertKnot(const BSplineCurve& curve, double u, int times) {
   const Interval d = curve.Domain();
   if (!std::isfinite(u) || !(u > d.t0 && u < d.t1))
-    return Invalid("knot " + Fmt(u) + " not strictly inside the domain [" + Fmt(d.t0) + ", " +
-                   Fmt(d.t1) + "]");
+    return Invalid("knot " + FormatNumber(u) + " not strictly inside the domain [" +
+                   FormatNumber(d.t0) + ", " + FormatNumber(d.t1) + "]");
   if (times < 0) return Invalid("insertion count (" + std::to_string(times) + ") < 0");
   const int s = KnotMultiplicity(curve.Knots(), u);
   if (s + times > curve.Degree()) {
-    return Invalid("cannot insert knot " + Fmt(u) + " " + std::to_string(times) +
+    return Invalid("cannot insert knot " + FormatNumber(u) + " " + std::to_string(times) +
                    " times: multiplicity " + std::to_string(s) + " + " + std::to_string(times) +
                    " > degree " + std::to_string(curve.Degree()));
   }
@@ -138,7 +138,7 @@ Result<BSplineCurve> InsertKnot(const BSplineCurve& curve, double u, int times) 
 Result<BSplineCurve> RefineKnots(const BSplineCurve& curve, const std::vector<double>& newKnots) {
   std::vector<double> x = newKnots;
   for (double v : x)
-    if (!std::isfinite(v)) return Invalid("knot to insert is " + Fmt(v));
+    if (!std::isfinite(v)) return Invalid("knot to insert is " + FormatNumber(v));
   std::sort(x.begin(), x.end());
   BSplineCurve c = curve;
   for (double v : x) {
@@ -149,12 +149,12 @@ Result<BSplineCurve> RefineKnots(const BSplineCurve& curve, const std::vector<do
 
 Result<KnotRemoval> RemoveKnot(const BSplineCurve& curve, double u, int times, double tolerance) {
   if (!std::isfinite(tolerance) || tolerance < 0)
-    return Invalid("tolerance (" + Fmt(tolerance) + ") is not >= 0");
+    return Invalid("tolerance (" + FormatNumber(tolerance) + ") is not >= 0");
   if (times < 1) return Invalid("removal count (" + std::to_string(times) + ") < 1");
   const Interval d = curve.Domain();
   const int s = KnotMultiplicity(curve.Knots(), u);
   if (!(u > d.t0 && u < d.t1) || s == 0)
-    return Invalid("knot " + Fmt(u) + " is not an interior knot of the curve");
+    return Invalid("knot " + FormatNumber(u) + " is not an interior knot of the curve");
   const int p = curve.Degree();
   std::vector<double> U = curve.Knots();
   std::vector<Vec4> Pw = curve.HomogeneousControlPoints();
@@ -380,8 +380,8 @@ std::vector<BezierPiece> DecomposeToBezier(const BSplineCurve& curve) {
 Result<std::pair<BSplineCurve, BSplineCurve>> Split(const BSplineCurve& curve, double t) {
   const Interval d = curve.Domain();
   if (!std::isfinite(t) || !(t > d.t0 && t < d.t1))
-    return Invalid("split parameter " + Fmt(t) + " not strictly inside the domain [" + Fmt(d.t0) +
-                   ", " + Fmt(d.t1) + "]");
+    return Invalid("split parameter " + FormatNumber(t) + " not strictly inside the domain [" +
+                   FormatNumber(d.t0) + ", " + FormatNumber(d.t1) + "]");
   Homog h = ToHomog(Clamped(curve));
   const int p = h.p;
   const int s = Mult(h.U, t);

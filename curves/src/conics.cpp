@@ -7,25 +7,28 @@
 namespace coons::curves {
 
 using detail::Finite;
-using detail::Fmt;
+using detail::FormatNumber;
+using detail::FormatPoint;
 using detail::Invalid;
 
 Result<BSplineCurve> CircularArc(const Vec3& center, const Vec3& xAxis, const Vec3& yAxis,
                                  double radius, double start, double end) {
   if (!std::isfinite(radius) || !(radius > 0))
-    return Invalid("radius (" + Fmt(radius) + ") is not > 0");
+    return Invalid("radius (" + FormatNumber(radius) + ") is not > 0");
   if (!Finite(center) || !Finite(xAxis) || !Finite(yAxis))
     return Invalid("arc frame is not finite");
   if (!std::isfinite(start) || !std::isfinite(end) || !(end > start))
-    return Invalid("arc end angle (" + Fmt(end) + ") is not > start angle (" + Fmt(start) + ")");
+    return Invalid("arc end angle (" + FormatNumber(end) + ") is not > start angle (" +
+                   FormatNumber(start) + ")");
   const double sweep = end - start;
   if (sweep > 2 * kernel::kPi * (1 + 1e-15))
-    return Invalid("arc sweep (" + Fmt(sweep) + ") exceeds 2 pi");
+    return Invalid("arc sweep (" + FormatNumber(sweep) + ") exceeds 2 pi");
   if (glm::length(xAxis) == 0) return Invalid("arc x axis is zero");
   const Vec3 X = glm::normalize(xAxis);
   const Vec3 yPerp = yAxis - glm::dot(yAxis, X) * X;
   if (glm::length(yPerp) <= 1e-12 * glm::length(yAxis) || glm::length(yAxis) == 0)
-    return Invalid("arc y axis " + Fmt(yAxis) + " is zero or parallel to the x axis " + Fmt(xAxis));
+    return Invalid("arc y axis " + FormatPoint(yAxis) + " is zero or parallel to the x axis " +
+                   FormatPoint(xAxis));
   const Vec3 Y = glm::normalize(yPerp);
   const int narcs = std::max(1, static_cast<int>(std::ceil(sweep / (kernel::kPi / 2) - 1e-12)));
   const double dtheta = sweep / narcs;
@@ -55,7 +58,7 @@ Result<BSplineCurve> CircularArc(const Vec3& center, const Vec3& xAxis, const Ve
 
 Result<BSplineCurve> Circle(const Vec3& center, const Vec3& normal, double radius) {
   if (!Finite(normal) || glm::length(normal) == 0)
-    return Invalid("circle normal " + Fmt(normal) + " is zero");
+    return Invalid("circle normal " + FormatPoint(normal) + " is zero");
   const Vec3 n = glm::normalize(normal);
   const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
   const Vec3 xx = glm::normalize(helper - glm::dot(helper, n) * n);
@@ -67,7 +70,8 @@ Result<BSplineCurve> Ellipse(const Vec3& center, const Vec3& a, const Vec3& b) {
   if (!(la > 0) || !(lb > 0) || !Finite(a) || !Finite(b))
     return Invalid("ellipse axis is zero or not finite");
   if (std::abs(glm::dot(a, b)) > 1e-12 * la * lb)
-    return Invalid("ellipse axes " + Fmt(a) + " and " + Fmt(b) + " are not orthogonal");
+    return Invalid("ellipse axes " + FormatPoint(a) + " and " + FormatPoint(b) +
+                   " are not orthogonal");
   COONS_ASSIGN_OR_RETURN(BSplineCurve unit, CircularArc(Vec3(0.0), Vec3(1, 0, 0), Vec3(0, 1, 0),
                                                         1.0, 0.0, 2 * kernel::kPi));
   // An affine image of a NURBS circle is the NURBS of the image: map the control points.
@@ -77,7 +81,8 @@ Result<BSplineCurve> Ellipse(const Vec3& center, const Vec3& a, const Vec3& b) {
 }
 
 Result<BezierCurve> ConicArc(const Vec3& p0, const Vec3& p1, const Vec3& p2, double w) {
-  if (!std::isfinite(w) || !(w > 0)) return Invalid("conic weight (" + Fmt(w) + ") is not > 0");
+  if (!std::isfinite(w) || !(w > 0))
+    return Invalid("conic weight (" + FormatNumber(w) + ") is not > 0");
   return BezierCurve::Create({p0, p1, p2}, {1.0, w, 1.0});
 }
 

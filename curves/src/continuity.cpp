@@ -7,7 +7,7 @@
 
 namespace coons::curves {
 
-using detail::Fmt;
+using detail::FormatNumber;
 using detail::Invalid;
 
 namespace {
@@ -17,7 +17,8 @@ Status CheckTolerances(const ContinuityTolerances& t) {
   const char* names[4] = {"pointRelative", "derivativeRelative", "angle", "curvatureRelative"};
   for (int i = 0; i < 4; ++i)
     if (!std::isfinite(v[i]) || v[i] < 0)
-      return Invalid(std::string("tolerance ") + names[i] + " (" + Fmt(v[i]) + ") is not >= 0");
+      return Invalid(std::string("tolerance ") + names[i] + " (" + FormatNumber(v[i]) +
+                     ") is not >= 0");
   return {};
 }
 

@@ -8,7 +8,8 @@
 
 namespace coons::curves {
 
-using detail::Fmt;
+using detail::FormatNumber;
+using detail::FormatPoint;
 using detail::Invalid;
 
 namespace {
@@ -52,11 +53,11 @@ void Adaptive(const BSplineCurve& c, double a, double b, double whole, double to
 }
 
 Status CheckT(const BSplineCurve& c, double t) {
-  if (!std::isfinite(t)) return Invalid("parameter is " + Fmt(t));
+  if (!std::isfinite(t)) return Invalid("parameter is " + FormatNumber(t));
   const Interval d = c.Domain();
   if (!d.Contains(t))
-    return Invalid("parameter " + Fmt(t) + " outside the domain [" + Fmt(d.t0) + ", " + Fmt(d.t1) +
-                   "]");
+    return Invalid("parameter " + FormatNumber(t) + " outside the domain [" + FormatNumber(d.t0) +
+                   ", " + FormatNumber(d.t1) + "]");
   return {};
 }
 
@@ -66,9 +67,9 @@ Result<ArcLength> ArcLengthOf(const BSplineCurve& curve, double t0, double t1,
                               double relativeTolerance) {
   COONS_RETURN_IF_ERROR(CheckT(curve, t0));
   COONS_RETURN_IF_ERROR(CheckT(curve, t1));
-  if (t0 > t1) return Invalid("t0 (" + Fmt(t0) + ") > t1 (" + Fmt(t1) + ")");
+  if (t0 > t1) return Invalid("t0 (" + FormatNumber(t0) + ") > t1 (" + FormatNumber(t1) + ")");
   if (!(relativeTolerance > 0) || !std::isfinite(relativeTolerance))
-    return Invalid("tolerance (" + Fmt(relativeTolerance) + ") is not > 0");
+    return Invalid("tolerance (" + FormatNumber(relativeTolerance) + ") is not > 0");
   std::vector<double> cuts{t0};
   for (double u : InteriorBreakpoints(curve.Degree(), curve.Knots(), curve.NumControlPoints()))
     if (u > t0 && u < t1) cuts.push_back(u);
@@ -94,9 +95,10 @@ Result<ArcLength> ArcLengthOf(const BSplineCurve& curve, double relativeToleranc
 Result<double> ParameterAtLength(const BSplineCurve& curve, double s, double relativeTolerance) {
   COONS_ASSIGN_OR_RETURN(ArcLength total, ArcLengthOf(curve, 1e-14));
   if (!std::isfinite(s) || s < 0 || s > total.length * (1 + 1e-14))
-    return Invalid("length " + Fmt(s) + " outside [0, " + Fmt(total.length) + "]");
+    return Invalid("length " + FormatNumber(s) + " outside [0, " + FormatNumber(total.length) +
+                   "]");
   if (!(relativeTolerance > 0))
-    return Invalid("tolerance (" + Fmt(relativeTolerance) + ") is not > 0");
+    return Invalid("tolerance (" + FormatNumber(relativeTolerance) + ") is not > 0");
   const Interval d = curve.Domain();
   double lo = d.t0, hi = d.t1;
   double t = d.t0 + d.Length() * (s / std::max(total.length, 1e-300));
@@ -143,7 +145,7 @@ double NewtonFoot(const BSplineCurve& curve, const Vec3& q, double t, double lo,
 }  // namespace
 
 Result<ClosestPoint> ClosestPointOn(const BSplineCurve& curve, const Vec3& q) {
-  if (!detail::Finite(q)) return Invalid("query point is " + Fmt(q));
+  if (!detail::Finite(q)) return Invalid("query point is " + FormatPoint(q));
   const double size = std::max(curve.ControlBox().Diagonal(), 1e-300);
   ClosestPoint best;
   best.distance = INFINITY;
@@ -199,7 +201,7 @@ Result<std::array<Vec3, 4>> Ders3(const BSplineCurve& c, double t) {
   c.DerivativesAt(t, 3, d);
   if (glm::length(d[1]) == 0)
     return Error(ErrorCode::kGeometry,
-                 "curve is singular at t = " + Fmt(t) + ": zero first derivative");
+                 "curve is singular at t = " + FormatNumber(t) + ": zero first derivative");
   return d;
 }
 }  // namespace
@@ -215,7 +217,8 @@ Result<double> Torsion(const BSplineCurve& curve, double t) {
   const Vec3 b = glm::cross(d[1], d[2]);
   const double bb = glm::dot(b, b);
   if (bb <= 1e-30 * std::pow(glm::dot(d[1], d[1]), 3))
-    return Error(ErrorCode::kGeometry, "torsion undefined at t = " + Fmt(t) + ": zero curvature");
+    return Error(ErrorCode::kGeometry,
+                 "torsion undefined at t = " + FormatNumber(t) + ": zero curvature");
   return glm::dot(b, d[3]) / bb;
 }
 
@@ -224,7 +227,7 @@ Result<Frame> FrenetFrame(const BSplineCurve& curve, double t) {
   const Vec3 b = glm::cross(d[1], d[2]);
   if (glm::dot(b, b) <= 1e-30 * std::pow(glm::dot(d[1], d[1]), 3))
     return Error(ErrorCode::kGeometry,
-                 "Frenet frame undefined at t = " + Fmt(t) + ": zero curvature");
+                 "Frenet frame undefined at t = " + FormatNumber(t) + ": zero curvature");
   Frame f;
   f.origin = d[0];
   f.tangent = glm::normalize(d[1]);
@@ -237,17 +240,19 @@ Result<std::vector<Frame>> RotationMinimizingFrames(const BSplineCurve& curve,
                                                     std::span<const double> ts,
                                                     const Vec3& initialNormal) {
   if (ts.empty()) return Invalid("no parameters for rotation-minimizing frames");
-  if (!detail::Finite(initialNormal)) return Invalid("initial normal is " + Fmt(initialNormal));
+  if (!detail::Finite(initialNormal))
+    return Invalid("initial normal is " + FormatPoint(initialNormal));
   std::vector<Frame> out;
   for (size_t i = 0; i < ts.size(); ++i) {
     COONS_RETURN_IF_ERROR(CheckT(curve, ts[i]));
     if (i > 0 && !(ts[i] > ts[i - 1]))
-      return Invalid("parameters not increasing: ts[" + std::to_string(i) + "] (" + Fmt(ts[i]) +
-                     ") <= ts[" + std::to_string(i - 1) + "] (" + Fmt(ts[i - 1]) + ")");
+      return Invalid("parameters not increasing: ts[" + std::to_string(i) + "] (" +
+                     FormatNumber(ts[i]) + ") <= ts[" + std::to_string(i - 1) + "] (" +
+                     FormatNumber(ts[i - 1]) + ")");
     Vec3 d[2];
     curve.DerivativesAt(ts[i], 1, d);
     if (glm::length(d[1]) == 0)
-      return Error(ErrorCode::kGeometry, "zero tangent at t = " + Fmt(ts[i]));
+      return Error(ErrorCode::kGeometry, "zero tangent at t = " + FormatNumber(ts[i]));
     Frame f;
     f.origin = d[0];
     f.tangent = glm::normalize(d[1]);
@@ -257,7 +262,8 @@ Result<std::vector<Frame>> RotationMinimizingFrames(const BSplineCurve& curve,
         const Vec3 h = std::abs(f.tangent.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
         r = h - glm::dot(h, f.tangent) * f.tangent;
       } else if (glm::length(r) <= 1e-12 * glm::length(initialNormal)) {
-        return Invalid("initial normal " + Fmt(initialNormal) + " is parallel to the tangent");
+        return Invalid("initial normal " + FormatPoint(initialNormal) +
+                       " is parallel to the tangent");
       }
       f.normal = glm::normalize(r);
     } else {
@@ -284,7 +290,7 @@ Result<std::vector<Frame>> RotationMinimizingFrames(const BSplineCurve& curve,
 
 Result<kernel::AABB> TightBoundingBox(const BSplineCurve& curve, double relativeTolerance) {
   if (!(relativeTolerance > 0) || !std::isfinite(relativeTolerance))
-    return Invalid("tolerance (" + Fmt(relativeTolerance) + ") is not > 0");
+    return Invalid("tolerance (" + FormatNumber(relativeTolerance) + ") is not > 0");
   const double tol = relativeTolerance * std::max(curve.ControlBox().Diagonal(), 1e-300);
   kernel::AABB inner;
   std::vector<BezierCurve> work;

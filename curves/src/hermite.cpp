@@ -25,7 +25,8 @@ Result<BezierCurve> HermiteToBezier(const HermiteSegment& h) {
   const Vec3 v[4] = {h.p0, h.p1, h.t0, h.t1};
   for (int i = 0; i < 4; ++i) {
     if (!detail::Finite(v[i]))
-      return detail::Invalid(std::string("Hermite ") + names[i] + " is " + detail::Fmt(v[i]));
+      return detail::Invalid(std::string("Hermite ") + names[i] + " is " +
+                             detail::FormatPoint(v[i]));
   }
   return BezierCurve::Create({h.p0, h.p0 + h.t0 / 3.0, h.p1 - h.t1 / 3.0, h.p1});
 }

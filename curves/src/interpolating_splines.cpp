@@ -8,7 +8,8 @@
 namespace coons::curves {
 
 using detail::Finite;
-using detail::Fmt;
+using detail::FormatNumber;
+using detail::FormatPoint;
 using detail::Invalid;
 
 double Alpha(Parametrization p) {
@@ -27,9 +28,10 @@ Result<std::vector<double>> ParametersFor(std::span<const Vec3> points, double a
   if (points.size() < 2)
     return Invalid("need at least 2 points (" + std::to_string(points.size()) + ")");
   if (!std::isfinite(alpha) || alpha < 0.0 || alpha > 1.0)
-    return Invalid("alpha (" + Fmt(alpha) + ") outside [0, 1]");
+    return Invalid("alpha (" + FormatNumber(alpha) + ") outside [0, 1]");
   for (size_t i = 0; i < points.size(); ++i)
-    if (!Finite(points[i])) return Invalid("point[" + std::to_string(i) + "] is " + Fmt(points[i]));
+    if (!Finite(points[i]))
+      return Invalid("point[" + std::to_string(i) + "] is " + FormatPoint(points[i]));
   const size_t n = points.size();
   std::vector<double> t(1, 0.0);
   const size_t chords = closed ? n : n - 1;
@@ -38,7 +40,7 @@ Result<std::vector<double>> ParametersFor(std::span<const Vec3> points, double a
     const double d = glm::length(points[j] - points[i]);
     if (alpha > 0.0 && d == 0.0) {
       return Invalid("points " + std::to_string(i) + " and " + std::to_string(j) + " coincide " +
-                     Fmt(points[i]));
+                     FormatPoint(points[i]));
     }
     t.push_back(t.back() + (alpha == 0.0 ? 1.0 : std::pow(d, alpha)));
   }
@@ -60,11 +62,11 @@ Result<BSplineCurve> HermiteSpline(std::span<const double> params, std::span<con
   }
   for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(params[i]))
-      return Invalid("param[" + std::to_string(i) + "] is " + Fmt(params[i]));
+      return Invalid("param[" + std::to_string(i) + "] is " + FormatNumber(params[i]));
     if (i > 0 && !(params[i] > params[i - 1])) {
       return Invalid("parameters not strictly increasing: param[" + std::to_string(i) + "] (" +
-                     Fmt(params[i]) + ") <= param[" + std::to_string(i - 1) + "] (" +
-                     Fmt(params[i - 1]) + ")");
+                     FormatNumber(params[i]) + ") <= param[" + std::to_string(i - 1) + "] (" +
+                     FormatNumber(params[i - 1]) + ")");
     }
   }
   for (size_t i = 0; i + 1 < n; ++i) {
@@ -92,14 +94,15 @@ Status CheckPoints(std::span<const Vec3> points, size_t minCount, const char* wh
                    std::to_string(points.size()) + ")");
   }
   for (size_t i = 0; i < points.size(); ++i)
-    if (!Finite(points[i])) return Invalid("point[" + std::to_string(i) + "] is " + Fmt(points[i]));
+    if (!Finite(points[i]))
+      return Invalid("point[" + std::to_string(i) + "] is " + FormatPoint(points[i]));
   return {};
 }
 }  // namespace
 
 Result<BSplineCurve> CardinalSpline(std::span<const Vec3> points, double tension) {
   COONS_RETURN_IF_ERROR(CheckPoints(points, 4, "cardinal spline"));
-  if (!std::isfinite(tension)) return Invalid("tension is " + Fmt(tension));
+  if (!std::isfinite(tension)) return Invalid("tension is " + FormatNumber(tension));
   const size_t n = points.size();
   std::vector<double> params;
   std::vector<Vec3> tangents;
@@ -167,8 +170,8 @@ Result<BSplineCurve> CubicSpline(std::span<const Vec3> points, const CubicSpline
   const bool periodic = o.end == CubicEnd::kPeriodic;
   COONS_RETURN_IF_ERROR(CheckPoints(points, periodic ? 3 : 2, "cubic spline"));
   if (o.end == CubicEnd::kClamped && (!Finite(o.startTangent) || !Finite(o.endTangent)))
-    return Invalid("clamped end tangents " + Fmt(o.startTangent) + ", " + Fmt(o.endTangent) +
-                   " are not finite");
+    return Invalid("clamped end tangents " + FormatPoint(o.startTangent) + ", " +
+                   FormatPoint(o.endTangent) + " are not finite");
   COONS_ASSIGN_OR_RETURN(std::vector<double> t,
                          ParametersFor(points, Alpha(o.parametrization), periodic));
   const int n = static_cast<int>(points.size());

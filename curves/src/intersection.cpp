@@ -8,7 +8,8 @@
 
 namespace coons::curves {
 
-using detail::Fmt;
+using detail::FormatNumber;
+using detail::FormatPoint;
 using detail::Invalid;
 
 namespace {
@@ -35,7 +36,8 @@ int SignChanges(const std::vector<double>& d) {
 Result<std::vector<PlaneHit>> IntersectPlane(const BSplineCurve& curve, const Vec3& origin,
                                              const Vec3& normal) {
   if (!detail::Finite(origin) || !detail::Finite(normal) || glm::length(normal) == 0)
-    return Invalid("plane origin " + Fmt(origin) + " / normal " + Fmt(normal) + " invalid");
+    return Invalid("plane origin " + FormatPoint(origin) + " / normal " + FormatPoint(normal) +
+                   " invalid");
   const Vec3 n = glm::normalize(normal);
   const double size = std::max(curve.ControlBox().Diagonal(), 1e-300);
   const double flat = 1e-14 * size;
@@ -51,8 +53,8 @@ Result<std::vector<PlaneHit>> IntersectPlane(const BSplineCurve& curve, const Ve
     double dmax = 0;
     for (double v : d) dmax = std::max(dmax, std::abs(v));
     if (dmax <= flat) {
-      return Error(ErrorCode::kGeometry,
-                   "curve lies in the plane on [" + Fmt(pc.t0) + ", " + Fmt(pc.t1) + "]");
+      return Error(ErrorCode::kGeometry, "curve lies in the plane on [" + FormatNumber(pc.t0) +
+                                             ", " + FormatNumber(pc.t1) + "]");
     }
     const int changes = SignChanges(d);
     const bool endZero = std::abs(d.front()) <= flat || std::abs(d.back()) <= flat;
@@ -106,7 +108,7 @@ Result<std::vector<PlaneHit>> IntersectPlane(const BSplineCurve& curve, const Ve
 Result<std::vector<CurveHit>> IntersectCurves(const BSplineCurve& a, const BSplineCurve& b,
                                               double relativeTolerance) {
   if (!(relativeTolerance > 0) || !std::isfinite(relativeTolerance))
-    return Invalid("tolerance (" + Fmt(relativeTolerance) + ") is not > 0");
+    return Invalid("tolerance (" + FormatNumber(relativeTolerance) + ") is not > 0");
   kernel::AABB all = a.ControlBox();
   all.Extend(b.ControlBox());
   const double size = std::max(all.Diagonal(), 1e-300);

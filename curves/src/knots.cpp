@@ -7,7 +7,7 @@
 
 namespace coons::curves {
 
-using detail::Fmt;
+using detail::FormatNumber;
 using detail::Invalid;
 
 Status ValidateKnots(int degree, std::span<const double> knots, int numControlPoints) {
@@ -28,16 +28,17 @@ Status ValidateKnots(int degree, std::span<const double> knots, int numControlPo
   }
   for (size_t i = 0; i < knots.size(); ++i) {
     if (!std::isfinite(knots[i]))
-      return Invalid("knot[" + std::to_string(i) + "] is " + Fmt(knots[i]));
+      return Invalid("knot[" + std::to_string(i) + "] is " + FormatNumber(knots[i]));
     if (i > 0 && knots[i] < knots[i - 1]) {
-      return Invalid("knots not non-decreasing: knot[" + std::to_string(i) + "] (" + Fmt(knots[i]) +
-                     ") < knot[" + std::to_string(i - 1) + "] (" + Fmt(knots[i - 1]) + ")");
+      return Invalid("knots not non-decreasing: knot[" + std::to_string(i) + "] (" +
+                     FormatNumber(knots[i]) + ") < knot[" + std::to_string(i - 1) + "] (" +
+                     FormatNumber(knots[i - 1]) + ")");
     }
   }
   const double a = knots[degree], b = knots[numControlPoints];
   if (!(a < b)) {
-    return Invalid("empty domain: knot[" + std::to_string(degree) + "] (" + Fmt(a) + ") >= knot[" +
-                   std::to_string(numControlPoints) + "] (" + Fmt(b) + ")");
+    return Invalid("empty domain: knot[" + std::to_string(degree) + "] (" + FormatNumber(a) +
+                   ") >= knot[" + std::to_string(numControlPoints) + "] (" + FormatNumber(b) + ")");
   }
   for (size_t i = 0; i < knots.size();) {
     size_t j = i;
@@ -46,8 +47,9 @@ Status ValidateKnots(int degree, std::span<const double> knots, int numControlPo
     const bool atEnd = i == 0 || j == knots.size();
     const int limit = atEnd ? degree + 1 : degree;
     if (mult > limit) {
-      return Invalid("knot " + Fmt(knots[i]) + " has multiplicity " + std::to_string(mult) + " > " +
-                     std::to_string(limit) + (atEnd ? " (end knot)" : " (interior knot)"));
+      return Invalid("knot " + FormatNumber(knots[i]) + " has multiplicity " +
+                     std::to_string(mult) + " > " + std::to_string(limit) +
+                     (atEnd ? " (end knot)" : " (interior knot)"));
     }
     i = j;
   }

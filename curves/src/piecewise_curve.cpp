@@ -7,7 +7,7 @@
 
 namespace coons::curves {
 
-using detail::Fmt;
+using detail::FormatNumber;
 using detail::Invalid;
 
 Result<PiecewiseCurve> PiecewiseCurve::Create(std::vector<BSplineCurve> segments) {
@@ -50,12 +50,12 @@ Result<Vec3> PiecewiseCurve::Point(double t, DomainPolicy policy) const {
 
 Result<std::vector<Vec3>> PiecewiseCurve::Derivatives(double t, int order,
                                                       DomainPolicy policy) const {
-  if (!std::isfinite(t)) return Invalid("parameter is " + Fmt(t));
+  if (!std::isfinite(t)) return Invalid("parameter is " + FormatNumber(t));
   const Interval d = Domain();
   if (!d.Contains(t)) {
     if (policy == DomainPolicy::kError)
-      return Invalid("parameter " + Fmt(t) + " outside the domain [" + Fmt(d.t0) + ", " +
-                     Fmt(d.t1) + "]");
+      return Invalid("parameter " + FormatNumber(t) + " outside the domain [" + FormatNumber(d.t0) +
+                     ", " + FormatNumber(d.t1) + "]");
     t = std::clamp(t, d.t0, d.t1);
   }
   return segments_[SegmentAt(t)].Derivatives(t, order, DomainPolicy::kClamp);

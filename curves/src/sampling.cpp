@@ -7,7 +7,7 @@
 
 namespace coons::curves {
 
-using detail::Fmt;
+using detail::FormatNumber;
 using detail::Invalid;
 
 namespace {
@@ -51,9 +51,9 @@ void Recurse(const BezierCurve& b, double t0, double t1, int depth, const Sample
 
 Result<CurveSamples> SampleAdaptive(const BSplineCurve& curve, const SampleOptions& o) {
   if (!(o.chordalTolerance > 0) || !std::isfinite(o.chordalTolerance))
-    return Invalid("chordal tolerance (" + Fmt(o.chordalTolerance) + ") is not > 0");
+    return Invalid("chordal tolerance (" + FormatNumber(o.chordalTolerance) + ") is not > 0");
   if (!(o.angularTolerance > 0) || !std::isfinite(o.angularTolerance))
-    return Invalid("angular tolerance (" + Fmt(o.angularTolerance) + ") is not > 0");
+    return Invalid("angular tolerance (" + FormatNumber(o.angularTolerance) + ") is not > 0");
   if (o.maxDepth < 0 || o.maxDepth > 60)
     return Invalid("maxDepth (" + std::to_string(o.maxDepth) + ") outside [0, 60]");
   CurveSamples out;

@@ -1,7 +1,8 @@
 #include "scene_value.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "coons/kernel/format.h"
 
 namespace coons::io {
 
@@ -45,15 +46,6 @@ bool SceneValue::Truthy() const {
   return false;
 }
 
-std::string FormatNumber(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
 std::string SceneValue::Describe() const {
   switch (type) {
     case Type::kUndef:
@@ -61,7 +53,7 @@ std::string SceneValue::Describe() const {
     case Type::kBool:
       return boolean ? "true" : "false";
     case Type::kNumber:
-      return FormatNumber(number);
+      return kernel::FormatNumber(number);
     case Type::kString:
       return "\"" + string + "\"";
     case Type::kVector: {

@@ -39,7 +39,4 @@ Result<SceneValue> ApplyBinary(const std::string& op, const SceneValue& a, const
 /// Unary minus / plus / not. Errors as ApplyBinary.
 Result<SceneValue> ApplyUnary(const std::string& op, const SceneValue& a, const FileLoc& loc);
 
-/// Formats a number for messages with up to 12 significant digits.
-std::string FormatNumber(double v);
-
 }  // namespace coons::io

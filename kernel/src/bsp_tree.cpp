@@ -2,21 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
 
+#include "coons/kernel/format.h"
 #include "coons/kernel/mesh_measures.h"
 
 namespace coons::kernel {
 namespace {
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 bool LexLess(const Vec3& a, const Vec3& b) {
   if (a.x != b.x) return a.x < b.x;
@@ -109,8 +103,9 @@ void SplitPolygon(BspPolygon polygon, const BspPlane& plane, double epsilon,
 Result<BspTree> BspTree::Build(const Mesh& mesh, const BspOptions& options) {
   if (!std::isfinite(options.planeEpsilon) || !(options.planeEpsilon > 0.0) ||
       options.planeEpsilon > 1e-3)
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "bsp: planeEpsilon (" + Num(options.planeEpsilon) + ") must be in (0, 1e-3]");
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "bsp: planeEpsilon (" + FormatNumber(options.planeEpsilon) + ") must be in (0, 1e-3]");
   if (!mesh.IndicesValid())
     return MakeError(ErrorCode::kInvalidArgument,
                      "bsp: mesh has out-of-range triangle indices or a sourceIds size that does "
@@ -120,7 +115,7 @@ Result<BspTree> BspTree::Build(const Mesh& mesh, const BspOptions& options) {
       if (!std::isfinite(mesh.positions[i][k]))
         return MakeError(ErrorCode::kInvalidArgument, "bsp: vertex " + std::to_string(i) +
                                                           " has a non-finite coordinate (" +
-                                                          Num(mesh.positions[i][k]) + ")");
+                                                          FormatNumber(mesh.positions[i][k]) + ")");
   const double eps = options.planeEpsilon * std::max(Bounds(mesh).Diagonal(), 1e-300);
   return FromPolygons(MeshToPolygons(mesh), eps, options.splitCandidates);
 }
@@ -133,7 +128,7 @@ Result<BspTree> BspTree::FromPolygons(std::vector<BspPolygon> polygons, double e
         "bsp: splitCandidates (" + std::to_string(splitCandidates) + ") must be in 1..64");
   if (!std::isfinite(epsilon) || !(epsilon > 0.0))
     return MakeError(ErrorCode::kInvalidArgument,
-                     "bsp: epsilon (" + Num(epsilon) + ") must be finite and > 0");
+                     "bsp: epsilon (" + FormatNumber(epsilon) + ") must be finite and > 0");
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     const BspPolygon& p = polygons[i];
     if (p.vertices.size() < 3)

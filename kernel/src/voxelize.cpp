@@ -2,19 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "coons/kernel/format.h"
 #include "coons/kernel/mesh_measures.h"
 
 namespace coons::kernel {
 namespace {
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // Cells shrink by this many cell sizes before the overlap test, so that a face lying in a
 // grid plane (which only touches the closed cells on both sides) is not counted as crossing.
@@ -75,11 +69,12 @@ Result<VoxelGrid> VoxelGrid::FromStates(const Vec3& origin, double cellSize,
     if (!std::isfinite(origin[k]))
       return MakeError(ErrorCode::kInvalidArgument, "voxel grid: origin coordinate " +
                                                         std::to_string(k) + " is not finite (" +
-                                                        Num(origin[k]) + ")");
+                                                        FormatNumber(origin[k]) + ")");
   }
   if (!std::isfinite(cellSize) || !(cellSize > 0.0))
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "voxel grid: cell size must be finite and > 0 (got " + Num(cellSize) + ")");
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "voxel grid: cell size must be finite and > 0 (got " + FormatNumber(cellSize) + ")");
   const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
   if (states.size() != n)
     return MakeError(ErrorCode::kInvalidArgument,

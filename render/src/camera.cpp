@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
+#include "coons/kernel/format.h"
 #include "coons/kernel/transform.h"
 
 namespace coons::render {
@@ -14,7 +15,8 @@ bool Finite(const kernel::Vec3& v) {
 }
 
 std::string Str(const kernel::Vec3& v) {
-  return "[" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + "]";
+  return "[" + kernel::FormatNumber(v.x) + ", " + kernel::FormatNumber(v.y) + ", " +
+         kernel::FormatNumber(v.z) + "]";
 }
 
 }  // namespace
@@ -31,18 +33,19 @@ Status ValidateCamera(const Camera& c) {
     return bad("up " + Str(c.up) + " is zero or parallel to the view direction " + Str(dir));
   }
   if (!(c.nearPlane < c.farPlane) || !std::isfinite(c.nearPlane) || !std::isfinite(c.farPlane)) {
-    return bad("near (" + std::to_string(c.nearPlane) + ") must be below far (" +
-               std::to_string(c.farPlane) + ")");
+    return bad("near (" + kernel::FormatNumber(c.nearPlane) + ") must be below far (" +
+               kernel::FormatNumber(c.farPlane) + ")");
   }
   if (c.projection == Projection::kPerspective) {
     if (!(c.fovYDegrees > 0.0 && c.fovYDegrees < 180.0)) {
-      return bad("fov (" + std::to_string(c.fovYDegrees) + ") must be in (0, 180) degrees");
+      return bad("fov (" + kernel::FormatNumber(c.fovYDegrees) + ") must be in (0, 180) degrees");
     }
     if (!(c.nearPlane > 0.0)) {
-      return bad("near (" + std::to_string(c.nearPlane) + ") must be > 0 for a perspective camera");
+      return bad("near (" + kernel::FormatNumber(c.nearPlane) +
+                 ") must be > 0 for a perspective camera");
     }
   } else if (!(c.orthoHeight > 0.0) || !std::isfinite(c.orthoHeight)) {
-    return bad("orthoHeight (" + std::to_string(c.orthoHeight) + ") must be > 0");
+    return bad("orthoHeight (" + kernel::FormatNumber(c.orthoHeight) + ") must be > 0");
   }
   return {};
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "coons/kernel/format.h"
 #include "coons/render/normals.h"
 #include "coons/render/renderer.h"
 #include "prepared.h"
@@ -16,8 +17,8 @@ std::size_t PreparedScene::TriangleCount() const { return data_->triangles.size(
 
 Result<PreparedScene> Prepare(const Scene& scene, double crease) {
   if (!(crease >= 0.0 && crease <= 180.0)) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "crease angle (" + std::to_string(crease) + ") must be in [0, 180] degrees");
+    return MakeError(ErrorCode::kInvalidArgument, "crease angle (" + kernel::FormatNumber(crease) +
+                                                      ") must be in [0, 180] degrees");
   }
   COONS_RETURN_IF_ERROR(ValidateCamera(scene.camera));
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {

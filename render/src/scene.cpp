@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "coons/kernel/format.h"
+
 namespace coons::render {
 namespace {
 
@@ -39,7 +41,7 @@ Status ValidateLight(const Light& l) {
     return Bad(w, "color must be finite and >= 0");
   }
   if (!std::isfinite(l.intensity) || l.intensity < 0) {
-    return Bad(w, "intensity (" + std::to_string(l.intensity) + ") must be finite and >= 0");
+    return Bad(w, "intensity (" + kernel::FormatNumber(l.intensity) + ") must be finite and >= 0");
   }
   if (l.type != LightType::kPoint && (!Finite(l.direction) || glm::length(l.direction) == 0.0)) {
     return Bad(w, "direction must be finite and non-zero");
@@ -50,8 +52,8 @@ Status ValidateLight(const Light& l) {
   if (l.type == LightType::kSpot &&
       !(l.spotInnerDegrees > 0 && l.spotInnerDegrees <= l.spotOuterDegrees &&
         l.spotOuterDegrees < 90)) {
-    return Bad(w, "spot angles (inner " + std::to_string(l.spotInnerDegrees) + ", outer " +
-                      std::to_string(l.spotOuterDegrees) +
+    return Bad(w, "spot angles (inner " + kernel::FormatNumber(l.spotInnerDegrees) + ", outer " +
+                      kernel::FormatNumber(l.spotOuterDegrees) +
                       ") must satisfy 0 < inner <= outer < 90");
   }
   const kernel::Vec3& a = l.attenuation;
@@ -70,13 +72,13 @@ Status ValidateMaterial(const Material& m) {
   }
   for (double v : {m.ambient, m.diffuse, m.specular, m.bumpScale}) {
     if (!std::isfinite(v) || v < 0)
-      return Bad(w, "coefficient (" + std::to_string(v) + ") must be >= 0");
+      return Bad(w, "coefficient (" + kernel::FormatNumber(v) + ") must be >= 0");
   }
   if (!(m.shininess >= 1.0) || !std::isfinite(m.shininess)) {
-    return Bad(w, "shininess (" + std::to_string(m.shininess) + ") must be >= 1");
+    return Bad(w, "shininess (" + kernel::FormatNumber(m.shininess) + ") must be >= 1");
   }
   if (!(m.opacity >= 0.0 && m.opacity <= 1.0)) {
-    return Bad(w, "opacity (" + std::to_string(m.opacity) + ") must be in [0, 1]");
+    return Bad(w, "opacity (" + kernel::FormatNumber(m.opacity) + ") must be in [0, 1]");
   }
   return {};
 }

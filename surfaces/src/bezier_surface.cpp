@@ -2,17 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <string>
+
+#include "coons/kernel/format.h"
 
 namespace coons::surfaces {
 
 namespace {
 
-std::string Fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.15g", v);
-  return buf;
-}
+using kernel::FormatNumber;
 Error Invalid(std::string m) { return Error(ErrorCode::kInvalidArgument, std::move(m)); }
 
 // All Bernstein polynomials of degree n at t (NURBS Book A1.3).
@@ -31,10 +29,10 @@ void AllBernstein(int n, double t, double* B) {
 }
 
 Result<double> CheckUnit(double t, const char* name, DomainPolicy policy) {
-  if (!std::isfinite(t)) return Invalid(std::string(name) + " is " + Fmt(t));
+  if (!std::isfinite(t)) return Invalid(std::string(name) + " is " + FormatNumber(t));
   if (t >= 0 && t <= 1) return t;
   if (policy == DomainPolicy::kError)
-    return Invalid(std::string(name) + " " + Fmt(t) + " outside the domain [0, 1]");
+    return Invalid(std::string(name) + " " + FormatNumber(t) + " outside the domain [0, 1]");
   return std::clamp(t, 0.0, 1.0);
 }
 

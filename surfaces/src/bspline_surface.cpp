@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <string>
+
+#include "coons/kernel/format.h"
 
 namespace coons::surfaces {
 
@@ -10,11 +12,7 @@ using curves::kMaxDegree;
 
 namespace {
 
-std::string Fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.15g", v);
-  return buf;
-}
+using kernel::FormatNumber;
 Error Invalid(std::string m) { return Error(ErrorCode::kInvalidArgument, std::move(m)); }
 bool Finite(const Vec3& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
@@ -46,8 +44,7 @@ Result<BSplineSurface> BSplineSurface::Create(int degreeU, int degreeV, std::vec
   for (size_t i = 0; i < count; ++i) {
     if (!Finite(controlPoints[i])) {
       return Invalid("controlPoint[" + std::to_string(i / numV) + "][" + std::to_string(i % numV) +
-                     "] is (" + Fmt(controlPoints[i].x) + ", " + Fmt(controlPoints[i].y) + ", " +
-                     Fmt(controlPoints[i].z) + ")");
+                     "] is " + kernel::FormatPoint(controlPoints[i]));
     }
   }
   if (!weights.empty()) {
@@ -57,7 +54,7 @@ Result<BSplineSurface> BSplineSurface::Create(int degreeU, int degreeV, std::vec
     for (size_t i = 0; i < count; ++i) {
       if (!std::isfinite(weights[i]) || !(weights[i] > 0))
         return Invalid("weight[" + std::to_string(i / numV) + "][" + std::to_string(i % numV) +
-                       "] (" + Fmt(weights[i]) + ") is not > 0");
+                       "] (" + FormatNumber(weights[i]) + ") is not > 0");
     }
   }
   BSplineSurface s;
@@ -100,11 +97,11 @@ kernel::AABB BSplineSurface::ControlBox() const {
 
 Result<double> BSplineSurface::Check(double t, const Interval& d, const char* name,
                                      DomainPolicy policy) const {
-  if (!std::isfinite(t)) return Invalid(std::string(name) + " is " + Fmt(t));
+  if (!std::isfinite(t)) return Invalid(std::string(name) + " is " + FormatNumber(t));
   if (d.Contains(t)) return t;
   if (policy == DomainPolicy::kError)
-    return Invalid(std::string(name) + " " + Fmt(t) + " outside the domain [" + Fmt(d.t0) + ", " +
-                   Fmt(d.t1) + "]");
+    return Invalid(std::string(name) + " " + FormatNumber(t) + " outside the domain [" +
+                   FormatNumber(d.t0) + ", " + FormatNumber(d.t1) + "]");
   return std::clamp(t, d.t0, d.t1);
 }
 
@@ -181,7 +178,7 @@ Result<Vec3> BSplineSurface::Normal(double u, double v, DomainPolicy policy) con
   const double l = glm::length(n);
   if (!(l > 0))
     return Error(ErrorCode::kGeometry,
-                 "surface normal undefined at (" + Fmt(u) + ", " + Fmt(v) + ")");
+                 "surface normal undefined at (" + FormatNumber(u) + ", " + FormatNumber(v) + ")");
   return n / l;
 }
 
@@ -204,11 +201,11 @@ Status BuildAxis(std::span<const double> ts, int degree, const std::vector<doubl
   double ders[2 * (kMaxDegree + 1)];
   for (size_t i = 0; i < ts.size(); ++i) {
     double t = ts[i];
-    if (!std::isfinite(t)) return Invalid(std::string(name) + " is " + Fmt(t));
+    if (!std::isfinite(t)) return Invalid(std::string(name) + " is " + FormatNumber(t));
     if (!d.Contains(t)) {
       if (policy == DomainPolicy::kError)
-        return Invalid(std::string(name) + " " + Fmt(t) + " outside the domain [" + Fmt(d.t0) +
-                       ", " + Fmt(d.t1) + "]");
+        return Invalid(std::string(name) + " " + FormatNumber(t) + " outside the domain [" +
+                       FormatNumber(d.t0) + ", " + FormatNumber(d.t1) + "]");
       t = std::clamp(t, d.t0, d.t1);
     }
     const int span = curves::FindSpan(degree, knots, num, t);

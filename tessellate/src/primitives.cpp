@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 #include <queue>
-#include <sstream>
 
+#include "coons/kernel/format.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/tessellate/polygon_triangulation.h"
@@ -16,27 +16,25 @@ namespace {
 using kernel::Mesh;
 using kernel::Vec3;
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
+using kernel::FormatNumber;
 
 Status NonNegative(const char* what, double v) {
   if (std::isnan(v) || std::isinf(v) || v < 0.0)
     return MakeError(ErrorCode::kInvalidArgument,
-                     std::string(what) + " must be finite and >= 0 (got " + Num(v) + ")");
+                     std::string(what) + " must be finite and >= 0 (got " + FormatNumber(v) + ")");
   return {};
 }
 
 Status CheckFragments(const Fragments& f) {
   if (!(f.fa > 0.0) || !std::isfinite(f.fa))
-    return MakeError(ErrorCode::kInvalidArgument, "$fa must be > 0 (got " + Num(f.fa) + ")");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "$fa must be > 0 (got " + FormatNumber(f.fa) + ")");
   if (!(f.fs > 0.0) || !std::isfinite(f.fs))
-    return MakeError(ErrorCode::kInvalidArgument, "$fs must be > 0 (got " + Num(f.fs) + ")");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "$fs must be > 0 (got " + FormatNumber(f.fs) + ")");
   if (std::isnan(f.fn) || f.fn < 0.0)
-    return MakeError(ErrorCode::kInvalidArgument, "$fn must be >= 0 (got " + Num(f.fn) + ")");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "$fn must be >= 0 (got " + FormatNumber(f.fn) + ")");
   return {};
 }
 
@@ -117,9 +115,10 @@ Status Validate(const PolyhedronSpec& s) {
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     const Vec3& p = s.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      return MakeError(ErrorCode::kInvalidArgument, "polyhedron point " + std::to_string(i) +
-                                                        " is not finite (got [" + Num(p.x) + ", " +
-                                                        Num(p.y) + ", " + Num(p.z) + "])");
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "polyhedron point " + std::to_string(i) + " is not finite (got [" +
+                           FormatNumber(p.x) + ", " + FormatNumber(p.y) + ", " + FormatNumber(p.z) +
+                           "])");
   }
   for (std::size_t f = 0; f < s.faces.size(); ++f)
     for (std::uint32_t v : s.faces[f])
@@ -135,9 +134,9 @@ Status Validate(const TorusSpec& s) {
   COONS_RETURN_IF_ERROR(NonNegative("torus major radius", s.majorRadius));
   COONS_RETURN_IF_ERROR(NonNegative("torus minor radius", s.minorRadius));
   if (s.minorRadius > 0.0 && !(s.minorRadius < s.majorRadius))
-    return MakeError(ErrorCode::kInvalidArgument, "torus minor radius (" + Num(s.minorRadius) +
-                                                      ") must be < major radius (" +
-                                                      Num(s.majorRadius) + ")");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "torus minor radius (" + FormatNumber(s.minorRadius) +
+                         ") must be < major radius (" + FormatNumber(s.majorRadius) + ")");
   return CheckFragments(s.fragments);
 }
 

@@ -11,6 +11,7 @@
 #include "coons/csg/evaluate.h"
 #include "coons/io/mesh_readers.h"
 #include "coons/io/scene_reader.h"
+#include "coons/kernel/format.h"
 
 namespace coons::app {
 namespace {
@@ -67,7 +68,8 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   }
   if (!(options.snapTolerance >= 0.0) || !std::isfinite(options.snapTolerance)) {
     return MakeError(ErrorCode::kInvalidArgument, "snap tolerance must be finite and >= 0 (got " +
-                                                      std::to_string(options.snapTolerance) + ")");
+                                                      kernel::FormatNumber(options.snapTolerance) +
+                                                      ")");
   }
   eval.exact.snapTolerance = options.snapTolerance;
   Progress progress(options.progress);
