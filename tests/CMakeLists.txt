@@ -48,8 +48,9 @@ foreach(f ${extra_suites})
   add_subdirectory(${d})
 endforeach()
 
-# The exact engine's private pieces are tested directly (sliver_removal_test.cpp): they see
-# csg/src and CGAL, with CGAL configured as in coons_csg.
+# The csg module's private pieces (the exact engine's sliver removal, the BSP boolean, the
+# rounding repairs, ...) are tested directly: the tests see csg/src and CGAL, with CGAL
+# configured as in coons_csg.
 if(TARGET coons_csg_tests)
   target_include_directories(coons_csg_tests PRIVATE ${PROJECT_SOURCE_DIR}/csg/src)
   target_link_libraries(coons_csg_tests PRIVATE CGAL::CGAL)

@@ -1,6 +1,6 @@
-// The BSP boolean engine: solids are plain double meshes combined by kernel::BspBoolean.
+// The BSP boolean engine: solids are plain double meshes combined by BspBoolean.
+#include "bsp_boolean.h"
 #include "coons/csg/boolean_engine.h"
-#include "coons/kernel/bsp_boolean.h"
 #include "coons/kernel/mesh_checks.h"
 
 namespace coons::csg {
@@ -31,20 +31,20 @@ class BspEngine final : public BooleanEngine {
     return SolidPtr(std::make_shared<const MeshSolid>(mesh));
   }
 
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands) override {
+  Result<SolidPtr> Boolean(BooleanOp op, const std::vector<SolidPtr>& operands) override {
     if (operands.empty()) return SolidPtr(std::make_shared<const MeshSolid>(kernel::Mesh{}));
     kernel::Mesh acc = MeshOf(operands[0]);
     for (std::size_t i = 1; i < operands.size(); ++i) {
       const kernel::Mesh& b = MeshOf(operands[i]);
       if (b.Empty()) {
-        if (op == kernel::BooleanOp::kIntersection) acc = kernel::Mesh{};
+        if (op == BooleanOp::kIntersection) acc = kernel::Mesh{};
         continue;
       }
       if (acc.Empty()) {
-        if (op == kernel::BooleanOp::kUnion) acc = b;
+        if (op == BooleanOp::kUnion) acc = b;
         continue;
       }
-      COONS_ASSIGN_OR_RETURN(acc, kernel::BspBoolean(acc, b, op, options_));
+      COONS_ASSIGN_OR_RETURN(acc, BspBoolean(acc, b, op, options_));
     }
     return SolidPtr(std::make_shared<const MeshSolid>(std::move(acc)));
   }
@@ -58,7 +58,7 @@ class BspEngine final : public BooleanEngine {
   Result<kernel::Mesh> ToMesh(const SolidPtr& solid) override { return MeshOf(solid); }
 
  private:
-  kernel::BspOptions options_;
+  BspBooleanOptions options_;
 };
 
 }  // namespace

@@ -6,14 +6,16 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "axis_snap.h"
 #include "coons/csg/structural_hash.h"
-#include "coons/kernel/coplanarity.h"
+#include "coons/kernel/edge_collapse.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
-#include "coons/kernel/mesh_repair.h"
 #include "coons/kernel/overloaded.h"
 #include "coons/kernel/weld.h"
 #include "coons/tessellate/primitives.h"
+#include "coplanarity.h"
+#include "rounding_repair.h"
 
 namespace coons::csg {
 namespace detail {
@@ -214,19 +216,19 @@ class Evaluator {
     };
     if (bestReport.degenerateCount > 0) {
       kernel::Mesh flipped = best;
-      const std::size_t flips = kernel::FlipCapTriangles(flipped);
+      const std::size_t flips = FlipCapTriangles(flipped);
       keepIfBetter(std::move(flipped), flips, " zero-area triangles flipped away");
     }
     if (bestReport.degenerateCount > 0) {
       kernel::Mesh tipped = best;
-      const std::size_t tips = kernel::RemoveFlatCapTips(tipped);
-      if (tips > 0) kernel::FlipCapTriangles(tipped);
+      const std::size_t tips = RemoveFlatCapTips(tipped);
+      if (tips > 0) FlipCapTriangles(tipped);
       keepIfBetter(std::move(tipped), tips, " flat tips of zero-area triangles removed");
     }
     if (bestReport.degenerateCount > 0) {
       kernel::Mesh parted = best;
-      const std::size_t caps = kernel::FlipCapsApart(parted);
-      if (caps > 0) kernel::FlipCapTriangles(parted);
+      const std::size_t caps = FlipCapsApart(parted);
+      if (caps > 0) FlipCapTriangles(parted);
       keepIfBetter(std::move(parted), caps,
                    " zero-area triangles flipped away, parting the sheets that then touch");
     }
@@ -312,12 +314,12 @@ class Evaluator {
                         .At(node->loc()));
                 return Value{};
               }
-              return Combine(kernel::BooleanOp::kUnion, node, xf * t.transform, color, path);
+              return Combine(BooleanOp::kUnion, node, xf * t.transform, color, path);
             },
             [&](const BooleanNode& b) { return Combine(b.op, node, xf, color, path); },
             [&](const ColorNode& c) {
               // The innermost colour wins, so an outer one only fills in where none is set.
-              return Combine(kernel::BooleanOp::kUnion, node, xf, color ? color : c.rgba, path);
+              return Combine(BooleanOp::kUnion, node, xf, color ? color : c.rgba, path);
             }},
         node->kind());
   }
@@ -365,18 +367,18 @@ class Evaluator {
     // does not).
     if (v.leaf && !v.leafXf.IsIdentity() && options_.exact.snapTolerance > 0.0) {
       // Faces a transform left an ulp off an axis go back onto it, exactly.
-      kernel::SnapNearAxisFaces(
-          v.mesh, options_.exact.snapTolerance * kernel::Bounds(v.mesh).ToleranceScale());
+      SnapNearAxisFaces(v.mesh,
+                        options_.exact.snapTolerance * kernel::Bounds(v.mesh).ToleranceScale());
     }
     const bool transformLeaf =
-        v.leaf && !v.leafXf.IsIdentity() && !kernel::KeepsCoplanarNeighbours(*v.leaf, v.mesh);
+        v.leaf && !v.leafXf.IsIdentity() && !KeepsCoplanarNeighbours(*v.leaf, v.mesh);
     auto solid = engine_.FromMesh(transformLeaf ? *v.leaf : v.mesh);
     if (!solid.ok()) return fail(std::move(solid).error().message().substr(8));  // drop "operand "
     if (transformLeaf) return engine_.Transform(*solid, v.leafXf);
     return solid;
   }
 
-  Result<Value> Combine(kernel::BooleanOp op, const NodePtr& node, const kernel::Transform& xf,
+  Result<Value> Combine(BooleanOp op, const NodePtr& node, const kernel::Transform& xf,
                         const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
     const auto& children = node->children();
     std::vector<Value> values;
@@ -390,10 +392,10 @@ class Evaluator {
     if (values.empty()) return Value{};
     // A difference's empty first operand, or any empty operand of an intersection, empties
     // the result; empty operands of a union or subtrahends of a difference drop out.
-    if (op == kernel::BooleanOp::kIntersection) {
+    if (op == BooleanOp::kIntersection) {
       for (const Value& v : values)
         if (v.Empty()) return Value{};
-    } else if (values[0].Empty() && op == kernel::BooleanOp::kDifference) {
+    } else if (values[0].Empty() && op == BooleanOp::kDifference) {
       return Value{};
     }
     std::vector<std::size_t> keep;
@@ -403,8 +405,8 @@ class Evaluator {
     if (keep.size() == 1) return std::move(values[keep[0]]);
     std::vector<SolidPtr> solids;
     for (std::size_t k : keep) {
-      COONS_ASSIGN_OR_RETURN(
-          SolidPtr s, ToSolid(values[k], children[indices[k]], indices[k], kernel::ToString(op)));
+      COONS_ASSIGN_OR_RETURN(SolidPtr s,
+                             ToSolid(values[k], children[indices[k]], indices[k], ToString(op)));
       solids.push_back(std::move(s));
     }
     COONS_ASSIGN_OR_RETURN(SolidPtr result, engine_.Boolean(op, solids));

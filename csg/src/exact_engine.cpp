@@ -254,8 +254,7 @@ class ExactEngine final : public BooleanEngine {
     return SolidPtr(std::make_shared<const ExactSolid>(std::move(sm)));
   }
 
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands) override {
-    using kernel::BooleanOp;
+  Result<SolidPtr> Boolean(BooleanOp op, const std::vector<SolidPtr>& operands) override {
     if (operands.empty()) return SolidPtr(EmptySolid());
     std::vector<ExactPtr> solids;
     for (const SolidPtr& s : operands)
@@ -359,7 +358,7 @@ class ExactEngine final : public BooleanEngine {
   // Balanced reduction: operands are combined pairwise, level by level, so that the meshes
   // that meet stay of similar size (a left fold would corefine a growing result with every
   // small operand in turn). The pairing depends only on the operand order.
-  Result<ExactPtr> Reduce(kernel::BooleanOp op, std::vector<ExactPtr> level) {
+  Result<ExactPtr> Reduce(BooleanOp op, std::vector<ExactPtr> level) {
     while (level.size() > 1) {
       std::vector<ExactPtr> next;
       for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
@@ -381,7 +380,7 @@ class ExactEngine final : public BooleanEngine {
   // parts needed the Nef fallback (then the whole operation goes the usual way). Boxes grow
   // by the snap tolerance `tol` of the whole operands, which the parts' operation also uses,
   // so that snapping sees every face it would have seen.
-  std::optional<ExactPtr> CombineOverlappingParts(kernel::BooleanOp op, const ExactPtr& a,
+  std::optional<ExactPtr> CombineOverlappingParts(BooleanOp op, const ExactPtr& a,
                                                   const ExactPtr& b, double tol) {
     const Components ca = FindComponents(a->mesh()), cb = FindComponents(b->mesh());
     if (ca.box.size() + cb.box.size() <= 2) return std::nullopt;
@@ -407,7 +406,6 @@ class ExactEngine final : public BooleanEngine {
                                     std::make_shared<const ExactSolid>(part(*b, cb, hitB, 1)), tol);
     if (!core.ok() || (*core)->IsNef()) return std::nullopt;
     SM out = (*core)->mesh();
-    using kernel::BooleanOp;
     if (op != BooleanOp::kIntersection)
       AppendDisjoint(out, a->mesh(), [&](FaceIndex f) { return hitA[ca.of[f]] == 0; });
     if (op == BooleanOp::kUnion)
@@ -415,8 +413,7 @@ class ExactEngine final : public BooleanEngine {
     return std::make_shared<const ExactSolid>(std::move(out));
   }
 
-  Result<ExactPtr> ViaNef(kernel::BooleanOp op, const exact::NefOperand& a,
-                          const exact::NefOperand& b) {
+  Result<ExactPtr> ViaNef(BooleanOp op, const exact::NefOperand& a, const exact::NefOperand& b) {
     COONS_ASSIGN_OR_RETURN(exact::NefResult r, exact::NefBoolean(op, a, b));
     if (r.nef) return std::make_shared<const ExactSolid>(std::move(r.nef));
     exact::MergeCoplanarFaces(*r.mesh);
@@ -425,9 +422,8 @@ class ExactEngine final : public BooleanEngine {
 
   // `snapTolerance`: set only by CombineOverlappingParts for its inner call, with the outer
   // operands' tolerance; their snapping is done already.
-  Result<ExactPtr> Combine(kernel::BooleanOp op, ExactPtr a, ExactPtr b,
+  Result<ExactPtr> Combine(BooleanOp op, ExactPtr a, ExactPtr b,
                            std::optional<double> snapTolerance = std::nullopt) {
-    using kernel::BooleanOp;
     // Empty operands and disjoint boxes need no intersection work.
     if (b->Empty()) return op == BooleanOp::kIntersection ? EmptySolid() : a;
     if (a->Empty()) return op == BooleanOp::kUnion ? b : a;

@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "coons/kernel/boolean_op.h"
+#include "coons/csg/boolean_op.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/result.h"
 
@@ -89,7 +89,7 @@ struct NefResult {
 /// as Nef polyhedra. Source ids follow the faces: every output face takes the id of the input
 /// face whose plane contains it (and whose triangle contains its centroid).
 /// Errors: kGeometry if a mesh operand is not closed.
-Result<NefResult> NefBoolean(kernel::BooleanOp op, const NefOperand& a, const NefOperand& b);
+Result<NefResult> NefBoolean(BooleanOp op, const NefOperand& a, const NefOperand& b);
 
 /// Applies an affine transform exactly. Precondition: `xf` is affine and invertible.
 NefPtr NefTransform(const NefSolid& nef, const K::Aff_transformation_3& xf);

@@ -372,18 +372,18 @@ Result<std::optional<SM>> Convert(const NefSolid& solid, bool manifoldOnly) {
 
 }  // namespace
 
-Result<NefResult> NefBoolean(kernel::BooleanOp op, const NefOperand& a, const NefOperand& b) {
+Result<NefResult> NefBoolean(BooleanOp op, const NefOperand& a, const NefOperand& b) {
   COONS_ASSIGN_OR_RETURN(NefSolid na, ToNef(a));
   COONS_ASSIGN_OR_RETURN(NefSolid nb, ToNef(b));
   NefSolid r;
   switch (op) {
-    case kernel::BooleanOp::kUnion:
+    case BooleanOp::kUnion:
       r.nef = na.nef.join(nb.nef);
       break;
-    case kernel::BooleanOp::kDifference:
+    case BooleanOp::kDifference:
       r.nef = na.nef.difference(nb.nef);
       break;
-    case kernel::BooleanOp::kIntersection:
+    case BooleanOp::kIntersection:
       r.nef = na.nef.intersection(nb.nef);
       break;
   }

@@ -20,7 +20,7 @@ std::string Node::Name() const {
                  [](const tessellate::TorusSpec&) -> std::string { return "torus"; },
                  [](const MeshLeaf&) -> std::string { return "mesh"; },
                  [](const TransformNode&) -> std::string { return "multmatrix"; },
-                 [](const BooleanNode& b) -> std::string { return kernel::ToString(b.op); },
+                 [](const BooleanNode& b) -> std::string { return ToString(b.op); },
                  [](const ColorNode&) -> std::string { return "color"; }},
       kind_);
 }

@@ -108,7 +108,7 @@ inline std::string FuzzCubes(int steps, std::uint64_t seed, int samples = 20000,
         acc = *solid;
       } else {
         auto next = engine->Boolean(
-            c.subtract ? kernel::BooleanOp::kDifference : kernel::BooleanOp::kUnion, {acc, *solid});
+            c.subtract ? csg::BooleanOp::kDifference : csg::BooleanOp::kUnion, {acc, *solid});
         if (!next.ok()) return where.str() + next.error().ToString();
         acc = *next;
       }

@@ -12,7 +12,7 @@ class CountingEngine final : public BooleanEngine {
  public:
   std::string Name() const override { return inner_->Name(); }
   Result<SolidPtr> FromMesh(const kernel::Mesh& m) override { return inner_->FromMesh(m); }
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& s) override {
+  Result<SolidPtr> Boolean(BooleanOp op, const std::vector<SolidPtr>& s) override {
     ++booleans;
     return inner_->Boolean(op, s);
   }

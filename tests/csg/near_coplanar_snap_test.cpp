@@ -106,7 +106,7 @@ TEST(NearCoplanarSnap, DisabledSnappingLeavesTheSlivers) {
     EXPECT_TRUE(s.ok());
     return *engine->Transform(*s, xf);
   };
-  auto diff = engine->Boolean(kernel::BooleanOp::kDifference,
+  auto diff = engine->Boolean(BooleanOp::kDifference,
                               {solid(Transform()), solid(Transform::RotateAxis(240, {1, 1, -1}))});
   ASSERT_TRUE(diff.ok()) << diff.error().ToString();
   auto mesh = engine->ToMesh(*diff);

@@ -23,7 +23,7 @@ Mesh Box(Vec3 lo, Vec3 hi) {
   return m;
 }
 
-Result<BooleanEngine::Rounded> Combine(BooleanEngine& engine, kernel::BooleanOp op, const Mesh& a,
+Result<BooleanEngine::Rounded> Combine(BooleanEngine& engine, BooleanOp op, const Mesh& a,
                                        const Mesh& b) {
   COONS_ASSIGN_OR_RETURN(SolidPtr sa, engine.FromMesh(a));
   COONS_ASSIGN_OR_RETURN(SolidPtr sb, engine.FromMesh(b));
@@ -34,7 +34,7 @@ Result<BooleanEngine::Rounded> Combine(BooleanEngine& engine, kernel::BooleanOp 
 TEST(RoundingReport, CutsAtDoublesMoveNothing) {
   // Every intersection point of these boxes has coordinates that are doubles.
   auto engine = MakeExactEngine();
-  auto r = Combine(*engine, kernel::BooleanOp::kUnion, Box(Vec3(0), Vec3(2)),
+  auto r = Combine(*engine, BooleanOp::kUnion, Box(Vec3(0), Vec3(2)),
                    Box(Vec3(1, 0.5, 0.5), Vec3(3, 1.5, 1.5)));
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   ASSERT_TRUE(r->movedVertices.has_value());
@@ -49,7 +49,7 @@ TEST(RoundingReport, OnlyConstructedPointsMove) {
   const Mesh a = Box(Vec3(0), Vec3(1));
   Mesh b = Box(Vec3(0.3), Vec3(2));
   b = b.Transformed(kernel::Transform::RotateAxis(7, {1, 2, 3}));
-  auto r = Combine(*engine, kernel::BooleanOp::kDifference, a, b);
+  auto r = Combine(*engine, BooleanOp::kDifference, a, b);
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   ASSERT_TRUE(r->movedVertices.has_value());
   ASSERT_EQ(r->movedVertices->size(), r->mesh.positions.size());
@@ -69,13 +69,12 @@ TEST(RoundingReport, OnlyConstructedPointsMove) {
 
 TEST(RoundingReport, BspEngineAndNefResultsReportNothing) {
   auto bsp = MakeBspEngine();
-  auto r = Combine(*bsp, kernel::BooleanOp::kUnion, Box(Vec3(0), Vec3(2)), Box(Vec3(1), Vec3(3)));
+  auto r = Combine(*bsp, BooleanOp::kUnion, Box(Vec3(0), Vec3(2)), Box(Vec3(1), Vec3(3)));
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   EXPECT_FALSE(r->movedVertices.has_value());
   // Boxes touching along an edge: a Nef result whose split edge copies coincide.
   auto exact = MakeExactEngine();
-  r = Combine(*exact, kernel::BooleanOp::kUnion, Box(Vec3(0), Vec3(1)),
-              Box(Vec3(1, 1, 0), Vec3(2, 2, 1)));
+  r = Combine(*exact, BooleanOp::kUnion, Box(Vec3(0), Vec3(1)), Box(Vec3(1, 1, 0), Vec3(2, 2, 1)));
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   EXPECT_FALSE(r->movedVertices.has_value());
 }

@@ -89,7 +89,7 @@ class DefectiveEngine final : public BooleanEngine {
  public:
   std::string Name() const override { return "defective"; }
   Result<SolidPtr> FromMesh(const kernel::Mesh& m) override { return inner_->FromMesh(m); }
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& s) override {
+  Result<SolidPtr> Boolean(BooleanOp op, const std::vector<SolidPtr>& s) override {
     return inner_->Boolean(op, s);
   }
   Result<SolidPtr> Transform(const SolidPtr& s, const kernel::Transform& xf) override {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "coons/kernel/boolean_op.h"
+#include "coons/csg/boolean_op.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
 #include "coons/kernel/transform.h"
@@ -37,7 +37,7 @@ class BooleanEngine {
   virtual Result<SolidPtr> FromMesh(const kernel::Mesh& mesh) = 0;
   /// Applies `op` to the operands in order (difference: first minus the rest).
   /// Errors: kGeometry when the operation cannot be carried out on these operands.
-  virtual Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands) = 0;
+  virtual Result<SolidPtr> Boolean(BooleanOp op, const std::vector<SolidPtr>& operands) = 0;
   /// Applies an affine transform (exactly, for the exact engine); orientation-reversing
   /// transforms keep the solid outward. Errors: kInvalidArgument for a singular transform.
   virtual Result<SolidPtr> Transform(const SolidPtr& solid, const kernel::Transform& xf) = 0;
@@ -81,9 +81,10 @@ struct ExactEngineOptions {
 std::unique_ptr<BooleanEngine> MakeExactEngine(const ExactEngineOptions& options = {});
 
 /// The BSP engine: the classic polygon-BSP split / clip-to / invert evaluator in double
-/// precision (kernel::BspBoolean), independent of CGAL, for cross-checking the exact engine.
-/// Its limits (plane epsilon, T-junctions, slivers) are documented in
-/// coons/kernel/bsp_boolean.h; on generic inputs it agrees with the exact engine.
+/// precision, independent of CGAL, for cross-checking the exact engine. Its limits (a plane
+/// thickness of 1e-9 of the operands' bounding-box diagonal, T-junctions farther than that
+/// from their edge left unrepaired, slivers thinner than it dropped) are documented with the
+/// method in csg/src/bsp_boolean.h; on generic inputs it agrees with the exact engine.
 std::unique_ptr<BooleanEngine> MakeBspEngine();
 
 }  // namespace coons::csg

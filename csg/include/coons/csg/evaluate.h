@@ -48,7 +48,7 @@ struct EvaluateOptions {
   /// Options of the exact engine (near-coplanar snapping); used when `engine` is kExact and
   /// no engine is passed in. `exact.snapTolerance` also bounds how far Evaluate moves the
   /// vertices of transformed leaves' faces that lie within 1e-9 of an axis-aligned plane onto
-  /// it (kernel::SnapNearAxisFaces), whatever the engine; 0 disables that too.
+  /// it, whatever the engine; 0 disables that too.
   ExactEngineOptions exact;
   /// Optional cache to reuse across evaluations; without one, each evaluation uses its own
   /// (which still evaluates identical subtrees once).

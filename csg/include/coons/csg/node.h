@@ -7,7 +7,7 @@
 #include <variant>
 #include <vector>
 
-#include "coons/kernel/boolean_op.h"
+#include "coons/csg/boolean_op.h"
 #include "coons/kernel/error.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
@@ -18,7 +18,6 @@ namespace coons::csg {
 
 class Node;
 using NodePtr = std::shared_ptr<const Node>;
-using kernel::BooleanOp;
 
 /// A closed mesh used as a leaf (an imported file, a polyhedron built elsewhere).
 struct MeshLeaf {

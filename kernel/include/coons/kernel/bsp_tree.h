@@ -32,14 +32,11 @@ struct BspPolygon {
   std::uint32_t sourceTriangle = 0;  ///< Index of that triangle in its mesh.
 };
 
-/// Options of the BSP engine.
+/// Options of a BSP tree.
 struct BspOptions {
   /// Plane thickness, relative to the bounding-box diagonal of the input(s): a point within
   /// planeEpsilon * diagonal of a plane counts as on it. Must be finite and in (0, 1e-3].
   double planeEpsilon = 1e-9;
-  /// BspBoolean only: insert the vertices that lie on a polygon's edge into that edge before
-  /// triangulating (removes T-junctions), so that the output is closed where possible.
-  bool fixTJunctions = true;
   /// How a new node chooses its splitting plane: among this many candidate polygons, evenly
   /// spaced in the list reaching the node, the plane with the lowest score
   /// 8 * (polygons it cuts) + |front - back| (counted over at most 256 evenly spaced
@@ -47,11 +44,6 @@ struct BspOptions {
   /// polygon's plane, as csg.js does (the cheapest build). Larger values give fewer cuts and
   /// shallower trees for painter's-order use. Range 1..64.
   int splitCandidates = 1;
-  /// BspBoolean only: declare each operand's bounding box as its solid's bounds
-  /// (BspTree::SetSolidBounds), so that polygons far from the other operand are not pushed
-  /// through its tree. Exact for closed operands (the method's precondition); off reproduces
-  /// the plain csg.js clipping.
-  bool useBounds = true;
 };
 
 /// The polygons of a mesh's triangles, in triangle order, skipping triangles whose area is

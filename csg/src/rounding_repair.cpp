@@ -1,17 +1,21 @@
-#include "coons/kernel/mesh_repair.h"
+#include "rounding_repair.h"
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <optional>
 
 #include "coons/kernel/disjoint_sets.h"
 #include "coons/kernel/mesh_measures.h"
 
-namespace coons::kernel {
+namespace coons::csg {
+
+using kernel::DisjointSets;
+using kernel::Mesh;
+using kernel::Triangle;
+using kernel::Vec3;
+
 namespace {
 
 double DoubleArea(const Mesh& m, const Triangle& t) {
@@ -301,160 +305,4 @@ std::size_t FlipCapsApart(Mesh& mesh, double areaTolerance) {
                          });
 }
 
-std::size_t CollapseShortEdges(Mesh& mesh, double tolerance) {
-  DisjointSets sets(mesh.positions.size());
-  for (const Triangle& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (glm::length(mesh.positions[a] - mesh.positions[b]) > tolerance) continue;
-      const std::uint32_t ra = sets.Find(a), rb = sets.Find(b);
-      sets.Join(std::min(ra, rb), std::max(ra, rb));  // the lowest index stays
-    }
-  const std::size_t before = mesh.triangles.size();
-  std::vector<Triangle> kept;
-  std::vector<std::uint32_t> keptSources;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    Triangle c = mesh.triangles[t];
-    for (std::uint32_t& v : c) v = sets.Find(v);
-    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
-    kept.push_back(c);
-    keptSources.push_back(mesh.SourceId(t));
-  }
-  // Opposite twins: the same vertex set, one the other's reverse. Sorted keys pair them.
-  auto key = [](Triangle t) {
-    std::sort(t.begin(), t.end());
-    return t;
-  };
-  auto rotated = [](Triangle t) {  // canonical rotation (smallest index first) keeps winding
-    const int m = t[0] < t[1] ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
-    return Triangle{t[m], t[(m + 1) % 3], t[(m + 2) % 3]};
-  };
-  std::map<Triangle, std::vector<std::size_t>> bySet;
-  for (std::size_t t = 0; t < kept.size(); ++t) bySet[key(kept[t])].push_back(t);
-  std::vector<char> drop(kept.size(), 0);
-  for (auto& [set, list] : bySet) {
-    if (list.size() < 2) continue;
-    std::vector<std::size_t> forward, backward;
-    const Triangle reference = rotated(kept[list[0]]);
-    for (std::size_t t : list) (rotated(kept[t]) == reference ? forward : backward).push_back(t);
-    const std::size_t pairs = std::min(forward.size(), backward.size());
-    for (std::size_t i = 0; i < pairs; ++i) drop[forward[i]] = drop[backward[i]] = 1;
-  }
-  const bool hadSources = !mesh.sourceIds.empty();
-  mesh.triangles.clear();
-  std::vector<std::uint32_t> sources;
-  for (std::size_t t = 0; t < kept.size(); ++t) {
-    if (drop[t]) continue;
-    mesh.triangles.push_back(kept[t]);
-    sources.push_back(keptSources[t]);
-  }
-  mesh.sourceIds = hadSources ? std::move(sources) : std::vector<std::uint32_t>{};
-  // Drop the vertices no triangle uses any more, keeping the others' order.
-  std::vector<std::uint32_t> index(mesh.positions.size(), UINT32_MAX);
-  for (const Triangle& t : mesh.triangles)
-    for (std::uint32_t v : t) index[v] = 0;
-  std::vector<Vec3> positions;
-  for (std::uint32_t v = 0; v < index.size(); ++v) {
-    if (index[v] == UINT32_MAX) continue;
-    index[v] = static_cast<std::uint32_t>(positions.size());
-    positions.push_back(mesh.positions[v]);
-  }
-  mesh.positions = std::move(positions);
-  for (Triangle& t : mesh.triangles)
-    for (std::uint32_t& v : t) v = index[v];
-  return before - mesh.triangles.size();
-}
-
-namespace {
-
-// The double with the fewest decimal places within `window` of `x` (x itself if none is
-// nearer than `window`; 0 is the coarsest). Scene files give coordinates in decimal, so the
-// noise that arithmetic in doubles adds to them (a box turned by a composition of rotations,
-// 1.75 coming back as 1.7500000000000002, 0 as -2e-16) goes back to what was written. As the
-// result depends on `x` and `window` alone, copies of one face that picked up different
-// noise land on one value.
-double ShortestDecimalNear(double x, double window) {
-  if (!(window > 0.0) || !std::isfinite(x)) return x;
-  char buf[512];
-  const int maxPlaces = std::clamp(2 - static_cast<int>(std::floor(std::log10(window))), 0, 340);
-  for (int places = 0; places <= maxPlaces; ++places) {
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, places);
-    if (ec != std::errc()) break;
-    double c = 0.0;
-    if (std::from_chars(buf, end, c).ec != std::errc()) break;
-    if (std::abs(c - x) <= window) return c + 0.0;  // + 0.0: -0 becomes 0
-  }
-  return x;
-}
-
-}  // namespace
-
-std::size_t SnapNearAxisFaces(Mesh& mesh, double tolerance) {
-  const std::size_t n = mesh.triangles.size();
-  // Arithmetic noise is a few ulps of the largest coordinate the transform combined.
-  double scale = 0.0;
-  for (const Vec3& p : mesh.positions)
-    scale = std::max({scale, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-  const double noise = std::min(tolerance, 64.0 * std::numeric_limits<double>::epsilon() * scale);
-  std::vector<Vec3> normal(n);
-  for (std::size_t t = 0; t < n; ++t) normal[t] = mesh.FaceNormal(t);
-  // The axis a triangle's normal is within 1e-9 of, or -1.
-  auto axisOf = [&](std::size_t t) {
-    for (int k = 0; k < 3; ++k)
-      if (glm::length(glm::cross(normal[t], Vec3(k == 0, k == 1, k == 2))) <= 1e-9) return k;
-    return -1;
-  };
-  std::vector<int> axis(n);
-  for (std::size_t t = 0; t < n; ++t) axis[t] = axisOf(t);
-  // Planar faces: edge-adjacent triangles on the same axis, facing the same way.
-  DisjointSets sets(n);
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> firstOnEdge;
-  for (std::uint32_t t = 0; t < n; ++t) {
-    if (axis[t] < 0) continue;
-    for (int k = 0; k < 3; ++k) {
-      std::uint32_t a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      auto [it, inserted] = firstOnEdge.try_emplace({a, b}, t);
-      if (inserted) continue;
-      const std::uint32_t u = it->second;
-      if (axis[u] == axis[t] && glm::dot(normal[u], normal[t]) > 0.0) sets.Join(t, u);
-    }
-  }
-  std::map<std::uint32_t, std::vector<std::uint32_t>> faces;  // root -> vertices
-  for (std::uint32_t t = 0; t < n; ++t)
-    if (axis[t] >= 0)
-      for (std::uint32_t v : mesh.triangles[t]) faces[sets.Find(t)].push_back(v);
-  std::size_t changed = 0;
-  for (auto& [root, verts] : faces) {
-    const int k = axis[root];
-    std::sort(verts.begin(), verts.end());
-    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    std::vector<double> values;
-    for (std::uint32_t v : verts) values.push_back(mesh.positions[v][k]);
-    std::sort(values.begin(), values.end());
-    if (values.back() - values.front() > tolerance) continue;
-    double best = values.front();
-    std::size_t bestCount = 0;
-    for (std::size_t i = 0; i < values.size();) {
-      std::size_t j = i;
-      while (j < values.size() && values[j] == values[i]) ++j;
-      if (j - i > bestCount) {
-        bestCount = j - i;
-        best = values[i];
-      }
-      i = j;
-    }
-    const double shortest = ShortestDecimalNear(best, noise);
-    if (std::abs(shortest - values.front()) <= tolerance &&
-        std::abs(shortest - values.back()) <= tolerance)
-      best = shortest;
-    for (std::uint32_t v : verts) {
-      if (mesh.positions[v][k] == best) continue;
-      mesh.positions[v][k] = best;
-      ++changed;
-    }
-  }
-  return changed;
-}
-
-}  // namespace coons::kernel
+}  // namespace coons::csg

@@ -42,12 +42,23 @@
 //    in the triangle count.
 //  - Source ids travel with the polygons; no other attributes are interpolated.
 
-#include "coons/kernel/boolean_op.h"
+#include "coons/csg/boolean_op.h"
 #include "coons/kernel/bsp_tree.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
 
-namespace coons::kernel {
+namespace coons::csg {
+
+/// Options of BspBoolean: those of the operands' trees, and two of the boolean's own.
+struct BspBooleanOptions : kernel::BspOptions {
+  /// Insert the vertices that lie on a polygon's edge into that edge before triangulating
+  /// (removes T-junctions), so that the output is closed where possible.
+  bool fixTJunctions = true;
+  /// Declare each operand's bounding box as its solid's bounds (BspTree::SetSolidBounds), so
+  /// that polygons far from the other operand are not pushed through its tree. Exact for
+  /// closed operands (the method's precondition); off reproduces the plain csg.js clipping.
+  bool useBounds = true;
+};
 
 /// Computes `a op b` with the BSP method (see the file comment for the method and its
 /// limits). Either operand may be empty (the empty set). Returns a welded triangle mesh,
@@ -56,13 +67,14 @@ namespace coons::kernel {
 /// Errors (kInvalidArgument): out-of-range indices or a sourceIds size mismatch (names the
 /// operand); a non-finite coordinate (names operand, vertex and value); planeEpsilon not
 /// finite or outside (0, 1e-3]; splitCandidates outside 1..64.
-Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOptions& options = {});
+Result<kernel::Mesh> BspBoolean(const kernel::Mesh& a, const kernel::Mesh& b, BooleanOp op,
+                                const BspBooleanOptions& options = {});
 
 /// Turns BSP polygons into a clean triangle mesh: welds vertices within `epsilon`, inserts
 /// vertices lying on edges into them when `fixTJunctions`, triangulates and drops collapsed
 /// triangles and unused vertices. Polygons must be convex and planar up to epsilon.
 /// Precondition: epsilon > 0.
-Mesh PolygonsToMesh(const std::vector<BspPolygon>& polygons, double epsilon,
-                    bool fixTJunctions = true);
+kernel::Mesh PolygonsToMesh(const std::vector<kernel::BspPolygon>& polygons, double epsilon,
+                            bool fixTJunctions = true);
 
-}  // namespace coons::kernel
+}  // namespace coons::csg

@@ -1,7 +1,7 @@
 #pragma once
 // The three boolean operations, shared by every boolean engine (exact, BSP).
 
-namespace coons::kernel {
+namespace coons::csg {
 
 enum class BooleanOp { kUnion, kDifference, kIntersection };
 
@@ -18,4 +18,4 @@ inline const char* ToString(BooleanOp op) {
   return "?";
 }
 
-}  // namespace coons::kernel
+}  // namespace coons::csg

@@ -1,4 +1,4 @@
-#include "coons/kernel/bsp_boolean.h"
+#include "bsp_boolean.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,15 @@
 #include "coons/kernel/transform.h"
 #include "kernel/test_meshes.h"
 
-namespace coons::kernel {
+namespace coons::csg {
 namespace {
+
+using kernel::BspPolygon;
+using kernel::Mesh;
+using kernel::MeshCheckOptions;
+using kernel::MeshReport;
+using kernel::Transform;
+using kernel::Vec3;
 
 Mesh BoxMesh(const Vec3& lo, const Vec3& hi) { return test::Box(lo, hi); }
 
@@ -65,7 +72,7 @@ TEST(BspBooleanTest, RejectsBadInput) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message().find("operand A"), std::string::npos);
   for (double eps : {0.0, -1.0, 0.5, std::nan("")}) {
-    BspOptions o;
+    BspBooleanOptions o;
     o.planeEpsilon = eps;
     auto e = BspBoolean(a, b, BooleanOp::kIntersection, o);
     ASSERT_FALSE(e.ok());
@@ -220,7 +227,7 @@ TEST(BspBooleanTest, BoundsShortcutChangesNothing) {
   Mesh s = SphereMesh(1.0, 24, 12);
   Mesh t = SphereMesh(0.6, 16, 8, Vec3(0.9, 0.3, 0.2));
   Mesh box = BoxMesh(Vec3(0.5, -0.2, -0.3), Vec3(2.5, 0.4, 0.35));
-  BspOptions plain;
+  BspBooleanOptions plain;
   plain.useBounds = false;
   for (const Mesh* other : {&t, &box})
     for (BooleanOp op : {BooleanOp::kUnion, BooleanOp::kDifference, BooleanOp::kIntersection}) {
@@ -236,7 +243,7 @@ TEST(BspBooleanTest, BoundsShortcutChangesNothing) {
 TEST(BspBooleanTest, ScoredSplitPlanesGiveTheSameSolids) {
   Mesh s = SphereMesh(1.0, 24, 12);
   Mesh t = SphereMesh(0.7, 20, 10, Vec3(0.6, 0.35, -0.2));
-  BspOptions scored;
+  BspBooleanOptions scored;
   scored.splitCandidates = 12;
   for (BooleanOp op : {BooleanOp::kUnion, BooleanOp::kDifference, BooleanOp::kIntersection}) {
     auto a = BspBoolean(s, t, op);
@@ -264,7 +271,7 @@ TEST(BspBooleanTest, NonConvexSharedMesh) {
                          Transform::RotateEuler(Vec3(7, 11, 13)));
   b.SetSourceId(2);
   const double va = SignedVolume(a), vb = SignedVolume(b);
-  BspOptions o;
+  BspBooleanOptions o;
   o.splitCandidates = 8;
   auto u = BspBoolean(a, b, BooleanOp::kUnion, o);
   auto d = BspBoolean(a, b, BooleanOp::kDifference, o);
@@ -307,4 +314,4 @@ TEST(BspBooleanTest, PolygonsToMeshRemovesTJunctions) {
 }
 
 }  // namespace
-}  // namespace coons::kernel
+}  // namespace coons::csg

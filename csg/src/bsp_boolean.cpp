@@ -1,23 +1,24 @@
-#include "coons/kernel/bsp_boolean.h"
+#include "bsp_boolean.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 #include <string>
 #include <unordered_map>
 
+#include "coons/kernel/format.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/weld.h"
 
-namespace coons::kernel {
-namespace {
+namespace coons::csg {
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using kernel::AABB;
+using kernel::BspPolygon;
+using kernel::BspTree;
+using kernel::Mesh;
+using kernel::Vec3;
+
+namespace {
 
 Status ValidateOperand(const Mesh& m, const char* name) {
   if (!m.IndicesValid())
@@ -28,10 +29,10 @@ Status ValidateOperand(const Mesh& m, const char* name) {
   for (std::size_t i = 0; i < m.positions.size(); ++i)
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(m.positions[i][k]))
-        return MakeError(ErrorCode::kInvalidArgument, std::string("bsp boolean: operand ") + name +
-                                                          " vertex " + std::to_string(i) +
-                                                          " has a non-finite coordinate (" +
-                                                          Num(m.positions[i][k]) + ")");
+        return MakeError(ErrorCode::kInvalidArgument,
+                         std::string("bsp boolean: operand ") + name + " vertex " +
+                             std::to_string(i) + " has a non-finite coordinate (" +
+                             kernel::FormatNumber(m.positions[i][k]) + ")");
   return {};
 }
 
@@ -210,18 +211,19 @@ Mesh PolygonsToMesh(const std::vector<BspPolygon>& polygons, double epsilon, boo
     Triangulate(polys[k], pts, src.plane.normal, epsilon, src.sourceId, mesh);
   }
   mesh.positions = std::move(pts);
-  WeldOptions wo;
+  kernel::WeldOptions wo;
   wo.tolerance = 0.0;
   auto welded = WeldVertices(mesh, wo);
   return welded.ok() ? std::move(welded).value() : mesh;
 }
 
-Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOptions& options) {
+Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op,
+                        const BspBooleanOptions& options) {
   if (!std::isfinite(options.planeEpsilon) || !(options.planeEpsilon > 0.0) ||
       options.planeEpsilon > 1e-3)
-    return MakeError(
-        ErrorCode::kInvalidArgument,
-        "bsp boolean: planeEpsilon (" + Num(options.planeEpsilon) + ") must be in (0, 1e-3]");
+    return MakeError(ErrorCode::kInvalidArgument, "bsp boolean: planeEpsilon (" +
+                                                      kernel::FormatNumber(options.planeEpsilon) +
+                                                      ") must be in (0, 1e-3]");
   if (options.splitCandidates < 1 || options.splitCandidates > 64)
     return MakeError(ErrorCode::kInvalidArgument, "bsp boolean: splitCandidates (" +
                                                       std::to_string(options.splitCandidates) +
@@ -299,4 +301,4 @@ Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOpt
   return PolygonsToMesh(result, eps, options.fixTJunctions);
 }
 
-}  // namespace coons::kernel
+}  // namespace coons::csg

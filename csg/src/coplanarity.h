@@ -4,7 +4,7 @@
 
 #include "coons/kernel/mesh.h"
 
-namespace coons::kernel {
+namespace coons::csg {
 
 /// Whether every pair of edge-adjacent triangles that is exactly coplanar in `reference` is
 /// exactly coplanar in `moved` as well. `moved` must have the same triangles as `reference`
@@ -13,6 +13,6 @@ namespace coons::kernel {
 /// planar quad by an ulp (its four rotated corners are no longer coplanar); rotations about a
 /// coordinate axis and translations by representable amounts usually keep it planar.
 /// Precondition: both meshes IndicesValid() with equal triangle lists.
-bool KeepsCoplanarNeighbours(const Mesh& reference, const Mesh& moved);
+bool KeepsCoplanarNeighbours(const kernel::Mesh& reference, const kernel::Mesh& moved);
 
-}  // namespace coons::kernel
+}  // namespace coons::csg

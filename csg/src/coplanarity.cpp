@@ -1,12 +1,17 @@
 // Exact coplanarity tests on double coordinates. CGAL stays in this translation unit.
-#include "coons/kernel/coplanarity.h"
+#include "coplanarity.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <cstdint>
 #include <unordered_map>
 
-namespace coons::kernel {
+namespace coons::csg {
+
+using kernel::Mesh;
+using kernel::Triangle;
+using kernel::Vec3;
+
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -42,4 +47,4 @@ bool KeepsCoplanarNeighbours(const Mesh& reference, const Mesh& moved) {
   return true;
 }
 
-}  // namespace coons::kernel
+}  // namespace coons::csg

@@ -1,12 +1,16 @@
-#include "coons/kernel/coplanarity.h"
+#include "coplanarity.h"
 
 #include <gtest/gtest.h>
 
 #include "coons/kernel/transform.h"
 #include "kernel/test_meshes.h"
 
-namespace coons::kernel {
+namespace coons::csg {
 namespace {
+
+using kernel::Mesh;
+using kernel::Transform;
+using kernel::Vec3;
 
 TEST(Coplanarity, AxisTurnsKeepACubesFacesPlanar) {
   const Mesh box = test::Box(Vec3(-0.6), Vec3(0.6));
@@ -30,4 +34,4 @@ TEST(Coplanarity, TrianglesWithNoCoplanarNeighbourAreNeverBent) {
 }
 
 }  // namespace
-}  // namespace coons::kernel
+}  // namespace coons::csg
