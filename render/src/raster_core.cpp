@@ -76,17 +76,6 @@ ScreenVertex Project(const glm::dvec4& c, std::uint32_t ref, const BinParams& p)
   return s;
 }
 
-unsigned OutCodeF(const glm::vec4& c) {
-  unsigned code = 0;
-  if (c.w + c.x < 0) code |= 1;
-  if (c.w - c.x < 0) code |= 2;
-  if (c.w + c.y < 0) code |= 4;
-  if (c.w - c.y < 0) code |= 8;
-  if (c.z < 0) code |= 16;
-  if (c.w - c.z < 0) code |= 32;
-  return code;
-}
-
 void Bin(Chunk& chunk, std::uint32_t local, const SetupTri& T, const TriangleBins& b) {
   const int ts = b.params.tileSize, ap = b.params.apron;
   const int tx0 = std::max(0, (T.minX - ap) / ts), tx1 = std::min(b.tilesX - 1, (T.maxX + ap) / ts);
@@ -119,9 +108,11 @@ void BuildBins(const VertexStream& vs, const std::vector<std::array<std::uint32_
   outcode.resize(vs.vertexCount);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vs.vertexCount, 4096), [&](const auto& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      outcode[v] = static_cast<std::uint8_t>(OutCodeF(vs.clip[v]));
-      if (outcode[v] == 0)
-        screen[v] = Project(glm::dvec4(vs.clip[v]), static_cast<std::uint32_t>(v), params);
+      // The codes of the float position, taken in doubles: a sum of two floats has the same
+      // sign in either precision.
+      const glm::dvec4 c(vs.clip[v]);
+      outcode[v] = static_cast<std::uint8_t>(OutCode(c));
+      if (outcode[v] == 0) screen[v] = Project(c, static_cast<std::uint32_t>(v), params);
     }
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nChunks, 1), [&](const auto& r) {
