@@ -14,24 +14,28 @@ namespace coons::csg::exact {
 namespace {
 
 using Tri = std::array<VertexIndex, 3>;
+// Per region (named by its root face), its boundary loops and its new triangles.
+using RegionLoops = std::unordered_map<std::uint32_t, std::vector<std::vector<VertexIndex>>>;
+using RegionTriangles = std::unordered_map<std::uint32_t, std::vector<Tri>>;
 
-}  // namespace
-
-void MergeCoplanarFaces(SM& mesh) {
-  if (mesh.has_garbage()) mesh.collect_garbage();
-  const SourceMap src = Sources(mesh);
-  const SourceMap plane = Planes(mesh);
-  // The fresh marks describe this mesh's last corefinement only: read them and drop them.
-  const std::size_t nf = mesh.number_of_faces();
+// The marks of the faces the mesh's last corefinement made (empty if it has none). They
+// describe that corefinement only: they are read and dropped.
+std::vector<char> TakeFreshMarks(SM& mesh) {
   std::vector<char> fresh;
   if (auto [marks, found] = mesh.property_map<FaceIndex, std::uint8_t>(kFreshProperty); found) {
-    fresh.resize(nf);
+    fresh.resize(mesh.number_of_faces());
     for (FaceIndex f : mesh.faces()) fresh[f] = marks[f];
     mesh.remove_property_map(marks);
   }
-  kernel::DisjointSets regions(nf);
+  return fresh;
+}
+
+// 1. Regions: faces joined across edges where they are coplanar, not folded, same source.
+// Returns each face's region root.
+std::vector<std::uint32_t> CoplanarRegions(const SM& mesh, const SourceMap& src,
+                                           const SourceMap& plane) {
+  kernel::DisjointSets regions(mesh.number_of_faces());
   auto pt = [&](HalfedgeIndex h) -> const Point& { return mesh.point(mesh.target(h)); };
-  // 1. Regions: faces joined across edges where they are coplanar, not folded, same source.
   for (auto e : mesh.edges()) {
     HalfedgeIndex h = mesh.halfedge(e), o = mesh.opposite(h);
     FaceIndex f = mesh.face(h), g = mesh.face(o);
@@ -54,13 +58,12 @@ void MergeCoplanarFaces(SM& mesh) {
     if (CGAL::coplanar_orientation(a, b, c, d) != CGAL::NEGATIVE) continue;  // folded
     regions.Join(rf, rg);
   }
-  const std::vector<std::uint32_t> group = regions.Roots();
-  auto groupOf = [&](FaceIndex f) { return f == SM::null_face() ? UINT32_MAX : group[f]; };
-  std::vector<std::uint32_t> groupSize(nf, 0);
-  for (std::uint32_t f = 0; f < nf; ++f) ++groupSize[group[f]];
+  return regions.Roots();
+}
 
-  // 2. Vertices that can go: inside one region, or where exactly two regions meet along a
-  //    straight line.
+// 2. Vertices that can go: inside one region, or where exactly two regions meet along a
+//    straight line.
+std::vector<char> RemovableVertices(const SM& mesh, const std::vector<std::uint32_t>& group) {
   std::vector<char> removable(mesh.number_of_vertices(), 0);
   for (VertexIndex v : mesh.vertices()) {
     std::vector<std::uint32_t> groups;
@@ -84,11 +87,19 @@ void MergeCoplanarFaces(SM& mesh) {
       removable[v] = 1;
     }
   }
+  return removable;
+}
 
-  // 3. Which regions change: every region of two or more faces, and any region that loses a
-  //    vertex.
-  //    A region of unchanged faces of one plane id was merged when its mesh was made: it
-  //    needs no new triangulation unless it loses a vertex.
+// 3. Which regions change: every region of two or more faces, and any region that loses a
+//    vertex.
+//    A region of unchanged faces of one plane id was merged when its mesh was made: it
+//    needs no new triangulation unless it loses a vertex.
+std::vector<char> RegionsToRedo(const SM& mesh, const std::vector<std::uint32_t>& group,
+                                const SourceMap& plane, const std::vector<char>& fresh,
+                                const std::vector<char>& removable) {
+  const std::size_t nf = mesh.number_of_faces();
+  std::vector<std::uint32_t> groupSize(nf, 0);
+  for (std::uint32_t f = 0; f < nf; ++f) ++groupSize[group[f]];
   std::vector<char> redo(nf, 0);
   std::vector<std::uint32_t> regionPlane(nf, kNoPlane);
   std::vector<char> settled(nf, 1);
@@ -104,9 +115,14 @@ void MergeCoplanarFaces(SM& mesh) {
   for (VertexIndex v : mesh.vertices())
     if (removable[v])
       for (FaceIndex f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) redo[group[f]] = 1;
+  return redo;
+}
 
-  // 4. Boundary loops of each region to redo, without the removable vertices.
-  std::unordered_map<std::uint32_t, std::vector<std::vector<VertexIndex>>> loops;
+// 4. Boundary loops of each region to redo, without the removable vertices.
+RegionLoops BoundaryLoops(const SM& mesh, const std::vector<std::uint32_t>& group,
+                          const std::vector<char>& redo, const std::vector<char>& removable) {
+  auto groupOf = [&](FaceIndex f) { return f == SM::null_face() ? UINT32_MAX : group[f]; };
+  RegionLoops loops;
   std::vector<char> used(mesh.number_of_halfedges(), 0);
   for (FaceIndex f : mesh.faces()) {
     const std::uint32_t gf = group[f];
@@ -127,9 +143,13 @@ void MergeCoplanarFaces(SM& mesh) {
       if (loop.size() >= 3) loops[gf].push_back(std::move(loop));
     }
   }
+  return loops;
+}
 
-  // 5. Retriangulate; keep a region as it was if its triangulation fails.
-  std::unordered_map<std::uint32_t, std::vector<Tri>> triangles;
+// 5. Retriangulate; a region whose triangulation fails is left out (it stays as it was).
+RegionTriangles Retriangulate(const SM& mesh, const RegionLoops& loops) {
+  auto pt = [&](HalfedgeIndex h) -> const Point& { return mesh.point(mesh.target(h)); };
+  RegionTriangles triangles;
   for (auto& [g, regionLoops] : loops) {
     FaceIndex rep(g);
     HalfedgeIndex h = mesh.halfedge(rep);
@@ -153,9 +173,14 @@ void MergeCoplanarFaces(SM& mesh) {
     for (const auto& t : *tris) out.push_back({vertexOf[t[0]], vertexOf[t[1]], vertexOf[t[2]]});
     triangles[g] = std::move(out);
   }
-  if (triangles.empty()) return;
+  return triangles;
+}
 
-  // 6. Rebuild. A vertex is kept when a kept or new triangle uses it.
+// 6. Rebuild. A vertex is kept when a kept or new triangle uses it. nullopt where the new
+// faces would break the surface (the input is then kept as it is).
+std::optional<SM> Rebuild(const SM& mesh, const std::vector<std::uint32_t>& group,
+                          const RegionTriangles& triangles, const SourceMap& src,
+                          const SourceMap& plane) {
   SM out;
   SourceMap outSrc = Sources(out);
   SourceMap outPlane = Planes(out);
@@ -171,21 +196,37 @@ void MergeCoplanarFaces(SM& mesh) {
     for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       loop.push_back(vert(v));
     FaceIndex nfce = out.add_face(loop);
-    if (nfce == SM::null_face()) return;  // would break the surface: keep the input as it is
+    if (nfce == SM::null_face()) return std::nullopt;
     outSrc[nfce] = src[f];
     outPlane[nfce] = plane[f];
   }
   for (const auto& [g, tris] : triangles) {
     for (const Tri& t : tris) {
       FaceIndex nfce = out.add_face(vert(t[0]), vert(t[1]), vert(t[2]));
-      if (nfce == SM::null_face()) return;
+      if (nfce == SM::null_face()) return std::nullopt;
       outSrc[nfce] = src[FaceIndex(g)];
       // A retriangulated region is one planar piece: its triangles share its first face's id.
       outPlane[nfce] = plane[FaceIndex(g)];
     }
   }
-  if (!CGAL::is_closed(out) && CGAL::is_closed(mesh)) return;
-  mesh = std::move(out);
+  if (!CGAL::is_closed(out) && CGAL::is_closed(mesh)) return std::nullopt;
+  return out;
+}
+
+}  // namespace
+
+void MergeCoplanarFaces(SM& mesh) {
+  if (mesh.has_garbage()) mesh.collect_garbage();
+  const SourceMap src = Sources(mesh);
+  const SourceMap plane = Planes(mesh);
+  const std::vector<char> fresh = TakeFreshMarks(mesh);
+  const std::vector<std::uint32_t> group = CoplanarRegions(mesh, src, plane);
+  const std::vector<char> removable = RemovableVertices(mesh, group);
+  const std::vector<char> redo = RegionsToRedo(mesh, group, plane, fresh, removable);
+  const RegionTriangles triangles =
+      Retriangulate(mesh, BoundaryLoops(mesh, group, redo, removable));
+  if (triangles.empty()) return;
+  if (std::optional<SM> out = Rebuild(mesh, group, triangles, src, plane)) mesh = std::move(*out);
 }
 
 }  // namespace coons::csg::exact

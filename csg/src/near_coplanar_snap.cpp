@@ -211,73 +211,94 @@ class Snapper {
     return {n, glm::dot(n, a)};
   }
 
-  // Candidates: for every planar face of the moving mesh lying within the tolerance of the
-  // plane of a fixed triangle (all of the face's vertices that close, the planes' normals
-  // within kSameNormal), one fixed triangle per such plane for all of the face's vertices: one
-  // whose plane holds them all already if there is one, else the one nearest the face. Planes are
-  // matched wherever they are, not only where the faces overlap: two fixed faces an ulp apart
-  // would otherwise stay apart until a moving face bridging them could coincide with neither.
-  std::vector<Candidate> FindCandidates() const {
-    // Fixed triangles hashed by normal direction in cells of 1e-7; a lookup visits every
-    // cell within kSameNormal of the normal, so normals that close always meet.
-    constexpr double kCell = 1e-7;
-    struct FixedPlane {
-      ApproxPlane plane;
-      FaceIndex face;
-      kernel::Vec3 centroid;
-    };
-    auto cellKey = [](std::int64_t x, std::int64_t y, std::int64_t z) {
-      return (static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull) ^
-             (static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full) ^
-             (static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull);
-    };
+  // The moving mesh's planar faces (MovingGroups), by group: their vertices, and the highest
+  // triangle of each, which gives the face's normal.
+  struct PlanarFaces {
+    std::unordered_map<std::uint32_t, std::vector<VertexIndex>> vertices;
+    std::unordered_map<std::uint32_t, std::pair<FaceIndex, double>> highest;  // face, height
+  };
+  PlanarFaces MovingFaces() const {
     const std::vector<std::uint32_t> group = MovingGroups();
-    std::unordered_map<std::uint32_t, std::vector<VertexIndex>> groupVertices;
-    // Each planar face's normal comes from its highest triangle.
-    std::unordered_map<std::uint32_t, std::pair<FaceIndex, double>> groupFace;
+    PlanarFaces faces;
     for (FaceIndex f : moving_.faces()) {
       const auto c = Corners(moving_, f);
       const double h = Height(movingApprox_[c[0].idx()].p, movingApprox_[c[1].idx()].p,
                               movingApprox_[c[2].idx()].p);
-      auto [it, inserted] = groupFace.try_emplace(group[f.idx()], f, h);
+      auto [it, inserted] = faces.highest.try_emplace(group[f.idx()], f, h);
       if (!inserted && h > it->second.second) it->second = {f, h};
-      for (VertexIndex v : c) groupVertices[group[f.idx()]].push_back(v);
+      for (VertexIndex v : c) faces.vertices[group[f.idx()]].push_back(v);
     }
-    // Cells hold planes by normal and by offset: copies of one mesh (swiss cheese's spheres,
-    // many rotated cubes) share their normals, and without the offset every face would be
-    // checked against the planes of every copy. Two triangles of one plane have offsets
-    // within kSameNormal times the distance from the origin (their normals may differ that
-    // much) plus the tolerance; offset cells are twice that wide and a lookup visits every
-    // cell within it.
-    double scale = 0.0;
-    for (const std::vector<Approx>* approx : {&movingApprox_, &fixedApprox_})
-      for (const Approx& a : *approx)
-        scale = std::max({scale, std::abs(a.p.x), std::abs(a.p.y), std::abs(a.p.z)});
-    const double reach = 2.0 * (kSameNormal * scale + tolerance_);
-    const double dCell = 2.0 * reach;
-    auto offsetCell = [&](double d) { return static_cast<std::int64_t>(std::floor(d / dCell)); };
-    auto withOffset = [](std::uint64_t key, std::int64_t d) {
-      return key ^ (static_cast<std::uint64_t>(d) * 0xD6E8FEB86659FD93ull);
-    };
-    // The cells the moving faces can match: only fixed triangles in them are hashed, so that
-    // an operand with no plane in common costs one pass over the fixed faces.
-    auto cellsAround = [&](const ApproxPlane& p, auto&& visit) {
+    return faces;
+  }
+
+  // The canonical plane of a moving face, from its triangle `rep`.
+  ApproxPlane MovingPlane(FaceIndex rep) const {
+    const kernel::Vec3 n = FaceNormal(moving_, movingApprox_, rep);
+    return Canonical(n, movingApprox_[Corners(moving_, rep)[0].idx()].p);
+  }
+
+  // Hash cells of planes, by normal direction in cells of 1e-7 and by offset. A lookup
+  // visits every cell within kSameNormal of the normal, so normals that close always meet.
+  // Copies of one mesh (swiss cheese's spheres, many rotated cubes) share their normals, and
+  // without the offset every face would be checked against the planes of every copy. Two
+  // triangles of one plane have offsets within kSameNormal times the distance from the
+  // origin (their normals may differ that much) plus the tolerance; offset cells are twice
+  // that wide and a lookup visits every cell within it.
+  class PlaneCells {
+   public:
+    PlaneCells(double scale, double tolerance)
+        : reach_(2.0 * (kSameNormal * scale + tolerance)), dCell_(2.0 * reach_) {}
+    // The cell of plane p.
+    std::uint64_t Key(const ApproxPlane& p) const {
+      return WithOffset(CellKey(std::llround(p.n.x / kCell), std::llround(p.n.y / kCell),
+                                std::llround(p.n.z / kCell)),
+                        OffsetCell(p.d));
+    }
+    // Calls visit(key) for every cell a plane matching p can fall in (mostly one or two).
+    template <typename Visit>
+    void ForEachNear(const ApproxPlane& p, Visit&& visit) const {
       auto lo = [&](double c) { return std::llround((c - kSameNormal) / kCell); };
       auto hi = [&](double c) { return std::llround((c + kSameNormal) / kCell); };
-      const std::int64_t d0 = offsetCell(p.d - reach), d1 = offsetCell(p.d + reach);
+      const std::int64_t d0 = OffsetCell(p.d - reach_), d1 = OffsetCell(p.d + reach_);
       for (std::int64_t x = lo(p.n.x); x <= hi(p.n.x); ++x)
         for (std::int64_t y = lo(p.n.y); y <= hi(p.n.y); ++y)
           for (std::int64_t z = lo(p.n.z); z <= hi(p.n.z); ++z)
-            for (std::int64_t d = d0; d <= d1; ++d) visit(withOffset(cellKey(x, y, z), d));
-    };
-    std::unordered_set<std::uint64_t> wanted;
-    for (const auto& [g, face] : groupFace) {
-      if (face.second < kMinHeight * tolerance_) continue;
-      const kernel::Vec3 n = FaceNormal(moving_, movingApprox_, face.first);
-      const ApproxPlane mp = Canonical(n, movingApprox_[Corners(moving_, face.first)[0].idx()].p);
-      cellsAround(mp, [&](std::uint64_t key) { wanted.insert(key); });
+            for (std::int64_t d = d0; d <= d1; ++d) visit(WithOffset(CellKey(x, y, z), d));
     }
-    std::unordered_map<std::uint64_t, std::vector<FixedPlane>> cells;
+
+   private:
+    static constexpr double kCell = 1e-7;
+    static std::uint64_t CellKey(std::int64_t x, std::int64_t y, std::int64_t z) {
+      return (static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull) ^
+             (static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full) ^
+             (static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull);
+    }
+    static std::uint64_t WithOffset(std::uint64_t key, std::int64_t d) {
+      return key ^ (static_cast<std::uint64_t>(d) * 0xD6E8FEB86659FD93ull);
+    }
+    std::int64_t OffsetCell(double d) const {
+      return static_cast<std::int64_t>(std::floor(d / dCell_));
+    }
+    double reach_, dCell_;
+  };
+
+  // A fixed triangle serving as a plane.
+  struct FixedPlane {
+    ApproxPlane plane;
+    FaceIndex face;
+    kernel::Vec3 centroid;
+  };
+  using FixedCells = std::unordered_map<std::uint64_t, std::vector<FixedPlane>>;
+
+  // The fixed triangles in the cells the moving faces can match: only those are hashed, so
+  // that an operand with no plane in common costs one pass over the fixed faces.
+  FixedCells IndexFixedPlanes(const PlanarFaces& faces, const PlaneCells& cellsOf) const {
+    std::unordered_set<std::uint64_t> wanted;
+    for (const auto& [g, face] : faces.highest) {
+      if (face.second < kMinHeight * tolerance_) continue;
+      cellsOf.ForEachNear(MovingPlane(face.first), [&](std::uint64_t key) { wanted.insert(key); });
+    }
+    FixedCells cells;
     for (FaceIndex f : fixed_.faces()) {
       const auto c = Corners(fixed_, f);
       const kernel::Vec3 &a = fixedApprox_[c[0].idx()].p, &b = fixedApprox_[c[1].idx()].p,
@@ -285,69 +306,88 @@ class Snapper {
       if (Height(a, b, d) < kMinHeight * tolerance_) continue;
       const kernel::Vec3 n = UnitNormal(a, b, d);
       const ApproxPlane p = Canonical(n, a);
-      const std::uint64_t key =
-          withOffset(cellKey(std::llround(p.n.x / kCell), std::llround(p.n.y / kCell),
-                             std::llround(p.n.z / kCell)),
-                     offsetCell(p.d));
+      const std::uint64_t key = cellsOf.Key(p);
       if (wanted.count(key)) cells[key].push_back({p, f, (a + b + d) / 3.0});
     }
+    return cells;
+  }
+
+  // Fixed triangles near the moving face with vertices `verts` and plane mp, grouped into
+  // planes (normal within kSameNormal, offset within the tolerance).
+  struct Match {
+    ApproxPlane plane;
+    std::vector<const FixedPlane*> faces;
+  };
+  std::vector<Match> MatchingPlanes(const std::vector<VertexIndex>& verts, const ApproxPlane& mp,
+                                    const FixedCells& cells, const PlaneCells& cellsOf) const {
+    std::vector<Match> matches;
+    cellsOf.ForEachNear(mp, [&](std::uint64_t key) {
+      auto it = cells.find(key);
+      if (it == cells.end()) return;
+      for (const FixedPlane& fp : it->second) {
+        if (glm::length(glm::cross(fp.plane.n, mp.n)) > kSameNormal) continue;
+        bool near = true;
+        for (VertexIndex v : verts)
+          near = near && std::abs(glm::dot(fp.plane.n, movingApprox_[v.idx()].p) - fp.plane.d) <=
+                             tolerance_;
+        if (!near) continue;
+        auto m = std::find_if(matches.begin(), matches.end(), [&](const Match& k) {
+          return glm::length(glm::cross(k.plane.n, fp.plane.n)) <= kSameNormal &&
+                 std::abs(k.plane.d - fp.plane.d) <= tolerance_;
+        });
+        if (m == matches.end()) {
+          matches.push_back({fp.plane, {}});
+          m = matches.end() - 1;
+        }
+        m->faces.push_back(&fp);
+      }
+    });
+    return matches;
+  }
+
+  // The fixed triangle of plane m that the face's vertices go onto: of the nearest few to
+  // the face's centroid, one whose plane holds them all already (an identical copy), else
+  // the nearest. Only a few are tried, so that big coplanar regions stay cheap.
+  const FixedPlane* ChooseTriangle(Match& m, const std::vector<VertexIndex>& verts,
+                                   const kernel::Vec3& centroid) const {
+    std::sort(m.faces.begin(), m.faces.end(), [&](const FixedPlane* x, const FixedPlane* y) {
+      const double dx = glm::length(x->centroid - centroid),
+                   dy = glm::length(y->centroid - centroid);
+      return dx != dy ? dx < dy : x->face < y->face;
+    });
+    for (std::size_t k = 0; k < std::min<std::size_t>(m.faces.size(), 8); ++k) {
+      bool holds = true;
+      for (VertexIndex v : verts) holds = holds && OnPlaneOf(v, m.faces[k]->face);
+      if (holds) return m.faces[k];
+    }
+    return m.faces.front();
+  }
+
+  // Candidates: for every planar face of the moving mesh lying within the tolerance of the
+  // plane of a fixed triangle (all of the face's vertices that close, the planes' normals
+  // within kSameNormal), one fixed triangle per such plane for all of the face's vertices: one
+  // whose plane holds them all already if there is one, else the one nearest the face. Planes are
+  // matched wherever they are, not only where the faces overlap: two fixed faces an ulp apart
+  // would otherwise stay apart until a moving face bridging them could coincide with neither.
+  std::vector<Candidate> FindCandidates() const {
+    PlanarFaces faces = MovingFaces();
+    double scale = 0.0;
+    for (const std::vector<Approx>* approx : {&movingApprox_, &fixedApprox_})
+      for (const Approx& a : *approx)
+        scale = std::max({scale, std::abs(a.p.x), std::abs(a.p.y), std::abs(a.p.z)});
+    const PlaneCells cellsOf(scale, tolerance_);
+    const FixedCells cells = IndexFixedPlanes(faces, cellsOf);
     std::vector<Candidate> out;
-    for (auto& [g, verts] : groupVertices) {
+    for (auto& [g, verts] : faces.vertices) {
       std::sort(verts.begin(), verts.end());
       verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-      const auto [rep, height] = groupFace[g];
+      const auto [rep, height] = faces.highest.at(g);
       if (height < kMinHeight * tolerance_) continue;
-      const kernel::Vec3 n = FaceNormal(moving_, movingApprox_, rep);
-      const ApproxPlane mp = Canonical(n, movingApprox_[Corners(moving_, rep)[0].idx()].p);
       kernel::Vec3 centroid(0.0);
       for (VertexIndex v : verts) centroid += movingApprox_[v.idx()].p;
       centroid /= static_cast<double>(verts.size());
-      // Matching fixed triangles, grouped into planes (normal within kSameNormal, offset within
-      // the tolerance).
-      struct Match {
-        ApproxPlane plane;
-        std::vector<const FixedPlane*> faces;
-      };
-      std::vector<Match> matches;
-      // The cells that planes this near can fall in (mostly one or two).
-      cellsAround(mp, [&](std::uint64_t key) {
-        auto it = cells.find(key);
-        if (it == cells.end()) return;
-        for (const FixedPlane& fp : it->second) {
-          if (glm::length(glm::cross(fp.plane.n, mp.n)) > kSameNormal) continue;
-          bool near = true;
-          for (VertexIndex v : verts)
-            near = near && std::abs(glm::dot(fp.plane.n, movingApprox_[v.idx()].p) - fp.plane.d) <=
-                               tolerance_;
-          if (!near) continue;
-          auto m = std::find_if(matches.begin(), matches.end(), [&](const Match& k) {
-            return glm::length(glm::cross(k.plane.n, fp.plane.n)) <= kSameNormal &&
-                   std::abs(k.plane.d - fp.plane.d) <= tolerance_;
-          });
-          if (m == matches.end()) {
-            matches.push_back({fp.plane, {}});
-            m = matches.end() - 1;
-          }
-          m->faces.push_back(&fp);
-        }
-      });
-      for (Match& m : matches) {
-        std::sort(m.faces.begin(), m.faces.end(), [&](const FixedPlane* x, const FixedPlane* y) {
-          const double dx = glm::length(x->centroid - centroid),
-                       dy = glm::length(y->centroid - centroid);
-          return dx != dy ? dx < dy : x->face < y->face;
-        });
-        // A plane that already holds the whole face (an identical copy) wins; only the
-        // nearest few are tried, so that big coplanar regions stay cheap.
-        const FixedPlane* chosen = m.faces.front();
-        for (std::size_t k = 0; k < std::min<std::size_t>(m.faces.size(), 8); ++k) {
-          bool holds = true;
-          for (VertexIndex v : verts) holds = holds && OnPlaneOf(v, m.faces[k]->face);
-          if (holds) {
-            chosen = m.faces[k];
-            break;
-          }
-        }
+      for (Match& m : MatchingPlanes(verts, MovingPlane(rep), cells, cellsOf)) {
+        const FixedPlane* chosen = ChooseTriangle(m, verts, centroid);
         for (VertexIndex v : verts) out.push_back({v, chosen->face});
       }
     }

@@ -92,31 +92,20 @@ CLI::Validator Check(std::string desc, std::function<bool(const std::string&)> o
       std::move(desc));
 }
 
-}  // namespace
+struct RenderArgs {
+  std::string output, size = "800x600", camera, shading = "phong", background = "white";
+  std::string filter = "box", aa = "super";
+  ModelInput model;
+  double fov = 30.0, crease = 30.0;
+  int ssaa = 1, threads = 0, depth = 8, shadowMap = 2048;
+  bool shadows = false, wireframe = false, edges = false, ortho = false, painter = false;
+  bool noCull = false;
+};
 
-void AddRenderCommand(CLI::App& app, int& exitCode) {
-  struct Opts {
-    std::string output, size = "800x600", camera, shading = "phong", background = "white";
-    std::string filter = "box", aa = "super";
-    ModelInput model;
-    double fov = 30.0, crease = 30.0;
-    int ssaa = 1, threads = 0, depth = 8, shadowMap = 2048;
-    bool shadows = false, wireframe = false, edges = false, ortho = false, painter = false;
-    bool noCull = false;
-  };
-  auto o = std::make_shared<Opts>();
-  CLI::App* cmd = AddSubcommand(
-      app, "render", "Render a scene or a mesh to a PNG image with the built-in scanline renderer",
-      "Render a scene (.scad/.csg) or a mesh (.obj/.stl/.off) to a PNG image with the built-in\n"
-      "scanline renderer (no GPU). Without --camera the model is framed from the front-left,\n"
-      "above (OpenSCAD's default view direction). Colours from the scene become materials;\n"
-      "uncoloured parts are OpenSCAD yellow. Lighting, fixed to the view: a key light from the\n"
-      "upper left (casting shadows with --shadows), a fill light from the right, and ambient.\n"
-      "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal.\n"
-      "Example: coons render examples/demo.scad -o demo.png --size 1024x768 --ssaa 3 --shadows");
-  AddModelInputOptions(cmd, o->model);
-  cmd->add_option("-o,--output", o->output, "Output PNG file (written atomically)")->required();
-  cmd->add_option("--size", o->size, "Image size WxH in pixels, each in [1, 16384]")
+// Output file, image size and view.
+void AddViewOptions(CLI::App* cmd, RenderArgs& o) {
+  cmd->add_option("-o,--output", o.output, "Output PNG file (written atomically)")->required();
+  cmd->add_option("--size", o.size, "Image size WxH in pixels, each in [1, 16384]")
       ->capture_default_str()
       ->check(Check(
           "WxH",
@@ -125,7 +114,7 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
             return ParseSize(s, w, h);
           },
           "size must be WxH with 1 <= W, H <= 16384"));
-  cmd->add_option("--camera", o->camera,
+  cmd->add_option("--camera", o.camera,
                   "Camera eye,center,up as 9 comma-separated numbers, e.g. 10,-10,8,0,0,0,0,0,1")
       ->check(Check(
           "EX,EY,EZ,CX,CY,CZ,UX,UY,UZ",
@@ -134,41 +123,49 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
             return ParseNumbers(s, v) && v.size() == 9;
           },
           "camera needs 9 comma-separated numbers"));
-  cmd->add_option("--fov", o->fov, "Vertical field of view in degrees, in (0, 180)")
+  cmd->add_option("--fov", o.fov, "Vertical field of view in degrees, in (0, 180)")
       ->capture_default_str()
       ->check(CLI::Range(0.001, 179.999));
-  cmd->add_flag("--ortho", o->ortho, "Orthographic projection instead of perspective");
-  cmd->add_option("--shading", o->shading, "Shading: flat, gouraud or phong")
+  cmd->add_flag("--ortho", o.ortho, "Orthographic projection instead of perspective");
+}
+
+// Shading, sampling, shadows and overlays.
+void AddLookOptions(CLI::App* cmd, RenderArgs& o) {
+  cmd->add_option("--shading", o.shading, "Shading: flat, gouraud or phong")
       ->capture_default_str()
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-  cmd->add_option("--ssaa", o->ssaa, "Supersampling: N x N samples per pixel, N in [1, 4]")
+  cmd->add_option("--ssaa", o.ssaa, "Supersampling: N x N samples per pixel, N in [1, 4]")
       ->capture_default_str()
       ->check(CLI::Range(1, 4));
-  cmd->add_option("--aa-mode", o->aa,
+  cmd->add_option("--aa-mode", o.aa,
                   "super: shade every sample; multi: shade once per pixel, coverage and depth "
                   "per sample")
       ->capture_default_str()
       ->check(CLI::IsMember({"super", "multi"}));
-  cmd->add_option("--filter", o->filter, "Sample filter: box, tent or gaussian")
+  cmd->add_option("--filter", o.filter, "Sample filter: box, tent or gaussian")
       ->capture_default_str()
       ->check(CLI::IsMember({"box", "tent", "gaussian"}));
-  cmd->add_flag("--shadows", o->shadows, "Shadow z-buffers (PCF soft edges) for the key light");
-  cmd->add_option("--shadow-map", o->shadowMap, "Shadow map size in texels, in [16, 16384]")
+  cmd->add_flag("--shadows", o.shadows, "Shadow z-buffers (PCF soft edges) for the key light");
+  cmd->add_option("--shadow-map", o.shadowMap, "Shadow map size in texels, in [16, 16384]")
       ->capture_default_str()
       ->check(CLI::Range(16, 16384));
-  cmd->add_flag("--wireframe", o->wireframe, "Overlay every triangle edge");
-  cmd->add_flag("--edges", o->edges, "Overlay silhouette and feature (crease) edges");
-  cmd->add_option("--crease", o->crease,
+  cmd->add_flag("--wireframe", o.wireframe, "Overlay every triangle edge");
+  cmd->add_flag("--edges", o.edges, "Overlay silhouette and feature (crease) edges");
+  cmd->add_option("--crease", o.crease,
                   "Crease angle in degrees: sharper edges keep two normals, in [0, 180]")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 180.0));
-  cmd->add_flag("--painter", o->painter,
+  cmd->add_flag("--painter", o.painter,
                 "Painter's algorithm (back-to-front, no z-buffer); wrong on cyclic overlap");
-  cmd->add_flag("--no-cull", o->noCull, "Draw back faces too (lit from behind)");
-  cmd->add_option("--threads", o->threads, "Worker threads, 0 = all cores (the image is the same)")
+  cmd->add_flag("--no-cull", o.noCull, "Draw back faces too (lit from behind)");
+}
+
+// Threads, background and the PNG's bit depth.
+void AddOutputOptions(CLI::App* cmd, RenderArgs& o) {
+  cmd->add_option("--threads", o.threads, "Worker threads, 0 = all cores (the image is the same)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
-  cmd->add_option("--background", o->background,
+  cmd->add_option("--background", o.background,
                   "Background colour: a name (white, black, grey, transparent...), #rrggbb[aa] "
                   "or r,g,b[,a] in [0, 1]")
       ->capture_default_str()
@@ -179,110 +176,147 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
             return ParseColor(s, c);
           },
           "background must be a colour name, #rrggbb[aa] or r,g,b[,a] in [0, 1]"));
-  cmd->add_option("--bit-depth", o->depth, "PNG bit depth: 8 or 16")
+  cmd->add_option("--bit-depth", o.depth, "PNG bit depth: 8 or 16")
       ->capture_default_str()
       ->check(CLI::IsMember({8, 16}));
+}
 
-  cmd->callback([o, &exitCode]() {
-    const bool tty = isatty(STDERR_FILENO) != 0;
-    auto model = LoadOrReport(o->model, exitCode, tty);
-    if (!model) return;
-    render::RenderOptions ro;
-    ParseSize(o->size, ro.width, ro.height);
-    ro.shading = o->shading == "flat"      ? render::Shading::kFlat
-                 : o->shading == "gouraud" ? render::Shading::kGouraud
-                                           : render::Shading::kPhong;
-    ro.ssaa = o->ssaa;
-    ro.antiAliasing =
-        o->aa == "multi" ? render::AntiAliasing::kMultisample : render::AntiAliasing::kSupersample;
-    ro.filter = o->filter == "tent"       ? render::ResolveFilter::kTent
-                : o->filter == "gaussian" ? render::ResolveFilter::kGaussian
-                                          : render::ResolveFilter::kBox;
-    ro.visibility = o->painter ? render::Visibility::kPainter : render::Visibility::kZBuffer;
-    ro.threads = o->threads;
-    ro.shadows = o->shadows;
-    ro.shadowMapSize = o->shadowMap;
-    ro.wireframe = o->wireframe;
-    ro.featureEdges = o->edges;
-    ro.creaseAngleDegrees = o->crease;
-    ro.cullBackFaces = !o->noCull;
-    kernel::Vec4 bg;
-    ParseColor(o->background, bg);
-    ro.background = {render::SrgbToLinear(bg.x), render::SrgbToLinear(bg.y),
-                     render::SrgbToLinear(bg.z), bg.w};
+render::RenderOptions ToRenderOptions(const RenderArgs& o) {
+  render::RenderOptions ro;
+  ParseSize(o.size, ro.width, ro.height);
+  ro.shading = o.shading == "flat"      ? render::Shading::kFlat
+               : o.shading == "gouraud" ? render::Shading::kGouraud
+                                        : render::Shading::kPhong;
+  ro.ssaa = o.ssaa;
+  ro.antiAliasing =
+      o.aa == "multi" ? render::AntiAliasing::kMultisample : render::AntiAliasing::kSupersample;
+  ro.filter = o.filter == "tent"       ? render::ResolveFilter::kTent
+              : o.filter == "gaussian" ? render::ResolveFilter::kGaussian
+                                       : render::ResolveFilter::kBox;
+  ro.visibility = o.painter ? render::Visibility::kPainter : render::Visibility::kZBuffer;
+  ro.threads = o.threads;
+  ro.shadows = o.shadows;
+  ro.shadowMapSize = o.shadowMap;
+  ro.wireframe = o.wireframe;
+  ro.featureEdges = o.edges;
+  ro.creaseAngleDegrees = o.crease;
+  ro.cullBackFaces = !o.noCull;
+  kernel::Vec4 bg;
+  ParseColor(o.background, bg);
+  ro.background = {render::SrgbToLinear(bg.x), render::SrgbToLinear(bg.y),
+                   render::SrgbToLinear(bg.z), bg.w};
+  return ro;
+}
 
-    render::Scene scene;
-    render::SceneObject obj;
-    obj.mesh = std::make_shared<const kernel::Mesh>(std::move(model->mesh));
-    // OpenSCAD's default face colour (#f9d72c), slightly glossy.
-    obj.material.baseColor = {render::SrgbToLinear(0xf9 / 255.0),
-                              render::SrgbToLinear(0xd7 / 255.0),
-                              render::SrgbToLinear(0x2c / 255.0)};
-    obj.material.specular = 0.25;
-    obj.material.shininess = 40;
-    for (const auto& c : model->sourceColors) {
-      if (!c) {
-        obj.sourceMaterials.emplace_back();
-        continue;
-      }
-      render::Material m = obj.material;
-      m.baseColor = {render::SrgbToLinear(c->x), render::SrgbToLinear(c->y),
-                     render::SrgbToLinear(c->z)};
-      m.opacity = std::clamp(c->w, 0.0, 1.0);
-      m.twoSided = m.opacity < 1.0;
-      obj.sourceMaterials.push_back(m);
+// The model as one scene object: OpenSCAD yellow, slightly glossy, with a material per
+// coloured source (translucent ones two-sided).
+render::SceneObject ModelObject(LoadedModel& model) {
+  render::SceneObject obj;
+  obj.mesh = std::make_shared<const kernel::Mesh>(std::move(model.mesh));
+  // OpenSCAD's default face colour (#f9d72c), slightly glossy.
+  obj.material.baseColor = {render::SrgbToLinear(0xf9 / 255.0), render::SrgbToLinear(0xd7 / 255.0),
+                            render::SrgbToLinear(0x2c / 255.0)};
+  obj.material.specular = 0.25;
+  obj.material.shininess = 40;
+  for (const auto& c : model.sourceColors) {
+    if (!c) {
+      obj.sourceMaterials.emplace_back();
+      continue;
     }
-    scene.objects.push_back(std::move(obj));
-    scene.lights = render::DefaultLights();
-    scene.ambientLight = {0.18, 0.18, 0.2};
-    const kernel::AABB box = scene.Bounds();
-    const double aspect = static_cast<double>(ro.width) / ro.height;
-    render::Camera base = render::FromOpenScadViewport({55, 0, 25}, {0, 0, 0}, 10.0, o->fov);
-    base.projection =
-        o->ortho ? render::Projection::kOrthographic : render::Projection::kPerspective;
-    if (o->camera.empty()) {
-      scene.camera = render::FramePoints(scene.objects[0].mesh->positions, base, aspect, 0.06);
-    } else {
-      std::vector<double> v;
-      ParseNumbers(o->camera, v);
-      render::Camera c = base;
-      c.eye = {v[0], v[1], v[2]};
-      c.center = {v[3], v[4], v[5]};
-      c.up = {v[6], v[7], v[8]};
-      // Near and far bracket the model as seen from this eye.
-      const double r = std::max(0.5 * box.Diagonal(), 1e-6);
-      const double d = box.Empty() ? 1.0 : glm::length(box.Center() - c.eye);
-      c.nearPlane = o->ortho ? d - 1.5 * r : std::max(d - 1.5 * r, std::max(1e-4 * d, 1e-6));
-      c.farPlane = d + 1.5 * r + 1e-6;
-      // Orthographic height from the fov at the model's distance, so --fov still zooms.
-      c.orthoHeight = 2.0 * d * std::tan(0.5 * o->fov * kernel::kPi / 180.0);
-      scene.camera = c;
-    }
-    {
-      // Lights follow the camera, so that any model orientation (z-up scenes, y-up meshes)
-      // gets the key light from the viewer's upper left and the fill from the right.
-      const kernel::Vec3 fwd = glm::normalize(scene.camera.center - scene.camera.eye);
-      const kernel::Vec3 right = glm::normalize(glm::cross(fwd, scene.camera.up));
-      const kernel::Vec3 up = glm::cross(right, fwd);
-      scene.lights[0].direction = -glm::normalize(-0.45 * right + 0.75 * up - 0.5 * fwd);
-      scene.lights[1].direction = -glm::normalize(0.7 * right - 0.15 * up - 0.6 * fwd);
-    }
-    if (tty) {
-      ro.progress = [](double f) {
-        std::fprintf(stderr, "\rrendering %3d%%", static_cast<int>(f * 100.0 + 0.5));
-        if (f >= 1.0) std::fprintf(stderr, "\r              \r");
-        std::fflush(stderr);
-      };
-    }
-    auto image = render::RenderLinear(scene, ro);
-    if (!image.ok()) {
-      exitCode = ReportError(Error(image.error()).At(FileLoc{o->model.path, 0, 0}));
-      return;
-    }
-    Status s = o->depth == 16 ? io::WritePng16(o->output, render::ToSrgb16(*image))
-                              : io::WritePng(o->output, render::ToSrgb8(*image));
-    exitCode = s.ok() ? kExitOk : ReportError(s.error());
-  });
+    render::Material m = obj.material;
+    m.baseColor = {render::SrgbToLinear(c->x), render::SrgbToLinear(c->y),
+                   render::SrgbToLinear(c->z)};
+    m.opacity = std::clamp(c->w, 0.0, 1.0);
+    m.twoSided = m.opacity < 1.0;
+    obj.sourceMaterials.push_back(m);
+  }
+  return obj;
+}
+
+// The camera of --camera, or one framing the model from OpenSCAD's default direction.
+render::Camera ChooseCamera(const RenderArgs& o, const render::Scene& scene, double aspect) {
+  render::Camera base = render::FromOpenScadViewport({55, 0, 25}, {0, 0, 0}, 10.0, o.fov);
+  base.projection = o.ortho ? render::Projection::kOrthographic : render::Projection::kPerspective;
+  if (o.camera.empty())
+    return render::FramePoints(scene.objects[0].mesh->positions, base, aspect, 0.06);
+  const kernel::AABB box = scene.Bounds();
+  std::vector<double> v;
+  ParseNumbers(o.camera, v);
+  render::Camera c = base;
+  c.eye = {v[0], v[1], v[2]};
+  c.center = {v[3], v[4], v[5]};
+  c.up = {v[6], v[7], v[8]};
+  // Near and far bracket the model as seen from this eye.
+  const double r = std::max(0.5 * box.Diagonal(), 1e-6);
+  const double d = box.Empty() ? 1.0 : glm::length(box.Center() - c.eye);
+  c.nearPlane = o.ortho ? d - 1.5 * r : std::max(d - 1.5 * r, std::max(1e-4 * d, 1e-6));
+  c.farPlane = d + 1.5 * r + 1e-6;
+  // Orthographic height from the fov at the model's distance, so --fov still zooms.
+  c.orthoHeight = 2.0 * d * std::tan(0.5 * o.fov * kernel::kPi / 180.0);
+  return c;
+}
+
+// Lights follow the camera, so that any model orientation (z-up scenes, y-up meshes) gets the
+// key light from the viewer's upper left and the fill from the right.
+void PointLightsFromCamera(render::Scene& scene) {
+  const kernel::Vec3 fwd = glm::normalize(scene.camera.center - scene.camera.eye);
+  const kernel::Vec3 right = glm::normalize(glm::cross(fwd, scene.camera.up));
+  const kernel::Vec3 up = glm::cross(right, fwd);
+  scene.lights[0].direction = -glm::normalize(-0.45 * right + 0.75 * up - 0.5 * fwd);
+  scene.lights[1].direction = -glm::normalize(0.7 * right - 0.15 * up - 0.6 * fwd);
+}
+
+render::Scene MakeScene(const RenderArgs& o, LoadedModel& model, double aspect) {
+  render::Scene scene;
+  scene.objects.push_back(ModelObject(model));
+  scene.lights = render::DefaultLights();
+  scene.ambientLight = {0.18, 0.18, 0.2};
+  scene.camera = ChooseCamera(o, scene, aspect);
+  PointLightsFromCamera(scene);
+  return scene;
+}
+
+void RunRender(const RenderArgs& o, int& exitCode) {
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  auto model = LoadOrReport(o.model, exitCode, tty);
+  if (!model) return;
+  render::RenderOptions ro = ToRenderOptions(o);
+  const render::Scene scene = MakeScene(o, *model, static_cast<double>(ro.width) / ro.height);
+  if (tty) {
+    ro.progress = [](double f) {
+      std::fprintf(stderr, "\rrendering %3d%%", static_cast<int>(f * 100.0 + 0.5));
+      if (f >= 1.0) std::fprintf(stderr, "\r              \r");
+      std::fflush(stderr);
+    };
+  }
+  auto image = render::RenderLinear(scene, ro);
+  if (!image.ok()) {
+    exitCode = ReportError(Error(image.error()).At(FileLoc{o.model.path, 0, 0}));
+    return;
+  }
+  Status s = o.depth == 16 ? io::WritePng16(o.output, render::ToSrgb16(*image))
+                           : io::WritePng(o.output, render::ToSrgb8(*image));
+  exitCode = s.ok() ? kExitOk : ReportError(s.error());
+}
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<RenderArgs>();
+  CLI::App* cmd = AddSubcommand(
+      app, "render", "Render a scene or a mesh to a PNG image with the built-in scanline renderer",
+      "Render a scene (.scad/.csg) or a mesh (.obj/.stl/.off) to a PNG image with the built-in\n"
+      "scanline renderer (no GPU). Without --camera the model is framed from the front-left,\n"
+      "above (OpenSCAD's default view direction). Colours from the scene become materials;\n"
+      "uncoloured parts are OpenSCAD yellow. Lighting, fixed to the view: a key light from the\n"
+      "upper left (casting shadows with --shadows), a fill light from the right, and ambient.\n"
+      "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal.\n"
+      "Example: coons render examples/demo.scad -o demo.png --size 1024x768 --ssaa 3 --shadows");
+  AddModelInputOptions(cmd, o->model);
+  AddViewOptions(cmd, *o);
+  AddLookOptions(cmd, *o);
+  AddOutputOptions(cmd, *o);
+  cmd->callback([o, &exitCode]() { RunRender(*o, exitCode); });
 }
 
 }  // namespace coons::app
