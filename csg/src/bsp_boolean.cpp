@@ -50,18 +50,16 @@ class Welder {
  public:
   Welder(double eps, double maxAbs) : eps_(eps), cell_(std::max(eps, maxAbs * 1e-15)) {}
   std::uint32_t Add(const Vec3& p) {
-    const Key c = KeyOf(p);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto it = grid_.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == grid_.end()) continue;
-          for (std::uint32_t j : it->second)
-            if (glm::length(points_[j] - p) <= eps_) return Best(j, p);
-        }
+    std::uint32_t match = 0;
+    if (AnyInCellsAround(p, [&](std::uint32_t j) {
+          if (!(glm::length(points_[j] - p) <= eps_)) return false;
+          match = j;
+          return true;
+        }))
+      return Best(match, p);
     const auto id = static_cast<std::uint32_t>(points_.size());
     points_.push_back(p);
-    grid_[c].push_back(id);
+    grid_[KeyOf(p)].push_back(id);
     return id;
   }
   const std::vector<Vec3>& Points() const { return points_; }
@@ -75,8 +73,18 @@ class Welder {
   }
   // The first match found in cell order may not be the earliest representative; keep the
   // smallest index among those within eps so the clustering does not depend on hash order.
-  std::uint32_t Best(std::uint32_t first, const Vec3& p) {
+  std::uint32_t Best(std::uint32_t first, const Vec3& p) const {
     std::uint32_t best = first;
+    AnyInCellsAround(p, [&](std::uint32_t j) {
+      if (j < best && glm::length(points_[j] - p) <= eps_) best = j;
+      return false;
+    });
+    return best;
+  }
+  // Offers the points of the 27 cells around p's to `stop`, cell by cell, until it returns
+  // true; returns whether it did.
+  template <typename Stop>
+  bool AnyInCellsAround(const Vec3& p, Stop&& stop) const {
     const Key c = KeyOf(p);
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
@@ -84,9 +92,9 @@ class Welder {
           auto it = grid_.find({c[0] + dx, c[1] + dy, c[2] + dz});
           if (it == grid_.end()) continue;
           for (std::uint32_t j : it->second)
-            if (j < best && glm::length(points_[j] - p) <= eps_) best = j;
+            if (stop(j)) return true;
         }
-    return best;
+    return false;
   }
 
   double eps_, cell_;
