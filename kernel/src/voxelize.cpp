@@ -179,6 +179,58 @@ void VoxelGrid::BuildOctree() {
   }
 }
 
+namespace {
+
+// Point-in-solid needs a closed oriented 2-cycle: every edge used as often in one direction
+// as in the other. This admits solids that touch along an edge (four triangles on it),
+// which a manifold check would reject. Errors (kGeometry): the count of unmatched edges and
+// the first of them.
+Status CheckClosedCycle(const Mesh& mesh) {
+  struct Use {
+    std::uint32_t lo, hi;
+    int dir;
+  };
+  std::vector<Use> uses;
+  uses.reserve(mesh.triangles.size() * 3);
+  for (const Triangle& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (a != b) uses.push_back({std::min(a, b), std::max(a, b), a < b ? 1 : -1});
+    }
+  std::sort(uses.begin(), uses.end(),
+            [](const Use& x, const Use& y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
+  std::size_t unmatched = 0;
+  std::pair<std::uint32_t, std::uint32_t> first{0, 0};
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    int net = 0;
+    for (; j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi; ++j)
+      net += uses[j].dir;
+    if (net != 0 && unmatched++ == 0) first = {uses[i].lo, uses[i].hi};
+    i = j;
+  }
+  if (unmatched > 0)
+    return MakeError(ErrorCode::kGeometry,
+                     "voxelize: mesh is not closed: " + std::to_string(unmatched) +
+                         " edges are not matched by an edge in the opposite direction (first: " +
+                         std::to_string(first.first) + "-" + std::to_string(first.second) + ")");
+  return {};
+}
+
+// Cells per axis for a box of extent `ext` with cells of size h, at most `resolution`.
+std::array<int, 3> GridDims(const Vec3& ext, double h, int resolution) {
+  std::array<int, 3> dims{};
+  for (int k = 0; k < 3; ++k) {
+    // The 1e-12 keeps an extent that is an exact multiple of h (up to rounding) from getting
+    // an extra, empty layer.
+    double cells = std::ceil(ext[k] / h * (1.0 - 1e-12));
+    dims[k] = std::clamp(static_cast<int>(cells), 1, resolution);
+  }
+  return dims;
+}
+
+}  // namespace
+
 Result<VoxelGrid> Voxelize(const Mesh& mesh, const VoxelizeOptions& options) {
   if (options.resolution < 1 || options.resolution > kMaxVoxelResolution)
     return MakeError(ErrorCode::kInvalidArgument,
@@ -188,39 +240,7 @@ Result<VoxelGrid> Voxelize(const Mesh& mesh, const VoxelizeOptions& options) {
     return MakeError(ErrorCode::kInvalidArgument, "voxelize: mesh has no triangles");
   // Builds the octree, which validates indices and coordinates.
   COONS_ASSIGN_OR_RETURN(TriangleOctree tree, TriangleOctree::Build(mesh, options.octree));
-  if (options.requireClosed) {
-    // Point-in-solid needs a closed oriented 2-cycle: every edge used as often in one
-    // direction as in the other. This admits solids that touch along an edge (four
-    // triangles on it), which a manifold check would reject.
-    struct Use {
-      std::uint32_t lo, hi;
-      int dir;
-    };
-    std::vector<Use> uses;
-    uses.reserve(mesh.triangles.size() * 3);
-    for (const Triangle& t : mesh.triangles)
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-        if (a != b) uses.push_back({std::min(a, b), std::max(a, b), a < b ? 1 : -1});
-      }
-    std::sort(uses.begin(), uses.end(),
-              [](const Use& x, const Use& y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
-    std::size_t unmatched = 0;
-    std::pair<std::uint32_t, std::uint32_t> first{0, 0};
-    for (std::size_t i = 0; i < uses.size();) {
-      std::size_t j = i;
-      int net = 0;
-      for (; j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi; ++j)
-        net += uses[j].dir;
-      if (net != 0 && unmatched++ == 0) first = {uses[i].lo, uses[i].hi};
-      i = j;
-    }
-    if (unmatched > 0)
-      return MakeError(ErrorCode::kGeometry,
-                       "voxelize: mesh is not closed: " + std::to_string(unmatched) +
-                           " edges are not matched by an edge in the opposite direction (first: " +
-                           std::to_string(first.first) + "-" + std::to_string(first.second) + ")");
-  }
+  if (options.requireClosed) COONS_RETURN_IF_ERROR(CheckClosedCycle(mesh));
   const AABB bounds = Bounds(mesh);
   const Vec3 ext = bounds.Size();
   const double longest = std::max({ext.x, ext.y, ext.z});
@@ -228,13 +248,7 @@ Result<VoxelGrid> Voxelize(const Mesh& mesh, const VoxelizeOptions& options) {
     return MakeError(ErrorCode::kInvalidArgument,
                      "voxelize: mesh bounding box has zero extent (all vertices at one point)");
   const double h = longest / options.resolution;
-  std::array<int, 3> dims{};
-  for (int k = 0; k < 3; ++k) {
-    // The 1e-12 keeps an extent that is an exact multiple of h (up to rounding) from getting
-    // an extra, empty layer.
-    double cells = std::ceil(ext[k] / h * (1.0 - 1e-12));
-    dims[k] = std::clamp(static_cast<int>(cells), 1, options.resolution);
-  }
+  const std::array<int, 3> dims = GridDims(ext, h, options.resolution);
   const std::size_t total = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
   std::vector<VoxelState> states(total, VoxelState::kEmpty);
   auto index = [&](int i, int j, int k) {
