@@ -9,6 +9,7 @@
 #include "axis_snap.h"
 #include "coons/csg/structural_hash.h"
 #include "coons/kernel/edge_collapse.h"
+#include "coons/kernel/format.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/overloaded.h"
@@ -147,6 +148,32 @@ class Evaluator {
   // requires; ToSolid does not test them either).
   Result<kernel::Mesh> RepairRounding(kernel::Mesh mesh,
                                       const std::optional<std::vector<std::uint8_t>>& moved) {
+    const kernel::MeshCheckOptions first = MovedTrianglesOnly(mesh, moved);
+    kernel::MeshReport before = kernel::CheckMesh(mesh, first);
+    if (before.Valid()) return mesh;
+    // The repairs below compare complete defect counts.
+    if (!first.selfIntersectionCandidates.empty()) before = kernel::CheckMesh(mesh);
+    kernel::Mesh best = mesh;
+    kernel::MeshReport bestReport = before;
+    COONS_RETURN_IF_ERROR(MergeRoundedVertices(mesh, best, bestReport));
+    MendZeroAreaCaps(best, bestReport);
+    if (!bestReport.Valid()) {
+      std::string summary = bestReport.Summary();
+      for (char& c : summary)
+        if (c == '\n') c = ';';
+      warnings_.push_back(MakeError(ErrorCode::kGeometry,
+                                    "the result has defects after rounding to double: " + summary));
+    }
+    return best;
+  }
+
+  std::vector<std::string> TakeRepairs() { return std::move(repairs_); }
+
+ private:
+  // Check options that test only the triangles with a vertex rounding may have moved (all
+  // triangles when `moved` is unknown).
+  static kernel::MeshCheckOptions MovedTrianglesOnly(
+      const kernel::Mesh& mesh, const std::optional<std::vector<std::uint8_t>>& moved) {
     kernel::MeshCheckOptions first;
     if (moved && moved->size() == mesh.positions.size()) {
       first.selfIntersectionCandidates.assign(mesh.triangles.size(), 0);
@@ -156,43 +183,46 @@ class Evaluator {
             (*moved)[tri[0]] | (*moved)[tri[1]] | (*moved)[tri[2]];
       }
     }
-    kernel::MeshReport before = kernel::CheckMesh(mesh, first);
-    if (before.Valid()) return mesh;
-    // The repairs below compare complete defect counts.
-    if (!first.selfIntersectionCandidates.empty()) before = kernel::CheckMesh(mesh);
-    auto defects = [](const kernel::MeshReport& r) {
-      return r.boundaryEdgeCount + r.nonManifoldEdgeCount + r.nonManifoldVertexCount +
-             r.misorientedEdgeCount + r.degenerateCount + r.selfIntersectionCount;
-    };
-    // First merge only vertices that rounding made equal; then also those closer than
-    // 1e-12 of the model's size, which collapses the walls of steps thinner than doubles
-    // resolve at that scale. A candidate must not trade a defect for non-manifoldness
-    // (touching parts keep their own vertices).
-    const double diag = kernel::Bounds(mesh).Diagonal();
-    kernel::Mesh best = mesh;
-    kernel::MeshReport bestReport = before;
+    return first;
+  }
+
+  static std::size_t Defects(const kernel::MeshReport& r) {
+    return r.boundaryEdgeCount + r.nonManifoldEdgeCount + r.nonManifoldVertexCount +
+           r.misorientedEdgeCount + r.degenerateCount + r.selfIntersectionCount;
+  }
+
+  // Whether a repair candidate is a closed, oriented 2-manifold with fewer defects than the
+  // best so far (a candidate must not trade a defect for non-manifoldness).
+  static bool Better(const kernel::MeshReport& r, const kernel::MeshReport& bestReport) {
+    return r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
+           Defects(r) < Defects(bestReport);
+  }
+
+  // First merge only vertices that rounding made equal; then also those closer than 1e-12 of
+  // the model's size, which collapses the walls of steps thinner than doubles resolve at
+  // that scale. Between the two, edges shorter than that tolerance collapse: that joins only
+  // vertices an edge connects, so parts that touch (each with its own copies of the
+  // touching vertices, which welding by position would join into a pinch) stay apart. The
+  // best candidate replaces `best`. Errors: those of WeldVertices.
+  Status MergeRoundedVertices(const kernel::Mesh& mesh, kernel::Mesh& best,
+                              kernel::MeshReport& bestReport) {
+    const double tolerance = 1e-12 * kernel::Bounds(mesh).Diagonal();
     std::string how;
-    // Between the two, edges shorter than that tolerance collapse: that joins only vertices
-    // an edge connects, so parts that touch (each with its own copies of the touching
-    // vertices, which welding by position would join into a pinch) stay apart.
-    const double tolerance = 1e-12 * diag;
     for (int attempt = 0; attempt < 3; ++attempt) {
       kernel::Mesh candidate;
       std::string what;
       if (attempt == 1) {
         candidate = mesh;
         kernel::CollapseShortEdges(candidate, tolerance);
-        what = "edges shorter than " + std::to_string(tolerance) + " collapsed";
+        what = "edges shorter than " + kernel::FormatNumber(tolerance) + " collapsed";
       } else {
         kernel::WeldOptions weld;
         weld.tolerance = attempt == 0 ? 0.0 : tolerance;
         COONS_ASSIGN_OR_RETURN(candidate, kernel::WeldVertices(mesh, weld));
-        what = "vertices within " + (attempt == 0 ? std::string("0") : std::to_string(tolerance)) +
-               " merged";
+        what = "vertices within " + kernel::FormatNumber(weld.tolerance) + " merged";
       }
       kernel::MeshReport r = kernel::CheckMesh(candidate);
-      if (r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
-          defects(r) < defects(bestReport)) {
+      if (Better(r, bestReport)) {
         how = std::to_string(mesh.TriangleCount() - candidate.TriangleCount()) +
               " triangles collapsed by rounding to double were removed (" + what + ")";
         best = std::move(candidate);
@@ -201,15 +231,17 @@ class Evaluator {
       }
     }
     if (!how.empty()) repairs_.push_back(how);
-    // Zero-area caps (a vertex rounded onto the opposite edge) go by edge flips; a cap whose
-    // flip would double an edge may be the flat tip of three triangles. Each step is kept
-    // only if it leaves fewer defects and a closed 2-manifold.
+    return {};
+  }
+
+  // Zero-area caps (a vertex rounded onto the opposite edge) go by edge flips; a cap whose
+  // flip would double an edge may be the flat tip of three triangles, or its flip may part
+  // two sheets. Each step is kept only if it is Better.
+  void MendZeroAreaCaps(kernel::Mesh& best, kernel::MeshReport& bestReport) {
     auto keepIfBetter = [&](kernel::Mesh candidate, std::size_t changes, const char* what) {
       if (changes == 0) return;
       kernel::MeshReport r = kernel::CheckMesh(candidate);
-      if (!(r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
-            defects(r) < defects(bestReport)))
-        return;
+      if (!Better(r, bestReport)) return;
       repairs_.push_back(std::to_string(changes) + what);
       best = std::move(candidate);
       bestReport = r;
@@ -232,19 +264,8 @@ class Evaluator {
       keepIfBetter(std::move(parted), caps,
                    " zero-area triangles flipped away, parting the sheets that then touch");
     }
-    if (!bestReport.Valid()) {
-      std::string summary = bestReport.Summary();
-      for (char& c : summary)
-        if (c == '\n') c = ';';
-      warnings_.push_back(MakeError(ErrorCode::kGeometry,
-                                    "the result has defects after rounding to double: " + summary));
-    }
-    return best;
   }
 
-  std::vector<std::string> TakeRepairs() { return std::move(repairs_); }
-
- private:
   void Step() {
     ++done_;
     if (options_.progress) options_.progress(done_, total_);
