@@ -1,4 +1,4 @@
-// Coons' scanline renderer against Mesa's llvmpipe (OSMesa), same meshes, view and shading,
+// Coons' rasterizer against Mesa's llvmpipe (OSMesa), same meshes, view and shading,
 // timed in one run. llvmpipe reads LP_NUM_THREADS once per process, so each llvmpipe thread
 // count runs in a child process of this program (`--peer-child`), spawned with the variable
 // set; Coons runs in the parent with the same thread count.

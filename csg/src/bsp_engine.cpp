@@ -1,6 +1,6 @@
-// The BSP boolean engine: solids are plain double meshes combined by kernel::BspBoolean.
+// The BSP boolean engine: solids are plain double meshes combined by BspBoolean.
+#include "bsp_boolean.h"
 #include "coons/csg/boolean_engine.h"
-#include "coons/kernel/bsp_boolean.h"
 #include "coons/kernel/mesh_checks.h"
 #include "progress_reporter.h"
 
@@ -34,7 +34,7 @@ class BspEngine final : public BooleanEngine {
   }
 
   // Progress: one item per operand after the first, all alike (a left fold).
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands,
+  Result<SolidPtr> Boolean(BooleanOp op, const std::vector<SolidPtr>& operands,
                            const ProgressCallback& progress) override {
     if (operands.empty()) return SolidPtr(std::make_shared<const MeshSolid>(kernel::Mesh{}));
     detail::ProgressReporter reporter(progress);
@@ -42,19 +42,19 @@ class BspEngine final : public BooleanEngine {
     const std::size_t total = operands.size() - 1;
     kernel::Mesh acc = MeshOf(operands[0]);
     for (std::size_t i = 1; i < operands.size(); ++i) {
-      range.Task(kernel::ToString(op), i - 1, total, static_cast<double>(i - 1) / total);
+      range.Task(ToString(op), i - 1, total, static_cast<double>(i - 1) / total);
       const kernel::Mesh& b = MeshOf(operands[i]);
       if (b.Empty()) {
-        if (op == kernel::BooleanOp::kIntersection) acc = kernel::Mesh{};
+        if (op == BooleanOp::kIntersection) acc = kernel::Mesh{};
         continue;
       }
       if (acc.Empty()) {
-        if (op == kernel::BooleanOp::kUnion) acc = b;
+        if (op == BooleanOp::kUnion) acc = b;
         continue;
       }
-      COONS_ASSIGN_OR_RETURN(acc, kernel::BspBoolean(acc, b, op, options_));
+      COONS_ASSIGN_OR_RETURN(acc, BspBoolean(acc, b, op, options_));
     }
-    range.Task(kernel::ToString(op), total, total, 1.0);
+    range.Task(ToString(op), total, total, 1.0);
     return SolidPtr(std::make_shared<const MeshSolid>(std::move(acc)));
   }
 
@@ -67,7 +67,7 @@ class BspEngine final : public BooleanEngine {
   Result<kernel::Mesh> ToMesh(const SolidPtr& solid) override { return MeshOf(solid); }
 
  private:
-  kernel::BspOptions options_;
+  BspBooleanOptions options_;
 };
 
 }  // namespace

@@ -6,15 +6,18 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "axis_snap.h"
 #include "coons/csg/structural_hash.h"
-#include "coons/kernel/coplanarity.h"
+#include "coons/kernel/edge_collapse.h"
+#include "coons/kernel/format.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
-#include "coons/kernel/mesh_repair.h"
 #include "coons/kernel/overloaded.h"
 #include "coons/kernel/weld.h"
 #include "coons/tessellate/primitives.h"
 #include "evaluation_progress.h"
+#include "coplanarity.h"
+#include "rounding_repair.h"
 
 namespace coons::csg {
 namespace detail {
@@ -159,92 +162,16 @@ class Evaluator {
   Result<kernel::Mesh> RepairRounding(kernel::Mesh mesh,
                                       const std::optional<std::vector<std::uint8_t>>& moved,
                                       const detail::ProgressRange& progress) {
-    kernel::MeshCheckOptions first;
-    if (moved && moved->size() == mesh.positions.size()) {
-      first.selfIntersectionCandidates.assign(mesh.triangles.size(), 0);
-      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const kernel::Triangle& tri = mesh.triangles[t];
-        first.selfIntersectionCandidates[t] =
-            (*moved)[tri[0]] | (*moved)[tri[1]] | (*moved)[tri[2]];
-      }
-    }
+    const kernel::MeshCheckOptions first = MovedTrianglesOnly(mesh, moved);
     kernel::MeshReport before = kernel::CheckMesh(mesh, first);
     if (before.Valid()) return mesh;
     progress.Phase(phase::kRoundingRepair, 0.75);
     // The repairs below compare complete defect counts.
     if (!first.selfIntersectionCandidates.empty()) before = kernel::CheckMesh(mesh);
-    auto defects = [](const kernel::MeshReport& r) {
-      return r.boundaryEdgeCount + r.nonManifoldEdgeCount + r.nonManifoldVertexCount +
-             r.misorientedEdgeCount + r.degenerateCount + r.selfIntersectionCount;
-    };
-    // First merge only vertices that rounding made equal; then also those closer than
-    // 1e-12 of the model's size, which collapses the walls of steps thinner than doubles
-    // resolve at that scale. A candidate must not trade a defect for non-manifoldness
-    // (touching parts keep their own vertices).
-    const double diag = kernel::Bounds(mesh).Diagonal();
     kernel::Mesh best = mesh;
     kernel::MeshReport bestReport = before;
-    std::string how;
-    // Between the two, edges shorter than that tolerance collapse: that joins only vertices
-    // an edge connects, so parts that touch (each with its own copies of the touching
-    // vertices, which welding by position would join into a pinch) stay apart.
-    const double tolerance = 1e-12 * diag;
-    for (int attempt = 0; attempt < 3; ++attempt) {
-      kernel::Mesh candidate;
-      std::string what;
-      if (attempt == 1) {
-        candidate = mesh;
-        kernel::CollapseShortEdges(candidate, tolerance);
-        what = "edges shorter than " + std::to_string(tolerance) + " collapsed";
-      } else {
-        kernel::WeldOptions weld;
-        weld.tolerance = attempt == 0 ? 0.0 : tolerance;
-        COONS_ASSIGN_OR_RETURN(candidate, kernel::WeldVertices(mesh, weld));
-        what = "vertices within " + (attempt == 0 ? std::string("0") : std::to_string(tolerance)) +
-               " merged";
-      }
-      kernel::MeshReport r = kernel::CheckMesh(candidate);
-      if (r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
-          defects(r) < defects(bestReport)) {
-        how = std::to_string(mesh.TriangleCount() - candidate.TriangleCount()) +
-              " triangles collapsed by rounding to double were removed (" + what + ")";
-        best = std::move(candidate);
-        bestReport = r;
-        if (r.Valid()) break;
-      }
-    }
-    if (!how.empty()) repairs_.push_back(how);
-    // Zero-area caps (a vertex rounded onto the opposite edge) go by edge flips; a cap whose
-    // flip would double an edge may be the flat tip of three triangles. Each step is kept
-    // only if it leaves fewer defects and a closed 2-manifold.
-    auto keepIfBetter = [&](kernel::Mesh candidate, std::size_t changes, const char* what) {
-      if (changes == 0) return;
-      kernel::MeshReport r = kernel::CheckMesh(candidate);
-      if (!(r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
-            defects(r) < defects(bestReport)))
-        return;
-      repairs_.push_back(std::to_string(changes) + what);
-      best = std::move(candidate);
-      bestReport = r;
-    };
-    if (bestReport.degenerateCount > 0) {
-      kernel::Mesh flipped = best;
-      const std::size_t flips = kernel::FlipCapTriangles(flipped);
-      keepIfBetter(std::move(flipped), flips, " zero-area triangles flipped away");
-    }
-    if (bestReport.degenerateCount > 0) {
-      kernel::Mesh tipped = best;
-      const std::size_t tips = kernel::RemoveFlatCapTips(tipped);
-      if (tips > 0) kernel::FlipCapTriangles(tipped);
-      keepIfBetter(std::move(tipped), tips, " flat tips of zero-area triangles removed");
-    }
-    if (bestReport.degenerateCount > 0) {
-      kernel::Mesh parted = best;
-      const std::size_t caps = kernel::FlipCapsApart(parted);
-      if (caps > 0) kernel::FlipCapTriangles(parted);
-      keepIfBetter(std::move(parted), caps,
-                   " zero-area triangles flipped away, parting the sheets that then touch");
-    }
+    COONS_RETURN_IF_ERROR(MergeRoundedVertices(mesh, best, bestReport));
+    MendZeroAreaCaps(best, bestReport);
     if (!bestReport.Valid()) {
       std::string summary = bestReport.Summary();
       for (char& c : summary)
@@ -258,6 +185,102 @@ class Evaluator {
   std::vector<std::string> TakeRepairs() { return std::move(repairs_); }
 
  private:
+  // Check options that test only the triangles with a vertex rounding may have moved (all
+  // triangles when `moved` is unknown).
+  static kernel::MeshCheckOptions MovedTrianglesOnly(
+      const kernel::Mesh& mesh, const std::optional<std::vector<std::uint8_t>>& moved) {
+    kernel::MeshCheckOptions first;
+    if (moved && moved->size() == mesh.positions.size()) {
+      first.selfIntersectionCandidates.assign(mesh.triangles.size(), 0);
+      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const kernel::Triangle& tri = mesh.triangles[t];
+        first.selfIntersectionCandidates[t] =
+            (*moved)[tri[0]] | (*moved)[tri[1]] | (*moved)[tri[2]];
+      }
+    }
+    return first;
+  }
+
+  static std::size_t Defects(const kernel::MeshReport& r) {
+    return r.boundaryEdgeCount + r.nonManifoldEdgeCount + r.nonManifoldVertexCount +
+           r.misorientedEdgeCount + r.degenerateCount + r.selfIntersectionCount;
+  }
+
+  // Whether a repair candidate is a closed, oriented 2-manifold with fewer defects than the
+  // best so far (a candidate must not trade a defect for non-manifoldness).
+  static bool Better(const kernel::MeshReport& r, const kernel::MeshReport& bestReport) {
+    return r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
+           Defects(r) < Defects(bestReport);
+  }
+
+  // First merge only vertices that rounding made equal; then also those closer than 1e-12 of
+  // the model's size, which collapses the walls of steps thinner than doubles resolve at
+  // that scale. Between the two, edges shorter than that tolerance collapse: that joins only
+  // vertices an edge connects, so parts that touch (each with its own copies of the
+  // touching vertices, which welding by position would join into a pinch) stay apart. The
+  // best candidate replaces `best`. Errors: those of WeldVertices.
+  Status MergeRoundedVertices(const kernel::Mesh& mesh, kernel::Mesh& best,
+                              kernel::MeshReport& bestReport) {
+    const double tolerance = 1e-12 * kernel::Bounds(mesh).Diagonal();
+    std::string how;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      kernel::Mesh candidate;
+      std::string what;
+      if (attempt == 1) {
+        candidate = mesh;
+        kernel::CollapseShortEdges(candidate, tolerance);
+        what = "edges shorter than " + kernel::FormatNumber(tolerance) + " collapsed";
+      } else {
+        kernel::WeldOptions weld;
+        weld.tolerance = attempt == 0 ? 0.0 : tolerance;
+        COONS_ASSIGN_OR_RETURN(candidate, kernel::WeldVertices(mesh, weld));
+        what = "vertices within " + kernel::FormatNumber(weld.tolerance) + " merged";
+      }
+      kernel::MeshReport r = kernel::CheckMesh(candidate);
+      if (Better(r, bestReport)) {
+        how = std::to_string(mesh.TriangleCount() - candidate.TriangleCount()) +
+              " triangles collapsed by rounding to double were removed (" + what + ")";
+        best = std::move(candidate);
+        bestReport = r;
+        if (r.Valid()) break;
+      }
+    }
+    if (!how.empty()) repairs_.push_back(how);
+    return {};
+  }
+
+  // Zero-area caps (a vertex rounded onto the opposite edge) go by edge flips; a cap whose
+  // flip would double an edge may be the flat tip of three triangles, or its flip may part
+  // two sheets. Each step is kept only if it is Better.
+  void MendZeroAreaCaps(kernel::Mesh& best, kernel::MeshReport& bestReport) {
+    auto keepIfBetter = [&](kernel::Mesh candidate, std::size_t changes, const char* what) {
+      if (changes == 0) return;
+      kernel::MeshReport r = kernel::CheckMesh(candidate);
+      if (!Better(r, bestReport)) return;
+      repairs_.push_back(std::to_string(changes) + what);
+      best = std::move(candidate);
+      bestReport = r;
+    };
+    if (bestReport.degenerateCount > 0) {
+      kernel::Mesh flipped = best;
+      const std::size_t flips = FlipCapTriangles(flipped);
+      keepIfBetter(std::move(flipped), flips, " zero-area triangles flipped away");
+    }
+    if (bestReport.degenerateCount > 0) {
+      kernel::Mesh tipped = best;
+      const std::size_t tips = RemoveFlatCapTips(tipped);
+      if (tips > 0) FlipCapTriangles(tipped);
+      keepIfBetter(std::move(tipped), tips, " flat tips of zero-area triangles removed");
+    }
+    if (bestReport.degenerateCount > 0) {
+      kernel::Mesh parted = best;
+      const std::size_t caps = FlipCapsApart(parted);
+      if (caps > 0) FlipCapTriangles(parted);
+      keepIfBetter(std::move(parted), caps,
+                   " zero-area triangles flipped away, parting the sheets that then touch");
+    }
+  }
+
   void Step(const Node& node, bool cacheHit, const std::vector<std::string>& path) {
     ++done_;
     progress_.NodeDone(node, cacheHit, done_, path);
@@ -327,12 +350,12 @@ class Evaluator {
                         .At(node->loc()));
                 return Value{};
               }
-              return Combine(kernel::BooleanOp::kUnion, node, xf * t.transform, color, path);
+              return Combine(BooleanOp::kUnion, node, xf * t.transform, color, path);
             },
             [&](const BooleanNode& b) { return Combine(b.op, node, xf, color, path); },
             [&](const ColorNode& c) {
               // The innermost colour wins, so an outer one only fills in where none is set.
-              return Combine(kernel::BooleanOp::kUnion, node, xf, color ? color : c.rgba, path);
+              return Combine(BooleanOp::kUnion, node, xf, color ? color : c.rgba, path);
             }},
         node->kind());
   }
@@ -380,18 +403,18 @@ class Evaluator {
     // does not).
     if (v.leaf && !v.leafXf.IsIdentity() && options_.exact.snapTolerance > 0.0) {
       // Faces a transform left an ulp off an axis go back onto it, exactly.
-      kernel::SnapNearAxisFaces(
-          v.mesh, options_.exact.snapTolerance * kernel::Bounds(v.mesh).ToleranceScale());
+      SnapNearAxisFaces(v.mesh,
+                        options_.exact.snapTolerance * kernel::Bounds(v.mesh).ToleranceScale());
     }
     const bool transformLeaf =
-        v.leaf && !v.leafXf.IsIdentity() && !kernel::KeepsCoplanarNeighbours(*v.leaf, v.mesh);
+        v.leaf && !v.leafXf.IsIdentity() && !KeepsCoplanarNeighbours(*v.leaf, v.mesh);
     auto solid = engine_.FromMesh(transformLeaf ? *v.leaf : v.mesh);
     if (!solid.ok()) return fail(std::move(solid).error().message().substr(8));  // drop "operand "
     if (transformLeaf) return engine_.Transform(*solid, v.leafXf);
     return solid;
   }
 
-  Result<Value> Combine(kernel::BooleanOp op, const NodePtr& node, const kernel::Transform& xf,
+  Result<Value> Combine(BooleanOp op, const NodePtr& node, const kernel::Transform& xf,
                         const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
     const auto& children = node->children();
     std::vector<Value> values;
@@ -405,10 +428,10 @@ class Evaluator {
     if (values.empty()) return Value{};
     // A difference's empty first operand, or any empty operand of an intersection, empties
     // the result; empty operands of a union or subtrahends of a difference drop out.
-    if (op == kernel::BooleanOp::kIntersection) {
+    if (op == BooleanOp::kIntersection) {
       for (const Value& v : values)
         if (v.Empty()) return Value{};
-    } else if (values[0].Empty() && op == kernel::BooleanOp::kDifference) {
+    } else if (values[0].Empty() && op == BooleanOp::kDifference) {
       return Value{};
     }
     std::vector<std::size_t> keep;
@@ -419,8 +442,8 @@ class Evaluator {
     progress_.Phase(phase::kChecks, path);
     std::vector<SolidPtr> solids;
     for (std::size_t k : keep) {
-      COONS_ASSIGN_OR_RETURN(
-          SolidPtr s, ToSolid(values[k], children[indices[k]], indices[k], kernel::ToString(op)));
+      COONS_ASSIGN_OR_RETURN(SolidPtr s,
+                             ToSolid(values[k], children[indices[k]], indices[k], ToString(op)));
       solids.push_back(std::move(s));
     }
     COONS_ASSIGN_OR_RETURN(

@@ -308,9 +308,8 @@ class ExactEngine final : public BooleanEngine {
     return SolidPtr(std::make_shared<const ExactSolid>(std::move(sm)));
   }
 
-  Result<SolidPtr> Boolean(kernel::BooleanOp op, const std::vector<SolidPtr>& operands,
+  Result<SolidPtr> Boolean(BooleanOp op, const std::vector<SolidPtr>& operands,
                            const ProgressCallback& progress) override {
-    using kernel::BooleanOp;
     if (operands.empty()) return SolidPtr(EmptySolid());
     detail::ProgressReporter reporter(progress);
     const ProgressRange range(reporter);
@@ -334,7 +333,7 @@ class ExactEngine final : public BooleanEngine {
           result, Combine(BooleanOp::kDifference, solids[0], cutter, range.Part(split, 1.0)));
       range.Task("difference", 1, 1, 1.0);
     } else if (op != BooleanOp::kDifference) {
-      COONS_ASSIGN_OR_RETURN(result, Reduce(op, std::move(solids), kernel::ToString(op), range));
+      COONS_ASSIGN_OR_RETURN(result, Reduce(op, std::move(solids), ToString(op), range));
     }
     range.At(1.0);
     return SolidPtr(result);
@@ -436,7 +435,7 @@ class ExactEngine final : public BooleanEngine {
   // small operand in turn). The pairing depends only on the operand order.
   // Progress: task `task`, one item per pairwise boolean; each level of the reduction weighs
   // alike (a level combines all the geometry once), each pair in it by its triangles.
-  Result<ExactPtr> Reduce(kernel::BooleanOp op, std::vector<ExactPtr> level, std::string_view task,
+  Result<ExactPtr> Reduce(BooleanOp op, std::vector<ExactPtr> level, std::string_view task,
                           const ProgressRange& progress) {
     const std::size_t total = level.size() - 1;
     const double levels = ReductionLevels(level.size());
@@ -480,7 +479,7 @@ class ExactEngine final : public BooleanEngine {
   // parts needed the Nef fallback (then the whole operation goes the usual way). Boxes grow
   // by the snap tolerance `tol` of the whole operands, which the parts' operation also uses,
   // so that snapping sees every face it would have seen.
-  std::optional<ExactPtr> CombineOverlappingParts(kernel::BooleanOp op, const ExactPtr& a,
+  std::optional<ExactPtr> CombineOverlappingParts(BooleanOp op, const ExactPtr& a,
                                                   const ExactPtr& b, double tol,
                                                   const ProgressRange& progress) {
     const Components ca = FindComponents(a->mesh()), cb = FindComponents(b->mesh());
@@ -508,7 +507,6 @@ class ExactEngine final : public BooleanEngine {
                 std::make_shared<const ExactSolid>(part(*b, cb, hitB, 1)), progress, tol);
     if (!core.ok() || (*core)->IsNef()) return std::nullopt;
     SM out = (*core)->mesh();
-    using kernel::BooleanOp;
     if (op != BooleanOp::kIntersection)
       AppendDisjoint(out, a->mesh(), [&](FaceIndex f) { return hitA[ca.of[f]] == 0; });
     if (op == BooleanOp::kUnion)
@@ -516,7 +514,7 @@ class ExactEngine final : public BooleanEngine {
     return std::make_shared<const ExactSolid>(std::move(out));
   }
 
-  Result<ExactPtr> ViaNef(kernel::BooleanOp op, const exact::NefOperand& a,
+  Result<ExactPtr> ViaNef(BooleanOp op, const exact::NefOperand& a,
                           const exact::NefOperand& b, const ProgressRange& progress) {
     progress.Phase(phase::kNefFallback, kCorefinementStart);
     COONS_ASSIGN_OR_RETURN(exact::NefResult r, exact::NefBoolean(op, a, b));
@@ -532,10 +530,9 @@ class ExactEngine final : public BooleanEngine {
 
   // `snapTolerance`: set only by CombineOverlappingParts for its inner call, with the outer
   // operands' tolerance; their snapping is done already.
-  Result<ExactPtr> Combine(kernel::BooleanOp op, ExactPtr a, ExactPtr b,
+  Result<ExactPtr> Combine(BooleanOp op, ExactPtr a, ExactPtr b,
                            const ProgressRange& progress,
                            std::optional<double> snapTolerance = std::nullopt) {
-    using kernel::BooleanOp;
     // Empty operands and disjoint boxes need no intersection work.
     if (b->Empty()) return op == BooleanOp::kIntersection ? EmptySolid() : a;
     if (a->Empty()) return op == BooleanOp::kUnion ? b : a;

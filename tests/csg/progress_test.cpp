@@ -151,8 +151,8 @@ TEST(Progress, TheEngineReportsOneCallToItsCaller) {
     cubes.push_back(*s);
   }
   std::vector<Report> reports;
-  auto reported = engine->Boolean(kernel::BooleanOp::kUnion, cubes, Recorder(reports));
-  auto plain = engine->Boolean(kernel::BooleanOp::kUnion, cubes);
+  auto reported = engine->Boolean(BooleanOp::kUnion, cubes, Recorder(reports));
+  auto plain = engine->Boolean(BooleanOp::kUnion, cubes);
   ASSERT_TRUE(reported.ok() && plain.ok());
   ExpectMonotoneToOne(reports);
   std::size_t lastDone = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// The scanline renderer: a scene and options in, an image out.
+// The renderer: a scene and options in, an image out (a tiled edge-function rasterizer).
 //
 // Pipeline: vertex transform and (Gouraud) lighting; homogeneous clipping against the six
 // frustum planes (Sutherland-Hodgman, attributes interpolated at the cuts); back-face

@@ -1,23 +1,24 @@
-#include "coons/kernel/bsp_boolean.h"
+#include "bsp_boolean.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 #include <string>
 #include <unordered_map>
 
+#include "coons/kernel/format.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/weld.h"
 
-namespace coons::kernel {
-namespace {
+namespace coons::csg {
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using kernel::AABB;
+using kernel::BspPolygon;
+using kernel::BspTree;
+using kernel::Mesh;
+using kernel::Vec3;
+
+namespace {
 
 Status ValidateOperand(const Mesh& m, const char* name) {
   if (!m.IndicesValid())
@@ -28,10 +29,10 @@ Status ValidateOperand(const Mesh& m, const char* name) {
   for (std::size_t i = 0; i < m.positions.size(); ++i)
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(m.positions[i][k]))
-        return MakeError(ErrorCode::kInvalidArgument, std::string("bsp boolean: operand ") + name +
-                                                          " vertex " + std::to_string(i) +
-                                                          " has a non-finite coordinate (" +
-                                                          Num(m.positions[i][k]) + ")");
+        return MakeError(ErrorCode::kInvalidArgument,
+                         std::string("bsp boolean: operand ") + name + " vertex " +
+                             std::to_string(i) + " has a non-finite coordinate (" +
+                             kernel::FormatNumber(m.positions[i][k]) + ")");
   return {};
 }
 
@@ -49,18 +50,16 @@ class Welder {
  public:
   Welder(double eps, double maxAbs) : eps_(eps), cell_(std::max(eps, maxAbs * 1e-15)) {}
   std::uint32_t Add(const Vec3& p) {
-    const Key c = KeyOf(p);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto it = grid_.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == grid_.end()) continue;
-          for (std::uint32_t j : it->second)
-            if (glm::length(points_[j] - p) <= eps_) return Best(j, p);
-        }
+    std::uint32_t match = 0;
+    if (AnyInCellsAround(p, [&](std::uint32_t j) {
+          if (!(glm::length(points_[j] - p) <= eps_)) return false;
+          match = j;
+          return true;
+        }))
+      return Best(match, p);
     const auto id = static_cast<std::uint32_t>(points_.size());
     points_.push_back(p);
-    grid_[c].push_back(id);
+    grid_[KeyOf(p)].push_back(id);
     return id;
   }
   const std::vector<Vec3>& Points() const { return points_; }
@@ -74,8 +73,18 @@ class Welder {
   }
   // The first match found in cell order may not be the earliest representative; keep the
   // smallest index among those within eps so the clustering does not depend on hash order.
-  std::uint32_t Best(std::uint32_t first, const Vec3& p) {
+  std::uint32_t Best(std::uint32_t first, const Vec3& p) const {
     std::uint32_t best = first;
+    AnyInCellsAround(p, [&](std::uint32_t j) {
+      if (j < best && glm::length(points_[j] - p) <= eps_) best = j;
+      return false;
+    });
+    return best;
+  }
+  // Offers the points of the 27 cells around p's to `stop`, cell by cell, until it returns
+  // true; returns whether it did.
+  template <typename Stop>
+  bool AnyInCellsAround(const Vec3& p, Stop&& stop) const {
     const Key c = KeyOf(p);
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
@@ -83,9 +92,9 @@ class Welder {
           auto it = grid_.find({c[0] + dx, c[1] + dy, c[2] + dz});
           if (it == grid_.end()) continue;
           for (std::uint32_t j : it->second)
-            if (j < best && glm::length(points_[j] - p) <= eps_) best = j;
+            if (stop(j)) return true;
         }
-    return best;
+    return false;
   }
 
   double eps_, cell_;
@@ -210,18 +219,19 @@ Mesh PolygonsToMesh(const std::vector<BspPolygon>& polygons, double epsilon, boo
     Triangulate(polys[k], pts, src.plane.normal, epsilon, src.sourceId, mesh);
   }
   mesh.positions = std::move(pts);
-  WeldOptions wo;
+  kernel::WeldOptions wo;
   wo.tolerance = 0.0;
   auto welded = WeldVertices(mesh, wo);
   return welded.ok() ? std::move(welded).value() : mesh;
 }
 
-Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOptions& options) {
+Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op,
+                        const BspBooleanOptions& options) {
   if (!std::isfinite(options.planeEpsilon) || !(options.planeEpsilon > 0.0) ||
       options.planeEpsilon > 1e-3)
-    return MakeError(
-        ErrorCode::kInvalidArgument,
-        "bsp boolean: planeEpsilon (" + Num(options.planeEpsilon) + ") must be in (0, 1e-3]");
+    return MakeError(ErrorCode::kInvalidArgument, "bsp boolean: planeEpsilon (" +
+                                                      kernel::FormatNumber(options.planeEpsilon) +
+                                                      ") must be in (0, 1e-3]");
   if (options.splitCandidates < 1 || options.splitCandidates > 64)
     return MakeError(ErrorCode::kInvalidArgument, "bsp boolean: splitCandidates (" +
                                                       std::to_string(options.splitCandidates) +
@@ -299,4 +309,4 @@ Result<Mesh> BspBoolean(const Mesh& a, const Mesh& b, BooleanOp op, const BspOpt
   return PolygonsToMesh(result, eps, options.fixTJunctions);
 }
 
-}  // namespace coons::kernel
+}  // namespace coons::csg

@@ -1,12 +1,19 @@
 // Exact coplanarity tests on double coordinates.
-#include "coons/kernel/coplanarity.h"
+#include "coplanarity.h"
 
 #include <cstdint>
 #include <unordered_map>
 
 #include "coons/kernel/predicates.h"
 
-namespace coons::kernel {
+namespace coons::csg {
+
+using kernel::Mesh;
+using kernel::Triangle;
+using kernel::Vec3;
+using kernel::Orient3d;
+using kernel::Sign;
+
 namespace {
 
 bool Coplanar(const Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
@@ -37,4 +44,4 @@ bool KeepsCoplanarNeighbours(const Mesh& reference, const Mesh& moved) {
   return true;
 }
 
-}  // namespace coons::kernel
+}  // namespace coons::csg
