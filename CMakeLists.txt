@@ -38,7 +38,9 @@ if(COONS_STRICT)
   target_compile_options(coons_options INTERFACE -Werror)
 endif()
 if(COONS_SANITIZE)
-  target_compile_options(coons_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Every finding is fatal (no recovery), so a test under the sanitizers fails on the first.
+  target_compile_options(coons_options INTERFACE -fsanitize=address,undefined
+    -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(coons_options INTERFACE -fsanitize=address,undefined)
 endif()
 

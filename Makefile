@@ -2,9 +2,23 @@
 # Every target first makes sure the Debian packages are present, then configures and builds.
 
 BUILD      ?= build
+ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 COONS      := $(BUILD)/apps/coons/coons
+
+# The sanitizer pass: the whole suite again, built with AddressSanitizer + UBSan
+# (COONS_SANITIZE), optimized (-O2, line tables for the reports). Any finding fails: the code
+# is built with -fno-sanitize-recover=all, and a report aborts the process (abort_on_error),
+# so that a CLI test expecting exit 1 cannot mistake a report for a bad-input exit.
+ASAN_CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+  -DCOONS_SANITIZE=ON -DCOONS_TESTS=ON -DCOONS_BENCH=OFF -DCOONS_CROSSCHECK=ON
+ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=0:check_initialization_order=1:strict_init_order=1:disable_coredump=1 \
+  UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1:disable_coredump=1 \
+  LSAN_OPTIONS=report_objects=1
+# ctest labels left out of the sanitizer pass (none today).
+ASAN_EXCLUDE_LABELS ?=
 
 # Debian packages the build, the tests and the benchmarks need.
 PACKAGES := cmake make g++ pkg-config \
@@ -15,7 +29,7 @@ PACKAGES := cmake make g++ pkg-config \
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev \
   libosmesa6-dev libsisl-dev
 
-.PHONY: all deps configure build run test bench clean
+.PHONY: all deps configure build run test check test-release test-asan asan-build bench clean
 
 all: build
 
@@ -46,11 +60,25 @@ run: build
 	$(COONS) export examples/demo.scad -o out/demo.stl
 	$(COONS) info examples/demo.scad
 
-test: build
+# `make test` is what CI runs: the suite in the Release build, then again under the
+# sanitizers. `make check` is the quick developer loop: the Release suite only.
+test: test-release test-asan
+
+check: test-release
+
+test-release: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+asan-build: deps
+	cmake -S . -B $(ASAN_BUILD) $(ASAN_CMAKE_ARGS) $(CMAKE_ARGS)
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+
+test-asan: asan-build
+	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) --timeout 3000 \
+	  $(if $(ASAN_EXCLUDE_LABELS),--label-exclude '$(ASAN_EXCLUDE_LABELS)')
 
 bench: build
 	bash bench/run_all.sh $(BUILD)
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(ASAN_BUILD) out

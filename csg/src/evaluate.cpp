@@ -8,6 +8,7 @@
 
 #include "coons/csg/structural_hash.h"
 #include "coons/kernel/coplanarity.h"
+#include "coons/kernel/large_stack.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/mesh_repair.h"
@@ -424,11 +425,14 @@ class Evaluator {
   std::vector<std::string> repairs_;
 };
 
-}  // namespace
+// Trees up to this deep are evaluated on the caller's thread: a few hundred levels fit in
+// any thread's stack, even with a Debug build's frames (several KB a level).
+constexpr std::size_t kInlineEvaluationDepth = 200;
 
-Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const EvaluateOptions& options) {
+// Evaluate once the tree is known to be within the limits.
+Result<Model> EvaluateTree(const NodePtr& root, BooleanEngine& engine,
+                           const EvaluateOptions& options) {
   Model model;
-  if (!root) return model;
   std::shared_ptr<EvalCache> cache = options.cache ? options.cache : std::make_shared<EvalCache>();
   Evaluator ev(engine, options, CountSteps(root), cache->impl());
   std::vector<std::string> path;
@@ -441,6 +445,20 @@ Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const Evaluat
   model.warnings = ev.TakeWarnings();
   model.repairs = ev.TakeRepairs();
   return model;
+}
+
+}  // namespace
+
+Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const EvaluateOptions& options) {
+  if (!root) return Model{};
+  // Before anything recurses (the evaluation, CountSteps) or allocates.
+  COONS_RETURN_IF_ERROR(CheckTreeLimits(root, options.maxTriangles));
+  if (TreeDepth(root) <= kInlineEvaluationDepth) return EvaluateTree(root, engine, options);
+  // The evaluation recurses per level: a deep tree gets a stack sized for kMaxTreeDepth.
+  std::optional<Result<Model>> model;
+  COONS_RETURN_IF_ERROR(
+      kernel::RunWithLargeStack([&] { model.emplace(EvaluateTree(root, engine, options)); }));
+  return std::move(*model);
 }
 
 Result<Model> Evaluate(const NodePtr& root, const EvaluateOptions& options) {

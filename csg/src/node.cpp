@@ -9,7 +9,31 @@ namespace {
 
 const std::vector<NodePtr> kNoChildren;
 
+// Moves the children of `kind` (if it has any) to the end of `out`.
+void TakeChildren(NodeKind& kind, std::vector<NodePtr>& out) {
+  std::vector<NodePtr>* children = nullptr;
+  if (auto* t = std::get_if<TransformNode>(&kind)) children = &t->children;
+  if (auto* b = std::get_if<BooleanNode>(&kind)) children = &b->children;
+  if (auto* c = std::get_if<ColorNode>(&kind)) children = &c->children;
+  if (!children || children->empty()) return;
+  for (NodePtr& c : *children) out.push_back(std::move(c));
+  children->clear();
+}
+
 }  // namespace
+
+Node::~Node() {
+  // A shared_ptr chain would otherwise destroy each level inside the one above: one stack
+  // frame per level, which overflows on deep trees. A child whose last reference is ours
+  // gives up its own children here first, so it dies as a leaf.
+  std::vector<NodePtr> dying;
+  TakeChildren(kind_, dying);
+  while (!dying.empty()) {
+    NodePtr n = std::move(dying.back());
+    dying.pop_back();
+    if (n.use_count() == 1) TakeChildren(n->kind_, dying);
+  }
+}
 
 std::string Node::Name() const {
   return std::visit(
@@ -105,14 +129,20 @@ NodePtr Color(const kernel::Vec4& rgba, std::vector<NodePtr> children, FileLoc l
 }
 
 std::size_t CountNodes(const NodePtr& root) {
-  if (!root) return 0;
-  std::size_t n = 1;
-  for (const NodePtr& c : root->children()) n += CountNodes(c);
+  std::size_t n = 0;
+  std::vector<const Node*> pending;
+  if (root) pending.push_back(root.get());
+  while (!pending.empty()) {
+    const Node* node = pending.back();
+    pending.pop_back();
+    ++n;
+    for (const NodePtr& c : node->children()) pending.push_back(c.get());
+  }
   return n;
 }
 
 namespace {
-void Dump(const NodePtr& node, int depth, std::ostringstream& out) {
+void DumpOne(const NodePtr& node, std::size_t depth, std::ostringstream& out) {
   out << std::string(2 * depth, ' ') << node->Name();
   std::visit(
       Overloaded{[&](const tessellate::CubeSpec& s) {
@@ -156,13 +186,22 @@ void Dump(const NodePtr& node, int depth, std::ostringstream& out) {
                  }},
       node->kind());
   out << "\n";
-  for (const NodePtr& c : node->children()) Dump(c, depth + 1, out);
 }
 }  // namespace
 
 std::string DumpTree(const NodePtr& root) {
   std::ostringstream out;
-  if (root) Dump(root, 0, out);
+  // Preorder with an explicit stack (children pushed last-first), so depth costs no stack.
+  std::vector<std::pair<const NodePtr*, std::size_t>> pending;
+  if (root) pending.emplace_back(&root, 0);
+  while (!pending.empty()) {
+    auto [node, depth] = pending.back();
+    pending.pop_back();
+    DumpOne(*node, depth, out);
+    const auto& children = (*node)->children();
+    for (auto it = children.rbegin(); it != children.rend(); ++it)
+      pending.emplace_back(&*it, depth + 1);
+  }
   return out.str();
 }
 

@@ -1,6 +1,8 @@
 #include "coons/csg/structural_hash.h"
 
 #include <cstring>
+#include <utility>
+#include <vector>
 
 #include "coons/kernel/overloaded.h"
 
@@ -37,15 +39,13 @@ std::uint64_t StructuralHash(const NodePtr& node) {
   return StructuralHash(node, memo);
 }
 
-std::uint64_t StructuralHash(const NodePtr& node,
-                             std::unordered_map<const Node*, std::uint64_t>& memo) {
-  if (node) {
-    auto it = memo.find(node.get());
-    if (it != memo.end()) return it->second;
-  }
+namespace {
+
+// The hash of one node given its children's hashes.
+std::uint64_t HashOne(const Node& node,
+                      const std::unordered_map<const Node*, std::uint64_t>& memo) {
   Hasher h;
-  if (!node) return h.h;
-  h.U64(node->kind().index());
+  h.U64(node.kind().index());
   std::visit(Overloaded{[&](const tessellate::CubeSpec& s) {
                           h.Vec(s.size);
                           h.U64(s.center);
@@ -90,36 +90,76 @@ std::uint64_t StructuralHash(const NodePtr& node,
                           h.Num(c.rgba.b);
                           h.Num(c.rgba.a);
                         }},
-             node->kind());
-  h.U64(node->children().size());
-  for (const NodePtr& c : node->children()) h.U64(StructuralHash(c, memo));
-  memo[node.get()] = h.h;
+             node.kind());
+  h.U64(node.children().size());
+  for (const NodePtr& c : node.children()) h.U64(c ? memo.at(c.get()) : Hasher{}.h);
   return h.h;
 }
 
-bool StructurallyEqual(const NodePtr& a, const NodePtr& b) {
-  if (a == b) return true;
-  if (!a || !b || a->kind().index() != b->kind().index()) return false;
+}  // namespace
+
+std::uint64_t StructuralHash(const NodePtr& node,
+                             std::unordered_map<const Node*, std::uint64_t>& memo) {
+  if (!node) return Hasher{}.h;
+  // Postorder with an explicit stack, so that the depth of the tree costs no stack: a node
+  // is hashed once all its children are in the memo.
+  std::vector<std::pair<const Node*, bool>> pending{{node.get(), false}};
+  while (!pending.empty()) {
+    auto [n, childrenDone] = pending.back();
+    if (memo.count(n)) {
+      pending.pop_back();
+      continue;
+    }
+    if (childrenDone) {
+      pending.pop_back();
+      memo[n] = HashOne(*n, memo);
+      continue;
+    }
+    pending.back().second = true;
+    for (const NodePtr& c : n->children())
+      if (c && !memo.count(c.get())) pending.emplace_back(c.get(), false);
+  }
+  return memo.at(node.get());
+}
+
+namespace {
+
+// Whether two nodes agree in kind, parameters and child count (not in their children).
+bool SameNode(const Node& a, const Node& b) {
+  if (a.kind().index() != b.kind().index()) return false;
   bool same = std::visit(
       Overloaded{[&](const MeshLeaf& m) {
-                   const auto& o = std::get<MeshLeaf>(b->kind());
+                   const auto& o = std::get<MeshLeaf>(b.kind());
                    if (m.mesh == o.mesh) return true;
                    return m.mesh && o.mesh && m.mesh->positions == o.mesh->positions &&
                           m.mesh->triangles == o.mesh->triangles;
                  },
                  [&](const TransformNode& t) {
-                   return t.transform == std::get<TransformNode>(b->kind()).transform;
+                   return t.transform == std::get<TransformNode>(b.kind()).transform;
                  },
-                 [&](const BooleanNode& n) { return n.op == std::get<BooleanNode>(b->kind()).op; },
-                 [&](const ColorNode& c) { return c.rgba == std::get<ColorNode>(b->kind()).rgba; },
+                 [&](const BooleanNode& n) { return n.op == std::get<BooleanNode>(b.kind()).op; },
+                 [&](const ColorNode& c) { return c.rgba == std::get<ColorNode>(b.kind()).rgba; },
                  [&](const auto& spec) {
                    using T = std::decay_t<decltype(spec)>;
-                   return spec == std::get<T>(b->kind());
+                   return spec == std::get<T>(b.kind());
                  }},
-      a->kind());
-  if (!same || a->children().size() != b->children().size()) return false;
-  for (std::size_t i = 0; i < a->children().size(); ++i)
-    if (!StructurallyEqual(a->children()[i], b->children()[i])) return false;
+      a.kind());
+  return same && a.children().size() == b.children().size();
+}
+
+}  // namespace
+
+bool StructurallyEqual(const NodePtr& a, const NodePtr& b) {
+  // Pairs still to compare, on an explicit stack (constant stack whatever the depth).
+  std::vector<std::pair<const Node*, const Node*>> pending{{a.get(), b.get()}};
+  while (!pending.empty()) {
+    auto [x, y] = pending.back();
+    pending.pop_back();
+    if (x == y) continue;
+    if (!x || !y || !SameNode(*x, *y)) return false;
+    for (std::size_t i = 0; i < x->children().size(); ++i)
+      pending.emplace_back(x->children()[i].get(), y->children()[i].get());
+  }
   return true;
 }
 

@@ -23,7 +23,15 @@ Status WriteFileAtomically(const std::string& path,
       return MakeError(ErrorCode::kIo,
                        "cannot open '" + path + "' for writing: " + std::strerror(errno));
     }
-    result = write(out);
+    try {
+      result = write(out);
+    } catch (...) {
+      // E.g. std::bad_alloc while formatting: no temporary may outlive the failed write.
+      out.close();
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw;
+    }
     out.flush();
     if (result.ok() && !out) {
       result = MakeError(ErrorCode::kIo, "error writing '" + path + "': " + std::strerror(errno));
@@ -45,6 +53,11 @@ Status WriteFileAtomically(const std::string& path,
 }
 
 Result<std::string> ReadFile(const std::string& path) {
+  // A device (a link to /dev/zero, say) or a folder would be read forever or fail obscurely.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    return MakeError(ErrorCode::kIo, "cannot read '" + path + "': not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) return MakeError(ErrorCode::kIo, "cannot open '" + path + "': " + std::strerror(errno));
   std::ostringstream s;

@@ -68,6 +68,16 @@ void AddPolygon(kernel::Mesh& mesh, const std::vector<std::uint32_t>& loop) {
     mesh.triangles.push_back(t);
 }
 
+// kLimitExceeded when `triangles` (read so far, or declared) pass the limit.
+Status CheckTriangles(std::uint64_t triangles, const MeshReadOptions& options,
+                      const std::string& what, const FileLoc& loc) {
+  if (options.maxTriangles == 0 || triangles <= options.maxTriangles) return {};
+  return MakeError(ErrorCode::kLimitExceeded, what + " " + std::to_string(triangles) +
+                                                  " triangles, over the limit of " +
+                                                  std::to_string(options.maxTriangles))
+      .At(loc);
+}
+
 }  // namespace
 
 std::string LowerExtension(const std::string& path) {
@@ -80,7 +90,8 @@ std::string LowerExtension(const std::string& path) {
   return ext;
 }
 
-Result<kernel::Mesh> ParseObj(const std::string& text, const std::string& name) {
+Result<kernel::Mesh> ParseObj(const std::string& text, const std::string& name,
+                              const MeshReadOptions& options) {
   kernel::Mesh mesh;
   std::vector<std::string_view> lines = Lines(text);
   for (std::size_t ln = 0; ln < lines.size(); ++ln) {
@@ -114,18 +125,22 @@ Result<kernel::Mesh> ParseObj(const std::string& text, const std::string& name) 
                                 std::to_string(n) + " vertices so far)");
         loop.push_back(static_cast<std::uint32_t>(resolved));
       }
+      COONS_RETURN_IF_ERROR(CheckTriangles(mesh.triangles.size() + loop.size() - 2, options,
+                                           "the mesh has at least",
+                                           FileLoc{name, lineNo, tok[0].column}));
       AddPolygon(mesh, loop);
     }
   }
   return mesh;
 }
 
-Result<kernel::Mesh> ReadObj(const std::string& path) {
+Result<kernel::Mesh> ReadObj(const std::string& path, const MeshReadOptions& options) {
   COONS_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
-  return ParseObj(text, path);
+  return ParseObj(text, path, options);
 }
 
-Result<kernel::Mesh> ParseStl(const std::string& bytes, const std::string& name) {
+Result<kernel::Mesh> ParseStl(const std::string& bytes, const std::string& name,
+                              const MeshReadOptions& options) {
   kernel::Mesh mesh;
   // STL repeats each vertex per facet; merge exact duplicates so the mesh is connected.
   std::map<std::array<double, 3>, std::uint32_t> index;
@@ -157,6 +172,7 @@ Result<kernel::Mesh> ParseStl(const std::string& bytes, const std::string& name)
       return ParseError(name, 0, 0,
                         "binary STL declares " + std::to_string(n) + " triangles but holds only " +
                             std::to_string((bytes.size() - 84) / 50));
+    COONS_RETURN_IF_ERROR(CheckTriangles(n, options, "binary STL declares", FileLoc{name, 0, 0}));
     for (std::uint32_t t = 0; t < n; ++t) {
       const char* rec = bytes.data() + 84 + 50ull * t + 12;
       kernel::Vec3 v[3];
@@ -195,6 +211,9 @@ Result<kernel::Mesh> ParseStl(const std::string& bytes, const std::string& name)
       if (count != 3)
         return ParseError(name, lineNo, tok[0].column,
                           "facet has " + std::to_string(count) + " vertices, expected 3");
+      COONS_RETURN_IF_ERROR(CheckTriangles(mesh.triangles.size() + 1, options,
+                                           "the mesh has at least",
+                                           FileLoc{name, lineNo, tok[0].column}));
       addFacet(v);
       count = 0;
     }
@@ -202,12 +221,13 @@ Result<kernel::Mesh> ParseStl(const std::string& bytes, const std::string& name)
   return mesh;
 }
 
-Result<kernel::Mesh> ReadStl(const std::string& path) {
+Result<kernel::Mesh> ReadStl(const std::string& path, const MeshReadOptions& options) {
   COONS_ASSIGN_OR_RETURN(std::string bytes, ReadFile(path));
-  return ParseStl(bytes, path);
+  return ParseStl(bytes, path, options);
 }
 
-Result<kernel::Mesh> ParseOff(const std::string& text, const std::string& name) {
+Result<kernel::Mesh> ParseOff(const std::string& text, const std::string& name,
+                              const MeshReadOptions& options) {
   // OFF is free-form whitespace after the header; track line/column for every token.
   std::vector<std::pair<Token, int>> toks;
   std::vector<std::string_view> lines = Lines(text);
@@ -229,6 +249,13 @@ Result<kernel::Mesh> ParseOff(const std::string& text, const std::string& name) 
       return err("expected vertex, face and edge counts");
     ++at;
   }
+  // Every face gives at least one triangle.
+  if (options.maxTriangles > 0 && static_cast<std::uint64_t>(counts[1]) > options.maxTriangles)
+    return MakeError(ErrorCode::kLimitExceeded, "OFF header declares " + std::to_string(counts[1]) +
+                                                    " faces, over the limit of " +
+                                                    std::to_string(options.maxTriangles) +
+                                                    " triangles")
+        .At(FileLoc{name, toks[at - 2].second, toks[at - 2].first.column});
   kernel::Mesh mesh;
   for (long i = 0; i < counts[0]; ++i) {
     kernel::Vec3 p;
@@ -260,21 +287,23 @@ Result<kernel::Mesh> ParseOff(const std::string& text, const std::string& name) 
       ++at;
     }
     while (at < toks.size() && toks[at].second == line) ++at;  // face colour
+    COONS_RETURN_IF_ERROR(CheckTriangles(mesh.triangles.size() + loop.size() - 2, options,
+                                         "the mesh has at least", FileLoc{name, line, 1}));
     AddPolygon(mesh, loop);
   }
   return mesh;
 }
 
-Result<kernel::Mesh> ReadOff(const std::string& path) {
+Result<kernel::Mesh> ReadOff(const std::string& path, const MeshReadOptions& options) {
   COONS_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
-  return ParseOff(text, path);
+  return ParseOff(text, path, options);
 }
 
-Result<kernel::Mesh> ReadMesh(const std::string& path) {
+Result<kernel::Mesh> ReadMesh(const std::string& path, const MeshReadOptions& options) {
   const std::string ext = LowerExtension(path);
-  if (ext == ".obj") return ReadObj(path);
-  if (ext == ".stl") return ReadStl(path);
-  if (ext == ".off") return ReadOff(path);
+  if (ext == ".obj") return ReadObj(path, options);
+  if (ext == ".stl") return ReadStl(path, options);
+  if (ext == ".off") return ReadOff(path, options);
   return MakeError(ErrorCode::kInvalidArgument, "cannot read '" + path + "': unknown extension '" +
                                                     ext + "' (supported: .obj, .stl, .off)");
 }

@@ -9,6 +9,7 @@
 #include "color_names.h"
 #include "coons/io/atomic_file.h"
 #include "coons/io/mesh_readers.h"
+#include "coons/kernel/large_stack.h"
 #include "scene_lexer.h"
 #include "scene_value.h"
 
@@ -66,8 +67,8 @@ Result<Vec3> Vec3Arg(const SceneValue& v, const std::string& what, double fill, 
 
 class Parser {
  public:
-  Parser(std::vector<SceneToken> tokens, std::string file)
-      : toks_(std::move(tokens)), file_(std::move(file)) {}
+  Parser(std::vector<SceneToken> tokens, std::string file, const SceneReadOptions& options)
+      : toks_(std::move(tokens)), file_(std::move(file)), options_(options) {}
 
   Result<Scene> ParseFile() {
     Context ctx;
@@ -106,8 +107,31 @@ class Parser {
     return {};
   }
 
+  // One level of nesting for as long as it lives. Statements and expressions recurse per
+  // level, so their depths are bounded before the stack overflows. They are counted apart
+  // (an expression's depth starts from 0 in any statement): a leaf at the deepest accepted
+  // level may still have arguments.
+  class Nesting {
+   public:
+    explicit Nesting(std::size_t& depth) : depth_(depth) { ++depth_; }
+    ~Nesting() { --depth_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+
+   private:
+    std::size_t& depth_;
+  };
+  Status CheckNesting(std::size_t depth) const {
+    if (depth <= kMaxNestingDepth) return {};
+    return MakeError(ErrorCode::kParse,
+                     "nesting deeper than " + std::to_string(kMaxNestingDepth) + " levels")
+        .At(Peek().loc);
+  }
+
   // ---- Expressions ----
   Result<SceneValue> ParseExpr() {
+    Nesting level(exprDepth_);
+    COONS_RETURN_IF_ERROR(CheckNesting(exprDepth_));
     COONS_ASSIGN_OR_RETURN(SceneValue lhs, ParseTerm());
     while (IsPunct("+") || IsPunct("-")) {
       SceneToken op = Next();
@@ -127,6 +151,8 @@ class Parser {
   }
   Result<SceneValue> ParseUnary() {
     if (IsPunct("-") || IsPunct("+") || IsPunct("!")) {
+      Nesting level(exprDepth_);
+      COONS_RETURN_IF_ERROR(CheckNesting(exprDepth_));
       SceneToken op = Next();
       COONS_ASSIGN_OR_RETURN(SceneValue v, ParseUnary());
       return ApplyUnary(op.text, v, op.loc);
@@ -238,6 +264,8 @@ class Parser {
   }
 
   Result<std::optional<csg::NodePtr>> ParseStatement(const Context& ctx) {
+    Nesting level(depth_);
+    COONS_RETURN_IF_ERROR(CheckNesting(depth_));
     if (IsPunct(";")) {
       Next();
       return std::optional<csg::NodePtr>();
@@ -458,7 +486,7 @@ class Parser {
     a.Get("convexity", 1);
     std::filesystem::path path(f->string);
     if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
-    auto mesh = ReadMesh(path.string());
+    auto mesh = ReadMesh(path.string(), options_.import);
     if (!mesh.ok()) {
       Error e = std::move(mesh).error();
       // Keep the mesh file's own location when the error is inside it.
@@ -545,22 +573,31 @@ class Parser {
 
   std::vector<SceneToken> toks_;
   std::string file_;
+  const SceneReadOptions& options_;
   std::size_t pos_ = 0;
+  std::size_t depth_ = 0;      // statements nesting here, see Nesting
+  std::size_t exprDepth_ = 0;  // expressions nesting here (within one statement)
   std::vector<Error> warnings_;
   csg::NodePtr rootModifier_;
 };
 
 }  // namespace
 
-Result<Scene> ParseScene(const std::string& text, const std::string& fileName) {
+Result<Scene> ParseScene(const std::string& text, const std::string& fileName,
+                         const SceneReadOptions& options) {
   COONS_ASSIGN_OR_RETURN(std::vector<SceneToken> tokens, LexScene(text, fileName));
-  Parser parser(std::move(tokens), fileName);
-  return parser.ParseFile();
+  Parser parser(std::move(tokens), fileName, options);
+  // The parser recurses per nesting level, and kMaxNestingDepth levels of statements (and as
+  // many of expressions) take far more than a thread's usual stack in a Debug build with
+  // sanitizers (several KB a level): it runs on a stack sized for the limit.
+  std::optional<Result<Scene>> scene;
+  COONS_RETURN_IF_ERROR(kernel::RunWithLargeStack([&] { scene.emplace(parser.ParseFile()); }));
+  return std::move(*scene);
 }
 
-Result<Scene> ReadScene(const std::string& path) {
+Result<Scene> ReadScene(const std::string& path, const SceneReadOptions& options) {
   COONS_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
-  return ParseScene(text, path);
+  return ParseScene(text, path, options);
 }
 
 }  // namespace coons::io

@@ -14,6 +14,8 @@ const char* ToString(ErrorCode code) {
       return "invalid geometry";
     case ErrorCode::kUnsupported:
       return "unsupported";
+    case ErrorCode::kLimitExceeded:
+      return "limit exceeded";
     case ErrorCode::kInternal:
       return "internal error";
   }

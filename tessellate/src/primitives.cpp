@@ -93,7 +93,57 @@ void OrientConsistently(Mesh& m) {
   }
 }
 
+// Refuses a mesh whose vertex indices would not fit in 32 bits.
+Status CheckIndexable(const char* what, int fragments, const MeshSize& size) {
+  if (size.vertices <= UINT32_MAX) return {};
+  return MakeError(ErrorCode::kLimitExceeded,
+                   std::string(what) + " with " + std::to_string(fragments) +
+                       " fragments would have " + std::to_string(size.vertices) +
+                       " vertices, more than 32-bit mesh indices address");
+}
+
 }  // namespace
+
+MeshSize EstimateMeshSize(const CubeSpec& s) {
+  if (s.size.x == 0.0 || s.size.y == 0.0 || s.size.z == 0.0) return {};
+  return {8, 12};
+}
+
+MeshSize EstimateMeshSize(const SphereSpec& s) {
+  if (s.radius == 0.0) return {};
+  const std::uint64_t n = static_cast<std::uint64_t>(FragmentCount(s.radius, s.fragments));
+  const std::uint64_t rings = (n + 1) / 2;
+  // Two fan caps of n - 2 triangles, and two triangles per segment between adjacent rings.
+  return {rings * n, 2 * (n - 2) + 2 * n * (rings - 1)};
+}
+
+MeshSize EstimateMeshSize(const CylinderSpec& s) {
+  if (s.height == 0.0 || (s.r1 == 0.0 && s.r2 == 0.0)) return {};
+  const std::uint64_t n =
+      static_cast<std::uint64_t>(FragmentCount(std::max(s.r1, s.r2), s.fragments));
+  MeshSize size;
+  // Per end: a ring with a fan cap and one side triangle per segment, or a lone apex.
+  for (double r : {s.r1, s.r2}) {
+    size.vertices += r > 0.0 ? n : 1;
+    if (r > 0.0) size.triangles += (n - 2) + n;
+  }
+  return size;
+}
+
+MeshSize EstimateMeshSize(const PolyhedronSpec& s) {
+  MeshSize size{s.points.size(), 0};
+  for (const auto& face : s.faces)
+    if (face.size() >= 3) size.triangles += face.size() - 2;
+  return size;
+}
+
+MeshSize EstimateMeshSize(const TorusSpec& s) {
+  if (s.minorRadius == 0.0) return {};
+  const std::uint64_t n =
+      static_cast<std::uint64_t>(FragmentCount(s.majorRadius + s.minorRadius, s.fragments));
+  const std::uint64_t k = static_cast<std::uint64_t>(FragmentCount(s.minorRadius, s.fragments));
+  return {n * k, 2 * n * k};
+}
 
 Status Validate(const CubeSpec& s) {
   COONS_RETURN_IF_ERROR(NonNegative("cube size x", s.size.x));
@@ -147,6 +197,7 @@ Result<Mesh> TorusMesh(const TorusSpec& s) {
   if (s.minorRadius == 0.0) return m;
   const int n = FragmentCount(s.majorRadius + s.minorRadius, s.fragments);
   const int k = FragmentCount(s.minorRadius, s.fragments);
+  COONS_RETURN_IF_ERROR(CheckIndexable("torus", std::max(n, k), EstimateMeshSize(s)));
   for (int i = 0; i < n; ++i) {
     const double theta = 360.0 * i / n;
     for (int j = 0; j < k; ++j) {
@@ -156,7 +207,11 @@ Result<Mesh> TorusMesh(const TorusSpec& s) {
                                s.minorRadius * kernel::SinDegrees(phi));
     }
   }
-  auto at = [n, k](int i, int j) { return static_cast<std::uint32_t>((i % n) * k + (j % k)); };
+  // Unsigned: n * k may pass INT_MAX (CheckIndexable allows up to UINT32_MAX).
+  auto at = [n, k](int i, int j) {
+    return static_cast<std::uint32_t>(i % n) * static_cast<std::uint32_t>(k) +
+           static_cast<std::uint32_t>(j % k);
+  };
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < k; ++j) {
       m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
@@ -188,19 +243,25 @@ Result<Mesh> SphereMesh(const SphereSpec& s) {
   Mesh m;
   if (s.radius == 0.0) return m;
   const int n = FragmentCount(s.radius, s.fragments);
+  COONS_RETURN_IF_ERROR(CheckIndexable("sphere", n, EstimateMeshSize(s)));
   const int rings = (n + 1) / 2;
   for (int i = 0; i < rings; ++i) {
     double phi = 180.0 * (i + 0.5) / rings;
     Circle(s.radius * kernel::SinDegrees(phi), n, s.radius * kernel::CosDegrees(phi), m.positions);
   }
-  auto at = [n](int ring, int j) { return static_cast<std::uint32_t>(ring * n + (j % n)); };
+  auto at = [n](int ring, int j) {
+    return static_cast<std::uint32_t>(ring) * static_cast<std::uint32_t>(n) +
+           static_cast<std::uint32_t>(j % n);
+  };
   Fan(0, n, false, m);  // top cap faces +z
   for (int i = 0; i + 1 < rings; ++i)
     for (int j = 0; j < n; ++j) {
       m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
       m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
     }
-  Fan(static_cast<std::uint32_t>((rings - 1) * n), n, true, m);  // bottom cap faces -z
+  const std::uint32_t lastRing =
+      static_cast<std::uint32_t>(rings - 1) * static_cast<std::uint32_t>(n);
+  Fan(lastRing, n, true, m);  // bottom cap faces -z
   return m;
 }
 

@@ -3,6 +3,7 @@
 // it runs, it stores its exit code in `exitCode` (0 ok, 1 bad input, 2 usage, 3 internal).
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "model_loader.h"
 
@@ -22,8 +23,8 @@ inline CLI::App* AddSubcommand(CLI::App& app, const std::string& name, const std
   return cmd;
 }
 
-/// Adds the shared input options: the positional input file (which must exist), --engine and
-/// --snap-tolerance.
+/// Adds the shared input options: the positional input file (which must exist), --engine,
+/// --snap-tolerance and --max-triangles.
 inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
   cmd->add_option("input", input.path, "Input scene or mesh file")
       ->required()
@@ -37,6 +38,12 @@ inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
                   "the operands' size, so that faces a rotation left a few ulps apart coincide "
                   "exactly (default 1e-12; 0 disables; at most 1e-3)")
       ->check(CLI::Range(0.0, 1e-3));
+  cmd->add_option("--max-triangles", input.maxTriangles,
+                  "Refuse inputs over this many triangles: a mesh file, or a scene whose "
+                  "primitives and imported meshes (each and in all, counted from their "
+                  "parameters before any is built) would have more; bad input, exit 1 "
+                  "(default " +
+                      std::to_string(csg::kDefaultMaxTriangles) + "; 0 disables)");
 }
 
 void AddExportCommand(CLI::App& app, int& exitCode);

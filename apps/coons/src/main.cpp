@@ -1,6 +1,7 @@
 // The `coons` command-line tool.
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "commands.h"
 
@@ -23,6 +24,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int rc = app.exit(e);
     return rc == 0 ? kExitOk : kExitUsage;
+  } catch (const std::bad_alloc&) {
+    // Inputs are bounded before they are built (--max-triangles); what still does not fit
+    // is too big for this machine, not a bug.
+    std::cerr << "coons: out of memory: the input needs more memory than is available (lower "
+                 "--max-triangles, $fn or the output size)\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "coons: internal error: " << e.what() << "\n";
     return kExitInternal;

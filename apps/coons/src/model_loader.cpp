@@ -48,7 +48,9 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   const std::string ext = io::LowerExtension(path);
   LoadedModel model;
   if (ext == ".obj" || ext == ".stl" || ext == ".off") {
-    COONS_ASSIGN_OR_RETURN(model.mesh, io::ReadMesh(path));
+    io::MeshReadOptions read;
+    read.maxTriangles = options.maxTriangles;
+    COONS_ASSIGN_OR_RETURN(model.mesh, io::ReadMesh(path, read));
     return model;
   }
   if (ext != ".scad" && ext != ".csg") {
@@ -56,7 +58,9 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
                      "cannot read '" + path + "': unknown extension '" + ext +
                          "' (supported: .scad, .csg, .obj, .stl, .off)");
   }
-  COONS_ASSIGN_OR_RETURN(io::Scene scene, io::ReadScene(path));
+  io::SceneReadOptions read;
+  read.import.maxTriangles = options.maxTriangles;
+  COONS_ASSIGN_OR_RETURN(io::Scene scene, io::ReadScene(path, read));
   for (const Error& w : scene.warnings) std::cerr << w.ToString() << " [warning]\n";
   csg::EvaluateOptions eval;
   if (options.engine == "bsp") {
@@ -70,6 +74,7 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
                                                       std::to_string(options.snapTolerance) + ")");
   }
   eval.exact.snapTolerance = options.snapTolerance;
+  eval.maxTriangles = options.maxTriangles;
   Progress progress(options.progress);
   eval.progress = [&](std::size_t done, std::size_t total) { progress.Update(done, total); };
   COONS_ASSIGN_OR_RETURN(csg::Model evaluated, csg::Evaluate(scene.root, eval));
@@ -83,6 +88,7 @@ std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode, 
   LoadOptions load;
   load.engine = input.engine;
   load.snapTolerance = input.snapTolerance;
+  load.maxTriangles = input.maxTriangles;
   load.progress = progress;
   auto model = LoadModel(input.path, load);
   if (!model.ok()) {
@@ -93,7 +99,9 @@ std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode, 
 }
 
 int ReportError(const Error& error) {
-  std::cerr << error.ToString() << "\n";
+  std::cerr << error.ToString();
+  if (error.code() == ErrorCode::kLimitExceeded) std::cerr << " (limit set by --max-triangles)";
+  std::cerr << "\n";
   switch (error.code()) {
     case ErrorCode::kInternal:
       return kExitInternal;

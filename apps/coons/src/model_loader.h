@@ -1,10 +1,12 @@
 #pragma once
 // Loading any input the CLI accepts (.scad/.csg scene, .obj/.stl/.off mesh) into one mesh.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "coons/csg/tree_limits.h"
 #include "coons/kernel/error.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
@@ -20,6 +22,9 @@ struct LoadOptions {
   double snapTolerance = 1e-12;
   /// Print progress to stderr when it is a terminal.
   bool progress = true;
+  /// Bound on the triangles of the input: of a mesh file, and of a scene's leaves, each and
+  /// in all, checked before they are built (csg::CheckTreeLimits); 0 disables it.
+  std::uint64_t maxTriangles = csg::kDefaultMaxTriangles;
 };
 
 /// An evaluated model: the final mesh and, per source id, the colour the scene gave that leaf
@@ -34,6 +39,7 @@ struct ModelInput {
   std::string path;
   std::string engine = "exact";
   double snapTolerance = 1e-12;
+  std::uint64_t maxTriangles = csg::kDefaultMaxTriangles;
 };
 
 /// Loads `input` (see LoadModel); on failure prints the error, stores its exit code in
@@ -45,7 +51,8 @@ std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode,
 /// Errors carry file:line:col where the input has one.
 Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& options = {});
 
-/// Prints `error` as "file:line:col: message" to stderr and returns the exit code for it.
+/// Prints `error` as "file:line:col: message" to stderr and returns the exit code for it
+/// (a kLimitExceeded error names the --max-triangles option that sets the limit).
 int ReportError(const Error& error);
 
 }  // namespace coons::app

@@ -9,6 +9,7 @@
 
 #include "coons/csg/boolean_engine.h"
 #include "coons/csg/node.h"
+#include "coons/csg/tree_limits.h"
 #include "coons/kernel/error.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
@@ -50,6 +51,9 @@ struct EvaluateOptions {
   /// vertices of transformed leaves' faces that lie within 1e-9 of an axis-aligned plane onto
   /// it (kernel::SnapNearAxisFaces), whatever the engine; 0 disables that too.
   ExactEngineOptions exact;
+  /// Bound on the triangles the tree's leaves tessellate to, each and in all, checked before
+  /// anything is built (see CheckTreeLimits); 0 disables it.
+  std::uint64_t maxTriangles = kDefaultMaxTriangles;
   /// Optional cache to reuse across evaluations; without one, each evaluation uses its own
   /// (which still evaluates identical subtrees once).
   std::shared_ptr<EvalCache> cache;
@@ -83,10 +87,14 @@ struct Model {
 
 /// Evaluates the tree. Leaves are tessellated with their transforms applied, booleans run
 /// exactly (with the exact engine) and the result is rounded once at the end. With the exact
-/// engine, at most one thread at a time may evaluate (see MakeExactEngine).
-/// Errors: kInvalidArgument for invalid primitive parameters; kGeometry for an operand that
-/// is not closed, or a boolean the engine cannot carry out. Every error carries the source
-/// location and the node path of the offending node.
+/// engine, at most one thread at a time may evaluate (see MakeExactEngine). A tree deeper than
+/// 200 levels is evaluated on a helper thread with a stack sized for kMaxTreeDepth
+/// (kernel::RunWithLargeStack) while the caller waits; the progress callback then runs there.
+/// Errors: kInvalidArgument for invalid primitive parameters or a tree nested deeper than
+/// kMaxTreeDepth; kLimitExceeded for leaves over options.maxTriangles (both checked first, by
+/// CheckTreeLimits); kGeometry for an operand that is not closed, or a boolean the engine
+/// cannot carry out. Every error carries the source location and (except for the depth) the
+/// node path of the offending node.
 Result<Model> Evaluate(const NodePtr& root, const EvaluateOptions& options = {});
 
 /// Evaluates with a caller-supplied engine (e.g. to cross-check engines).

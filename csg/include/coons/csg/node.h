@@ -54,6 +54,11 @@ using NodeKind =
 class Node {
  public:
   Node(NodeKind kind, FileLoc loc) : kind_(std::move(kind)), loc_(std::move(loc)) {}
+  /// Releases the subtrees only this node owns without recursion, so that destroying a tree
+  /// of any depth uses constant stack.
+  ~Node();
+  Node(const Node&) = default;
+  Node& operator=(const Node&) = default;
 
   const NodeKind& kind() const { return kind_; }
   const FileLoc& loc() const { return loc_; }
@@ -65,7 +70,9 @@ class Node {
   bool IsLeaf() const;
 
  private:
-  NodeKind kind_;
+  // Mutable only for the destructor, which detaches the children of sole-owned children
+  // (nothing else can see a node whose last reference is being released).
+  mutable NodeKind kind_;
   FileLoc loc_;
 };
 
@@ -90,10 +97,11 @@ NodePtr Difference(std::vector<NodePtr> children, FileLoc loc = {});
 NodePtr Intersection(std::vector<NodePtr> children, FileLoc loc = {});
 NodePtr Color(const kernel::Vec4& rgba, std::vector<NodePtr> children, FileLoc loc = {});
 
-/// Number of nodes in the tree (shared subtrees counted each time they appear).
+/// Number of nodes in the tree (shared subtrees counted each time they appear). Uses
+/// constant stack whatever the depth.
 std::size_t CountNodes(const NodePtr& root);
 /// A readable dump of the tree, one node per line, indented by depth (for tests and
-/// debugging).
+/// debugging). Uses constant stack whatever the depth.
 std::string DumpTree(const NodePtr& root);
 
 }  // namespace coons::csg

@@ -16,7 +16,8 @@ namespace coons::io {
 Status WriteFileAtomically(const std::string& path,
                            const std::function<Status(std::ostream&)>& write);
 
-/// Reads a whole file. Errors: kIo naming the path and the reason.
+/// Reads a whole regular file. Errors: kIo naming the path and the reason (also for a folder
+/// or a device, which are not read).
 Result<std::string> ReadFile(const std::string& path);
 
 }  // namespace coons::io

@@ -14,6 +14,7 @@ enum class ErrorCode {
   kIo,               ///< A file could not be read or written.
   kGeometry,         ///< Input geometry violates a rule, e.g. an operand is not closed.
   kUnsupported,      ///< A valid request that Coons does not implement.
+  kLimitExceeded,    ///< The input is over a size limit (bad input).
   kInternal,         ///< A bug or an unexpected failure inside Coons.
 };
 

@@ -66,8 +66,28 @@ Status Validate(const PolyhedronSpec& s);
 /// intersect itself).
 Status Validate(const TorusSpec& s);
 
+/// Vertices and triangles of a primitive's mesh, from its parameters alone.
+struct MeshSize {
+  std::uint64_t vertices = 0;
+  std::uint64_t triangles = 0;
+};
+
+/// What the mesh functions below make for these parameters, computed in 64 bits without
+/// building anything (so that callers can refuse a primitive too big to build): exact for
+/// cube, sphere, cylinder and torus, an upper bound for a polyhedron (faces with repeated
+/// points triangulate to fewer). Precondition: the parameters are valid (see Validate).
+MeshSize EstimateMeshSize(const CubeSpec& s);
+MeshSize EstimateMeshSize(const SphereSpec& s);
+MeshSize EstimateMeshSize(const CylinderSpec& s);
+MeshSize EstimateMeshSize(const PolyhedronSpec& s);
+MeshSize EstimateMeshSize(const TorusSpec& s);
+
 /// The meshes: closed, outward (CCW from outside), vertices shared. Each validates first and
 /// returns its error. Zero-size primitives give an empty mesh.
+/// A sphere, cylinder or torus with more vertices than a mesh's 32-bit indices address gives
+/// kLimitExceeded (e.g. "sphere with 1000000 fragments would have 500000000000 vertices, more
+/// than 32-bit mesh indices address"); callers bound the size well below that with
+/// EstimateMeshSize.
 /// Cube: 8 vertices, 12 triangles.
 Result<kernel::Mesh> CubeMesh(const CubeSpec& s);
 /// Sphere: n = FragmentCount(r) vertices on each of (n+1)/2 rings at polar angles
