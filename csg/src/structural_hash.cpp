@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "coons/kernel/overloaded.h"
+#include "postorder.h"
 
 namespace coons::csg {
 namespace {
@@ -101,24 +102,8 @@ std::uint64_t HashOne(const Node& node,
 std::uint64_t StructuralHash(const NodePtr& node,
                              std::unordered_map<const Node*, std::uint64_t>& memo) {
   if (!node) return Hasher{}.h;
-  // Postorder with an explicit stack, so that the depth of the tree costs no stack: a node
-  // is hashed once all its children are in the memo.
-  std::vector<std::pair<const Node*, bool>> pending{{node.get(), false}};
-  while (!pending.empty()) {
-    auto [n, childrenDone] = pending.back();
-    if (memo.count(n)) {
-      pending.pop_back();
-      continue;
-    }
-    if (childrenDone) {
-      pending.pop_back();
-      memo[n] = HashOne(*n, memo);
-      continue;
-    }
-    pending.back().second = true;
-    for (const NodePtr& c : n->children())
-      if (c && !memo.count(c.get())) pending.emplace_back(c.get(), false);
-  }
+  // Children first, on an explicit stack: the depth of the tree costs no stack.
+  detail::MemoizePostorder(node.get(), memo, HashOne);
   return memo.at(node.get());
 }
 

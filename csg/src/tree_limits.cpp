@@ -9,6 +9,7 @@
 
 #include "coons/kernel/overloaded.h"
 #include "coons/tessellate/primitives.h"
+#include "postorder.h"
 
 namespace coons::csg {
 namespace {
@@ -41,39 +42,26 @@ std::uint64_t LeafTriangles(const Node& node) {
       node.kind());
 }
 
-// Extent of every distinct node below `root`, by a postorder walk on an explicit stack (the
-// tree may be deeper than the call stack allows; shared subtrees are visited once).
+// The extent of one node from its children's.
+Extent ExtentOf(const Node& n, const std::unordered_map<const Node*, Extent>& memo) {
+  Extent e;
+  if (n.IsLeaf()) e.triangles = e.largestLeaf = LeafTriangles(n);
+  for (const NodePtr& c : n.children()) {
+    if (!c) continue;
+    const Extent& ce = memo.at(c.get());
+    e.height = std::max(e.height, ce.height);
+    e.triangles = SaturatingAdd(e.triangles, ce.triangles);
+    e.largestLeaf = std::max(e.largestLeaf, ce.largestLeaf);
+  }
+  ++e.height;
+  return e;
+}
+
+// The extent of every distinct node below `root` (the tree may be deeper than the call stack
+// allows; shared subtrees are measured once).
 std::unordered_map<const Node*, Extent> Extents(const NodePtr& root) {
   std::unordered_map<const Node*, Extent> memo;
-  if (!root) return memo;
-  std::vector<std::pair<const Node*, bool>> pending{{root.get(), false}};
-  while (!pending.empty()) {
-    auto [n, childrenDone] = pending.back();
-    if (memo.count(n)) {
-      pending.pop_back();
-      continue;
-    }
-    if (!childrenDone) {
-      pending.back().second = true;
-      for (const NodePtr& c : n->children())
-        if (c && !memo.count(c.get())) pending.emplace_back(c.get(), false);
-      continue;
-    }
-    pending.pop_back();
-    Extent e;
-    if (n->IsLeaf()) {
-      e.triangles = e.largestLeaf = LeafTriangles(*n);
-    }
-    for (const NodePtr& c : n->children()) {
-      if (!c) continue;
-      const Extent& ce = memo.at(c.get());
-      e.height = std::max(e.height, ce.height);
-      e.triangles = SaturatingAdd(e.triangles, ce.triangles);
-      e.largestLeaf = std::max(e.largestLeaf, ce.largestLeaf);
-    }
-    ++e.height;
-    memo[n] = e;
-  }
+  detail::MemoizePostorder(root.get(), memo, ExtentOf);
   return memo;
 }
 
