@@ -269,6 +269,13 @@ class Evaluator {
     leaf->SetSourceId(id);
     Value v;
     v.mesh = xf.IsIdentity() ? *leaf : leaf->Transformed(xf);
+    // Finite parameters and transforms can still overflow together (scale(1e300) of a size
+    // 1e10): no engine or writer can take an infinite coordinate.
+    for (const kernel::Vec3& p : v.mesh.positions)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        return MakeError(ErrorCode::kInvalidArgument,
+                         "the transformed " + node->Name() +
+                             " has a coordinate beyond the range of doubles");
     v.leaf = std::move(leaf);
     v.leafXf = xf;
     if (std::holds_alternative<tessellate::PolyhedronSpec>(node->kind()) ||
@@ -305,6 +312,10 @@ class Evaluator {
                 return MakeError(ErrorCode::kInvalidArgument,
                                  "transform matrix has a non-finite entry");
               kernel::Transform composed = xf * t.transform;
+              if (!composed.IsFinite())
+                return MakeError(ErrorCode::kInvalidArgument,
+                                 "transform overflows the range of doubles combined with the "
+                                 "transforms above it");
               if (std::abs(composed.LinearDeterminant()) < 1e-300 || !t.transform.Inverse()) {
                 warnings_.push_back(
                     MakeError(ErrorCode::kGeometry,

@@ -202,5 +202,21 @@ TEST(TreeLimits, TessellationRefusesMoreVerticesThan32BitIndicesAddress) {
   EXPECT_EQ(torus.error().code(), ErrorCode::kLimitExceeded);
 }
 
+TEST(TreeLimits, CoordinatesBeyondTheRangeOfDoublesAreAnError) {
+  // Each value is finite; together they overflow (1e300 * 1e10 is inf). Before, the mesh was
+  // exported with "inf" coordinates.
+  auto model = Evaluate(Scale({1e300, 1, 1}, {Cube({1e10, 1, 1})}));
+  ASSERT_FALSE(model.ok());
+  EXPECT_EQ(model.error().code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(model.error().message(),
+            "the transformed cube has a coordinate beyond the range of doubles");
+  EXPECT_EQ(model.error().nodePath(), (std::vector<std::string>{"multmatrix", "[0] cube"}));
+  auto composed = Evaluate(Scale({1e200, 1, 1}, {Scale({1e200, 1, 1}, {Cube({1, 1, 1})})}));
+  ASSERT_FALSE(composed.ok());
+  EXPECT_NE(composed.error().message().find("transform overflows the range of doubles"),
+            std::string::npos)
+      << composed.error().message();
+}
+
 }  // namespace
 }  // namespace coons::csg
