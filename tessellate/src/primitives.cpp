@@ -96,7 +96,7 @@ void OrientConsistently(Mesh& m) {
 // Refuses a mesh whose vertex indices would not fit in 32 bits.
 Status CheckIndexable(const char* what, int fragments, const MeshSize& size) {
   if (size.vertices <= UINT32_MAX) return {};
-  return MakeError(ErrorCode::kLimitExceeded,
+  return MakeError(ErrorCode::kUnsupported,
                    std::string(what) + " with " + std::to_string(fragments) +
                        " fragments would have " + std::to_string(size.vertices) +
                        " vertices, more than 32-bit mesh indices address");

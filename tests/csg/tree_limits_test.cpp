@@ -193,13 +193,13 @@ TEST(TreeLimits, TessellationRefusesMoreVerticesThan32BitIndicesAddress) {
   // $fn = 1000000 (FragmentCount's cap): 500000 rings of 1000000 points.
   auto sphere = tessellate::SphereMesh({1.0, {1e6, 12, 2}});
   ASSERT_FALSE(sphere.ok());
-  EXPECT_EQ(sphere.error().code(), ErrorCode::kLimitExceeded);
+  EXPECT_EQ(sphere.error().code(), ErrorCode::kUnsupported);
   EXPECT_EQ(sphere.error().message(),
             "sphere with 1000000 fragments would have 500000000000 vertices, more than 32-bit "
             "mesh indices address");
   auto torus = tessellate::TorusMesh({4.0, 1.0, {1e6, 12, 2}});
   ASSERT_FALSE(torus.ok());
-  EXPECT_EQ(torus.error().code(), ErrorCode::kLimitExceeded);
+  EXPECT_EQ(torus.error().code(), ErrorCode::kUnsupported);
 }
 
 TEST(TreeLimits, CoordinatesBeyondTheRangeOfDoublesAreAnError) {

@@ -43,7 +43,8 @@ inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
                   "primitives and imported meshes (each and in all, counted from their "
                   "parameters before any is built) would have more; bad input, exit 1 "
                   "(default " +
-                      std::to_string(csg::kDefaultMaxTriangles) + "; 0 disables)");
+                      std::to_string(csg::kDefaultMaxTriangles) + "; 0 disables)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 void AddExportCommand(CLI::App& app, int& exitCode);

@@ -84,8 +84,8 @@ MeshSize EstimateMeshSize(const TorusSpec& s);
 
 /// The meshes: closed, outward (CCW from outside), vertices shared. Each validates first and
 /// returns its error. Zero-size primitives give an empty mesh.
-/// A sphere, cylinder or torus with more vertices than a mesh's 32-bit indices address gives
-/// kLimitExceeded (e.g. "sphere with 1000000 fragments would have 500000000000 vertices, more
+/// A sphere or torus with more vertices than a mesh's 32-bit indices address gives
+/// kUnsupported (e.g. "sphere with 1000000 fragments would have 500000000000 vertices, more
 /// than 32-bit mesh indices address"); callers bound the size well below that with
 /// EstimateMeshSize.
 /// Cube: 8 vertices, 12 triangles.
