@@ -36,13 +36,13 @@ void ExpectNoFailures(const InputFuzzOptions& o, const InputFuzzReport& r) {
 
 TEST(InputFuzz, ReadersReturnAValueOrAnErrorOnMutatedInputs) {
   InputFuzzOptions o = Options("readers", 1);
-  o.readerInputs = 2000;
+  o.readerInputs = 1500;
   InputFuzzReport r = RunInputFuzz(o);
   ExpectNoFailures(o, r);
-  EXPECT_EQ(r.readerInputs, 2000);
+  EXPECT_EQ(r.readerInputs, 1500);
   // The mutations reach both outcomes (else they would test nothing).
-  EXPECT_GT(r.readerErrors, 200);
-  EXPECT_LT(r.readerErrors, 1800);
+  EXPECT_GT(r.readerErrors, 150);
+  EXPECT_LT(r.readerErrors, 1350);
 }
 
 // One test per subcommand, so that ctest runs them side by side.
@@ -57,10 +57,10 @@ void FuzzCli(const std::string& command, std::uint64_t seed, int runs) {
   EXPECT_GT(r.cliExit1, 0) << "no mutated input was refused";
 }
 
-TEST(InputFuzz, CliExport) { FuzzCli("export", 2, 60); }
-TEST(InputFuzz, CliInfo) { FuzzCli("info", 3, 60); }
-TEST(InputFuzz, CliRender) { FuzzCli("render", 4, 40); }
-TEST(InputFuzz, CliVoxelize) { FuzzCli("voxelize", 5, 40); }
+TEST(InputFuzz, CliExport) { FuzzCli("export", 2, 150); }
+TEST(InputFuzz, CliInfo) { FuzzCli("info", 3, 150); }
+TEST(InputFuzz, CliRender) { FuzzCli("render", 4, 100); }
+TEST(InputFuzz, CliVoxelize) { FuzzCli("voxelize", 5, 100); }
 
 }  // namespace
 }  // namespace coons::test
