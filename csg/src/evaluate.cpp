@@ -34,6 +34,9 @@ struct Value {
   // For a leaf whose mesh the user gave (polyhedron, imported mesh): the leaf node, so that
   // its self-intersection test runs once per node, however many copies the tree holds.
   const Node* userMesh = nullptr;
+  // Bounds the subtree's solid (the union of its operands' boxes once combined): whether a
+  // self-intersecting user mesh can meet another operand.
+  kernel::AABB box;
   bool IsSolid() const { return solid != nullptr; }
   bool Empty() const { return solid ? solid->TriangleCount() == 0 : mesh.Empty(); }
 };
@@ -269,6 +272,7 @@ class Evaluator {
     leaf->SetSourceId(id);
     Value v;
     v.mesh = xf.IsIdentity() ? *leaf : leaf->Transformed(xf);
+    v.box = kernel::Bounds(v.mesh);
     // Finite parameters and transforms can still overflow together (scale(1e300) of a size
     // 1e10): no engine or writer can take an infinite coordinate.
     for (const kernel::Vec3& p : v.mesh.positions)
@@ -334,7 +338,9 @@ class Evaluator {
         node->kind());
   }
 
-  Result<SolidPtr> ToSolid(Value& v, const NodePtr& child, std::size_t index, const char* opName) {
+  // `meetsOthers`: the operand's box overlaps another operand's, so the engine intersects it.
+  Result<SolidPtr> ToSolid(Value& v, const NodePtr& child, std::size_t index, const char* opName,
+                           bool meetsOthers) {
     if (v.IsSolid()) return v.solid;
     kernel::MeshCheckOptions checks;
     checks.selfIntersections = false;
@@ -358,10 +364,16 @@ class Evaluator {
                   " edges");
     // Corefinement requires operands free of self-intersections, and the check of the result
     // only looks where rounding moved vertices: a user's mesh is tested once, here.
-    if (v.userMesh && v.leaf && checkedMeshes_.insert(v.userMesh).second) {
-      std::size_t pairs = 0;
-      kernel::FindSelfIntersections(*v.leaf, 1, &pairs);
-      if (pairs > 0) {
+    if (v.userMesh && v.leaf) {
+      auto [it, fresh] = selfIntersections_.try_emplace(v.userMesh, 0);
+      if (fresh) kernel::FindSelfIntersections(*v.leaf, 1, &it->second);
+      const std::size_t pairs = it->second;
+      // Corefinement's precondition: a self-intersecting operand that meets another crashed
+      // inside CGAL (two coincident tetrahedra in one polyhedron, unioned with a cube).
+      if (pairs > 0 && meetsOthers)
+        return fail("intersects itself (" + std::to_string(pairs) +
+                    " triangle pairs): booleans need operands free of self-intersections");
+      if (pairs > 0 && fresh) {
         warnings_.push_back(
             MakeError(ErrorCode::kGeometry,
                       "operand " + std::to_string(index) + " (" + child->Name() + ") of " + opName +
@@ -414,13 +426,16 @@ class Evaluator {
     if (keep.empty()) return Value{};
     if (keep.size() == 1) return std::move(values[keep[0]]);
     std::vector<SolidPtr> solids;
+    Value out;
     for (std::size_t k : keep) {
-      COONS_ASSIGN_OR_RETURN(
-          SolidPtr s, ToSolid(values[k], children[indices[k]], indices[k], kernel::ToString(op)));
+      bool meetsOthers = false;
+      for (std::size_t j : keep) meetsOthers |= j != k && values[k].box.Overlaps(values[j].box);
+      COONS_ASSIGN_OR_RETURN(SolidPtr s, ToSolid(values[k], children[indices[k]], indices[k],
+                                                 kernel::ToString(op), meetsOthers));
       solids.push_back(std::move(s));
+      out.box.Extend(values[k].box);
     }
     COONS_ASSIGN_OR_RETURN(SolidPtr result, engine_.Boolean(op, solids));
-    Value out;
     out.solid = std::move(result);
     return out;
   }
@@ -432,7 +447,8 @@ class Evaluator {
   EvalCache::Impl& cache_;
   std::unordered_map<const Node*, std::uint64_t> hashes_;
   std::vector<Error> warnings_;
-  std::unordered_set<const Node*> checkedMeshes_;
+  // Self-intersecting triangle pairs of each user mesh, tested once per node.
+  std::unordered_map<const Node*, std::size_t> selfIntersections_;
   std::vector<std::string> repairs_;
 };
 
