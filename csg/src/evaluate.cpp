@@ -10,6 +10,7 @@
 #include "coons/csg/structural_hash.h"
 #include "coons/kernel/edge_collapse.h"
 #include "coons/kernel/format.h"
+#include "coons/kernel/large_stack.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/kernel/overloaded.h"
@@ -37,6 +38,9 @@ struct Value {
   // For a leaf whose mesh the user gave (polyhedron, imported mesh): the leaf node, so that
   // its self-intersection test runs once per node, however many copies the tree holds.
   const Node* userMesh = nullptr;
+  // Bounds the subtree's solid (the union of its operands' boxes once combined): whether a
+  // self-intersecting user mesh can meet another operand.
+  kernel::AABB box;
   bool IsSolid() const { return solid != nullptr; }
   bool Empty() const { return solid ? solid->TriangleCount() == 0 : mesh.Empty(); }
 };
@@ -306,6 +310,14 @@ class Evaluator {
     leaf->SetSourceId(id);
     Value v;
     v.mesh = xf.IsIdentity() ? *leaf : leaf->Transformed(xf);
+    v.box = kernel::Bounds(v.mesh);
+    // Finite parameters and transforms can still overflow together (scale(1e300) of a size
+    // 1e10): no engine or writer can take an infinite coordinate.
+    for (const kernel::Vec3& p : v.mesh.positions)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        return MakeError(ErrorCode::kInvalidArgument,
+                         "the transformed " + node->Name() +
+                             " has a coordinate beyond the range of doubles");
     v.leaf = std::move(leaf);
     v.leafXf = xf;
     if (std::holds_alternative<tessellate::PolyhedronSpec>(node->kind()) ||
@@ -342,6 +354,10 @@ class Evaluator {
                 return MakeError(ErrorCode::kInvalidArgument,
                                  "transform matrix has a non-finite entry");
               kernel::Transform composed = xf * t.transform;
+              if (!composed.IsFinite())
+                return MakeError(ErrorCode::kInvalidArgument,
+                                 "transform overflows the range of doubles combined with the "
+                                 "transforms above it");
               if (std::abs(composed.LinearDeterminant()) < 1e-300 || !t.transform.Inverse()) {
                 warnings_.push_back(
                     MakeError(ErrorCode::kGeometry,
@@ -360,7 +376,9 @@ class Evaluator {
         node->kind());
   }
 
-  Result<SolidPtr> ToSolid(Value& v, const NodePtr& child, std::size_t index, const char* opName) {
+  // `meetsOthers`: the operand's box overlaps another operand's, so the engine intersects it.
+  Result<SolidPtr> ToSolid(Value& v, const NodePtr& child, std::size_t index, const char* opName,
+                           bool meetsOthers) {
     if (v.IsSolid()) return v.solid;
     kernel::MeshCheckOptions checks;
     checks.selfIntersections = false;
@@ -384,10 +402,16 @@ class Evaluator {
                   " edges");
     // Corefinement requires operands free of self-intersections, and the check of the result
     // only looks where rounding moved vertices: a user's mesh is tested once, here.
-    if (v.userMesh && v.leaf && checkedMeshes_.insert(v.userMesh).second) {
-      std::size_t pairs = 0;
-      kernel::FindSelfIntersections(*v.leaf, 1, &pairs);
-      if (pairs > 0) {
+    if (v.userMesh && v.leaf) {
+      auto [it, fresh] = selfIntersections_.try_emplace(v.userMesh, 0);
+      if (fresh) kernel::FindSelfIntersections(*v.leaf, 1, &it->second);
+      const std::size_t pairs = it->second;
+      // Corefinement's precondition: a self-intersecting operand that meets another crashed
+      // inside CGAL (two coincident tetrahedra in one polyhedron, unioned with a cube).
+      if (pairs > 0 && meetsOthers)
+        return fail("intersects itself (" + std::to_string(pairs) +
+                    " triangle pairs): booleans need operands free of self-intersections");
+      if (pairs > 0 && fresh) {
         warnings_.push_back(
             MakeError(ErrorCode::kGeometry,
                       "operand " + std::to_string(index) + " (" + child->Name() + ") of " + opName +
@@ -441,15 +465,18 @@ class Evaluator {
     if (keep.size() == 1) return std::move(values[keep[0]]);
     progress_.Phase(phase::kChecks, path);
     std::vector<SolidPtr> solids;
+    Value out;
     for (std::size_t k : keep) {
-      COONS_ASSIGN_OR_RETURN(SolidPtr s,
-                             ToSolid(values[k], children[indices[k]], indices[k], ToString(op)));
+      bool meetsOthers = false;
+      for (std::size_t j : keep) meetsOthers |= j != k && values[k].box.Overlaps(values[j].box);
+      COONS_ASSIGN_OR_RETURN(SolidPtr s, ToSolid(values[k], children[indices[k]], indices[k],
+                                                 ToString(op), meetsOthers));
       solids.push_back(std::move(s));
+      out.box.Extend(values[k].box);
     }
     COONS_ASSIGN_OR_RETURN(
         SolidPtr result,
         engine_.Boolean(op, solids, detail::ForwardTo(progress_.NodeRange(*node, path))));
-    Value out;
     out.solid = std::move(result);
     return out;
   }
@@ -460,16 +487,20 @@ class Evaluator {
   EvalCache::Impl& cache_;
   std::unordered_map<const Node*, std::uint64_t> hashes_;
   std::vector<Error> warnings_;
-  std::unordered_set<const Node*> checkedMeshes_;
+  // Self-intersecting triangle pairs of each user mesh, tested once per node.
+  std::unordered_map<const Node*, std::size_t> selfIntersections_;
   std::vector<std::string> repairs_;
   detail::EvaluationProgress progress_;
 };
 
-}  // namespace
+// Trees up to this deep are evaluated on the caller's thread: a few hundred levels fit in
+// any thread's stack, even with a Debug build's frames (several KB a level).
+constexpr std::size_t kInlineEvaluationDepth = 200;
 
-Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const EvaluateOptions& options) {
+// Evaluate once the tree is known to be within the limits.
+Result<Model> EvaluateTree(const NodePtr& root, BooleanEngine& engine,
+                           const EvaluateOptions& options) {
   Model model;
-  if (!root) return model;
   std::shared_ptr<EvalCache> cache = options.cache ? options.cache : std::make_shared<EvalCache>();
   Evaluator ev(engine, options, CountSteps(root), cache->impl(), root);
   std::vector<std::string> path;
@@ -482,6 +513,20 @@ Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const Evaluat
   model.warnings = ev.TakeWarnings();
   model.repairs = ev.TakeRepairs();
   return model;
+}
+
+}  // namespace
+
+Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const EvaluateOptions& options) {
+  if (!root) return Model{};
+  // Before anything recurses (the evaluation, CountSteps) or allocates.
+  COONS_RETURN_IF_ERROR(CheckTreeLimits(root, options.maxTriangles));
+  if (TreeDepth(root) <= kInlineEvaluationDepth) return EvaluateTree(root, engine, options);
+  // The evaluation recurses per level: a deep tree gets a stack sized for kMaxTreeDepth.
+  std::optional<Result<Model>> model;
+  COONS_RETURN_IF_ERROR(
+      kernel::RunWithLargeStack([&] { model.emplace(EvaluateTree(root, engine, options)); }));
+  return std::move(*model);
 }
 
 Result<Model> Evaluate(const NodePtr& root, const EvaluateOptions& options) {

@@ -25,7 +25,7 @@ inline CLI::App* AddSubcommand(CLI::App& app, const std::string& name, const std
 }
 
 /// Adds the shared input options: the positional input file (which must exist), --engine,
-/// --snap-tolerance and --progress.
+/// --snap-tolerance, --max-triangles and --progress.
 inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
   cmd->add_option("input", input.path, "Input scene or mesh file")
       ->required()
@@ -39,6 +39,13 @@ inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
                   "the operands' size, so that faces a rotation left a few ulps apart coincide "
                   "exactly (default 1e-12; 0 disables; at most 1e-3)")
       ->check(CLI::Range(0.0, 1e-3));
+  cmd->add_option("--max-triangles", input.maxTriangles,
+                  "Refuse inputs over this many triangles: a mesh file, or a scene whose "
+                  "primitives and imported meshes (each and in all, counted from their "
+                  "parameters before any is built) would have more; bad input, exit 1 "
+                  "(default " +
+                      std::to_string(csg::kDefaultMaxTriangles) + "; 0 disables)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--progress", input.progress,
                   "When to show progress on stderr, one line redrawn in place: auto (on a "
                   "terminal, for work that runs past 0.5 s; the default), always (on a pipe or "

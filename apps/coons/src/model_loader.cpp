@@ -42,7 +42,9 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   const std::string ext = io::LowerExtension(path);
   LoadedModel model;
   if (ext == ".obj" || ext == ".stl" || ext == ".off") {
-    COONS_ASSIGN_OR_RETURN(model.mesh, io::ReadMesh(path));
+    io::MeshReadOptions read;
+    read.maxTriangles = options.maxTriangles;
+    COONS_ASSIGN_OR_RETURN(model.mesh, io::ReadMesh(path, read));
     return model;
   }
   if (ext != ".scad" && ext != ".csg") {
@@ -50,7 +52,9 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
                      "cannot read '" + path + "': unknown extension '" + ext +
                          "' (supported: .scad, .csg, .obj, .stl, .off)");
   }
-  COONS_ASSIGN_OR_RETURN(io::Scene scene, io::ReadScene(path));
+  io::SceneReadOptions read;
+  read.import.maxTriangles = options.maxTriangles;
+  COONS_ASSIGN_OR_RETURN(io::Scene scene, io::ReadScene(path, read));
   for (const Error& w : scene.warnings) std::cerr << w.ToString() << " [warning]\n";
   csg::EvaluateOptions eval;
   if (options.engine == "bsp") {
@@ -65,6 +69,7 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
                                                       ")");
   }
   eval.exact.snapTolerance = options.snapTolerance;
+  eval.maxTriangles = options.maxTriangles;
   ProgressLine line(options.progress);
   if (line.enabled()) {
     eval.progress = [&line](const csg::Progress& p) {
@@ -84,6 +89,7 @@ std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode) 
   load.engine = input.engine;
   load.snapTolerance = input.snapTolerance;
   load.progress = input.progress;
+  load.maxTriangles = input.maxTriangles;
   auto model = LoadModel(input.path, load);
   if (!model.ok()) {
     exitCode = ReportError(model.error());
@@ -93,7 +99,9 @@ std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode) 
 }
 
 int ReportError(const Error& error) {
-  std::cerr << error.ToString() << "\n";
+  std::cerr << error.ToString();
+  if (error.code() == ErrorCode::kLimitExceeded) std::cerr << " (limit set by --max-triangles)";
+  std::cerr << "\n";
   switch (error.code()) {
     case ErrorCode::kInternal:
       return kExitInternal;
