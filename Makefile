@@ -23,7 +23,7 @@ ASAN_EXCLUDE_LABELS ?=
 # Debian packages the build, the tests and the benchmarks need.
 PACKAGES := cmake make g++ pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev \
-  libosd-dev libglm-dev libopenmesh-dev libtbb-dev \
+  libglm-dev libtbb-dev ccache \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libpng-dev nlohmann-json3-dev libcli11-dev \
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev \
