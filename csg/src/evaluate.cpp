@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
@@ -17,6 +18,7 @@
 #include "coons/kernel/weld.h"
 #include "coons/tessellate/primitives.h"
 #include "evaluation_progress.h"
+#include "postorder.h"
 #include "coplanarity.h"
 #include "rounding_repair.h"
 
@@ -99,10 +101,21 @@ std::uint64_t KeyOf(std::uint64_t nodeHash, const kernel::Transform& xf,
   return h;
 }
 
-std::size_t CountSteps(const NodePtr& node) {
-  std::size_t n = 1;
-  for (const NodePtr& c : node->children()) n += CountSteps(c);
-  return n;
+// Node appearances under `node`, as the evaluation visits them (a shared subtree once per
+// appearance; a cache hit counts its whole subtree), saturating. Memoized in `memo`, so that
+// a tree that shares subtrees costs one visit per distinct node, not one per appearance
+// (exponential in depth), and deep trees cost no stack.
+std::size_t CountSteps(const NodePtr& node, std::unordered_map<const Node*, std::size_t>& memo) {
+  detail::MemoizePostorder(node.get(), memo, [](const Node& n, const auto& counted) {
+    std::size_t count = 1;
+    for (const NodePtr& c : n.children()) {
+      if (!c) continue;
+      const std::size_t sub = counted.at(c.get());
+      count = sub > SIZE_MAX - count ? SIZE_MAX : count + sub;
+    }
+    return count;
+  });
+  return memo.at(node.get());
 }
 
 class Evaluator {
@@ -122,7 +135,7 @@ class Evaluator {
       if (e.xf == xf && e.color == color && e.engine == engine_.Name() &&
           StructurallyEqual(e.node, node)) {
         ++cache_.stats.hits;
-        done_ += CountSteps(node) - 1;
+        done_ += CountSteps(node, steps_) - 1;
         Step(*node, true, path);
         return e.value;
       }
@@ -490,6 +503,8 @@ class Evaluator {
   // Self-intersecting triangle pairs of each user mesh, tested once per node.
   std::unordered_map<const Node*, std::size_t> selfIntersections_;
   std::vector<std::string> repairs_;
+  // CountSteps' memo for cache hits.
+  std::unordered_map<const Node*, std::size_t> steps_;
   detail::EvaluationProgress progress_;
 };
 
@@ -502,7 +517,8 @@ Result<Model> EvaluateTree(const NodePtr& root, BooleanEngine& engine,
                            const EvaluateOptions& options) {
   Model model;
   std::shared_ptr<EvalCache> cache = options.cache ? options.cache : std::make_shared<EvalCache>();
-  Evaluator ev(engine, options, CountSteps(root), cache->impl(), root);
+  std::unordered_map<const Node*, std::size_t> steps;
+  Evaluator ev(engine, options, CountSteps(root, steps), cache->impl(), root);
   std::vector<std::string> path;
   COONS_ASSIGN_OR_RETURN(Value v,
                          ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));

@@ -106,6 +106,24 @@ TEST(TreeLimits, SharedSubtreesAreMeasuredOnceButCountedPerUse) {
                                          " triangles in all, over the limit of 20000000");
 }
 
+TEST(TreeLimits, SharedSubtreesAreEvaluatedOncePerDistinctNode) {
+  // Each level is the union of the level below with itself: 2^60 cube occurrences from 61
+  // distinct nodes. Without the triangle limit the evaluation visits each distinct node once
+  // (the second child is a cache hit) and counts its progress steps from a memo, so it ends
+  // quickly; the union of a unit cube with itself is that cube, volume 1.
+  NodePtr n = Cube({1, 1, 1});
+  for (int i = 0; i < 60; ++i) n = Union({n, n});
+  EvaluateOptions options;
+  options.maxTriangles = 0;
+  double last = 0;
+  options.progress = [&](const Progress& p) { last = p.fraction; };
+  auto model = Evaluate(n, options);
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  EXPECT_DOUBLE_EQ(kernel::SignedVolume(model->mesh), 1.0);
+  EXPECT_TRUE(kernel::CheckMesh(model->mesh).Valid());
+  EXPECT_EQ(last, 1.0);
+}
+
 TEST(TreeLimits, MeshSizeEstimatesMatchTheBuiltMeshes) {
   auto expectSame = [](const auto& spec, const Result<kernel::Mesh>& mesh) {
     ASSERT_TRUE(mesh.ok()) << mesh.error().ToString();
