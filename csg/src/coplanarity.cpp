@@ -9,10 +9,10 @@
 namespace coons::csg {
 
 using kernel::Mesh;
-using kernel::Triangle;
-using kernel::Vec3;
 using kernel::Orient3d;
 using kernel::Sign;
+using kernel::Triangle;
+using kernel::Vec3;
 
 namespace {
 

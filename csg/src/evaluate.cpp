@@ -17,9 +17,9 @@
 #include "coons/kernel/overloaded.h"
 #include "coons/kernel/weld.h"
 #include "coons/tessellate/primitives.h"
+#include "coplanarity.h"
 #include "evaluation_progress.h"
 #include "postorder.h"
-#include "coplanarity.h"
 #include "rounding_repair.h"
 
 namespace coons::csg {
@@ -328,9 +328,9 @@ class Evaluator {
     // 1e10): no engine or writer can take an infinite coordinate.
     for (const kernel::Vec3& p : v.mesh.positions)
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        return MakeError(ErrorCode::kInvalidArgument,
-                         "the transformed " + node->Name() +
-                             " has a coordinate beyond the range of doubles");
+        return MakeError(
+            ErrorCode::kInvalidArgument,
+            "the transformed " + node->Name() + " has a coordinate beyond the range of doubles");
     v.leaf = std::move(leaf);
     v.leafXf = xf;
     if (std::holds_alternative<tessellate::PolyhedronSpec>(node->kind()) ||

@@ -514,8 +514,8 @@ class ExactEngine final : public BooleanEngine {
     return std::make_shared<const ExactSolid>(std::move(out));
   }
 
-  Result<ExactPtr> ViaNef(BooleanOp op, const exact::NefOperand& a,
-                          const exact::NefOperand& b, const ProgressRange& progress) {
+  Result<ExactPtr> ViaNef(BooleanOp op, const exact::NefOperand& a, const exact::NefOperand& b,
+                          const ProgressRange& progress) {
     progress.Phase(phase::kNefFallback, kCorefinementStart);
     COONS_ASSIGN_OR_RETURN(exact::NefResult r, exact::NefBoolean(op, a, b));
     if (r.nef) return std::make_shared<const ExactSolid>(std::move(r.nef));
@@ -530,8 +530,7 @@ class ExactEngine final : public BooleanEngine {
 
   // `snapTolerance`: set only by CombineOverlappingParts for its inner call, with the outer
   // operands' tolerance; their snapping is done already.
-  Result<ExactPtr> Combine(BooleanOp op, ExactPtr a, ExactPtr b,
-                           const ProgressRange& progress,
+  Result<ExactPtr> Combine(BooleanOp op, ExactPtr a, ExactPtr b, const ProgressRange& progress,
                            std::optional<double> snapTolerance = std::nullopt) {
     // Empty operands and disjoint boxes need no intersection work.
     if (b->Empty()) return op == BooleanOp::kIntersection ? EmptySolid() : a;

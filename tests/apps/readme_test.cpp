@@ -84,8 +84,10 @@ std::vector<Example> ExamplesIn(const fs::path& page) {
     if (l.rfind("$ ", 0) == 0) {
       finish();
       if (l.rfind("$ coons ", 0) == 0) {
-        out.push_back({fs::relative(page, kSource).string(), static_cast<int>(i + 1),
-                       l.substr(std::string("$ coons ").size()), {}});
+        out.push_back({fs::relative(page, kSource).string(),
+                       static_cast<int>(i + 1),
+                       l.substr(std::string("$ coons ").size()),
+                       {}});
         current = &out.back();
       }
       continue;
@@ -115,10 +117,10 @@ struct CoonsRun {
 
 // Runs `coons ARGS` through the shell (as a reader would type it) from the repository root.
 CoonsRun RunCoons(const std::string& args) {
-  const fs::path errFile = fs::temp_directory_path() /
-                           ("coons_readme_test_" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = "cd '" + kSource.string() + "' && '" + COONS_CLI + "' " + args +
-                          " 2>'" + errFile.string() + "'";
+  const fs::path errFile =
+      fs::temp_directory_path() / ("coons_readme_test_" + std::to_string(::getpid()) + ".err");
+  const std::string cmd = "cd '" + kSource.string() + "' && '" + COONS_CLI + "' " + args + " 2>'" +
+                          errFile.string() + "'";
   CoonsRun r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -182,9 +184,9 @@ TEST(Readme, PicturesAreWhatTheirCommandsRender) {
   for (const std::string& picture : pictures) {
     SCOPED_TRACE(picture);
     auto command = commands.find(picture);
-    ASSERT_NE(command, commands.end()) << "README.md shows " << picture
-                                       << " but gives no `coons render ... -o " << picture
-                                       << "` command for it";
+    ASSERT_NE(command, commands.end())
+        << "README.md shows " << picture << " but gives no `coons render ... -o " << picture
+        << "` command for it";
     const fs::path out = scratch / fs::path(picture).filename();
     std::string args = command->second;
     args.replace(args.find(picture), picture.size(), out.string());

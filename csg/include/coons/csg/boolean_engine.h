@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "coons/csg/progress.h"
 #include "coons/csg/boolean_op.h"
+#include "coons/csg/progress.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
 #include "coons/kernel/transform.h"
