@@ -120,12 +120,12 @@ std::size_t CountSteps(const NodePtr& node, std::unordered_map<const Node*, std:
 
 class Evaluator {
  public:
-  Evaluator(BooleanEngine& engine, const EvaluateOptions& options, std::size_t totalSteps,
-            EvalCache::Impl& cache, const NodePtr& root)
+  Evaluator(BooleanEngine& engine, const EvaluateOptions& options, EvalCache::Impl& cache,
+            const NodePtr& root)
       : engine_(engine),
         options_(options),
         cache_(cache),
-        progress_(root, options.progress, totalSteps) {}
+        progress_(root, options.progress, CountSteps(root, steps_)) {}
 
   Result<Value> Eval(const NodePtr& node, const std::string& label, const kernel::Transform& xf,
                      const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
@@ -503,7 +503,7 @@ class Evaluator {
   // Self-intersecting triangle pairs of each user mesh, tested once per node.
   std::unordered_map<const Node*, std::size_t> selfIntersections_;
   std::vector<std::string> repairs_;
-  // CountSteps' memo for cache hits.
+  // CountSteps' memo: the whole tree's steps, then those of each cache hit's subtree.
   std::unordered_map<const Node*, std::size_t> steps_;
   detail::EvaluationProgress progress_;
 };
@@ -517,8 +517,7 @@ Result<Model> EvaluateTree(const NodePtr& root, BooleanEngine& engine,
                            const EvaluateOptions& options) {
   Model model;
   std::shared_ptr<EvalCache> cache = options.cache ? options.cache : std::make_shared<EvalCache>();
-  std::unordered_map<const Node*, std::size_t> steps;
-  Evaluator ev(engine, options, CountSteps(root, steps), cache->impl(), root);
+  Evaluator ev(engine, options, cache->impl(), root);
   std::vector<std::string> path;
   COONS_ASSIGN_OR_RETURN(Value v,
                          ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));
