@@ -1,0 +1,149 @@
+#pragma once
+// Values of the OpenSCAD scene language (private to io).
+//
+// A Value is small (a tag and one word of payload or a shared pointer) and cheap to copy:
+// strings, vectors and closures are immutable and shared. Ownership of this file: the values
+// part of the language (value.cpp, operators.cpp, number_format.cpp).
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace coons::io::scad {
+
+/// A function literal with its captured scope; defined by the evaluator.
+struct Closure;
+
+/// OpenSCAD's [begin : step : end] range. Iteration follows OpenSCAD's development branch:
+/// begin, begin + step, ... while <= end (step > 0) or >= end (step < 0); a zero or
+/// non-finite step, or a step pointing away from end, gives no elements.
+struct Range {
+  double begin = 0.0;
+  double step = 1.0;
+  double end = 0.0;
+  /// Number of elements as OpenSCAD counts them (floor((end - begin) / step) + 1, or 0);
+  /// saturates at SIZE_MAX for huge or infinite ranges.
+  std::size_t Count() const;
+  /// Element i (precondition: i < Count()): begin + i * step.
+  double At(std::size_t i) const { return begin + static_cast<double>(i) * step; }
+  bool operator==(const Range&) const = default;
+};
+
+class Value {
+ public:
+  enum class Type : std::uint8_t { kUndef, kBool, kNumber, kString, kVector, kRange, kFunction };
+  using Vector = std::vector<Value>;
+
+  Value() = default;  ///< undef
+  static Value Bool(bool b);
+  static Value Number(double d);
+  static Value String(std::string s);
+  static Value Vec(Vector items);
+  static Value Vec(std::shared_ptr<const Vector> items);
+  static Value FromRange(Range r);
+  static Value Function(std::shared_ptr<const Closure> f);
+
+  Type type() const { return static_cast<Type>(data_.index()); }
+  bool IsUndef() const { return type() == Type::kUndef; }
+  bool IsBool() const { return type() == Type::kBool; }
+  bool IsNumber() const { return type() == Type::kNumber; }
+  bool IsString() const { return type() == Type::kString; }
+  bool IsVector() const { return type() == Type::kVector; }
+  bool IsRange() const { return type() == Type::kRange; }
+  bool IsFunction() const { return type() == Type::kFunction; }
+
+  /// Accessors; precondition: the matching Is*().
+  bool AsBool() const { return std::get<bool>(data_); }
+  double AsNumber() const { return std::get<double>(data_); }
+  const std::string& AsString() const { return *std::get<StringPtr>(data_); }
+  const Vector& AsVector() const { return *std::get<VectorPtr>(data_); }
+  const std::shared_ptr<const Vector>& VectorPtrOf() const { return std::get<VectorPtr>(data_); }
+  const Range& AsRange() const { return std::get<Range>(data_); }
+  const std::shared_ptr<const Closure>& AsFunction() const { return std::get<ClosurePtr>(data_); }
+
+  /// True for a finite or infinite number (not NaN).
+  bool IsNumberNotNan() const;
+  /// True for a vector of exactly `n` numbers (any length when n < 0).
+  bool IsNumberVector(int n = -1) const;
+
+  /// OpenSCAD truthiness: undef, false, 0, NaN?, "" and [] are false (follow OpenSCAD:
+  /// NaN is true, a range is true).
+  bool Truthy() const;
+  /// OpenSCAD's type name as warnings print it: "undefined", "bool", "number", "string",
+  /// "vector", "range", "function".
+  const char* TypeName() const;
+
+  /// OpenSCAD's ==: same type and equal contents (numbers by ==, so NaN != NaN; vectors
+  /// elementwise; functions by identity); values of different types are unequal.
+  bool operator==(const Value& other) const;
+
+  /// The text echo() prints for the value: numbers as FormatNumber, strings quoted and
+  /// escaped as OpenSCAD echoes them, vectors "[1, 2, 3]", ranges "[0 : 1 : 5]", undef
+  /// "undef", functions as OpenSCAD prints them.
+  std::string ToEchoString() const;
+  /// The text str() gives: as ToEchoString, but a top-level string is not quoted.
+  std::string ToStrString() const;
+
+ private:
+  using StringPtr = std::shared_ptr<const std::string>;
+  using VectorPtr = std::shared_ptr<const Vector>;
+  using ClosurePtr = std::shared_ptr<const Closure>;
+  // The variant's index is the Type (keep the orders equal).
+  std::variant<std::monostate, bool, double, StringPtr, VectorPtr, Range, ClosurePtr> data_;
+};
+
+/// A number as OpenSCAD's echo() and str() print it (development branch): shortest form that
+/// round-trips at OpenSCAD's precision, e.g. 3.14159, 1e+06, 0.333333, -0, inf, nan.
+std::string FormatNumber(double v);
+
+/// Binary operators. && and || are evaluated by the evaluator (they short-circuit).
+enum class BinaryOp : std::uint8_t {
+  kAdd,
+  kSub,
+  kMul,
+  kDiv,
+  kMod,
+  kPow,
+  kLess,
+  kLessEqual,
+  kGreater,
+  kGreaterEqual,
+  kEqual,
+  kNotEqual,
+  kBitAnd,
+  kBitOr,
+  kBitXor,
+  kShiftLeft,
+  kShiftRight,
+};
+enum class UnaryOp : std::uint8_t { kNegate, kPlus, kNot, kBitNot };
+
+/// OpenSCAD's spelling of the operator in messages ("+", "<=", "<<", ...).
+const char* ToString(BinaryOp op);
+const char* ToString(UnaryOp op);
+
+/// The outcome of an operator: the value, and whether OpenSCAD warns
+/// "undefined operation (bool * bool)" (the value is then undef).
+struct OpResult {
+  Value value;
+  bool undefinedOperation = false;
+};
+
+/// Applies an operator with OpenSCAD's semantics: numbers, vector +/- vector elementwise,
+/// vector * number, matrix * vector, vector * matrix, matrix * matrix, dot product, string and
+/// vector comparison, bitwise operators on integers, ...
+OpResult ApplyBinary(BinaryOp op, const Value& a, const Value& b);
+OpResult ApplyUnary(UnaryOp op, const Value& a);
+
+/// a[i] as OpenSCAD does for vectors, strings (one UTF-8 character) and ranges; undef when
+/// out of range or of a wrong type (`warn` is set when OpenSCAD warns).
+Value Index(const Value& container, const Value& index, bool* warn = nullptr);
+/// v.x / v.y / v.z / v.w and the development branch's multi-letter swizzles (v.xy, v.zyx);
+/// undef when not applicable.
+Value Member(const Value& v, std::string_view name);
+
+}  // namespace coons::io::scad
