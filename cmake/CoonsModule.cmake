@@ -12,7 +12,7 @@
 # their installed interface, since they cannot be linked without the sanitizer runtimes.
 function(coons_module name)
   cmake_parse_arguments(ARG "" "" "PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
   if(NOT sources)
     # A module with no sources yet is header-only.
     add_library(coons_${name} INTERFACE)

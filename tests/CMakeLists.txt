@@ -34,6 +34,11 @@ coons_test_suite(tessellate)
 coons_test_suite(csg)
 coons_test_suite(render DEPS coons_io)
 coons_test_suite(io DEPS coons_render)
+if(TARGET coons_io_tests)
+  # The scene language's parts (values, parser, evaluator) are private to io and tested
+  # directly.
+  target_include_directories(coons_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
+endif()
 coons_test_suite(apps DEPS coons_io coons_render)
 if(TARGET coons_apps_tests)
   # The CLI tests run the real `coons` binary.
