@@ -96,5 +96,8 @@ struct BuiltinModule {
 /// extrusions, hull, minkowski, ..., and the scene extensions camera, light, material,
 /// background).
 std::span<const BuiltinModule> BuiltinModules();
+/// The scene-extension modules alone (camera, light, material, background); BuiltinModules()
+/// includes them.
+std::span<const BuiltinModule> SceneExtensionModules();
 
 }  // namespace coons::io::scad
