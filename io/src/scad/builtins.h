@@ -36,6 +36,9 @@ struct Argument {
 struct BoundArguments {
   std::vector<std::optional<Value>> values;
   std::vector<Argument> specials;  ///< named $-arguments, in call order
+  /// Named arguments that are no parameter (and no $-name), in call order: OpenSCAD still
+  /// binds them in a user module's or function's scope.
+  std::vector<Argument> unknown;
 };
 BoundArguments BindArguments(const std::vector<Argument>& args,
                              std::span<const std::string_view> params, const FileLoc& callLoc,

@@ -26,8 +26,10 @@ struct Range {
   double step = 1.0;
   double end = 0.0;
   /// Number of elements as OpenSCAD counts them (floor((end - begin) / step) + 1, or 0);
-  /// saturates at SIZE_MAX for huge or infinite ranges.
+  /// saturates at kMaxCount for huge or infinite ranges and for a zero step (OpenSCAD's
+  /// uint32 maximum, which its "too many elements (4294967295)" warnings print).
   std::size_t Count() const;
+  static constexpr std::size_t kMaxCount = 4294967295u;
   /// Element i (precondition: i < Count()): begin + i * step.
   double At(std::size_t i) const { return begin + static_cast<double>(i) * step; }
   bool operator==(const Range&) const = default;
@@ -76,6 +78,7 @@ class Value {
   /// OpenSCAD's type name as warnings print it: "undefined", "bool", "number", "string",
   /// "vector", "range", "function".
   const char* TypeName() const;
+  static const char* TypeName(Type type);
 
   /// OpenSCAD's ==: same type and equal contents (numbers by ==, so NaN != NaN; vectors
   /// elementwise; functions by identity); values of different types are unequal.
@@ -94,7 +97,13 @@ class Value {
   using ClosurePtr = std::shared_ptr<const Closure>;
   // The variant's index is the Type (keep the orders equal).
   std::variant<std::monostate, bool, double, StringPtr, VectorPtr, Range, ClosurePtr> data_;
+  friend struct VectorDeleter;  // frees deeply nested vectors without recursion
 };
+
+/// The text OpenSCAD prints for a function literal, "function(x) x + 1" (parameters with
+/// their defaults, then the body). Defined by the evaluator, which owns Closure and the AST
+/// printer.
+std::string ToString(const Closure& f);
 
 /// A number as OpenSCAD's echo() and str() print it (development branch): shortest form that
 /// round-trips at OpenSCAD's precision, e.g. 3.14159, 1e+06, 0.333333, -0, inf, nan.
@@ -131,6 +140,9 @@ const char* ToString(UnaryOp op);
 struct OpResult {
   Value value;
   bool undefinedOperation = false;
+  /// When undefinedOperation: OpenSCAD's warning text, e.g. "undefined operation (bool *
+  /// bool)", "vector*vector requires matching lengths (3 != 2)", "negative shift".
+  std::string warning;
 };
 
 /// Applies an operator with OpenSCAD's semantics: numbers, vector +/- vector elementwise,
