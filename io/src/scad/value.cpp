@@ -1,0 +1,274 @@
+// Value: construction, truthiness, equality and the text echo() and str() print.
+
+#include "value.h"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace coons::io::scad {
+
+std::size_t Range::Count() const {
+  // OpenSCAD's RangeType::numValues, widened to size_t: NaN anywhere or a step pointing away
+  // from end gives 0; a single value or an infinite step gives 1; infinite bounds or a zero
+  // step saturate at kMaxCount.
+  if (std::isnan(begin) || std::isnan(step) || std::isnan(end)) return 0;
+  if (step < 0 ? begin < end : begin > end) return 0;
+  if (begin == end || std::isinf(step)) return 1;
+  if (std::isinf(begin) || std::isinf(end) || step == 0) return kMaxCount;
+  // nextafter compensates a quotient that lands just below a whole number.
+  const double steps = std::nextafter((end - begin) / step, static_cast<double>(kMaxCount));
+  if (!(steps < static_cast<double>(kMaxCount))) return kMaxCount;
+  const auto n = static_cast<std::size_t>(steps);
+  return n + 1 >= kMaxCount ? kMaxCount : n + 1;
+}
+
+Value Value::Bool(bool b) {
+  Value v;
+  v.data_.emplace<bool>(b);
+  return v;
+}
+
+Value Value::Number(double d) {
+  Value v;
+  v.data_.emplace<double>(d);
+  return v;
+}
+
+Value Value::String(std::string s) {
+  Value v;
+  v.data_.emplace<StringPtr>(std::make_shared<const std::string>(std::move(s)));
+  return v;
+}
+
+// Destroys a vector without recursing into nested vectors it owns alone: those are moved to
+// a work list first, so that a vector nested a million deep does not exhaust the stack.
+struct VectorDeleter {
+  void operator()(const Value::Vector* root) const {
+    std::vector<Value::VectorPtr> pending;
+    auto harvest = [&pending](const Value::Vector& items) {
+      for (const Value& item : items) {
+        if (!item.IsVector()) continue;
+        auto& ptr = const_cast<Value::VectorPtr&>(std::get<Value::VectorPtr>(item.data_));
+        if (ptr.use_count() == 1) pending.push_back(std::move(ptr));
+      }
+    };
+    harvest(*root);
+    delete root;
+    while (!pending.empty()) {
+      Value::VectorPtr ptr = std::move(pending.back());
+      pending.pop_back();
+      if (ptr.use_count() == 1) harvest(*ptr);
+    }
+  }
+};
+
+Value Value::Vec(Vector items) {
+  Value v;
+  v.data_.emplace<VectorPtr>(VectorPtr(new Vector(std::move(items)), VectorDeleter{}));
+  return v;
+}
+
+Value Value::Vec(std::shared_ptr<const Vector> items) {
+  Value v;
+  if (!items) items = std::make_shared<const Vector>();
+  v.data_.emplace<VectorPtr>(std::move(items));
+  return v;
+}
+
+Value Value::FromRange(Range r) {
+  Value v;
+  v.data_.emplace<Range>(r);
+  return v;
+}
+
+Value Value::Function(std::shared_ptr<const Closure> f) {
+  Value v;
+  v.data_.emplace<ClosurePtr>(std::move(f));
+  return v;
+}
+
+bool Value::IsNumberNotNan() const { return IsNumber() && !std::isnan(AsNumber()); }
+
+bool Value::IsNumberVector(int n) const {
+  if (!IsVector()) return false;
+  const Vector& items = AsVector();
+  if (n >= 0 && items.size() != static_cast<std::size_t>(n)) return false;
+  for (const Value& item : items) {
+    if (!item.IsNumber()) return false;
+  }
+  return true;
+}
+
+bool Value::Truthy() const {
+  switch (type()) {
+    case Type::kUndef: return false;
+    case Type::kBool: return AsBool();
+    case Type::kNumber: return AsNumber() != 0;  // NaN != 0: NaN is true, as in OpenSCAD
+    case Type::kString: return !AsString().empty();
+    case Type::kVector: return !AsVector().empty();
+    case Type::kRange: return true;
+    case Type::kFunction: return true;
+  }
+  return false;
+}
+
+const char* Value::TypeName() const { return TypeName(type()); }
+
+const char* Value::TypeName(Type t) {
+  switch (t) {
+    case Type::kUndef: return "undefined";
+    case Type::kBool: return "bool";
+    case Type::kNumber: return "number";
+    case Type::kString: return "string";
+    case Type::kVector: return "vector";
+    case Type::kRange: return "range";
+    case Type::kFunction: return "function";
+  }
+  return "undefined";
+}
+
+static bool RangesEqual(const Range& a, const Range& b) {
+  // OpenSCAD compares ranges by what they iterate: empty ranges are all equal, others by
+  // begin, step and element count (so [0:1:5] == [0:1:5.5]).
+  const std::size_t n1 = a.Count();
+  const std::size_t n2 = b.Count();
+  if (n1 == 0 || n2 == 0) return n1 == n2;
+  return a.begin == b.begin && a.step == b.step && n1 == n2;
+}
+
+namespace {
+
+bool ScalarsEqual(const Value& a, const Value& b) {
+  switch (a.type()) {
+    case Value::Type::kUndef: return true;
+    case Value::Type::kBool: return a.AsBool() == b.AsBool();
+    case Value::Type::kNumber: return a.AsNumber() == b.AsNumber();
+    case Value::Type::kString: return a.AsString() == b.AsString();
+    case Value::Type::kRange: return RangesEqual(a.AsRange(), b.AsRange());
+    case Value::Type::kFunction: return a.AsFunction() == b.AsFunction();
+    case Value::Type::kVector: break;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool Value::operator==(const Value& other) const {
+  if (type() != other.type()) return false;
+  if (!IsVector()) return ScalarsEqual(*this, other);
+  // Elementwise, with an explicit stack (no recursion on deep nesting).
+  struct Frame {
+    const Vector* a;
+    const Vector* b;
+    std::size_t next;
+  };
+  std::vector<Frame> stack;
+  if (AsVector().size() != other.AsVector().size()) return false;
+  stack.push_back({&AsVector(), &other.AsVector(), 0});
+  while (!stack.empty()) {
+    Frame& top = stack.back();
+    if (top.next == top.a->size()) {
+      stack.pop_back();
+      continue;
+    }
+    const Value& x = (*top.a)[top.next];
+    const Value& y = (*top.b)[top.next];
+    ++top.next;
+    if (x.type() != y.type()) return false;
+    if (x.IsVector()) {
+      if (x.AsVector().size() != y.AsVector().size()) return false;
+      stack.push_back({&x.AsVector(), &y.AsVector(), 0});
+    } else if (!ScalarsEqual(x, y)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+namespace {
+
+// Appends the echo text of `root` without recursion (a vector nested a million deep prints
+// without exhausting the stack).
+void AppendEcho(const Value& root, bool quoteTopString, std::string& out) {
+  struct Frame {
+    const Value::Vector* items;
+    std::size_t next;
+  };
+  std::vector<Frame> stack;
+  auto appendScalar = [&out](const Value& v, bool quote) {
+    switch (v.type()) {
+      case Value::Type::kUndef: out += "undef"; break;
+      case Value::Type::kBool: out += v.AsBool() ? "true" : "false"; break;
+      case Value::Type::kNumber: out += FormatNumber(v.AsNumber()); break;
+      case Value::Type::kString:
+        // OpenSCAD quotes strings in echo but does not escape them.
+        if (quote) out += '"';
+        out += v.AsString();
+        if (quote) out += '"';
+        break;
+      case Value::Type::kRange: {
+        const Range& r = v.AsRange();
+        out += '[';
+        out += FormatNumber(r.begin);
+        out += " : ";
+        out += FormatNumber(r.step);
+        out += " : ";
+        out += FormatNumber(r.end);
+        out += ']';
+        break;
+      }
+      case Value::Type::kFunction:
+        out += v.AsFunction() ? ToString(*v.AsFunction()) : std::string("function");
+        break;
+      case Value::Type::kVector: break;
+    }
+  };
+  if (!root.IsVector()) {
+    appendScalar(root, quoteTopString);
+    return;
+  }
+  out += '[';
+  stack.push_back({&root.AsVector(), 0});
+  while (!stack.empty()) {
+    Frame& top = stack.back();
+    if (top.next == top.items->size()) {
+      out += ']';
+      stack.pop_back();
+      continue;
+    }
+    const Value& item = (*top.items)[top.next];
+    if (top.next++ > 0) out += ", ";
+    if (item.IsVector()) {
+      out += '[';
+      stack.push_back({&item.AsVector(), 0});
+    } else {
+      appendScalar(item, true);
+    }
+  }
+}
+
+}  // namespace
+
+std::string Value::ToEchoString() const {
+  if (IsNumber()) return FormatNumber(AsNumber());
+  std::string out;
+  AppendEcho(*this, true, out);
+  return out;
+}
+
+std::string Value::ToStrString() const {
+  if (IsString()) return AsString();
+  if (IsNumber()) return FormatNumber(AsNumber());
+  std::string out;
+  AppendEcho(*this, false, out);
+  return out;
+}
+
+
+// The evaluator, which owns Closure and the AST printer, defines the real one. Only it can
+// make closures, so without it this weak fallback is never reached with a closure; it keeps
+// the values library and its tests linkable on their own.
+[[gnu::weak]] std::string ToString(const Closure& /*f*/) { return "function"; }
+
+}  // namespace coons::io::scad
