@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -17,6 +18,12 @@ namespace coons::io::scad {
 
 /// A function literal with its captured scope; defined by the evaluator.
 struct Closure;
+
+/// Size limits that keep an evaluation from exhausting memory; passing one is a located
+/// kLimitExceeded error. A list holds at most kMaxListElements elements (512 MiB of values);
+/// a string, and the text of echo() or str(), at most kMaxStringBytes bytes.
+inline constexpr std::size_t kMaxListElements = std::size_t{1} << 24;
+inline constexpr std::size_t kMaxStringBytes = std::size_t{1} << 28;
 
 /// OpenSCAD's [begin : step : end] range. Iteration follows OpenSCAD's development branch:
 /// begin, begin + step, ... while <= end (step > 0) or >= end (step < 0); a zero or
@@ -90,6 +97,10 @@ class Value {
   std::string ToEchoString() const;
   /// The text str() gives: as ToEchoString, but a top-level string is not quoted.
   std::string ToStrString() const;
+  /// As ToEchoString / ToStrString, but nullopt as soon as the text passes `maxBytes` (a
+  /// vector that shares its subvectors can print exponentially long).
+  std::optional<std::string> ToEchoString(std::size_t maxBytes) const;
+  std::optional<std::string> ToStrString(std::size_t maxBytes) const;
 
  private:
   using StringPtr = std::shared_ptr<const std::string>;
