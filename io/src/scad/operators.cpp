@@ -5,12 +5,14 @@
 // (bool * bool)"; vector arithmetic recurses elementwise, and undefined element results stay
 // in the vector without a warning, as they do in OpenSCAD.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
 
+#include "utf8.h"
 #include "value.h"
 
 namespace coons::io::scad {
@@ -459,14 +461,14 @@ Value Index(const Value& container, const Value& index, bool* warn) {
       return i < items.size() ? items[i] : Value();
     }
     case Value::Type::kString: {
-      // The i-th UTF-8 character: count lead bytes (those not of the form 10xxxxxx).
+      // The i-th character, stepped over by lead bytes as OpenSCAD (GLib) does.
       const std::string& s = container.AsString();
       std::size_t count = 0;
       for (std::size_t p = 0; p < s.size();) {
-        std::size_t q = p + 1;
-        while (q < s.size() && (static_cast<unsigned char>(s[q]) & 0xC0) == 0x80) ++q;
-        if (count++ == i) return Value::String(s.substr(p, q - p));
-        p = q;
+        const std::size_t n =
+            std::min(Utf8CharSize(static_cast<unsigned char>(s[p])), s.size() - p);
+        if (count++ == i) return Value::String(s.substr(p, n));
+        p += n;
       }
       return Value();
     }

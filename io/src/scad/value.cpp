@@ -190,7 +190,9 @@ namespace {
 
 // Appends the echo text of `root` without recursion (a vector nested a million deep prints
 // without exhausting the stack).
-void AppendEcho(const Value& root, bool quoteTopString, std::string& out) {
+// Returns false as soon as `out` passes `maxBytes`.
+bool AppendEcho(const Value& root, bool quoteTopString, std::string& out,
+                std::size_t maxBytes = std::numeric_limits<std::size_t>::max()) {
   struct Frame {
     const Value::Vector* items;
     std::size_t next;
@@ -226,7 +228,7 @@ void AppendEcho(const Value& root, bool quoteTopString, std::string& out) {
   };
   if (!root.IsVector()) {
     appendScalar(root, quoteTopString);
-    return;
+    return out.size() <= maxBytes;
   }
   out += '[';
   stack.push_back({&root.AsVector(), 0});
@@ -245,7 +247,9 @@ void AppendEcho(const Value& root, bool quoteTopString, std::string& out) {
     } else {
       appendScalar(item, true);
     }
+    if (out.size() > maxBytes) return false;
   }
+  return out.size() <= maxBytes;
 }
 
 }  // namespace
@@ -254,6 +258,18 @@ std::string Value::ToEchoString() const {
   if (IsNumber()) return FormatNumber(AsNumber());
   std::string out;
   AppendEcho(*this, true, out);
+  return out;
+}
+
+std::optional<std::string> Value::ToEchoString(std::size_t maxBytes) const {
+  std::string out;
+  if (!AppendEcho(*this, true, out, maxBytes)) return std::nullopt;
+  return out;
+}
+
+std::optional<std::string> Value::ToStrString(std::size_t maxBytes) const {
+  std::string out;
+  if (!AppendEcho(*this, false, out, maxBytes)) return std::nullopt;
   return out;
 }
 
