@@ -172,6 +172,11 @@ Result<csg::NodePtr> ToCsg(const InstancePtr& root) {
 
 namespace {
 
+std::size_t LineSize(const Instance& inst, std::size_t depth) {
+  return inst.modifiers.background + inst.modifiers.highlight + depth + inst.name.size() +
+         inst.dumpArgs.size() + 4;
+}
+
 void AppendLine(std::string& out, const Instance& inst, std::size_t depth) {
   if (inst.modifiers.background) out += '%';
   if (inst.modifiers.highlight) out += '#';
@@ -182,11 +187,10 @@ void AppendLine(std::string& out, const Instance& inst, std::size_t depth) {
   out += inst.children.empty() ? ");\n" : ") {\n";
 }
 
-}  // namespace
-
-std::string DumpCsg(const InstancePtr& root) {
-  std::string out;
-  if (!root) return out;
+// Visits the dump's lines in order: open(inst, depth) for each instance, close(depth) after
+// the children of one that has some. An explicit stack: constant call depth.
+template <typename Open, typename Close>
+void WalkDump(const InstancePtr& root, Open open, Close close) {
   // Entries are (instance, depth) to open, or (nullptr, depth) to close a block.
   std::vector<std::pair<const Instance*, std::size_t>> pending;
   auto pushChildren = [&](const Instance& inst, std::size_t depth) {
@@ -202,15 +206,33 @@ std::string DumpCsg(const InstancePtr& root) {
     auto [inst, depth] = pending.back();
     pending.pop_back();
     if (!inst) {
-      out.append(depth, '\t');
-      out += "}\n";
+      close(depth);
       continue;
     }
-    AppendLine(out, *inst, depth);
+    open(*inst, depth);
     if (inst->children.empty()) continue;
     pending.emplace_back(nullptr, depth);
     pushChildren(*inst, depth + 1);
   }
+}
+
+}  // namespace
+
+std::string DumpCsg(const InstancePtr& root) {
+  std::string out;
+  if (!root) return out;
+  // Sized first, so that the text is written once (a dump can be tens of megabytes).
+  std::size_t size = 0;
+  WalkDump(
+      root, [&](const Instance& inst, std::size_t depth) { size += LineSize(inst, depth); },
+      [&](std::size_t depth) { size += depth + 2; });
+  out.reserve(size);
+  WalkDump(
+      root, [&](const Instance& inst, std::size_t depth) { AppendLine(out, inst, depth); },
+      [&](std::size_t depth) {
+        out.append(depth, '\t');
+        out += "}\n";
+      });
   return out;
 }
 

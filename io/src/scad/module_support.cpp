@@ -1,5 +1,7 @@
 #include "module_support.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -41,8 +43,13 @@ ModuleArgs BindModuleArgs(ModuleCall& call, std::span<const std::string_view> po
                           std::span<const std::string_view> namedOnly) {
   // OpenSCAD's Parameters::parse lets positional arguments run on into the named-only
   // parameters, so one list binds both.
-  std::vector<std::string_view> all(positional.begin(), positional.end());
-  all.insert(all.end(), namedOnly.begin(), namedOnly.end());
+  std::array<std::string_view, 16> joined;
+  std::span<const std::string_view> all = positional;
+  if (!namedOnly.empty() && positional.size() + namedOnly.size() <= joined.size()) {
+    std::copy(positional.begin(), positional.end(), joined.begin());
+    std::copy(namedOnly.begin(), namedOnly.end(), joined.begin() + positional.size());
+    all = std::span<const std::string_view>(joined.data(), positional.size() + namedOnly.size());
+  }
   BoundArguments bound = BindArguments(call.args, all, call.loc, call.diag);
   ModuleArgs out;
   out.values.resize(all.size());
