@@ -25,6 +25,14 @@
 namespace coons::csg {
 namespace detail {
 
+// What the enclosing color() nodes give the leaves below them: a colour and an opaque
+// material id (SourceInfo::material).
+struct Paint {
+  std::optional<kernel::Vec4> color;
+  std::optional<std::uint32_t> material;
+  bool operator==(const Paint&) const = default;
+};
+
 // A subtree's value: a plain mesh as long as no boolean has combined it with anything (so a
 // lone open surface can still be exported), or an engine solid once one has.
 struct Value {
@@ -53,13 +61,13 @@ struct EvalCache::Impl {
   struct Entry {
     NodePtr node;
     kernel::Transform xf;
-    std::optional<kernel::Vec4> color;
+    detail::Paint paint;
     std::string engine;
     detail::Value value;
   };
   struct SourceEntry {
     NodePtr leaf;
-    std::optional<kernel::Vec4> color;
+    detail::Paint paint;
     std::uint32_t id;
   };
   std::unordered_map<std::uint64_t, std::vector<Entry>> entries;
@@ -85,6 +93,7 @@ void EvalCache::Clear() {
 
 namespace {
 
+using detail::Paint;
 using detail::Value;
 
 std::uint64_t Mix(std::uint64_t h, const void* p, std::size_t n) {
@@ -94,10 +103,11 @@ std::uint64_t Mix(std::uint64_t h, const void* p, std::size_t n) {
 }
 
 std::uint64_t KeyOf(std::uint64_t nodeHash, const kernel::Transform& xf,
-                    const std::optional<kernel::Vec4>& color) {
+                    const Paint& paint) {
   std::uint64_t h = Mix(0xcbf29ce484222325ull, &nodeHash, sizeof nodeHash);
   h = Mix(h, &xf.matrix(), sizeof(kernel::Mat4));
-  if (color) h = Mix(h, &*color, sizeof(kernel::Vec4));
+  if (paint.color) h = Mix(h, &*paint.color, sizeof(kernel::Vec4));
+  if (paint.material) h = Mix(h, &*paint.material, sizeof(std::uint32_t));
   return h;
 }
 
@@ -128,11 +138,11 @@ class Evaluator {
         progress_(root, options.progress, CountSteps(root, steps_)) {}
 
   Result<Value> Eval(const NodePtr& node, const std::string& label, const kernel::Transform& xf,
-                     const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
-    const std::uint64_t key = KeyOf(StructuralHash(node, hashes_), xf, color);
+                     const Paint& paint, std::vector<std::string>& path) {
+    const std::uint64_t key = KeyOf(StructuralHash(node, hashes_), xf, paint);
     auto& bucket = cache_.entries[key];
     for (const auto& e : bucket) {
-      if (e.xf == xf && e.color == color && e.engine == engine_.Name() &&
+      if (e.xf == xf && e.paint == paint && e.engine == engine_.Name() &&
           StructurallyEqual(e.node, node)) {
         ++cache_.stats.hits;
         done_ += CountSteps(node, steps_) - 1;
@@ -142,11 +152,11 @@ class Evaluator {
     }
     ++cache_.stats.misses;
     path.push_back(label);
-    Result<Value> r = EvalKind(node, xf, color, path);
+    Result<Value> r = EvalKind(node, xf, paint, path);
     path.pop_back();
     Step(*node, false, path);
     if (!r.ok()) return std::move(r).error().At(node->loc()).WithParent(label);
-    cache_.entries[key].push_back({node, xf, color, engine_.Name(), *r});
+    cache_.entries[key].push_back({node, xf, paint, engine_.Name(), *r});
     return r;
   }
 
@@ -304,20 +314,20 @@ class Evaluator {
   }
 
   Result<Value> Leaf(const NodePtr& node, Result<kernel::Mesh> mesh, const kernel::Transform& xf,
-                     const std::optional<kernel::Vec4>& color,
+                     const Paint& paint,
                      const std::vector<std::string>& path) {
     if (!mesh.ok()) return std::move(mesh).error();
     // One source per structurally equal leaf and colour: every copy of a leaf (the same
     // NodePtr under several transforms, or the same primitive written twice) is the same
     // surface material, so coplanar faces of its copies can merge.
-    const std::uint64_t skey = KeyOf(StructuralHash(node, hashes_), kernel::Transform(), color);
+    const std::uint64_t skey = KeyOf(StructuralHash(node, hashes_), kernel::Transform(), paint);
     std::uint32_t id = UINT32_MAX;
     for (const auto& e : cache_.sourceIndex[skey])
-      if (e.color == color && StructurallyEqual(e.leaf, node)) id = e.id;
+      if (e.paint == paint && StructurallyEqual(e.leaf, node)) id = e.id;
     if (id == UINT32_MAX) {
       id = static_cast<std::uint32_t>(cache_.sources.size());
-      cache_.sources.push_back(SourceInfo{node->Name(), node->loc(), color, path});
-      cache_.sourceIndex[skey].push_back({node, color, id});
+      cache_.sources.push_back(SourceInfo{node->Name(), node->loc(), paint.color, path, paint.material});
+      cache_.sourceIndex[skey].push_back({node, paint, id});
     }
     auto leaf = std::make_shared<kernel::Mesh>(std::move(mesh).value());
     leaf->SetSourceId(id);
@@ -340,27 +350,27 @@ class Evaluator {
   }
 
   Result<Value> EvalKind(const NodePtr& node, const kernel::Transform& xf,
-                         const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
+                         const Paint& paint, std::vector<std::string>& path) {
     return std::visit(
         Overloaded{
             [&](const tessellate::CubeSpec& s) {
-              return Leaf(node, tessellate::CubeMesh(s), xf, color, path);
+              return Leaf(node, tessellate::CubeMesh(s), xf, paint, path);
             },
             [&](const tessellate::SphereSpec& s) {
-              return Leaf(node, tessellate::SphereMesh(s), xf, color, path);
+              return Leaf(node, tessellate::SphereMesh(s), xf, paint, path);
             },
             [&](const tessellate::CylinderSpec& s) {
-              return Leaf(node, tessellate::CylinderMesh(s), xf, color, path);
+              return Leaf(node, tessellate::CylinderMesh(s), xf, paint, path);
             },
             [&](const tessellate::PolyhedronSpec& s) {
-              return Leaf(node, tessellate::PolyhedronMesh(s), xf, color, path);
+              return Leaf(node, tessellate::PolyhedronMesh(s), xf, paint, path);
             },
             [&](const tessellate::TorusSpec& s) {
-              return Leaf(node, tessellate::TorusMesh(s), xf, color, path);
+              return Leaf(node, tessellate::TorusMesh(s), xf, paint, path);
             },
             [&](const MeshLeaf& m) -> Result<Value> {
               if (!m.mesh) return MakeError(ErrorCode::kInvalidArgument, "mesh leaf has no mesh");
-              return Leaf(node, *m.mesh, xf, color, path);
+              return Leaf(node, *m.mesh, xf, paint, path);
             },
             [&](const TransformNode& t) -> Result<Value> {
               if (!t.transform.IsFinite())
@@ -379,12 +389,16 @@ class Evaluator {
                         .At(node->loc()));
                 return Value{};
               }
-              return Combine(BooleanOp::kUnion, node, xf * t.transform, color, path);
+              return Combine(BooleanOp::kUnion, node, xf * t.transform, paint, path);
             },
-            [&](const BooleanNode& b) { return Combine(b.op, node, xf, color, path); },
+            [&](const BooleanNode& b) { return Combine(b.op, node, xf, paint, path); },
             [&](const ColorNode& c) {
-              // The innermost colour wins, so an outer one only fills in where none is set.
-              return Combine(BooleanOp::kUnion, node, xf, color ? color : c.rgba, path);
+              // The outermost colour and material win (as OpenSCAD's outer color() does): an
+              // inner node only fills in what no outer one set.
+              Paint inner = paint;
+              if (!inner.color) inner.color = c.rgba;
+              if (!inner.material) inner.material = c.material;
+              return Combine(BooleanOp::kUnion, node, xf, inner, path);
             }},
         node->kind());
   }
@@ -452,13 +466,13 @@ class Evaluator {
   }
 
   Result<Value> Combine(BooleanOp op, const NodePtr& node, const kernel::Transform& xf,
-                        const std::optional<kernel::Vec4>& color, std::vector<std::string>& path) {
+                        const Paint& paint, std::vector<std::string>& path) {
     const auto& children = node->children();
     std::vector<Value> values;
     std::vector<std::size_t> indices;
     for (std::size_t i = 0; i < children.size(); ++i) {
       const std::string label = "[" + std::to_string(i) + "] " + children[i]->Name();
-      COONS_ASSIGN_OR_RETURN(Value v, Eval(children[i], label, xf, color, path));
+      COONS_ASSIGN_OR_RETURN(Value v, Eval(children[i], label, xf, paint, path));
       values.push_back(std::move(v));
       indices.push_back(i);
     }
@@ -520,7 +534,7 @@ Result<Model> EvaluateTree(const NodePtr& root, BooleanEngine& engine,
   Evaluator ev(engine, options, cache->impl(), root);
   std::vector<std::string> path;
   COONS_ASSIGN_OR_RETURN(Value v,
-                         ev.Eval(root, root->Name(), kernel::Transform(), std::nullopt, path));
+                         ev.Eval(root, root->Name(), kernel::Transform(), Paint{}, path));
   Result<kernel::Mesh> mesh = ev.Finish(std::move(v));
   if (!mesh.ok()) return std::move(mesh).error().At(root->loc()).WithParent(root->Name());
   model.mesh = std::move(mesh).value();

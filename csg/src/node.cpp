@@ -45,7 +45,9 @@ std::string Node::Name() const {
                  [](const MeshLeaf&) -> std::string { return "mesh"; },
                  [](const TransformNode&) -> std::string { return "multmatrix"; },
                  [](const BooleanNode& b) -> std::string { return ToString(b.op); },
-                 [](const ColorNode&) -> std::string { return "color"; }},
+                 [](const ColorNode& c) -> std::string {
+                   return c.material ? "material" : "color";
+                 }},
       kind_);
 }
 
@@ -128,6 +130,11 @@ NodePtr Color(const kernel::Vec4& rgba, std::vector<NodePtr> children, FileLoc l
   return MakeNode(ColorNode{rgba, std::move(children)}, std::move(loc));
 }
 
+NodePtr Material(const kernel::Vec4& rgba, std::uint32_t material, std::vector<NodePtr> children,
+                 FileLoc loc) {
+  return MakeNode(ColorNode{rgba, std::move(children), material}, std::move(loc));
+}
+
 std::size_t CountNodes(const NodePtr& root) {
   std::size_t n = 0;
   std::vector<const Node*> pending;
@@ -182,7 +189,9 @@ void DumpOne(const NodePtr& node, std::size_t depth, std::ostringstream& out) {
                  [&](const BooleanNode&) { out << "()"; },
                  [&](const ColorNode& c) {
                    out << "([" << c.rgba.r << ", " << c.rgba.g << ", " << c.rgba.b << ", "
-                       << c.rgba.a << "])";
+                       << c.rgba.a << "]";
+                   if (c.material) out << ", material=" << *c.material;
+                   out << ")";
                  }},
       node->kind());
   out << "\n";

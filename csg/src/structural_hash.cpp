@@ -90,6 +90,7 @@ std::uint64_t HashOne(const Node& node,
                           h.Num(c.rgba.g);
                           h.Num(c.rgba.b);
                           h.Num(c.rgba.a);
+                          h.U64(c.material ? *c.material + 1ull : 0ull);
                         }},
              node.kind());
   h.U64(node.children().size());
@@ -123,7 +124,10 @@ bool SameNode(const Node& a, const Node& b) {
                    return t.transform == std::get<TransformNode>(b.kind()).transform;
                  },
                  [&](const BooleanNode& n) { return n.op == std::get<BooleanNode>(b.kind()).op; },
-                 [&](const ColorNode& c) { return c.rgba == std::get<ColorNode>(b.kind()).rgba; },
+                 [&](const ColorNode& c) {
+                   const auto& o = std::get<ColorNode>(b.kind());
+                   return c.rgba == o.rgba && c.material == o.material;
+                 },
                  [&](const auto& spec) {
                    using T = std::decay_t<decltype(spec)>;
                    return spec == std::get<T>(b.kind());

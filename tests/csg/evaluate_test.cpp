@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "coons/csg/structural_hash.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/tessellate/primitives.h"
@@ -73,6 +74,43 @@ TEST(Evaluate, CutFacesTakeTheSourceIdOfTheSurfaceTheyLieOn) {
                     std::abs(c.y - 10) > 1e-9 && std::abs(c.z - 10) > 1e-9;
     EXPECT_EQ(m.sourceIds[t], onSphere ? 1u : 0u) << "triangle " << t;
   }
+}
+
+TEST(Evaluate, MaterialIdsReachTheSourcesAndTheOutermostColourAndMaterialWin) {
+  // Three disjoint cubes: one under a material, one under a material inside a plain colour
+  // (the colour is the outer one and wins; the material still reaches the leaf), one under
+  // two materials (the outer one wins).
+  NodePtr tree = Union({Material({0.2, 0.4, 0.6, 1}, 7, {Cube({1, 1, 1})}),
+                        Color({1, 0, 0, 1}, {Material({0, 1, 0, 1}, 3,
+                                                      {Translate({3, 0, 0}, {Cube({1, 1, 1})})})}),
+                        Material({0, 0, 1, 1}, 5,
+                                 {Material({1, 1, 1, 1}, 6, {Translate({6, 0, 0}, {Cube({1, 1, 1})})})})});
+  EXPECT_EQ(tree->children()[0]->Name(), "material");
+  auto model = Evaluate(tree);
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  ASSERT_EQ(model->sources.size(), 3u);
+  const Mesh& m = model->mesh;
+  for (std::size_t t = 0; t < m.TriangleCount(); ++t) {
+    const double x = m.positions[m.triangles[t][0]].x;
+    const SourceInfo& s = model->sources.at(m.sourceIds[t]);
+    if (x < 2) {
+      EXPECT_EQ(s.material, std::optional<std::uint32_t>(7));
+      EXPECT_EQ(*s.color, kernel::Vec4(0.2, 0.4, 0.6, 1));
+    } else if (x < 5) {
+      EXPECT_EQ(s.material, std::optional<std::uint32_t>(3));
+      EXPECT_EQ(*s.color, kernel::Vec4(1, 0, 0, 1));
+    } else {
+      EXPECT_EQ(s.material, std::optional<std::uint32_t>(5));
+      EXPECT_EQ(*s.color, kernel::Vec4(0, 0, 1, 1));
+    }
+  }
+  // A plain colour gives no material, and the same cube under another material id is
+  // another source (and another cache entry).
+  auto plain = Evaluate(Color({1, 0, 0, 1}, {Cube({1, 1, 1})}));
+  ASSERT_TRUE(plain.ok());
+  EXPECT_FALSE(plain->sources.at(0).material.has_value());
+  EXPECT_FALSE(StructurallyEqual(Material({1, 0, 0, 1}, 1, {Cube({1, 1, 1})}),
+                                 Material({1, 0, 0, 1}, 2, {Cube({1, 1, 1})})));
 }
 
 TEST(Evaluate, UnionOfDisjointCubesHasTwoComponents) {

@@ -22,7 +22,7 @@ enum class Engine { kExact, kBsp };
 
 /// Evaluated subtrees, kept across evaluations so that re-evaluating an edited scene only
 /// recomputes what changed. Keys are structural (StructuralHash plus the accumulated transform
-/// and colour, confirmed by StructurallyEqual), so identical subtrees within one scene are
+/// colour and material, confirmed by StructurallyEqual), so identical subtrees within one scene are
 /// evaluated once too. Entries belong to the engine that made them. Not thread-safe: one
 /// evaluation at a time per cache.
 class EvalCache {
@@ -67,12 +67,14 @@ struct EvaluateOptions {
 };
 
 /// Where each output triangle came from, indexed by the triangle's source id: one entry per
-/// leaf node and colour (a leaf node shared by several parents is one source).
+/// leaf node, colour and material (a leaf node shared by several parents is one source).
 struct SourceInfo {
   std::string kind;                   ///< "cube", "sphere", ..., "mesh"
   FileLoc loc;                        ///< where the leaf was written
-  std::optional<kernel::Vec4> color;  ///< from the innermost enclosing color()
+  std::optional<kernel::Vec4> color;  ///< from the outermost enclosing colour node
   std::vector<std::string> nodePath;  ///< from the root, e.g. {"difference", "[1] sphere"}
+  /// From the outermost enclosing colour node that has one (ColorNode::material).
+  std::optional<std::uint32_t> material;
 };
 
 /// An evaluated model: a closed, outward mesh whose source ids index `sources`.

@@ -2,7 +2,9 @@
 // The immutable CSG tree. Nodes are shared (std::shared_ptr<const Node>), so identical
 // subtrees can be reused freely and trees can be edited by rebuilding only the changed path.
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -38,10 +40,14 @@ struct BooleanNode {
   std::vector<NodePtr> children;
 };
 
-/// Gives the leaves below it a colour (RGBA, 0..1); an inner colour node wins.
+/// Gives the leaves below it a colour (RGBA, 0..1) and optionally a material id; an outer
+/// colour node wins over an inner one, for the colour and for the material separately.
 struct ColorNode {
   kernel::Vec4 rgba{1.0};
   std::vector<NodePtr> children;
+  /// An opaque id the caller gives meaning to (io's scenes index SceneSettings::materials
+  /// with it); it reaches the leaves' SourceInfo::material. Unset for a plain color().
+  std::optional<std::uint32_t> material;
 };
 
 using NodeKind =
@@ -62,7 +68,8 @@ class Node {
   const NodeKind& kind() const { return kind_; }
   const FileLoc& loc() const { return loc_; }
   /// The OpenSCAD-style name: "cube", "sphere", "cylinder", "polyhedron", "torus", "mesh",
-  /// "multmatrix", "union", "difference", "intersection", "color".
+  /// "multmatrix", "union", "difference", "intersection", "color" ("material" for a colour
+  /// node with a material id).
   std::string Name() const;
   /// Children of an inner node; empty for leaves.
   const std::vector<NodePtr>& children() const;
@@ -95,6 +102,9 @@ NodePtr Union(std::vector<NodePtr> children, FileLoc loc = {});
 NodePtr Difference(std::vector<NodePtr> children, FileLoc loc = {});
 NodePtr Intersection(std::vector<NodePtr> children, FileLoc loc = {});
 NodePtr Color(const kernel::Vec4& rgba, std::vector<NodePtr> children, FileLoc loc = {});
+/// A colour node that also gives its leaves the material id `material`.
+NodePtr Material(const kernel::Vec4& rgba, std::uint32_t material, std::vector<NodePtr> children,
+                 FileLoc loc = {});
 
 /// Number of nodes in the tree (shared subtrees counted each time they appear). Uses
 /// constant stack whatever the depth.
