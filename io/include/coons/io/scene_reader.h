@@ -16,6 +16,7 @@
 #include "coons/csg/node.h"
 #include "coons/csg/tree_limits.h"
 #include "coons/io/mesh_readers.h"
+#include "coons/io/scene_settings.h"
 #include "coons/kernel/error.h"
 #include "coons/kernel/result.h"
 
@@ -42,6 +43,9 @@ struct SceneReadOptions {
 struct Scene {
   csg::NodePtr root;
   std::vector<Error> warnings;
+  /// Camera, lights, materials (indexed by the leaves' csg::SourceInfo::material) and
+  /// background the scene sets.
+  SceneSettings settings;
 };
 
 /// Parses scene text. `fileName` is used in locations.

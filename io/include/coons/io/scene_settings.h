@@ -22,6 +22,7 @@ struct SceneMaterial {
   double opacity = 1.0;
   std::string texture;  ///< PNG path (resolved against the scene file), empty for none
   std::string bump;     ///< PNG height map, empty for none
+  FileLoc loc;          ///< where the material() call is written (for the renderer's errors)
 };
 
 struct SceneCamera {
