@@ -80,7 +80,11 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   line.Clear();
   for (const Error& w : evaluated.warnings) std::cerr << w.ToString() << " [warning]\n";
   model.mesh = std::move(evaluated.mesh);
-  for (const csg::SourceInfo& s : evaluated.sources) model.sourceColors.push_back(s.color);
+  for (const csg::SourceInfo& s : evaluated.sources) {
+    model.sourceColors.push_back(s.color);
+    model.sourceMaterials.push_back(s.material);
+  }
+  model.settings = std::move(scene.settings);
   return model;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coons/csg/tree_limits.h"
+#include "coons/io/scene_settings.h"
 #include "coons/kernel/error.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
@@ -29,10 +30,13 @@ struct LoadOptions {
 };
 
 /// An evaluated model: the final mesh and, per source id, the colour the scene gave that leaf
-/// (RGBA in 0..1), if any.
+/// (RGBA in 0..1) and its material (an index into settings.materials), if any; and what the
+/// scene says about rendering it (empty for a mesh file).
 struct LoadedModel {
   kernel::Mesh mesh;
   std::vector<std::optional<kernel::Vec4>> sourceColors;
+  std::vector<std::optional<std::uint32_t>> sourceMaterials;
+  io::SceneSettings settings;
 };
 
 /// The input every model-reading subcommand takes: a file and the boolean engine for scenes.

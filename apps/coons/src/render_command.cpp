@@ -8,8 +8,10 @@
 
 #include "commands.h"
 #include "coons/io/png.h"
+#include "coons/kernel/mesh_measures.h"
 #include "coons/render/renderer.h"
 #include "model_loader.h"
+#include "scene_render.h"
 
 namespace coons::app {
 namespace {
@@ -91,12 +93,15 @@ CLI::Validator Check(std::string desc, std::function<bool(const std::string&)> o
 
 struct RenderArgs {
   std::string output, size = "800x600", camera, shading = "phong", background = "white";
+  std::string lights = "scene";
   std::string filter = "box", aa = "super";
   ModelInput model;
   double fov = 30.0, crease = 30.0;
   int ssaa = 1, threads = 0, depth = 8, shadowMap = 2048;
   bool shadows = false, wireframe = false, edges = false, ortho = false, painter = false;
   bool noCull = false;
+  // Given on the command line (they override the scene's settings).
+  CLI::Option *fovOption = nullptr, *backgroundOption = nullptr, *shadowsOption = nullptr;
 };
 
 // Output file, image size and view.
@@ -112,17 +117,21 @@ void AddViewOptions(CLI::App* cmd, RenderArgs& o) {
           },
           "size must be WxH with 1 <= W, H <= 16384"));
   cmd->add_option("--camera", o.camera,
-                  "Camera eye,center,up as 9 comma-separated numbers, e.g. 10,-10,8,0,0,0,0,0,1")
+                  "Camera eye,center,up as 9 comma-separated numbers, e.g. 10,-10,8,0,0,0,0,0,1, "
+                  "or 'auto' (frame the model from OpenSCAD's default direction); overrides the "
+                  "scene's camera() and $vpr/$vpt/$vpd")
       ->check(Check(
-          "EX,EY,EZ,CX,CY,CZ,UX,UY,UZ",
+          "EX,EY,EZ,CX,CY,CZ,UX,UY,UZ|auto",
           [](const std::string& s) {
             std::vector<double> v;
-            return ParseNumbers(s, v) && v.size() == 9;
+            return s == "auto" || (ParseNumbers(s, v) && v.size() == 9);
           },
-          "camera needs 9 comma-separated numbers"));
-  cmd->add_option("--fov", o.fov, "Vertical field of view in degrees, in (0, 180)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.001, 179.999));
+          "camera needs 9 comma-separated numbers or 'auto'"));
+  o.fovOption = cmd->add_option("--fov", o.fov,
+                                "Vertical field of view in degrees, in (0, 180); overrides the "
+                                "scene's camera(fov) and $vpf")
+                    ->capture_default_str()
+                    ->check(CLI::Range(0.001, 179.999));
   cmd->add_flag("--ortho", o.ortho, "Orthographic projection instead of perspective");
 }
 
@@ -142,7 +151,17 @@ void AddLookOptions(CLI::App* cmd, RenderArgs& o) {
   cmd->add_option("--filter", o.filter, "Sample filter: box, tent or gaussian")
       ->capture_default_str()
       ->check(CLI::IsMember({"box", "tent", "gaussian"}));
-  cmd->add_flag("--shadows", o.shadows, "Shadow z-buffers (PCF soft edges) for the key light");
+  o.shadowsOption = cmd->add_flag("--shadows,!--no-shadows", o.shadows,
+                                  "Shadow z-buffers (PCF soft edges) for the lights that cast "
+                                  "shadows (the default key light; scene lights with shadows = "
+                                  "true, which turn shadows on by themselves unless --no-shadows "
+                                  "is given)");
+  cmd->add_option("--lights", o.lights,
+                  "scene: the scene's light() calls when it has any, else the default rig; "
+                  "default: the default rig (a key light from the viewer's upper left, a fill "
+                  "light from the right, fixed to the view) whatever the scene says")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"scene", "default"}));
   cmd->add_option("--shadow-map", o.shadowMap, "Shadow map size in texels, in [16, 16384]")
       ->capture_default_str()
       ->check(CLI::Range(16, 16384));
@@ -162,10 +181,11 @@ void AddOutputOptions(CLI::App* cmd, RenderArgs& o) {
   cmd->add_option("--threads", o.threads, "Worker threads, 0 = all cores (the image is the same)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
-  cmd->add_option("--background", o.background,
-                  "Background colour: a name (white, black, grey, transparent...), #rrggbb[aa] "
-                  "or r,g,b[,a] in [0, 1]")
-      ->capture_default_str()
+  o.backgroundOption =
+      cmd->add_option("--background", o.background,
+                      "Background colour: a name (white, black, grey, transparent...), "
+                      "#rrggbb[aa] or r,g,b[,a] in [0, 1]; overrides the scene's background()")
+          ->capture_default_str()
       ->check(Check(
           "COLOUR",
           [](const std::string& s) {
@@ -178,7 +198,13 @@ void AddOutputOptions(CLI::App* cmd, RenderArgs& o) {
       ->check(CLI::IsMember({8, 16}));
 }
 
-render::RenderOptions ToRenderOptions(const RenderArgs& o) {
+// Linear RGBA of an sRGB colour with alpha.
+kernel::Vec4 LinearRgba(const kernel::Vec4& srgb) {
+  return {render::SrgbToLinear(srgb.x), render::SrgbToLinear(srgb.y), render::SrgbToLinear(srgb.z),
+          srgb.w};
+}
+
+render::RenderOptions ToRenderOptions(const RenderArgs& o, const io::SceneSettings& scene) {
   render::RenderOptions ro;
   ParseSize(o.size, ro.width, ro.height);
   ro.shading = o.shading == "flat"      ? render::Shading::kFlat
@@ -192,7 +218,10 @@ render::RenderOptions ToRenderOptions(const RenderArgs& o) {
                                        : render::ResolveFilter::kBox;
   ro.visibility = o.painter ? render::Visibility::kPainter : render::Visibility::kZBuffer;
   ro.threads = o.threads;
+  // A scene light with shadows = true turns shadows on, unless --no-shadows says otherwise.
   ro.shadows = o.shadows;
+  if (o.shadowsOption->count() == 0 && o.lights == "scene")
+    for (const io::SceneLight& l : scene.lights) ro.shadows |= l.shadows;
   ro.shadowMapSize = o.shadowMap;
   ro.wireframe = o.wireframe;
   ro.featureEdges = o.edges;
@@ -200,56 +229,83 @@ render::RenderOptions ToRenderOptions(const RenderArgs& o) {
   ro.cullBackFaces = !o.noCull;
   kernel::Vec4 bg;
   ParseColor(o.background, bg);
-  ro.background = {render::SrgbToLinear(bg.x), render::SrgbToLinear(bg.y),
-                   render::SrgbToLinear(bg.z), bg.w};
+  if (scene.background && o.backgroundOption->count() == 0) bg = *scene.background;
+  ro.background = LinearRgba(bg);
   return ro;
 }
 
 // The model as one scene object: OpenSCAD yellow, slightly glossy, with a material per
-// coloured source (translucent ones two-sided).
-render::SceneObject ModelObject(LoadedModel& model) {
+// coloured source (translucent ones two-sided) and the scene's material() properties where
+// a source has one.
+Result<render::SceneObject> ModelObject(LoadedModel& model) {
   render::SceneObject obj;
+  const kernel::AABB bounds = kernel::Bounds(model.mesh);
   obj.mesh = std::make_shared<const kernel::Mesh>(std::move(model.mesh));
   // OpenSCAD's default face colour (#f9d72c), slightly glossy.
   obj.material.baseColor = {render::SrgbToLinear(0xf9 / 255.0), render::SrgbToLinear(0xd7 / 255.0),
                             render::SrgbToLinear(0x2c / 255.0)};
   obj.material.specular = 0.25;
   obj.material.shininess = 40;
-  for (const auto& c : model.sourceColors) {
-    if (!c) {
+  const auto& materials = model.settings.materials;
+  for (std::size_t i = 0; i < model.sourceColors.size(); ++i) {
+    const std::optional<kernel::Vec4>& c = model.sourceColors[i];
+    const std::optional<std::uint32_t> id =
+        i < model.sourceMaterials.size() ? model.sourceMaterials[i] : std::nullopt;
+    if (!c && !(id && *id < materials.size())) {
       obj.sourceMaterials.emplace_back();
       continue;
     }
     render::Material m = obj.material;
-    m.baseColor = {render::SrgbToLinear(c->x), render::SrgbToLinear(c->y),
-                   render::SrgbToLinear(c->z)};
-    m.opacity = std::clamp(c->w, 0.0, 1.0);
+    if (id && *id < materials.size()) {
+      COONS_ASSIGN_OR_RETURN(m, WithSceneMaterial(materials[*id], m, bounds));
+      m.baseColor = LinearRgba(kernel::Vec4(materials[*id].diffuse, 1.0));
+      m.opacity = materials[*id].opacity;
+    }
+    if (c) {
+      m.baseColor = {render::SrgbToLinear(c->x), render::SrgbToLinear(c->y),
+                     render::SrgbToLinear(c->z)};
+      m.opacity = std::clamp(c->w, 0.0, 1.0);
+    }
     m.twoSided = m.opacity < 1.0;
     obj.sourceMaterials.push_back(m);
   }
   return obj;
 }
 
-// The camera of --camera, or one framing the model from OpenSCAD's default direction.
-render::Camera ChooseCamera(const RenderArgs& o, const render::Scene& scene, double aspect) {
-  render::Camera base = render::FromOpenScadViewport({55, 0, 25}, {0, 0, 0}, 10.0, o.fov);
-  base.projection = o.ortho ? render::Projection::kOrthographic : render::Projection::kPerspective;
-  if (o.camera.empty())
-    return render::FramePoints(scene.objects[0].mesh->positions, base, aspect, 0.06);
-  const kernel::AABB box = scene.Bounds();
-  std::vector<double> v;
-  ParseNumbers(o.camera, v);
-  render::Camera c = base;
-  c.eye = {v[0], v[1], v[2]};
-  c.center = {v[3], v[4], v[5]};
-  c.up = {v[6], v[7], v[8]};
-  // Near and far bracket the model as seen from this eye.
+// Near and far planes bracketing the model as seen from the camera's eye, and the
+// orthographic height that the fov gives at the model's distance (so --fov still zooms).
+void BracketModel(render::Camera& c, const kernel::AABB& box, bool ortho) {
   const double r = std::max(0.5 * box.Diagonal(), 1e-6);
   const double d = box.Empty() ? 1.0 : glm::length(box.Center() - c.eye);
-  c.nearPlane = o.ortho ? d - 1.5 * r : std::max(d - 1.5 * r, std::max(1e-4 * d, 1e-6));
+  c.nearPlane = ortho ? d - 1.5 * r : std::max(d - 1.5 * r, std::max(1e-4 * d, 1e-6));
   c.farPlane = d + 1.5 * r + 1e-6;
-  // Orthographic height from the fov at the model's distance, so --fov still zooms.
-  c.orthoHeight = 2.0 * d * std::tan(0.5 * o.fov * kernel::kPi / 180.0);
+  c.orthoHeight = 2.0 * d * std::tan(0.5 * c.fovYDegrees * kernel::kPi / 180.0);
+}
+
+// The camera: --camera, else the scene's camera() or $vp* variables, else one framing the
+// model from OpenSCAD's default direction; --fov and --ortho apply to each.
+render::Camera ChooseCamera(const RenderArgs& o, const io::SceneSettings& settings,
+                            const render::Scene& scene, double aspect) {
+  render::Camera base = render::FromOpenScadViewport({55, 0, 25}, {0, 0, 0}, 10.0, o.fov);
+  const std::optional<SceneView> view =
+      o.camera.empty() ? SceneViewOf(settings) : std::optional<SceneView>();
+  if (view) {
+    base = view->camera;
+    if (o.fovOption->count() > 0) base.fovYDegrees = o.fov;
+  }
+  base.projection = o.ortho ? render::Projection::kOrthographic : render::Projection::kPerspective;
+  const kernel::AABB box = scene.Bounds();
+  render::Camera c = base;
+  if (!o.camera.empty() && o.camera != "auto") {
+    std::vector<double> v;
+    ParseNumbers(o.camera, v);
+    c.eye = {v[0], v[1], v[2]};
+    c.center = {v[3], v[4], v[5]};
+    c.up = {v[6], v[7], v[8]};
+  } else if (!view || !view->exact) {
+    return render::FramePoints(scene.objects[0].mesh->positions, base, aspect, 0.06);
+  }
+  BracketModel(c, box, o.ortho);
   return c;
 }
 
@@ -263,24 +319,34 @@ void PointLightsFromCamera(render::Scene& scene) {
   scene.lights[1].direction = -glm::normalize(0.7 * right - 0.15 * up - 0.6 * fwd);
 }
 
-render::Scene MakeScene(const RenderArgs& o, LoadedModel& model, double aspect) {
+Result<render::Scene> MakeScene(const RenderArgs& o, LoadedModel& model, double aspect) {
   render::Scene scene;
-  scene.objects.push_back(ModelObject(model));
-  scene.lights = render::DefaultLights();
+  const io::SceneSettings settings = model.settings;
+  COONS_ASSIGN_OR_RETURN(render::SceneObject object, ModelObject(model));
+  scene.objects.push_back(std::move(object));
   scene.ambientLight = {0.18, 0.18, 0.2};
-  scene.camera = ChooseCamera(o, scene, aspect);
-  PointLightsFromCamera(scene);
+  scene.camera = ChooseCamera(o, settings, scene, aspect);
+  if (o.lights == "scene" && !settings.lights.empty()) {
+    COONS_ASSIGN_OR_RETURN(scene.lights, SceneLightsOf(settings));
+  } else {
+    scene.lights = render::DefaultLights();
+    PointLightsFromCamera(scene);
+  }
   return scene;
 }
 
 void RunRender(const RenderArgs& o, int& exitCode) {
   auto model = LoadOrReport(o.model, exitCode);
   if (!model) return;
-  render::RenderOptions ro = ToRenderOptions(o);
-  const render::Scene scene = MakeScene(o, *model, static_cast<double>(ro.width) / ro.height);
+  render::RenderOptions ro = ToRenderOptions(o, model->settings);
+  auto scene = MakeScene(o, *model, static_cast<double>(ro.width) / ro.height);
+  if (!scene.ok()) {
+    exitCode = ReportError(scene.error());
+    return;
+  }
   ProgressLine line(o.model.progress);
   if (line.enabled()) ro.progress = [&line](double f) { line.Update("rendering", f); };
-  auto image = render::RenderLinear(scene, ro);
+  auto image = render::RenderLinear(*scene, ro);
   line.Clear();
   if (!image.ok()) {
     exitCode = ReportError(Error(image.error()).At(FileLoc{o.model.path, 0, 0}));
@@ -298,10 +364,16 @@ void AddRenderCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd = AddSubcommand(
       app, "render", "Render a scene or a mesh to a PNG image with the built-in rasterizer",
       "Render a scene (.scad/.csg) or a mesh (.obj/.stl/.off) to a PNG image with the built-in\n"
-      "tiled rasterizer (no GPU). Without --camera the model is framed from the front-left,\n"
-      "above (OpenSCAD's default view direction). Colours from the scene become materials;\n"
-      "uncoloured parts are OpenSCAD yellow. Lighting, fixed to the view: a key light from the\n"
-      "upper left (casting shadows with --shadows), a fill light from the right, and ambient.\n"
+      "tiled rasterizer (no GPU).\n"
+      "The scene's own settings (docs/scene-language.md) are used: camera() or $vpr/$vpt/\n"
+      "$vpd/$vpf for the view, light() calls for the lighting, material() blocks and color()\n"
+      "for the surfaces, background() for the background. Command-line options override\n"
+      "them: --camera (9 numbers, or auto) the view, --fov its field of view, --lights default\n"
+      "the lights, --background the background, --shadows/--no-shadows the shadows.\n"
+      "Without a view from the scene or --camera, the model is framed from the front-left,\n"
+      "above (OpenSCAD's default view direction). Uncoloured parts are OpenSCAD yellow.\n"
+      "Default lighting, fixed to the view: a key light from the upper left (casting shadows\n"
+      "with --shadows), a fill light from the right, and ambient.\n"
       "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal.\n"
       "Example: coons render examples/demo.scad -o demo.png --size 1024x768 --ssaa 3 --shadows");
   AddModelInputOptions(cmd, o->model);
