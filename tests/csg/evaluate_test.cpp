@@ -80,11 +80,11 @@ TEST(Evaluate, MaterialIdsReachTheSourcesAndTheOutermostColourAndMaterialWin) {
   // Three disjoint cubes: one under a material, one under a material inside a plain colour
   // (the colour is the outer one and wins; the material still reaches the leaf), one under
   // two materials (the outer one wins).
-  NodePtr tree = Union({Material({0.2, 0.4, 0.6, 1}, 7, {Cube({1, 1, 1})}),
-                        Color({1, 0, 0, 1}, {Material({0, 1, 0, 1}, 3,
-                                                      {Translate({3, 0, 0}, {Cube({1, 1, 1})})})}),
-                        Material({0, 0, 1, 1}, 5,
-                                 {Material({1, 1, 1, 1}, 6, {Translate({6, 0, 0}, {Cube({1, 1, 1})})})})});
+  NodePtr tree = Union(
+      {Material({0.2, 0.4, 0.6, 1}, 7, {Cube({1, 1, 1})}),
+       Color({1, 0, 0, 1}, {Material({0, 1, 0, 1}, 3, {Translate({3, 0, 0}, {Cube({1, 1, 1})})})}),
+       Material({0, 0, 1, 1}, 5,
+                {Material({1, 1, 1, 1}, 6, {Translate({6, 0, 0}, {Cube({1, 1, 1})})})})});
   EXPECT_EQ(tree->children()[0]->Name(), "material");
   auto model = Evaluate(tree);
   ASSERT_TRUE(model.ok()) << model.error().ToString();

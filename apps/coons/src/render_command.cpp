@@ -186,13 +186,13 @@ void AddOutputOptions(CLI::App* cmd, RenderArgs& o) {
                       "Background colour: a name (white, black, grey, transparent...), "
                       "#rrggbb[aa] or r,g,b[,a] in [0, 1]; overrides the scene's background()")
           ->capture_default_str()
-      ->check(Check(
-          "COLOUR",
-          [](const std::string& s) {
-            kernel::Vec4 c;
-            return ParseColor(s, c);
-          },
-          "background must be a colour name, #rrggbb[aa] or r,g,b[,a] in [0, 1]"));
+          ->check(Check(
+              "COLOUR",
+              [](const std::string& s) {
+                kernel::Vec4 c;
+                return ParseColor(s, c);
+              },
+              "background must be a colour name, #rrggbb[aa] or r,g,b[,a] in [0, 1]"));
   cmd->add_option("--bit-depth", o.depth, "PNG bit depth: 8 or 16")
       ->capture_default_str()
       ->check(CLI::IsMember({8, 16}));

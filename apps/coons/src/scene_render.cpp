@@ -43,10 +43,9 @@ std::optional<SceneView> SceneViewOf(const io::SceneSettings& s) {
   }
   if (!s.vpr && !s.vpt && !s.vpd && !s.vpf) return std::nullopt;
   // OpenSCAD's defaults for the variables the scene leaves unset.
-  const render::Camera c =
-      render::FromOpenScadViewport(s.vpr.value_or(kernel::Vec3(55, 0, 25)),
-                                   s.vpt.value_or(kernel::Vec3(0.0)), s.vpd.value_or(140.0),
-                                   s.vpf.value_or(22.5));
+  const render::Camera c = render::FromOpenScadViewport(
+      s.vpr.value_or(kernel::Vec3(55, 0, 25)), s.vpt.value_or(kernel::Vec3(0.0)),
+      s.vpd.value_or(140.0), s.vpf.value_or(22.5));
   return SceneView{c, s.vpd.has_value()};
 }
 
