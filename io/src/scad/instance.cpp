@@ -56,7 +56,7 @@ bool SameGeometry(const std::optional<csg::NodeKind>& a, const std::optional<csg
         } else if constexpr (std::is_same_v<T, csg::BooleanNode>) {
           return x.op == y.op;
         } else if constexpr (std::is_same_v<T, csg::ColorNode>) {
-          return x.rgba == y.rgba;
+          return x.rgba == y.rgba && x.material == y.material;
         } else {
           return x == y;
         }
