@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <string>
 
 #include "coons/csg/evaluate.h"
+#include "coons/io/mesh_writers.h"
 #include "coons/kernel/mesh_measures.h"
+#include "coons/tessellate/primitives.h"
 #include "scad/builtins.h"
 
 namespace coons::io::scad {
@@ -40,6 +43,8 @@ struct Harness {
   SceneSettings settings;
   Specials specials;
 
+  std::string directory;
+
   Result<InstancePtr> Call(std::string_view name, std::vector<Argument> args,
                            std::vector<InstancePtr> children = {}) {
     for (const BuiltinModule& m : BuiltinModules())
@@ -48,7 +53,7 @@ struct Harness {
                         std::move(args), specials,
                         std::move(children), diag,
                         builder,  settings,
-                        ""};
+                        directory};
         return m.handler(call);
       }
     ADD_FAILURE() << "no module " << name;
@@ -257,6 +262,29 @@ TEST(ScadModules, PendingGeometryIsKeptAndUnsupported) {
     ASSERT_FALSE(conv.ok()) << m;
     EXPECT_EQ(conv.error().message(), std::string(m) + " is not supported yet");
   }
+}
+
+TEST(ScadModules, ImportReadsMeshesBesideTheFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "coons_scad_import_test";
+  std::filesystem::create_directories(dir);
+  tessellate::CubeSpec spec;
+  spec.size = kernel::Vec3(2.0, 3.0, 4.0);
+  auto mesh = tessellate::CubeMesh(spec);
+  ASSERT_TRUE(mesh.ok());
+  ASSERT_TRUE(WriteMesh((dir / "part.stl").string(), *mesh).ok());
+  Harness h;
+  h.directory = dir.string();
+  auto part = h.Call("import", {Pos(S("part.stl"))});
+  ASSERT_TRUE(part.ok());
+  EXPECT_NEAR(Volume(*part), 24.0, 1e-9);
+  // A file that cannot be read still dumps; converting it gives the reader's error.
+  auto missing = h.Call("import", {Arg("file", S("nothere.stl"))});
+  ASSERT_TRUE(missing.ok());
+  EXPECT_NE(DumpCsg(*missing).find("import(file = "), std::string::npos);
+  auto node = ToCsg(*missing);
+  ASSERT_FALSE(node.ok());
+  EXPECT_NE(node.error().ToString().find("nothere.stl"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ScadModules, EveryNameOnce) {
