@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "model_loader.h"
 
@@ -22,6 +23,23 @@ inline CLI::App* AddSubcommand(CLI::App& app, const std::string& name, const std
   CLI::App* cmd = app.add_subcommand(name, summary);
   cmd->footer("\n" + details);
   return cmd;
+}
+
+/// Adds -D name=value (repeatable) and -I/--library-path (repeatable) for scene inputs.
+inline void AddSceneOptions(CLI::App* cmd, std::vector<std::string>& defines,
+                            std::vector<std::string>& libraryPaths) {
+  cmd->add_option("-D", defines,
+                  "Scenes: set a top-level variable, as OpenSCAD's -D does: name=value, the "
+                  "value an expression (e.g. -D 'size=[1,2,3]' -D 'label=\"a\"'); applied after "
+                  "the file, so it overrides the file's assignment (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
+  cmd->add_option("-I,--library-path", libraryPaths,
+                  "Scenes: a folder to search for include<> and use<> files, after the "
+                  "including file's folder and before OPENSCADPATH and OpenSCAD's default "
+                  "library folders (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
 }
 
 /// Adds the shared input options: the positional input file (which must exist), --engine,
@@ -66,11 +84,14 @@ inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
           },
           ""))
       ->option_text("auto|always|never");
+  AddSceneOptions(cmd, input.defines, input.libraryPaths);
 }
 
 void AddExportCommand(CLI::App& app, int& exitCode);
 void AddRenderCommand(CLI::App& app, int& exitCode);
 void AddInfoCommand(CLI::App& app, int& exitCode);
 void AddVoxelizeCommand(CLI::App& app, int& exitCode);
+void AddDumpCommand(CLI::App& app, int& exitCode);
+void AddEchoCommand(CLI::App& app, int& exitCode);
 
 }  // namespace coons::app

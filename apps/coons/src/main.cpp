@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   AddRenderCommand(app, exitCode);
   AddInfoCommand(app, exitCode);
   AddVoxelizeCommand(app, exitCode);
+  AddDumpCommand(app, exitCode);
+  AddEchoCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,7 @@
 #include "coons/io/mesh_readers.h"
 #include "coons/io/scene_reader.h"
 #include "coons/kernel/format.h"
+#include "scene_messages.h"
 
 namespace coons::app {
 namespace {
@@ -54,8 +55,13 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   }
   io::SceneReadOptions read;
   read.import.maxTriangles = options.maxTriangles;
-  COONS_ASSIGN_OR_RETURN(io::Scene scene, io::ReadScene(path, read));
-  for (const Error& w : scene.warnings) std::cerr << w.ToString() << " [warning]\n";
+  read.defines = options.defines;
+  read.libraryPaths = options.libraryPaths;
+  io::SceneReport report = io::EvaluateSceneFile(path, read);
+  PrintSceneWarnings(report);
+  if (report.error) return WithSourceContext(report, *report.error);
+  io::Scene scene = std::move(*report.scene);
+  model.settings = scene.settings;
   csg::EvaluateOptions eval;
   if (options.engine == "bsp") {
     eval.engine = csg::Engine::kBsp;
@@ -90,6 +96,8 @@ std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode) 
   load.snapTolerance = input.snapTolerance;
   load.progress = input.progress;
   load.maxTriangles = input.maxTriangles;
+  load.defines = input.defines;
+  load.libraryPaths = input.libraryPaths;
   auto model = LoadModel(input.path, load);
   if (!model.ok()) {
     exitCode = ReportError(model.error());
@@ -100,7 +108,9 @@ std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode) 
 
 int ReportError(const Error& error) {
   std::cerr << error.ToString();
-  if (error.code() == ErrorCode::kLimitExceeded) std::cerr << " (limit set by --max-triangles)";
+  if (error.code() == ErrorCode::kLimitExceeded &&
+      error.message().find("triangles") != std::string::npos)
+    std::cerr << " (limit set by --max-triangles)";
   std::cerr << "\n";
   switch (error.code()) {
     case ErrorCode::kInternal:

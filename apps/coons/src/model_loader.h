@@ -10,6 +10,7 @@
 #include "coons/kernel/error.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
+#include "coons/io/scene_settings.h"
 #include "coons/kernel/result.h"
 #include "progress_line.h"
 
@@ -26,6 +27,9 @@ struct LoadOptions {
   /// Bound on the triangles of the input: of a mesh file, and of a scene's leaves, each and
   /// in all, checked before they are built (csg::CheckTreeLimits); 0 disables it.
   std::uint64_t maxTriangles = csg::kDefaultMaxTriangles;
+  /// Scenes: -D name=value assignments and -I library folders (io::SceneReadOptions).
+  std::vector<std::string> defines;
+  std::vector<std::string> libraryPaths;
 };
 
 /// An evaluated model: the final mesh and, per source id, the colour the scene gave that leaf
@@ -33,6 +37,8 @@ struct LoadOptions {
 struct LoadedModel {
   kernel::Mesh mesh;
   std::vector<std::optional<kernel::Vec4>> sourceColors;
+  /// What a scene said about how to render it (empty for meshes).
+  io::SceneSettings settings;
 };
 
 /// The input every model-reading subcommand takes: a file and the boolean engine for scenes.
@@ -43,6 +49,8 @@ struct ModelInput {
   /// --progress: when to draw progress (evaluation, rendering) on stderr.
   ProgressMode progress = ProgressMode::kAuto;
   std::uint64_t maxTriangles = csg::kDefaultMaxTriangles;
+  std::vector<std::string> defines;
+  std::vector<std::string> libraryPaths;
 };
 
 /// Loads `input` (see LoadModel); on failure prints the error, stores its exit code in

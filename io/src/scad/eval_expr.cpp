@@ -1,0 +1,577 @@
+// Expressions: values, operators, calls of user and built-in functions (tail calls in a
+// loop), let/assert/echo, function literals and list comprehensions.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "evaluator_impl.h"
+
+namespace coons::io::scad {
+
+std::string Closure::ToString() const { return ExprToString(*literal, *symbols); }
+
+std::string ToString(const Closure& f) { return f.ToString(); }
+
+Value Evaluator::Eval(const Expr& e, const FramePtr& f) { return EvalTail(e, f, nullptr); }
+
+const Value* Evaluator::FindSpecial(Sym s, const Frame& f) const {
+  for (const Frame* fr = &f; fr; fr = fr->dynParent) {
+    if (const Value* v = fr->FindLocal(s)) return v;
+  }
+  return builtinFrame_->FindLocal(s);
+}
+
+Value Evaluator::Lookup(Sym s, const Frame& f, const Loc& loc) {
+  if (prog_.symbols.IsSpecial(s)) {
+    if (s == symParentModules_) {
+      if (const Value* v = FindSpecial(s, f)) return *v;
+      return Value::Number(0);
+    }
+    if (const Value* v = FindSpecial(s, f)) return *v;
+  } else {
+    for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
+      if (const Value* v = fr->FindLocal(s)) return *v;
+    }
+  }
+  Warn("Ignoring unknown variable \"" + Name(s) + "\"", loc);
+  return {};
+}
+
+namespace {
+
+bool IsLc(const Expr& e) {
+  switch (e.kind) {
+    case ExprKind::kLcFor:
+    case ExprKind::kLcForC:
+    case ExprKind::kLcIf:
+    case ExprKind::kLcEach:
+    case ExprKind::kLcLet:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
+  switch (e.kind) {
+    case ExprKind::kLiteral:
+      return e.value;
+    case ExprKind::kVariable:
+      return Lookup(e.sym, *f, e.loc);
+    case ExprKind::kRange: {
+      const Value b = Eval(*e.kids[0], f);
+      const Value s = e.kids.size() > 2 ? Eval(*e.kids[1], f) : Value::Number(1.0);
+      const Value en = Eval(*e.kids[e.kids.size() > 2 ? 2 : 1], f);
+      if (!b.IsNumber() || !s.IsNumber() || !en.IsNumber()) return {};
+      Range r{b.AsNumber(), s.AsNumber(), en.AsNumber()};
+      if (r.step > 0 && r.begin > r.end) {
+        Warn("begin is greater than the end, but step is positive", e.loc);
+      } else if (r.step < 0 && r.begin < r.end) {
+        Warn("begin is smaller than the end, but step is negative", e.loc);
+      }
+      return Value::FromRange(r);
+    }
+    case ExprKind::kVector: {
+      if (e.kids.empty()) return Value::Vec(Value::Vector{});
+      Value::Vector out;
+      out.reserve(e.kids.size());
+      for (const ExprPtr& k : e.kids) {
+        if (IsLc(*k)) {
+          AppendElement(*k, f, out);
+        } else {
+          out.push_back(Eval(*k, f));
+        }
+      }
+      return Value::Vec(std::move(out));
+    }
+    case ExprKind::kBinary: {
+      const Value a = Eval(*e.kids[0], f);
+      const Value b = Eval(*e.kids[1], f);
+      const BinaryOp op = static_cast<BinaryOp>(e.op);
+      OpResult r = ApplyBinary(op, a, b);
+      if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
+      return std::move(r.value);
+    }
+    case ExprKind::kAnd:
+      return Value::Bool(Eval(*e.kids[0], f).Truthy() && Eval(*e.kids[1], f).Truthy());
+    case ExprKind::kOr:
+      return Value::Bool(Eval(*e.kids[0], f).Truthy() || Eval(*e.kids[1], f).Truthy());
+    case ExprKind::kUnary: {
+      const Value a = Eval(*e.kids[0], f);
+      const UnaryOp op = static_cast<UnaryOp>(e.op);
+      OpResult r = ApplyUnary(op, a);
+      if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
+      return std::move(r.value);
+    }
+    case ExprKind::kTernary:
+      return EvalTail(*e.kids[Eval(*e.kids[0], f).Truthy() ? 1 : 2], f, tail);
+    case ExprKind::kCall:
+      return EvalCall(e, f, tail);
+    case ExprKind::kIndex: {
+      const Value a = Eval(*e.kids[0], f);
+      const Value i = Eval(*e.kids[1], f);
+      return Index(a, i);
+    }
+    case ExprKind::kMember: {
+      const Value a = Eval(*e.kids[0], f);
+      return Member(a, Name(e.sym));
+    }
+    case ExprKind::kLet: {
+      FramePtr lf = NewFrame(f, f.get());
+      EvalLetBindings(e.bindings, lf, lf, true);
+      return EvalTail(*e.kids[0], lf, tail);
+    }
+    case ExprKind::kAssert:
+      CheckAssert(e.bindings, f, e.loc);
+      if (e.kids.empty()) return {};
+      return EvalTail(*e.kids[0], f, tail);
+    case ExprKind::kEcho:
+      diag_.Echo(EchoText(e.bindings, f));
+      if (e.kids.empty()) return {};
+      return EvalTail(*e.kids[0], f, tail);
+    case ExprKind::kFunctionLit: {
+      auto c = std::make_shared<Closure>();
+      c->literal = &e;
+      c->env = f;
+      c->symbols = &prog_.symbols;
+      return Value::Function(std::move(c));
+    }
+    case ExprKind::kLcFor:
+    case ExprKind::kLcForC:
+    case ExprKind::kLcIf:
+    case ExprKind::kLcEach:
+    case ExprKind::kLcLet: {
+      Value::Vector out;
+      AppendElement(e, f, out);
+      return Value::Vec(std::move(out));
+    }
+  }
+  return {};
+}
+
+void Evaluator::EvalLetBindings(const std::vector<Binding>& bindings, const FramePtr& target,
+                                const FramePtr& evalIn, bool warnDuplicates) {
+  for (const Binding& b : bindings) {
+    if (b.name == kNoSym) continue;
+    if (warnDuplicates && target->FindLocal(b.name)) {
+      Warn("Ignoring duplicate variable assignment \"" + Name(b.name) + "\" = " +
+               ExprToString(*b.expr, prog_.symbols),
+           b.loc);
+      continue;
+    }
+    Value v = Eval(*b.expr, evalIn);
+    target->vars.emplace_back(b.name, std::move(v));
+  }
+}
+
+std::string Evaluator::EchoText(const std::vector<Binding>& args, const FramePtr& f) {
+  std::string text;
+  bool first = true;
+  for (const Binding& b : args) {
+    if (!first) text += ", ";
+    first = false;
+    if (b.name != kNoSym) {
+      text += Name(b.name);
+      text += " = ";
+    }
+    text += Eval(*b.expr, f).ToEchoString();
+  }
+  return text;
+}
+
+void Evaluator::CheckAssert(const std::vector<Binding>& args, const FramePtr& f, const Loc& loc) {
+  static const std::string_view kParams[] = {"condition", "message"};
+  const Expr* condExpr = nullptr;
+  const Expr* msgExpr = nullptr;
+  std::size_t positional = 0;
+  for (const Binding& b : args) {
+    const std::string_view n = b.name == kNoSym ? std::string_view() : Name(b.name);
+    if (n.empty()) {
+      if (positional == 0 && !condExpr) condExpr = b.expr.get();
+      else if (!msgExpr) msgExpr = b.expr.get();
+      ++positional;
+    } else if (n == kParams[0]) {
+      condExpr = b.expr.get();
+    } else if (n == kParams[1]) {
+      msgExpr = b.expr.get();
+    }
+  }
+  const Value cond = condExpr ? Eval(*condExpr, f) : Value();
+  if (cond.Truthy()) return;
+  std::string msg = "Assertion";
+  if (condExpr) msg += " '" + ExprToString(*condExpr, prog_.symbols) + "'";
+  msg += " failed";
+  if (msgExpr) msg += ": " + Eval(*msgExpr, f).ToEchoString();
+  Abort(ErrorCode::kInvalidArgument, msg, loc);
+}
+
+std::vector<std::pair<Sym, Value>> Evaluator::EvalArgs(const std::vector<Binding>& args,
+                                                       const FramePtr& f) {
+  std::vector<std::pair<Sym, Value>> out;
+  out.reserve(args.size());
+  for (const Binding& b : args) out.emplace_back(b.name, Eval(*b.expr, f));
+  return out;
+}
+
+std::vector<Argument> Evaluator::EvalBuiltinArgs(const std::vector<Binding>& args,
+                                                 const FramePtr& f) {
+  std::vector<Argument> out;
+  out.reserve(args.size());
+  for (const Binding& b : args) {
+    Argument a;
+    if (b.name != kNoSym) a.name = Name(b.name);
+    a.value = Eval(*b.expr, f);
+    a.loc = prog_.ToFileLoc(b.loc);
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+void Evaluator::BindParams(const std::vector<Binding>& params,
+                           std::vector<std::pair<Sym, Value>>& args, const FramePtr& frame,
+                           const Loc& loc, bool warnUnknown) {
+  // Which argument sets each parameter: -1 none, else the argument index; positional ones
+  // are remembered to tell "overrides positional" from "supplied more than once".
+  constexpr std::size_t kSmall = 16;
+  int setBy[kSmall];
+  bool byName[kSmall];
+  std::vector<int> setByBig;
+  std::vector<char> byNameBig;
+  int* set = setBy;
+  bool* named = byName;
+  if (params.size() > kSmall) {
+    setByBig.assign(params.size(), -1);
+    byNameBig.assign(params.size(), 0);
+    set = setByBig.data();
+    named = reinterpret_cast<bool*>(byNameBig.data());
+  } else {
+    std::fill(setBy, setBy + params.size(), -1);
+    std::fill(byName, byName + params.size(), false);
+  }
+  std::size_t nextPositional = 0;
+  bool tooMany = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const Sym n = args[i].first;
+    if (n == kNoSym) {
+      if (nextPositional < params.size()) {
+        if (set[nextPositional] < 0) set[nextPositional] = static_cast<int>(i);
+        ++nextPositional;
+      } else {
+        tooMany = true;
+      }
+      continue;
+    }
+    std::size_t p = 0;
+    while (p < params.size() && params[p].name != n) ++p;
+    if (p == params.size()) {
+      if (prog_.symbols.IsSpecial(n)) {
+        frame->Set(n, args[i].second);
+      } else {
+        if (warnUnknown) Warn("variable \"" + Name(n) + "\" not specified as parameter", loc);
+        frame->Set(n, args[i].second);
+      }
+      continue;
+    }
+    if (set[p] >= 0) {
+      Warn(std::string("argument \"") + Name(n) +
+               (named[p] ? "\" supplied more than once" : "\" overrides positional argument"),
+           loc);
+    }
+    set[p] = static_cast<int>(i);
+    named[p] = true;
+  }
+  if (tooMany && warnUnknown) Warn("Too many unnamed arguments supplied", loc);
+  for (std::size_t p = 0; p < params.size(); ++p) {
+    if (set[p] >= 0) {
+      frame->vars.emplace_back(params[p].name, std::move(args[set[p]].second));
+    } else if (params[p].expr) {
+      Value v = Eval(*params[p].expr, frame);
+      frame->vars.emplace_back(params[p].name, std::move(v));
+    } else {
+      frame->vars.emplace_back(params[p].name, Value());
+    }
+  }
+}
+
+void Evaluator::CheckStack(const char* kind, Sym name, const Loc& loc) {
+  char here;
+  const std::size_t used = static_cast<std::size_t>(
+      stackBase_ > &here ? stackBase_ - &here : &here - stackBase_);
+  if (depth_ >= options_.limits.maxRecursionDepth || used > options_.limits.maxStackBytes) {
+    Abort(ErrorCode::kLimitExceeded,
+          std::string("Recursion detected calling ") + kind + " '" + Name(name) + "'", loc);
+  }
+}
+
+Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure> closure,
+                          FramePtr env, std::vector<std::pair<Sym, Value>> args, Frame& caller,
+                          const Loc& loc) {
+  const Sym name = def ? def->name : kNoSym;
+  CheckStack("function", name, loc);
+  ++depth_;
+  std::size_t iterations = 0;
+  TailCall tc;
+  for (;;) {
+    const std::vector<Binding>& params = def ? def->params : closure->literal->bindings;
+    const Expr& body = def ? *def->body : *closure->literal->kids[0];
+    FramePtr frame = NewFrame(std::move(env), &caller);
+    frame->vars.reserve(params.size());
+    BindParams(params, args, frame, loc, true);
+    tc.pending = false;
+    Value v;
+    try {
+      v = EvalTail(body, frame, &tc);
+    } catch (EvalAbort& a) {
+      --depth_;
+      a.traces.emplace_back("called by '" + (def ? Name(def->name) : std::string("function")) +
+                                "'",
+                            loc);
+      throw;
+    }
+    if (!tc.pending) {
+      --depth_;
+      return v;
+    }
+    if (++iterations >= options_.limits.maxTailCalls) {
+      --depth_;
+      EvalAbort a{MakeError(ErrorCode::kLimitExceeded,
+                            "Recursion detected calling function '" +
+                                (tc.def ? Name(tc.def->name) : std::string("function")) + "'")
+                      .At(prog_.ToFileLoc(tc.loc)),
+                  {}};
+      a.traces.emplace_back("called by '" + (def ? Name(def->name) : std::string("function")) +
+                                "'",
+                            loc);
+      throw a;
+    }
+    def = tc.def;
+    closure = std::move(tc.closure);
+    env = std::move(tc.env);
+    args = std::move(tc.args);
+  }
+}
+
+Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
+  FoundFunction out;
+  const Frame* last = nullptr;
+  for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get()) {
+    if (const Value* v = fr->FindLocal(name); v && v->IsFunction()) {
+      out.closure = v->AsFunction();
+      out.env = out.closure->env;
+      return out;
+    }
+    if (fr->block) {
+      for (const auto& fd : fr->block->functions) {
+        if (fd->name == name) {
+          out.def = fd.get();
+          out.env = const_cast<Frame*>(fr)->shared_from_this();
+          return out;
+        }
+      }
+    }
+    last = fr;
+  }
+  // Functions of use<>d files, visible from the file's top level.
+  if (last && last->block) {
+    const std::uint32_t file = last->block->file;
+    for (std::uint32_t u : prog_.files[file]->uses) {
+      const Block* top = prog_.files[u]->top.get();
+      for (const auto& fd : top->functions) {
+        if (fd->name == name) {
+          out.def = fd.get();
+          out.env = UsedFileFrame(u);
+          return out;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+Value Evaluator::ParentModule(const std::vector<Argument>& args, const Loc& loc) {
+  double n = 0;
+  if (!args.empty()) {
+    if (!args[0].value.IsNumber()) return {};
+    n = args[0].value.AsNumber();
+  }
+  if (n < 0 || !(n == std::floor(n))) {
+    return {};
+  }
+  const std::size_t size = moduleStack_.size();
+  if (n >= static_cast<double>(size)) {
+    Warn("Parent module index (" + FormatNumber(n) + ") greater than the number of modules on the stack",
+         loc);
+    return {};
+  }
+  return Value::String(Name(moduleStack_[size - 1 - static_cast<std::size_t>(n)]));
+}
+
+Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
+  const Expr& callee = *e.kids[0];
+  if (callee.kind == ExprKind::kVariable) {
+    const Sym name = callee.sym;
+    FoundFunction ff = FindFunction(name, f);
+    if (ff.def || ff.closure) {
+      auto args = EvalArgs(e.bindings, f);
+      if (tail) {
+        tail->pending = true;
+        tail->def = ff.def;
+        tail->closure = std::move(ff.closure);
+        tail->env = std::move(ff.env);
+        tail->args = std::move(args);
+        tail->loc = e.loc;
+        return {};
+      }
+      return CallUser(ff.def, std::move(ff.closure), std::move(ff.env), std::move(args), *f,
+                      e.loc);
+    }
+    if (name == symParentModule_) {
+      return ParentModule(EvalBuiltinArgs(e.bindings, f), e.loc);
+    }
+    if (name < builtinFunctions_.size() && builtinFunctions_[name]) {
+      CheckStack("function", name, e.loc);
+      FunctionCall call{Name(name), prog_.ToFileLoc(e.loc), EvalBuiltinArgs(e.bindings, f), diag_,
+                        randomState_};
+      Result<Value> r = builtinFunctions_[name](call);
+      if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(e.loc)), {}};
+      return std::move(r).value();
+    }
+    Warn("Ignoring unknown function '" + Name(name) + "'", e.loc);
+    return {};
+  }
+  Value fv = Eval(callee, f);
+  if (!fv.IsFunction()) {
+    Warn(std::string("Can't call function on ") + fv.TypeName(), e.loc);
+    return {};
+  }
+  auto args = EvalArgs(e.bindings, f);
+  std::shared_ptr<const Closure> c = fv.AsFunction();
+  if (tail) {
+    tail->pending = true;
+    tail->def = nullptr;
+    tail->env = c->env;
+    tail->closure = std::move(c);
+    tail->args = std::move(args);
+    tail->loc = e.loc;
+    return {};
+  }
+  FramePtr env = c->env;
+  return CallUser(nullptr, std::move(c), std::move(env), std::move(args), *f, e.loc);
+}
+
+void Evaluator::ForBindings(const std::vector<Binding>& bindings, std::size_t i,
+                            const FramePtr& f, const std::function<void(const FramePtr&)>& body) {
+  if (i == bindings.size()) {
+    body(f);
+    return;
+  }
+  const Binding& b = bindings[i];
+  const Value v = Eval(*b.expr, f);
+  FramePtr frame = NewFrame(f, f.get());
+  frame->vars.emplace_back(b.name, Value());
+  ForEachValue(v, b.loc, [&](Value item) {
+    if (frame.use_count() > 1) {
+      // A closure captured the previous iteration's scope: give this one its own.
+      frame = NewFrame(f, f.get());
+      frame->vars.emplace_back(b.name, Value());
+    }
+    frame->vars[0].second = std::move(item);
+    ForBindings(bindings, i + 1, frame, body);
+  });
+}
+
+void Evaluator::AppendElement(const Expr& e, const FramePtr& f, Value::Vector& out) {
+  const std::size_t maxList = options_.limits.maxListElements;
+  auto push = [&](Value v) {
+    if (out.size() >= maxList) {
+      Abort(ErrorCode::kLimitExceeded,
+            "list has more than " + std::to_string(maxList) + " elements", e.loc);
+    }
+    out.push_back(std::move(v));
+  };
+  switch (e.kind) {
+    case ExprKind::kLcFor: {
+      const Expr& body = *e.kids[0];
+      const bool nested = IsLc(body);
+      ForBindings(e.bindings, 0, f, [&](const FramePtr& inner) {
+        if (nested) {
+          AppendElement(body, inner, out);
+        } else {
+          push(Eval(body, inner));
+        }
+      });
+      return;
+    }
+    case ExprKind::kLcForC: {
+      FramePtr frame = NewFrame(f, f.get());
+      EvalLetBindings(e.bindings, frame, frame, false);
+      const Expr& body = *e.kids[0];
+      const Expr& cond = *e.kids[1];
+      std::size_t count = 0;
+      while (Eval(cond, frame).Truthy()) {
+        if (++count > options_.limits.maxForIterations) {
+          Abort(ErrorCode::kLimitExceeded, "For loop counter exceeded limit", e.loc);
+        }
+        if (IsLc(body)) {
+          AppendElement(body, frame, out);
+        } else {
+          push(Eval(body, frame));
+        }
+        FramePtr next = NewFrame(f, f.get());
+        // The update sees the previous iteration's variables.
+        for (const Binding& b : e.bindings2) {
+          if (b.name == kNoSym) continue;
+          next->Set(b.name, Eval(*b.expr, frame));
+        }
+        for (const auto& [k, v] : frame->vars) {
+          if (!next->FindLocal(k)) next->vars.emplace_back(k, v);
+        }
+        frame = std::move(next);
+      }
+      return;
+    }
+    case ExprKind::kLcIf: {
+      const bool c = Eval(*e.kids[1], f).Truthy();
+      const Expr* branch = c ? e.kids[0].get() : (e.kids.size() > 2 ? e.kids[2].get() : nullptr);
+      if (!branch) return;
+      if (IsLc(*branch)) {
+        AppendElement(*branch, f, out);
+      } else {
+        push(Eval(*branch, f));
+      }
+      return;
+    }
+    case ExprKind::kLcLet: {
+      FramePtr lf = NewFrame(f, f.get());
+      EvalLetBindings(e.bindings, lf, lf, true);
+      const Expr& body = *e.kids[0];
+      if (IsLc(body)) {
+        AppendElement(body, lf, out);
+      } else {
+        push(Eval(body, lf));
+      }
+      return;
+    }
+    case ExprKind::kLcEach: {
+      const Expr& body = *e.kids[0];
+      if (IsLc(body)) {
+        // each of a comprehension element: its elements, each flattened once more.
+        Value::Vector inner;
+        AppendElement(body, f, inner);
+        for (Value& v : inner) {
+          ForEachValue(v, e.loc, [&](Value item) { push(std::move(item)); });
+        }
+        return;
+      }
+      const Value v = Eval(body, f);
+      ForEachValue(v, e.loc, [&](Value item) { push(std::move(item)); });
+      return;
+    }
+    default:
+      push(Eval(e, f));
+  }
+}
+
+}  // namespace coons::io::scad

@@ -1,0 +1,401 @@
+// Statements: scopes, module instantiations (user modules with children(), built-in modules
+// from the registry, for/intersection_for/if/let/echo/assert), modifiers, and the top level.
+#include <cmath>
+#include <string>
+
+#include "evaluator_impl.h"
+
+namespace coons::io::scad {
+namespace {
+
+class FrameSpecials : public SpecialVariables {
+ public:
+  FrameSpecials(const Evaluator& ev, const SymbolTable& symbols, const Frame& frame)
+      : ev_(ev), symbols_(symbols), frame_(frame) {}
+  Value Get(std::string_view name) const override {
+    const Sym s = symbols_.Find(name);
+    if (s == kNoSym) return {};
+    const Value* v = ev_.FindSpecial(s, frame_);
+    return v ? *v : Value();
+  }
+
+ private:
+  const Evaluator& ev_;
+  const SymbolTable& symbols_;
+  const Frame& frame_;
+};
+
+struct DepthScope {
+  std::size_t& depth;
+  std::vector<Sym>* stack;
+  DepthScope(std::size_t& d, std::vector<Sym>* s, Sym name) : depth(d), stack(s) {
+    ++depth;
+    if (stack) stack->push_back(name);
+  }
+  ~DepthScope() {
+    --depth;
+    if (stack) stack->pop_back();
+  }
+};
+
+Value Vec3(double a, double b, double c) {
+  return Value::Vec(Value::Vector{Value::Number(a), Value::Number(b), Value::Number(c)});
+}
+
+}  // namespace
+
+Evaluator::Evaluator(const Program& program, const EvalOptions& options, Diagnostics& diag,
+                     InstanceBuilder& builder)
+    : prog_(program), options_(options), diag_(diag), builder_(builder) {
+  const SymbolTable& st = prog_.symbols;
+  symChildren_ = st.Find("children");
+  symDollarChildren_ = st.Find("$children");
+  symParentModule_ = st.Find("parent_module");
+  symParentModules_ = st.Find("$parent_modules");
+  symFor_ = st.Find("for");
+  symIntersectionFor_ = st.Find("intersection_for");
+  symEcho_ = st.Find("echo");
+  symAssert_ = st.Find("assert");
+  symLet_ = st.Find("let");
+  symEach_ = st.Find("each");
+  symFn_ = st.Find("$fn");
+  symFa_ = st.Find("$fa");
+  symFs_ = st.Find("$fs");
+  symVpr_ = st.Find("$vpr");
+  symVpt_ = st.Find("$vpt");
+  symVpd_ = st.Find("$vpd");
+  symVpf_ = st.Find("$vpf");
+  builtinFunctions_.assign(st.size(), nullptr);
+  builtinModules_.assign(st.size(), nullptr);
+  for (const BuiltinFunction& b : BuiltinFunctions()) {
+    const Sym s = st.Find(b.name);
+    if (s != kNoSym && !builtinFunctions_[s]) builtinFunctions_[s] = b.handler;
+  }
+  for (const BuiltinModule& b : BuiltinModules()) {
+    const Sym s = st.Find(b.name);
+    if (s != kNoSym && !builtinModules_[s]) builtinModules_[s] = b.handler;
+  }
+  randomState_ = options_.randomSeed;
+  usedFrames_.resize(prog_.files.size());
+}
+
+InstancePtr Evaluator::GroupOf(std::vector<InstancePtr> children, const Loc& loc) {
+  return builder_.Group(std::move(children), prog_.ToFileLoc(loc));
+}
+
+FramePtr Evaluator::UsedFileFrame(std::uint32_t file) {
+  if (usedFrames_[file]) return usedFrames_[file];
+  const Block* top = prog_.files[file]->top.get();
+  FramePtr frame = NewFrame(builtinFrame_, builtinFrame_.get(), top);
+  usedFrames_[file] = frame;
+  EvalAssignments(*top, frame);
+  return frame;
+}
+
+Evaluator::FoundModule Evaluator::FindModule(Sym name, const FramePtr& f) {
+  FoundModule out;
+  const Frame* lastBlock = nullptr;
+  for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get()) {
+    if (!fr->block) continue;
+    lastBlock = fr;
+    for (const auto& md : fr->block->modules) {
+      if (md->name == name) {
+        out.def = md.get();
+        out.env = const_cast<Frame*>(fr)->shared_from_this();
+        return out;
+      }
+    }
+  }
+  if (lastBlock) {
+    for (std::uint32_t u : prog_.files[lastBlock->block->file]->uses) {
+      for (const auto& md : prog_.files[u]->top->modules) {
+        if (md->name == name) {
+          out.def = md.get();
+          out.env = UsedFileFrame(u);
+          return out;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+void Evaluator::EvalAssignments(const Block& block, const FramePtr& f) {
+  for (const Assignment& a : block.assignments) {
+    Value v;
+    try {
+      v = Eval(*a.expr, f);
+    } catch (EvalAbort& abort) {
+      abort.traces.emplace_back("assignment to \"" + Name(a.name) + "\"", a.overwriteLoc);
+      throw;
+    }
+    f->Set(a.name, std::move(v));
+  }
+}
+
+void Evaluator::EvalBlockInto(const Block& block, const FramePtr& f,
+                              std::vector<InstancePtr>& out) {
+  EvalAssignments(block, f);
+  for (const StatementPtr& s : block.statements) Instantiate(*s, f, out);
+}
+
+void Evaluator::Instantiate(const Statement& s, const FramePtr& f, std::vector<InstancePtr>& out) {
+  InstancePtr inst;
+  try {
+    inst = InstantiateInner(s, f);
+  } catch (EvalAbort& a) {
+    if (s.kind != Statement::Kind::kIf) {
+      a.traces.emplace_back("called by '" + Name(s.name) + "'", s.loc);
+    }
+    throw;
+  }
+  if (!inst) return;
+  if (s.highlight || s.background) {
+    inst = builder_.WithModifiers(inst, Modifiers{s.background, s.highlight});
+  }
+  if (s.root) {
+    if (!rootSeen_) {
+      rootSeen_ = true;
+      root_ = inst;
+    } else {
+      Warn("More than one Root Modifier (!)", s.loc);
+    }
+  }
+  out.push_back(std::move(inst));
+}
+
+InstancePtr Evaluator::InstantiateInner(const Statement& s, const FramePtr& f) {
+  if (s.kind == Statement::Kind::kIf) {
+    const bool c = Eval(*s.cond, f).Truthy();
+    const Block* b = c ? s.body.get() : s.elseBody.get();
+    std::vector<InstancePtr> kids;
+    if (b) EvalBlockInto(*b, NewFrame(f, f.get()), kids);
+    return GroupOf(std::move(kids), s.loc);
+  }
+  const Sym name = s.name;
+  if (name == symFor_ || name == symIntersectionFor_) {
+    const bool intersect = name == symIntersectionFor_;
+    std::vector<InstancePtr> kids;
+    if (!s.args.empty()) {
+      ForBindings(s.args, 0, f, [&](const FramePtr& inner) {
+        if (intersect) {
+          std::vector<InstancePtr> one;
+          EvalBlockInto(*s.body, NewFrame(inner, inner.get()), one);
+          kids.push_back(GroupOf(std::move(one), s.loc));
+        } else {
+          EvalBlockInto(*s.body, NewFrame(inner, inner.get()), kids);
+        }
+      });
+    }
+    if (intersect) {
+      if (kids.empty()) return GroupOf({}, s.loc);
+      return builder_.Intersection(std::move(kids), prog_.ToFileLoc(s.loc));
+    }
+    return GroupOf(std::move(kids), s.loc);
+  }
+  if (name == symEcho_) {
+    diag_.Echo(EchoText(s.args, f));
+    std::vector<InstancePtr> kids;
+    EvalBlockInto(*s.body, NewFrame(f, f.get()), kids);
+    return GroupOf(std::move(kids), s.loc);
+  }
+  if (name == symAssert_) {
+    CheckAssert(s.args, f, s.loc);
+    std::vector<InstancePtr> kids;
+    EvalBlockInto(*s.body, NewFrame(f, f.get()), kids);
+    return GroupOf(std::move(kids), s.loc);
+  }
+  if (name == symLet_) {
+    FramePtr lf = NewFrame(f, f.get());
+    EvalLetBindings(s.args, lf, lf, true);
+    std::vector<InstancePtr> kids;
+    EvalBlockInto(*s.body, NewFrame(lf, lf.get()), kids);
+    return GroupOf(std::move(kids), s.loc);
+  }
+  if (name == symChildren_) return Children(s, f);
+  FoundModule m = FindModule(name, f);
+  if (m.def) return CallUserModule(m.def, m.env, s, f);
+  if (name < builtinModules_.size() && builtinModules_[name]) {
+    return CallBuiltinModule(builtinModules_[name], s, f);
+  }
+  Warn("Ignoring unknown module '" + Name(name) + "'", s.loc);
+  return nullptr;
+}
+
+InstancePtr Evaluator::CallUserModule(const ModuleDef* def, const FramePtr& env,
+                                      const Statement& s, const FramePtr& f) {
+  CheckStack("module", def->name, s.loc);
+  auto args = EvalArgs(s.args, f);
+  FramePtr frame = NewFrame(env, f.get(), def->body.get());
+  ChildrenInfo info{s.body.get(), f};
+  frame->children = &info;
+  BindParams(def->params, args, frame, s.loc, true);
+  if (symDollarChildren_ != kNoSym) {
+    frame->Set(symDollarChildren_,
+               Value::Number(static_cast<double>(s.body->statements.size())));
+  }
+  DepthScope scope(depth_, &moduleStack_, def->name);
+  if (symParentModules_ != kNoSym) {
+    frame->Set(symParentModules_, Value::Number(static_cast<double>(moduleStack_.size())));
+  }
+  std::vector<InstancePtr> kids;
+  EvalAssignments(*def->body, frame);
+  try {
+    for (const StatementPtr& st : def->body->statements) Instantiate(*st, frame, kids);
+  } catch (EvalAbort& a) {
+    std::string call = Name(def->name) + "(";
+    for (std::size_t i = 0; i < def->params.size(); ++i) {
+      if (i) call += ", ";
+      const Value* v = frame->FindLocal(def->params[i].name);
+      call += Name(def->params[i].name) + " = " + (v ? v->ToEchoString() : "undef");
+    }
+    a.traces.emplace_back("call of '" + call + ")'", def->loc);
+    throw;
+  }
+  return GroupOf(std::move(kids), s.loc);
+}
+
+InstancePtr Evaluator::CallBuiltinModule(ModuleHandler handler, const Statement& s,
+                                         const FramePtr& f) {
+  std::vector<Argument> args = EvalBuiltinArgs(s.args, f);
+  FramePtr cf = NewFrame(f, f.get());
+  for (std::size_t i = 0; i < s.args.size(); ++i) {
+    if (s.args[i].name != kNoSym && prog_.symbols.IsSpecial(s.args[i].name)) {
+      cf->Set(s.args[i].name, args[i].value);
+    }
+  }
+  std::vector<InstancePtr> kids;
+  EvalBlockInto(*s.body, NewFrame(cf, cf.get()), kids);
+  FrameSpecials specials(*this, prog_.symbols, *cf);
+  ModuleCall call{Name(s.name),       prog_.ToFileLoc(s.loc), std::move(args),
+                  specials,           std::move(kids),        diag_,
+                  builder_,           settings_,              prog_.files[s.loc.file]->directory};
+  Result<InstancePtr> r = handler(call);
+  if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(s.loc)), {}};
+  return std::move(r).value();
+}
+
+InstancePtr Evaluator::Children(const Statement& s, const FramePtr& f) {
+  const Frame* owner = nullptr;
+  for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get()) {
+    if (fr->children) {
+      owner = fr;
+      break;
+    }
+  }
+  if (!s.body->statements.empty()) {
+    Warn("module children() does not support child modules", s.loc);
+  }
+  if (!owner) return nullptr;
+  const ChildrenInfo& info = *owner->children;
+  const std::size_t count = info.block->statements.size();
+  std::vector<std::size_t> selected;
+  std::vector<Argument> args = EvalBuiltinArgs(s.args, f);
+  auto pick = [&](double d) {
+    if (!(d >= 0) || d >= static_cast<double>(count) || d != std::floor(d)) {
+      Warn("Children index (" + FormatNumber(d) + ") out of bounds (" + std::to_string(count) +
+               " children)",
+           s.loc);
+      return;
+    }
+    selected.push_back(static_cast<std::size_t>(d));
+  };
+  if (args.empty()) {
+    for (std::size_t i = 0; i < count; ++i) selected.push_back(i);
+  } else {
+    const Value& v = args[0].value;
+    if (v.IsNumber()) {
+      pick(v.AsNumber());
+    } else if (v.IsVector()) {
+      for (const Value& item : v.AsVector()) {
+        if (item.IsNumber()) pick(item.AsNumber());
+      }
+    } else if (v.IsRange()) {
+      const Range& r = v.AsRange();
+      const std::size_t n = r.Count();
+      if (n > 10000) {
+        Warn("Bad range parameter for children: too many elements (" +
+                 std::to_string(std::min<std::size_t>(n, 4294967295u)) + ")",
+             s.loc);
+        return nullptr;
+      }
+      for (std::size_t i = 0; i < n; ++i) pick(r.At(i));
+    } else {
+      Warn("Bad parameter type (" + v.ToEchoString() +
+               ") for children, only accept: empty, number, vector, range",
+           s.loc);
+      return nullptr;
+    }
+  }
+  if (selected.empty()) return nullptr;
+  FramePtr cf = NewFrame(info.scope, f.get());
+  EvalAssignments(*info.block, cf);
+  std::vector<InstancePtr> kids;
+  for (std::size_t i : selected) Instantiate(*info.block->statements[i], cf, kids);
+  return GroupOf(std::move(kids), s.loc);
+}
+
+Result<EvalOutput> Evaluator::Run() {
+  char base;
+  stackBase_ = &base;
+  SymbolTable& st = const_cast<SymbolTable&>(prog_.symbols);
+  (void)st;
+  builtinFrame_ = NewFrame(nullptr, nullptr);
+  auto setBuiltin = [&](std::string_view name, Value v) {
+    const Sym s = prog_.symbols.Find(name);
+    if (s != kNoSym) builtinFrame_->vars.emplace_back(s, std::move(v));
+  };
+  setBuiltin("$fn", Value::Number(0));
+  setBuiltin("$fa", Value::Number(12));
+  setBuiltin("$fs", Value::Number(2));
+  setBuiltin("$t", Value::Number(options_.time));
+  setBuiltin("$preview", Value::Bool(options_.preview));
+  setBuiltin("$vpr", Vec3(55, 0, 25));
+  setBuiltin("$vpt", Vec3(0, 0, 0));
+  setBuiltin("$vpd", Value::Number(140));
+  setBuiltin("$vpf", Value::Number(22.5));
+  setBuiltin("$children", Value::Number(0));
+  setBuiltin("$parent_modules", Value::Number(0));
+  setBuiltin("PI", Value::Number(M_PI));
+  const Block& top = *prog_.files[0]->top;
+  topFrame_ = NewFrame(builtinFrame_, builtinFrame_.get(), &top);
+  EvalOutput out;
+  try {
+    EvalBlockInto(top, topFrame_, out.top);
+  } catch (EvalAbort& a) {
+    diag_.ErrorLine(a.error.message(), a.error.loc().value_or(FileLoc{}));
+    for (auto& [msg, loc] : a.traces) diag_.Trace(msg, prog_.ToFileLoc(loc));
+    return std::move(a.error);
+  }
+  if (rootSeen_) {
+    out.top = {root_};
+    out.rootModifier = true;
+  }
+  auto vec3 = [&](Sym s, std::optional<kernel::Vec3>& dst) {
+    if (s == kNoSym) return;
+    const Value* v = topFrame_->FindLocal(s);
+    if (v && v->IsNumberVector(3)) {
+      const auto& x = v->AsVector();
+      dst = kernel::Vec3{x[0].AsNumber(), x[1].AsNumber(), x[2].AsNumber()};
+    }
+  };
+  auto num = [&](Sym s, std::optional<double>& dst) {
+    if (s == kNoSym) return;
+    const Value* v = topFrame_->FindLocal(s);
+    if (v && v->IsNumber()) dst = v->AsNumber();
+  };
+  vec3(symVpr_, settings_.vpr);
+  vec3(symVpt_, settings_.vpt);
+  num(symVpd_, settings_.vpd);
+  num(symVpf_, settings_.vpf);
+  out.settings = std::move(settings_);
+  return out;
+}
+
+Result<EvalOutput> Evaluate(const Program& program, const EvalOptions& options,
+                            Diagnostics& diag, InstanceBuilder& builder) {
+  Evaluator ev(program, options, diag, builder);
+  return ev.Run();
+}
+
+}  // namespace coons::io::scad

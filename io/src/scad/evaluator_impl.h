@@ -1,0 +1,197 @@
+#pragma once
+// The evaluator's internals, shared by its expression and statement halves (private).
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <algorithm>
+#include <vector>
+
+#include "closure.h"
+#include "evaluator.h"
+
+namespace coons::io::scad {
+
+/// The children of a user module's instantiation, for children() in its body.
+struct ChildrenInfo {
+  const Block* block = nullptr;
+  std::shared_ptr<Frame> scope;  ///< where the instantiation was written
+};
+
+struct Frame : std::enable_shared_from_this<Frame> {
+  std::shared_ptr<Frame> lexParent;
+  Frame* dynParent = nullptr;
+  const Block* block = nullptr;      ///< definitions visible here
+  const ChildrenInfo* children = nullptr;
+  std::vector<std::pair<Sym, Value>> vars;
+
+  const Value* FindLocal(Sym s) const {
+    for (const auto& [k, v] : vars) {
+      if (k == s) return &v;
+    }
+    return nullptr;
+  }
+  void Set(Sym s, Value v) {
+    for (auto& [k, old] : vars) {
+      if (k == s) {
+        old = std::move(v);
+        return;
+      }
+    }
+    vars.emplace_back(s, std::move(v));
+  }
+};
+using FramePtr = std::shared_ptr<Frame>;
+
+/// An evaluation error on its way up: the error and the TRACE lines added as it leaves
+/// calls.
+struct EvalAbort {
+  Error error;
+  std::vector<std::pair<std::string, Loc>> traces;
+};
+
+/// A tail call found in tail position: the function to call next and its arguments.
+struct TailCall {
+  bool pending = false;
+  const FunctionDef* def = nullptr;
+  std::shared_ptr<const Closure> closure;
+  FramePtr env;
+  std::vector<std::pair<Sym, Value>> args;
+  Loc loc;
+};
+
+class Evaluator {
+ public:
+  Evaluator(const Program& program, const EvalOptions& options, Diagnostics& diag,
+            InstanceBuilder& builder);
+  Result<EvalOutput> Run();
+
+  // ---- expressions (eval_expr.cpp) ----
+  Value Eval(const Expr& e, const FramePtr& f);
+  Value EvalTail(const Expr& e, const FramePtr& f, TailCall* tail);
+  void AppendElement(const Expr& e, const FramePtr& f, Value::Vector& out);
+  Value Lookup(Sym s, const Frame& f, const Loc& loc);
+  const Value* FindSpecial(Sym s, const Frame& f) const;
+  Value EvalCall(const Expr& e, const FramePtr& f, TailCall* tail);
+  Value CallUser(const FunctionDef* def, std::shared_ptr<const Closure> closure, FramePtr env,
+                 std::vector<std::pair<Sym, Value>> args, Frame& caller, const Loc& loc);
+  void BindParams(const std::vector<Binding>& params, std::vector<std::pair<Sym, Value>>& args,
+                  const FramePtr& frame, const Loc& loc, bool warnUnknown);
+  std::vector<std::pair<Sym, Value>> EvalArgs(const std::vector<Binding>& args,
+                                              const FramePtr& f);
+  std::vector<Argument> EvalBuiltinArgs(const std::vector<Binding>& args, const FramePtr& f);
+  void EvalLetBindings(const std::vector<Binding>& bindings, const FramePtr& target,
+                       const FramePtr& evalIn, bool warnDuplicates);
+  std::string EchoText(const std::vector<Binding>& args, const FramePtr& f);
+  void CheckAssert(const std::vector<Binding>& args, const FramePtr& f, const Loc& loc);
+  // Iterates `v` as for() and each do: a range's numbers (refused with a warning from
+  // 1000000 elements on, as OpenSCAD does), a vector's elements, a string's characters,
+  // nothing for undef, any other value once.
+  template <typename Body>
+  void ForEachValue(const Value& v, const Loc& loc, Body&& body) {
+    switch (v.type()) {
+      case Value::Type::kUndef:
+        return;
+      case Value::Type::kRange: {
+        const Range& r = v.AsRange();
+        const std::size_t n = r.Count();
+        if (n >= kMaxRangeSteps) {
+          Warn("Bad range parameter in for statement: too many elements (" +
+                   std::to_string(std::min<std::size_t>(n, 4294967295u)) + ")",
+               loc);
+          return;
+        }
+        for (std::size_t i = 0; i < n; ++i) body(Value::Number(r.At(i)));
+        return;
+      }
+      case Value::Type::kVector: {
+        const auto keep = v.VectorPtrOf();
+        for (const Value& item : *keep) body(item);
+        return;
+      }
+      case Value::Type::kString: {
+        const std::string& s = v.AsString();
+        for (std::size_t i = 0; i < s.size();) {
+          std::size_t n = 1;
+          const unsigned char c = static_cast<unsigned char>(s[i]);
+          if (c >= 0xF0) n = 4;
+          else if (c >= 0xE0) n = 3;
+          else if (c >= 0xC0) n = 2;
+          n = std::min(n, s.size() - i);
+          body(Value::String(s.substr(i, n)));
+          i += n;
+        }
+        return;
+      }
+      default:
+        body(v);
+    }
+  }
+  static constexpr std::size_t kMaxRangeSteps = 1000000;
+  void ForBindings(const std::vector<Binding>& bindings, std::size_t i, const FramePtr& f,
+                   const std::function<void(const FramePtr&)>& body);
+
+  // ---- statements (eval_statements.cpp) ----
+  void EvalBlockInto(const Block& block, const FramePtr& f, std::vector<InstancePtr>& out);
+  void EvalAssignments(const Block& block, const FramePtr& f);
+  void Instantiate(const Statement& s, const FramePtr& f, std::vector<InstancePtr>& out);
+  InstancePtr InstantiateInner(const Statement& s, const FramePtr& f);
+  InstancePtr CallUserModule(const ModuleDef* def, const FramePtr& env, const Statement& s,
+                             const FramePtr& f);
+  InstancePtr CallBuiltinModule(ModuleHandler handler, const Statement& s, const FramePtr& f);
+  InstancePtr Children(const Statement& s, const FramePtr& f);
+  InstancePtr GroupOf(std::vector<InstancePtr> children, const Loc& loc);
+
+  // ---- lookups and helpers ----
+  struct FoundModule {
+    const ModuleDef* def = nullptr;
+    FramePtr env;
+  };
+  FoundModule FindModule(Sym name, const FramePtr& f);
+  struct FoundFunction {
+    const FunctionDef* def = nullptr;
+    std::shared_ptr<const Closure> closure;
+    FramePtr env;
+  };
+  FoundFunction FindFunction(Sym name, const FramePtr& f);
+  FramePtr UsedFileFrame(std::uint32_t file);
+  FramePtr NewFrame(FramePtr lex, Frame* dyn, const Block* block = nullptr) {
+    auto fr = std::make_shared<Frame>();
+    fr->lexParent = std::move(lex);
+    fr->dynParent = dyn;
+    fr->block = block;
+    return fr;
+  }
+  void Warn(std::string msg, const Loc& loc) { diag_.Warning(std::move(msg), prog_.ToFileLoc(loc)); }
+  [[noreturn]] void Abort(ErrorCode code, std::string msg, const Loc& loc) {
+    throw EvalAbort{MakeError(code, std::move(msg)).At(prog_.ToFileLoc(loc)), {}};
+  }
+  void CheckStack(const char* kind, Sym name, const Loc& loc);
+  const std::string& Name(Sym s) const { return prog_.symbols.Name(s); }
+  Value ParentModule(const std::vector<Argument>& args, const Loc& loc);
+
+  const Program& prog_;
+  const EvalOptions& options_;
+  Diagnostics& diag_;
+  InstanceBuilder& builder_;
+  SceneSettings settings_;
+  std::uint64_t randomState_ = 0;
+  FramePtr builtinFrame_;
+  FramePtr topFrame_;
+  std::vector<FramePtr> usedFrames_;  ///< per file index, the top frame of a use<>d file
+  std::vector<FunctionHandler> builtinFunctions_;  ///< by symbol
+  std::vector<ModuleHandler> builtinModules_;      ///< by symbol
+  std::vector<Sym> moduleStack_;
+  std::size_t depth_ = 0;
+  const char* stackBase_ = nullptr;
+  InstancePtr root_;
+  bool rootSeen_ = false;
+  // Frequently used symbols.
+  Sym symChildren_, symDollarChildren_, symParentModule_, symParentModules_, symFor_,
+      symIntersectionFor_, symEcho_, symAssert_, symLet_, symEach_, symFn_, symFa_, symFs_,
+      symVpr_, symVpt_, symVpd_, symVpf_;
+};
+
+}  // namespace coons::io::scad
