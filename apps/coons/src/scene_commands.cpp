@@ -25,7 +25,9 @@ void AddSceneInput(CLI::App* cmd, SceneOpts& o, const char* outputHelp) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o.output, outputHelp);
   AddSceneOptions(cmd, o.scene.defines, o.scene.libraryPaths);
-  cmd->add_flag("--preview", o.preview, "Evaluate with $preview = true (default false)");
+  cmd->add_flag("--preview", o.preview,
+                "Evaluate with $preview = true (dump's default is false; echo always previews, "
+                "as OpenSCAD's echo export does)");
 }
 
 io::SceneReadOptions ReadOptions(const SceneOpts& o) {
@@ -88,6 +90,8 @@ void AddEchoCommand(CLI::App& app, int& exitCode) {
   cmd->callback([o, &exitCode]() {
     io::SceneReadOptions read = ReadOptions(*o);
     read.displayName = std::filesystem::path(o->input).filename().string();
+    // OpenSCAD's echo export evaluates as a preview does.
+    read.preview = true;
     io::SceneReport report = io::EvaluateSceneFile(o->input, read);
     if (report.error && report.log.empty() && report.error->code() == ErrorCode::kIo) {
       exitCode = ReportError(*report.error);

@@ -23,6 +23,15 @@ const Value* Evaluator::FindSpecial(Sym s, const Frame& f) const {
 
 Value Evaluator::Lookup(Sym s, const Frame& f, const Loc& loc) {
   if (prog_.symbols.IsSpecial(s)) {
+    if (s == symDollarChildren_) {
+      // $children belongs to the module whose body the expression is written in.
+      for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
+        if (fr->children) {
+          return Value::Number(static_cast<double>(fr->children->block->statements.size()));
+        }
+      }
+      return Value::Number(0);
+    }
     if (s == symParentModules_) {
       if (const Value* v = FindSpecial(s, f)) return *v;
       return Value::Number(0);
@@ -154,7 +163,10 @@ Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
 void Evaluator::EvalLetBindings(const std::vector<Binding>& bindings, const FramePtr& target,
                                 const FramePtr& evalIn, bool warnDuplicates) {
   for (const Binding& b : bindings) {
-    if (b.name == kNoSym) continue;
+    if (b.name == kNoSym) {
+      Warn("Assignment without variable name " + Eval(*b.expr, evalIn).ToEchoString(), b.loc);
+      continue;
+    }
     if (warnDuplicates && target->FindLocal(b.name)) {
       Warn("Ignoring duplicate variable assignment \"" + Name(b.name) + "\" = " +
                ExprToString(*b.expr, prog_.symbols),
@@ -255,8 +267,9 @@ void Evaluator::BindParams(const std::vector<Binding>& params,
   for (std::size_t i = 0; i < args.size(); ++i) {
     const Sym n = args[i].first;
     if (n == kNoSym) {
+      while (nextPositional < params.size() && set[nextPositional] >= 0) ++nextPositional;
       if (nextPositional < params.size()) {
-        if (set[nextPositional] < 0) set[nextPositional] = static_cast<int>(i);
+        set[nextPositional] = static_cast<int>(i);
         ++nextPositional;
       } else {
         tooMany = true;
@@ -313,10 +326,13 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
   ++depth_;
   std::size_t iterations = 0;
   TailCall tc;
+  // $-variables set between a tail call and its function's frame (let($x = 1) f(...)) stay
+  // visible to the next iteration, as they would to a nested call.
+  FramePtr carry;
   for (;;) {
     const std::vector<Binding>& params = def ? def->params : closure->literal->bindings;
     const Expr& body = def ? *def->body : *closure->literal->kids[0];
-    FramePtr frame = NewFrame(std::move(env), &caller);
+    FramePtr frame = NewFrame(std::move(env), carry ? carry.get() : &caller);
     frame->vars.reserve(params.size());
     BindParams(params, args, frame, loc, true);
     tc.pending = false;
@@ -343,9 +359,20 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
                   {}};
       a.traces.emplace_back("called by '" + (def ? Name(def->name) : std::string("function")) +
                                 "'",
-                            loc);
+                            tc.loc);
       throw a;
     }
+    FramePtr nextCarry;
+    for (const Frame* fr = tc.site.get(); fr && fr != &caller; fr = fr->dynParent) {
+      for (const auto& [k, v] : fr->vars) {
+        if (!prog_.symbols.IsSpecial(k)) continue;
+        if (!nextCarry) nextCarry = NewFrame(nullptr, &caller);
+        if (!nextCarry->FindLocal(k)) nextCarry->vars.emplace_back(k, v);
+      }
+    }
+    tc.site.reset();
+    frame.reset();
+    carry = std::move(nextCarry);
     def = tc.def;
     closure = std::move(tc.closure);
     env = std::move(tc.env);
@@ -422,6 +449,7 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
         tail->env = std::move(ff.env);
         tail->args = std::move(args);
         tail->loc = e.loc;
+        tail->site = f;
         return {};
       }
       return CallUser(ff.def, std::move(ff.closure), std::move(ff.env), std::move(args), *f,
@@ -455,6 +483,7 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
     tail->closure = std::move(c);
     tail->args = std::move(args);
     tail->loc = e.loc;
+    tail->site = f;
     return {};
   }
   FramePtr env = c->env;

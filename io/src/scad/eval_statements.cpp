@@ -126,7 +126,15 @@ void Evaluator::EvalAssignments(const Block& block, const FramePtr& f) {
     try {
       v = Eval(*a.expr, f);
     } catch (EvalAbort& abort) {
-      abort.traces.emplace_back("assignment to \"" + Name(a.name) + "\"", a.overwriteLoc);
+      if (a.overwriteLoc.line != a.loc.line || a.overwriteLoc.file != a.loc.file) {
+        abort.traces.emplace_back("overwritten assignment to \"" + Name(a.name) +
+                                      "\" (this is where the assignment is evaluated)",
+                                  a.loc);
+        abort.traces.emplace_back("overwriting assignment to \"" + Name(a.name) + "\"",
+                                  a.overwriteLoc);
+      } else {
+        abort.traces.emplace_back("assignment to \"" + Name(a.name) + "\"", a.loc);
+      }
       throw;
     }
     f->Set(a.name, std::move(v));
@@ -157,7 +165,8 @@ void Evaluator::Instantiate(const Statement& s, const FramePtr& f, std::vector<I
     if (!rootSeen_) {
       rootSeen_ = true;
       root_ = inst;
-    } else {
+      rootStatement_ = &s;
+    } else if (rootStatement_ != &s) {
       Warn("More than one Root Modifier (!)", s.loc);
     }
   }
@@ -239,6 +248,14 @@ InstancePtr Evaluator::CallUserModule(const ModuleDef* def, const FramePtr& env,
     frame->Set(symParentModules_, Value::Number(static_cast<double>(moduleStack_.size())));
   }
   std::vector<InstancePtr> kids;
+  for (const Assignment& a : def->body->assignments) {
+    if (a.expr->kind != ExprKind::kLiteral) continue;
+    for (const Binding& p : def->params) {
+      if (p.name == a.name) {
+        Warn("Parameter \"" + Name(a.name) + "\" is overwritten with a literal", a.overwriteLoc);
+      }
+    }
+  }
   EvalAssignments(*def->body, frame);
   try {
     for (const StatementPtr& st : def->body->statements) Instantiate(*st, frame, kids);

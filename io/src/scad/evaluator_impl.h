@@ -60,6 +60,7 @@ struct TailCall {
   FramePtr env;
   std::vector<std::pair<Sym, Value>> args;
   Loc loc;
+  FramePtr site;  ///< the frame the call was evaluated in
 };
 
 class Evaluator {
@@ -187,6 +188,7 @@ class Evaluator {
   std::size_t depth_ = 0;
   const char* stackBase_ = nullptr;
   InstancePtr root_;
+  const Statement* rootStatement_ = nullptr;
   bool rootSeen_ = false;
   // Frequently used symbols.
   Sym symChildren_, symDollarChildren_, symParentModule_, symParentModules_, symFor_,

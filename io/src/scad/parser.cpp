@@ -491,9 +491,7 @@ class Parser {
       return;
     }
     const std::string canon = fs::weakly_canonical(found).string();
-    const std::uint32_t owner = prog_.files[streams_.back().file]->top
-                                    ? streams_.back().file
-                                    : 0;
+    const std::uint32_t owner = programFile_;
     for (std::uint32_t i = 0; i < prog_.files.size(); ++i) {
       SourceFile& f = *prog_.files[i];
       if (f.top && !f.path.empty() && fs::weakly_canonical(f.path).string() == canon) {
@@ -505,18 +503,22 @@ class Parser {
     prog_.files[index]->top = std::make_unique<Block>();
     prog_.files[index]->top->file = index;
     prog_.files[owner]->uses.push_back(index);
-    // A used file is parsed as a program of its own (its includes inline into it).
-    std::vector<Stream> saved = std::move(streams_);
-    std::vector<std::string> savedOpen = std::move(openFiles_);
-    streams_.clear();
-    openFiles_.clear();
-    const bool wasTop = atTop_;
-    atTop_ = true;
-    ParseFileInto(index, *prog_.files[index]->top);
-    atTop_ = wasTop;
-    streams_ = std::move(saved);
-    openFiles_ = std::move(savedOpen);
+    // A used file is parsed as a program of its own once the file that uses it is done,
+    // as OpenSCAD does.
+    pendingUses_.push_back(index);
   }
+
+ public:
+  void ParsePendingUses() {
+    for (std::size_t i = 0; i < pendingUses_.size(); ++i) {
+      const std::uint32_t index = pendingUses_[i];
+      atTop_ = true;
+      programFile_ = index;
+      ParseFileInto(index, *prog_.files[index]->top);
+    }
+  }
+
+ private:
 
   // ---- expressions -----------------------------------------------------------------
 
@@ -942,6 +944,8 @@ class Parser {
   std::size_t stmtDepth_ = 0;
   std::size_t exprDepth_ = 0;
   bool defining_ = false;
+  std::vector<std::uint32_t> pendingUses_;
+  std::uint32_t programFile_ = 0;  ///< the file whose top level is being parsed
   bool atTop_ = true;
 
   friend struct DepthGuard;
@@ -964,6 +968,7 @@ Result<std::unique_ptr<Program>> ParseProgram(const std::string& text, const std
   try {
     parser.ParseFileInto(0, *program->files[0]->top);
     for (const std::string& d : options.defines) parser.ParseDefine(d, *program->files[0]->top);
+    parser.ParsePendingUses();
   } catch (ParseFailure& f) {
     return std::move(f.error);
   }
