@@ -90,7 +90,6 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
     model.sourceColors.push_back(s.color);
     model.sourceMaterials.push_back(s.material);
   }
-  model.settings = std::move(scene.settings);
   return model;
 }
 
