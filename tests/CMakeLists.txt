@@ -44,6 +44,14 @@ if(TARGET coons_apps_tests)
   # The CLI tests run the real `coons` binary.
   add_dependencies(coons_apps_tests coons)
   target_compile_definitions(coons_apps_tests PRIVATE COONS_CLI="$<TARGET_FILE:coons>")
+  # Writes docs/compatibility.md and the corpus test's list of passing files from a run of
+  # OpenSCAD's corpus (bench/scad_corpus/update_compatibility.sh). Not registered in ctest.
+  add_executable(coons_corpus_report apps/corpus_report.cpp)
+  target_link_libraries(coons_corpus_report PRIVATE coons_options)
+  target_include_directories(coons_corpus_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(coons_corpus_report coons)
+  target_compile_definitions(coons_corpus_report PRIVATE COONS_CLI="$<TARGET_FILE:coons>"
+    COONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COONS_SHARED_DIR="${COONS_SHARED_DIR}")
 endif()
 
 # Golden images are rewritten by this tool (`make golden`), never by a test mode. Built with

@@ -25,12 +25,20 @@ struct ProcessResult {
 };
 
 /// Runs `argv` (argv[0] is the program path) with stdin from /dev/null, killing it (SIGKILL)
-/// after `timeoutSeconds`. Output beyond `maxOutput` bytes is dropped.
+/// after `timeoutSeconds`. Output beyond `maxOutput` bytes is dropped. A non-empty
+/// `workingDir` is the child's current folder (the run fails with exit 127 when it is absent).
 inline ProcessResult RunProcess(const std::vector<std::string>& argv, double timeoutSeconds,
-                                std::size_t maxOutput = 1 << 16) {
+                                std::size_t maxOutput = 1 << 16,
+                                const std::string& workingDir = "") {
   ProcessResult r;
   int fds[2];
-  if (::pipe(fds) != 0) return r;
+  // Close-on-exec, so that children started at the same time from other threads do not hold
+  // this pipe open (dup2 gives the child its own copies without the flag).
+  if (::pipe2(fds, O_CLOEXEC) != 0) return r;
+  // Built before the fork: the child of a multithreaded parent only calls what is safe there.
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -45,9 +53,7 @@ inline ProcessResult RunProcess(const std::vector<std::string>& argv, double tim
     ::close(fds[1]);
     const int devNull = ::open("/dev/null", O_RDONLY);
     if (devNull >= 0) ::dup2(devNull, 0);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
+    if (!workingDir.empty() && ::chdir(workingDir.c_str()) != 0) ::_exit(127);
     ::execv(args[0], args.data());
     ::_exit(127);
   }
