@@ -9,4 +9,5 @@ target_include_directories(bench_input_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bench_input_fuzz PRIVATE coons_options coons_io)
 add_dependencies(bench_input_fuzz coons)
 target_compile_definitions(bench_input_fuzz PRIVATE COONS_CLI="$<TARGET_FILE:coons>"
-  COONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  COONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  COONS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

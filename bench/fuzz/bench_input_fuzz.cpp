@@ -11,7 +11,7 @@ namespace {
 
 const char* kHelp =
     "Usage: bench_input_fuzz [--seed N] [--seeds K] [--readers N] [--cli N] [--timeout S]\n"
-    "                        [--max-triangles N] [--work DIR] [--coons PATH]\n"
+    "                        [--max-triangles N] [--work DIR] [--coons PATH] [--language]\n"
     "Mutation fuzzer over the .scad/.csg, OBJ, STL (ASCII and binary) and OFF readers and the\n"
     "coons CLI (export, info, render, voxelize). Seeds K seeds from N (default 1, 1 seed); per\n"
     "seed, --readers inputs are parsed in process (default 20000) and --cli inputs run through\n"
@@ -19,6 +19,8 @@ const char* kHelp =
     "(default 60) and given --max-triangles N (default 100000). Every CLI run must exit 0 or\n"
     "1 with a message on failure, leave no output when it fails and no temporary file; a\n"
     "failing input is saved under DIR/failures (default DIR: /tmp/coons_input_fuzz).\n"
+    "--language fuzzes the scene language instead: mutations of OpenSCAD's corpus and of the\n"
+    "evaluator benchmarks (../shared) through `coons echo` and `coons dump`, in turn.\n"
     "Exit code: 0 when nothing failed, 1 otherwise, 2 for bad arguments.\n";
 
 bool Arg(int& i, int argc, char** argv, const char* name, std::string& value) {
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   coons::test::InputFuzzOptions o;
   o.cli = COONS_CLI;
   o.sourceDir = COONS_SOURCE_DIR;
+  o.sharedDir = COONS_SHARED_DIR;
   o.workDir = "/tmp/coons_input_fuzz";
   o.readerInputs = 20000;
   o.cliRuns = 1000;
@@ -47,6 +50,10 @@ int main(int argc, char** argv) {
       if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
         std::fputs(kHelp, stdout);
         return 0;
+      } else if (std::string(argv[i]) == "--language") {
+        o.languageSeeds = true;
+        o.commands = {"echo", "dump"};
+        o.readerInputs = 0;
       } else if (Arg(i, argc, argv, "--seed", v)) {
         o.seed = std::stoull(v);
       } else if (Arg(i, argc, argv, "--seeds", v)) {

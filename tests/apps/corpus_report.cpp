@@ -137,11 +137,18 @@ void WriteDocs(const fs::path& path, const std::vector<FileResult>& results,
   out << md.str();
 }
 
+// The passing files, plus those the list already locks in: a file that regressed stays, so
+// that the test keeps failing until it is fixed (or taken out of the list by hand).
 void WritePassing(const fs::path& path, const std::vector<FileResult>& results,
                   const std::string& commit) {
-  std::set<std::string> names;
-  for (const FileResult& r : results)
-    if (r.passed) names.insert(r.file.name);
+  std::set<std::string> names = ReadNameList(path);
+  for (const FileResult& r : results) {
+    if (r.passed)
+      names.insert(r.file.name);
+    else if (names.count(r.file.name))
+      std::cout << "regressed (kept in " << path.filename().string() << "): " << r.file.name
+                << "\n";
+  }
   std::ofstream out(path);
   out << "# Corpus files (../shared/corpus/openscad, by basename) that passed the OpenScadCorpus\n"
          "# test when this list was written by coons_corpus_report"

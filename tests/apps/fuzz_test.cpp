@@ -57,6 +57,28 @@ void FuzzCli(const std::string& command, std::uint64_t seed, int runs) {
   EXPECT_GT(r.cliExit1, 0) << "no mutated input was refused";
 }
 
+// The scene language (lexer, parser, evaluator): mutated OpenSCAD corpus files and evaluator
+// benchmarks (LanguageFuzzSeeds) through `coons echo` and `coons dump`.
+void FuzzLanguage(const std::string& command, std::uint64_t seed, int runs) {
+  // Until the language lands on this branch (s12-lang), the subcommands are absent.
+  const ProcessResult help = RunProcess({COONS_CLI, "--help"}, 60);
+  if (help.output.find("\n  " + command + " ") == std::string::npos)
+    GTEST_SKIP() << "coons has no `" << command << "` subcommand yet";
+  InputFuzzOptions o = Options(command, seed);
+  o.cliRuns = runs;
+  o.commands = {command};
+  o.languageSeeds = true;
+  o.sharedDir = COONS_SHARED_DIR;
+  InputFuzzReport r = RunInputFuzz(o);
+  ExpectNoFailures(o, r);
+  EXPECT_EQ(r.cliRuns, runs);
+  EXPECT_GT(r.cliExit0, 0) << "no mutated input was accepted";
+  EXPECT_GT(r.cliExit1, 0) << "no mutated input was refused";
+}
+
+TEST(InputFuzz, LanguageEcho) { FuzzLanguage("echo", 6, 120); }
+TEST(InputFuzz, LanguageDump) { FuzzLanguage("dump", 7, 120); }
+
 TEST(InputFuzz, CliExport) { FuzzCli("export", 2, 150); }
 TEST(InputFuzz, CliInfo) { FuzzCli("info", 3, 150); }
 TEST(InputFuzz, CliRender) { FuzzCli("render", 4, 100); }

@@ -1,6 +1,8 @@
 #pragma once
 // A seeded, bounded mutation fuzzer over the input readers (.scad/.csg scenes, OBJ, ASCII and
-// binary STL, OFF) and the `coons` CLI. Seeds are the examples and small generated files;
+// binary STL, OFF) and the `coons` CLI, and over the scene language's lexer, parser and
+// evaluator through `coons echo` / `coons dump` (seeded by OpenSCAD's corpus and the evaluator
+// benchmarks: LanguageFuzzSeeds). Seeds are the examples and small generated files;
 // mutations flip and set bytes, delete, duplicate and repeat spans, splice tokens from other
 // seeds, replace numbers by extremes (huge, tiny, NaN, infinities, integer overflows),
 // truncate and delete brackets. Shared by the short run in ctest (tests/apps/fuzz_test.cpp)
@@ -112,6 +114,43 @@ inline std::vector<FuzzInput> FuzzSeeds(const std::string& sourceDir) {
   seeds.push_back({"cube.off",
                    "OFF\n# a cube\n8 6 12\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
                    "4 0 3 2 1\n4 4 5 6 7 255 0 0\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n"});
+  return seeds;
+}
+
+/// Scene-language seeds, for the fuzz of the lexer, parser and evaluator through `coons echo`
+/// and `coons dump`: every .scad of OpenSCAD's corpus and of the evaluator benchmarks (under
+/// `sharedDir`: corpus/openscad, peers/scad-eval) when they are there, and small generated
+/// programs that cover the language when they are not.
+inline std::vector<FuzzInput> LanguageFuzzSeeds(const std::string& sharedDir) {
+  namespace fs = std::filesystem;
+  std::vector<FuzzInput> seeds;
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const char* dir : {"corpus/openscad/tests/data/scad", "peers/scad-eval"}) {
+    const fs::path root = fs::path(sharedDir) / dir;
+    if (sharedDir.empty() || !fs::is_directory(root, ec)) continue;
+    for (fs::recursive_directory_iterator it(root, ec), end; it != end; it.increment(ec))
+      if (it->is_regular_file(ec) && it->path().extension() == ".scad") files.push_back(it->path());
+  }
+  std::sort(files.begin(), files.end());  // the same order on every machine
+  for (const fs::path& f : files) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    seeds.push_back({f.filename().string(), s.str()});
+  }
+  seeds.push_back({"language.scad",
+                   "function f(x, k = 2) = let(y = x * k) y < 10 ? f(y) : y;\n"
+                   "module m(n) { for (i = [0:n]) translate([i, 0, 0]) children(); }\n"
+                   "v = [for (i = [1:2:9]) if (i % 3) each [i, -i] else i * [1, 2]];\n"
+                   "s = str(\"a\", chr(65), ord(\"b\"), len(v), search(\"b\", \"abc\"));\n"
+                   "g = function(a) [for (x = a, y = 0; y < 3; y = y + 1) x.x + y];\n"
+                   "echo(f(1), v, s, g([[1, 2]]), $fn = 4, version());\n"
+                   "assert(len(v) > 0, \"empty\");\n"
+                   "m(3) { cube(1); sphere(0.5); }\n"
+                   "intersection_for (a = [0, 45]) rotate(a) cube(2, center = true);\n"
+                   "x = 1; x = 2; echo(x, is_num(x), concat([1], [2]), lookup(1.5, [[1, 2], "
+                   "[2, 4]]));\n"});
   return seeds;
 }
 
@@ -308,6 +347,10 @@ struct InputFuzzOptions {
   /// Mutated inputs given to the CLI (each one run of `commands[i % size]`).
   int cliRuns = 0;
   std::vector<std::string> commands = {"export", "info", "render", "voxelize"};
+  /// Seeds from LanguageFuzzSeeds(sharedDir) instead of FuzzSeeds(sourceDir): for the
+  /// language subcommands (`echo`, `dump`).
+  bool languageSeeds = false;
+  std::string sharedDir;       ///< the ../shared folder (may be absent)
   std::string cli;             ///< path of the `coons` binary (needed for CLI runs)
   std::string sourceDir;       ///< repository root (for the example seeds)
   std::string workDir;         ///< scratch folder for inputs and outputs (created, emptied)
@@ -363,7 +406,8 @@ inline InputFuzzReport RunInputFuzz(const InputFuzzOptions& o) {
   auto log = [&](const std::string& line) {
     if (o.log) o.log(line);
   };
-  const std::vector<FuzzInput> seeds = FuzzSeeds(o.sourceDir);
+  const std::vector<FuzzInput> seeds =
+      o.languageSeeds ? LanguageFuzzSeeds(o.sharedDir) : FuzzSeeds(o.sourceDir);
   Mutator mutator(o.seed, seeds);
   const fs::path work(o.workDir);
   std::error_code ec;
@@ -398,10 +442,15 @@ inline InputFuzzReport RunInputFuzz(const InputFuzzOptions& o) {
       detail::WriteBytes(input, in.bytes);
       const std::string outName = command == "render"   ? "out.png"
                                   : command == "export" ? (i % 2 ? "out.obj" : "out.stl")
+                                  : command == "echo"   ? "out.echo"
+                                  : command == "dump"   ? "out.csg"
                                                         : "out.stl";
+      // `echo` writes the log also when the program fails (as OpenSCAD does).
+      const bool keepsOutputOnFailure = command == "echo";
+      const bool language = command == "echo" || command == "dump";
       const fs::path output = run / outName;
-      std::vector<std::string> argv = {o.cli, command, input.string(), "--max-triangles",
-                                       std::to_string(o.maxTriangles)};
+      std::vector<std::string> argv = {o.cli, command, input.string()};
+      if (!language) argv.insert(argv.end(), {"--max-triangles", std::to_string(o.maxTriangles)});
       if (command != "info") argv.insert(argv.end(), {"-o", output.string()});
       if (command == "render") argv.insert(argv.end(), {"--size", "48x36", "--threads", "1"});
       if (command == "voxelize") argv.insert(argv.end(), {"--res", "6"});
@@ -414,7 +463,7 @@ inline InputFuzzReport RunInputFuzz(const InputFuzzOptions& o) {
         why = command + " " + Describe(r);
       } else if (r.code == 1 && r.output.find_first_not_of(" \n") == std::string::npos) {
         why = command + " exit 1 without a message";
-      } else if (r.code != 0 && command != "info" && fs::exists(output)) {
+      } else if (r.code != 0 && command != "info" && !keepsOutputOnFailure && fs::exists(output)) {
         why = command + " exit " + std::to_string(r.code) + " left " + outName + " behind";
       }
       for (const auto& entry : fs::directory_iterator(run)) {
