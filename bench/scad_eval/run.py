@@ -167,6 +167,7 @@ def bench_e2e(coons, runs, work, timeout, minimum):
             selected.append((rel, s))
         print("select %d/%d %s: %s, %.2f s" % (i + 1, len(files), rel, c, s), file=sys.stderr)
     rows = []
+    dropped = 0
     for rel, first in selected:
         src = CORPUS / rel
         t = {"openscad": [], "coons": []}
@@ -179,6 +180,9 @@ def bench_e2e(coons, runs, work, timeout, minimum):
                 rss[tool] = max(rss[tool], r)
                 codes[tool], errs[tool] = c, e
         mo, mc = statistics.median(t["openscad"]), statistics.median(t["coons"])
+        if mo <= minimum:  # the selecting run was slow by chance (a noisy machine)
+            dropped += 1
+            continue
         note = "" if codes["coons"] == 0 else "coons exit %s: %s" % (
             codes["coons"], (errs["coons"].strip().splitlines() or [""])[0][:120])
         rows.append((rel, mo, mc, rss["openscad"], rss["coons"], note))
@@ -191,8 +195,8 @@ def bench_e2e(coons, runs, work, timeout, minimum):
         print("| %s | %s | %s | %s | %s | %s | %s |" % (
             rel.replace("tests/data/scad/", ""), fmt_s(mo), fmt_s(mc) if not note else "–",
             ratio, fmt_mb(ro), fmt_mb(rc), note.replace("|", "\\|")))
-    print("\n%d of %d corpus files take OpenSCAD more than %g s." % (
-        len(selected), len(files), minimum))
+    print("\n%d of %d corpus files take OpenSCAD more than %g s (median of the timed runs; %d "
+          "more did once, in the selecting run)." % (len(rows), len(files), minimum, dropped))
 
 
 def main():
