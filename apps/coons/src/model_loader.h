@@ -11,7 +11,6 @@
 #include "coons/kernel/error.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
-#include "coons/io/scene_settings.h"
 #include "coons/kernel/result.h"
 #include "progress_line.h"
 
