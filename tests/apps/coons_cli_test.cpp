@@ -388,15 +388,21 @@ TEST(CoonsCli, SnapToleranceOptionControlsNearCoplanarSnapping) {
   // diagonal and moved 3 along x. The rotation permutes the axes (x -> y -> z -> x), so it
   // maps the cube [-5, 5]^3 onto itself up to rounding; moved, it is [-2, 8] x [-5, 5]^2 and
   // the difference is the slab [-5, -2] x [-5, 5]^2: volume 3 * 10 * 10 = 300, area
-  // 2 * 100 + 4 * 30 = 320, six rectangles of two triangles each = 12 triangles. Snapped,
-  // the result is exactly that slab. Unsnapped, the rotated faces sit a few ulps off the
-  // four nearly shared faces; the exact difference keeps ulp-thin slivers there, which
-  // rounding turns into near-flat sheets that the repair keeps valid: still volume 300 to
-  // the printed precision, but more than the slab's 12 triangles. (How many more depends
-  // on where rounding leaves the sliver vertices; it is not derived here.)
+  // 2 * 100 + 4 * 30 = 320, six rectangles of two triangles each = 12 triangles. The scene
+  // language's rotate(120, [1, 1, 1]) is exact (OpenSCAD's axis-angle form with exact degree
+  // trigonometry), so the matrix is written out as a rotation that is a few ulps off (the
+  // permutation with 2^-53 = 1.1102230246251565e-16 where the zeros are, what a generic
+  // axis-angle formula gives). Snapped, the result is exactly that slab. Unsnapped, the
+  // rotated faces sit a few ulps off the four nearly shared faces; the exact difference keeps
+  // ulp-thin slivers there, which rounding turns into near-flat sheets that the repair keeps
+  // valid: still volume 300 to the printed precision, but more than the slab's 12 triangles.
+  // (How many more depends on where rounding leaves the sliver vertices; it is not derived
+  // here.)
   const fs::path scene = Scratch() / "issue517_shifted.scad";
-  std::ofstream(scene) << "difference() { cube(10, true); translate([3, 0, 0]) rotate(120, "
-                          "[1, 1, 1]) cube(10, true); }\n";
+  const std::string e = "1.1102230246251565e-16";
+  std::ofstream(scene) << "difference() { cube(10, true); translate([3, 0, 0]) multmatrix([[" << e
+                       << ", " << e << ", 1, 0], [1, " << e << ", " << e << ", 0], [" << e
+                       << ", 1, " << e << ", 0], [0, 0, 0, 1]]) cube(10, true); }\n";
   CliRun snapped = RunCli("info " + scene.string());
   ASSERT_EQ(snapped.code, 0) << snapped.output;
   EXPECT_NE(snapped.output.find("triangles:      12\n"), std::string::npos) << snapped.output;
