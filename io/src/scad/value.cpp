@@ -78,7 +78,7 @@ Value Value::Vec(std::shared_ptr<const Vector> items) {
 
 Value Value::FromRange(Range r) {
   Value v;
-  v.data_.emplace<Range>(r);
+  v.data_.emplace<RangePtr>(std::make_shared<const Range>(r));
   return v;
 }
 

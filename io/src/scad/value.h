@@ -71,7 +71,7 @@ class Value {
   const std::string& AsString() const { return *std::get<StringPtr>(data_); }
   const Vector& AsVector() const { return *std::get<VectorPtr>(data_); }
   const std::shared_ptr<const Vector>& VectorPtrOf() const { return std::get<VectorPtr>(data_); }
-  const Range& AsRange() const { return std::get<Range>(data_); }
+  const Range& AsRange() const { return *std::get<RangePtr>(data_); }
   const std::shared_ptr<const Closure>& AsFunction() const { return std::get<ClosurePtr>(data_); }
 
   /// True for a finite or infinite number (not NaN).
@@ -106,8 +106,10 @@ class Value {
   using StringPtr = std::shared_ptr<const std::string>;
   using VectorPtr = std::shared_ptr<const Vector>;
   using ClosurePtr = std::shared_ptr<const Closure>;
+  // Ranges are rare and three words long: held by pointer, they keep a Value at 24 bytes.
+  using RangePtr = std::shared_ptr<const Range>;
   // The variant's index is the Type (keep the orders equal).
-  std::variant<std::monostate, bool, double, StringPtr, VectorPtr, Range, ClosurePtr> data_;
+  std::variant<std::monostate, bool, double, StringPtr, VectorPtr, RangePtr, ClosurePtr> data_;
   friend struct VectorDeleter;  // frees deeply nested vectors without recursion
 };
 
