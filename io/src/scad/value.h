@@ -32,13 +32,19 @@ struct Range {
   double begin = 0.0;
   double step = 1.0;
   double end = 0.0;
-  /// Number of elements as OpenSCAD counts them (floor((end - begin) / step) + 1, or 0);
-  /// saturates at kMaxCount for huge or infinite ranges and for a zero step (OpenSCAD's
-  /// uint32 maximum, which its "too many elements (4294967295)" warnings print).
+  /// Number of elements as OpenSCAD iterates them (floor((end - begin) / step) + 1, or 0;
+  /// 0 for [x : 0 : x]); saturates at kMaxCount for huge or infinite ranges and for a zero
+  /// step between different bounds (OpenSCAD's uint32 maximum, which its "too many elements
+  /// (4294967295)" warnings print).
   std::size_t Count() const;
+  /// OpenSCAD's numValues(): as Count() but 1 for [x : 0 : x]; what range comparisons use.
+  std::size_t NumValues() const;
   static constexpr std::size_t kMaxCount = 4294967295u;
-  /// Element i (precondition: i < Count()): begin + i * step.
-  double At(std::size_t i) const { return begin + static_cast<double>(i) * step; }
+  /// Element i (precondition: i < Count()): begin, then begin + i * step (the first is begin
+  /// itself, so that [0 : inf : 1] starts at 0 as in OpenSCAD, not at 0 * inf).
+  double At(std::size_t i) const {
+    return i == 0 ? begin : begin + static_cast<double>(i) * step;
+  }
   bool operator==(const Range&) const = default;
 };
 
