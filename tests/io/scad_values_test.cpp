@@ -145,12 +145,17 @@ TEST(ScadRange, CountAsOpenScadDevelopment) {
   EXPECT_EQ((Range{5, -1, 0}.Count()), 6u);
   EXPECT_EQ((Range{5, 1, 0}.Count()), 0u);   // backwards: empty in the development branch
   EXPECT_EQ((Range{0, -1, 5}.Count()), 0u);
-  EXPECT_EQ((Range{3, 0, 3}.Count()), 1u);
+  // range-tests: for (a = [0:0:0]) runs no iteration, though numValues() is 1.
+  EXPECT_EQ((Range{3, 0, 3}.Count()), 0u);
+  EXPECT_EQ((Range{3, 0, 3}.NumValues()), 1u);
   EXPECT_EQ((Range{0, kInf, 5}.Count()), 1u);
   EXPECT_EQ((Range{0, 0, 5}.Count()), Range::kMaxCount);
   EXPECT_EQ((Range{0, 1, kInf}.Count()), Range::kMaxCount);
   EXPECT_EQ((Range{0, 1e-300, 1}.Count()), Range::kMaxCount);
   EXPECT_EQ((Range{0, 1, kNan}.Count()), 0u);
+  // for-tests: for (i = [0 : inf : 1]) echoes 0 once.
+  EXPECT_EQ((Range{0, kInf, 1}.At(0)), 0.0);
+  EXPECT_EQ((Range{1, 0.5, 2}.At(2)), 2.0);
 }
 
 OpResult Bin(BinaryOp op, const Value& a, const Value& b) { return ApplyBinary(op, a, b); }

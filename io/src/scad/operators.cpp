@@ -16,6 +16,7 @@
 #include "value.h"
 
 namespace coons::io::scad {
+
 namespace {
 
 OpResult Ok(Value v) { return {std::move(v), false, {}}; }
@@ -271,8 +272,8 @@ bool Compare(Cmp c, const T& a, const T& b) {
 
 // OpenSCAD orders ranges by begin, then step, then element count; empty ranges first.
 bool CompareRanges(Cmp c, const Range& a, const Range& b) {
-  const std::size_t n1 = a.Count();
-  const std::size_t n2 = b.Count();
+  const std::size_t n1 = a.NumValues();
+  const std::size_t n2 = b.NumValues();
   auto lexicographic = [&](bool strict, bool greater) {
     if (greater) {
       return a.begin > b.begin ||

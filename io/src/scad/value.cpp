@@ -8,19 +8,27 @@
 
 namespace coons::io::scad {
 
-std::size_t Range::Count() const {
-  // OpenSCAD's RangeType::numValues, widened to size_t: NaN anywhere or a step pointing away
-  // from end gives 0; a single value or an infinite step gives 1; infinite bounds or a zero
-  // step saturate at kMaxCount.
+// OpenSCAD's RangeType::numValues, widened to size_t: NaN anywhere or a step pointing away
+// from end gives 0; a single value or an infinite step gives 1; infinite bounds or a zero
+// step saturate at kMaxCount. Range comparisons use it as OpenSCAD does.
+std::size_t Range::NumValues() const {
   if (std::isnan(begin) || std::isnan(step) || std::isnan(end)) return 0;
   if (step < 0 ? begin < end : begin > end) return 0;
   if (begin == end || std::isinf(step)) return 1;
   if (std::isinf(begin) || std::isinf(end) || step == 0) return kMaxCount;
   // nextafter compensates a quotient that lands just below a whole number.
-  const double steps = std::nextafter((end - begin) / step, static_cast<double>(kMaxCount));
+  const double steps =
+      std::nextafter((end - begin) / step, static_cast<double>(kMaxCount));
   if (!(steps < static_cast<double>(kMaxCount))) return kMaxCount;
   const auto n = static_cast<std::size_t>(steps);
   return n + 1 >= kMaxCount ? kMaxCount : n + 1;
+}
+
+std::size_t Range::Count() const {
+  // OpenSCAD's iterator yields nothing for a zero step, though numValues says 1 for
+  // [x:0:x] (and "too many" for other zero steps, which stays kMaxCount here).
+  if (step == 0 && begin == end) return 0;
+  return NumValues();
 }
 
 Value Value::Bool(bool b) {
@@ -131,8 +139,8 @@ const char* Value::TypeName(Type t) {
 static bool RangesEqual(const Range& a, const Range& b) {
   // OpenSCAD compares ranges by what they iterate: empty ranges are all equal, others by
   // begin, step and element count (so [0:1:5] == [0:1:5.5]).
-  const std::size_t n1 = a.Count();
-  const std::size_t n2 = b.Count();
+  const std::size_t n1 = a.NumValues();
+  const std::size_t n2 = b.NumValues();
   if (n1 == 0 || n2 == 0) return n1 == n2;
   return a.begin == b.begin && a.step == b.step && n1 == n2;
 }
