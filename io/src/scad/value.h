@@ -42,9 +42,7 @@ struct Range {
   static constexpr std::size_t kMaxCount = 4294967295u;
   /// Element i (precondition: i < Count()): begin, then begin + i * step (the first is begin
   /// itself, so that [0 : inf : 1] starts at 0 as in OpenSCAD, not at 0 * inf).
-  double At(std::size_t i) const {
-    return i == 0 ? begin : begin + static_cast<double>(i) * step;
-  }
+  double At(std::size_t i) const { return i == 0 ? begin : begin + static_cast<double>(i) * step; }
   bool operator==(const Range&) const = default;
 };
 
