@@ -58,13 +58,13 @@ Outcome Call(std::string_view name, std::vector<Value> args, std::uint64_t state
 using Strings = std::vector<std::string>;
 
 TEST(ScadBuiltinFunctions, RegistryHasOneEntryPerFunction) {
-  const char* expected[] = {"abs",  "sign",  "sin",      "cos",       "tan",      "asin",
-                            "acos", "atan",  "atan2",    "floor",     "round",    "ceil",
-                            "ln",   "log",   "exp",      "pow",       "sqrt",     "min",
-                            "max",  "norm",  "cross",    "rands",     "str",      "chr",
-                            "ord",  "len",   "concat",   "lookup",    "search",   "is_undef",
-                            "is_bool", "is_num", "is_string", "is_list", "is_function",
-                            "version", "version_num"};
+  const char* expected[] = {
+      "abs",     "sign",       "sin",     "cos",    "tan",       "asin",    "acos",
+      "atan",    "atan2",      "floor",   "round",  "ceil",      "ln",      "log",
+      "exp",     "pow",        "sqrt",    "min",    "max",       "norm",    "cross",
+      "rands",   "str",        "chr",     "ord",    "len",       "concat",  "lookup",
+      "search",  "is_undef",   "is_bool", "is_num", "is_string", "is_list", "is_function",
+      "version", "version_num"};
   for (const char* name : expected) {
     int count = 0;
     for (const BuiltinFunction& f : BuiltinFunctions()) count += f.name == name;
@@ -164,8 +164,7 @@ TEST(ScadBuiltinFunctions, SeededRandsAreOpenScads) {
   // rands-expected.echo: rands(1,2,3,4.1) is [1.96977, 1.55343, 1.99383].
   EXPECT_EQ(Call("rands", {N(1), N(2), N(3), N(4.1)}).Echo(), "[1.96977, 1.55343, 1.99383]");
   EXPECT_EQ(Call("rands", {N(1), N(2), N(3), N(-4.1)}).Echo(), "[1.19758, 1.92189, 1.67397]");
-  EXPECT_EQ(Call("rands", {N(1), N(2), N(3), N(4.1e100)}).Echo(),
-            "[1.21889, 1.78184, 1.31879]");
+  EXPECT_EQ(Call("rands", {N(1), N(2), N(3), N(4.1e100)}).Echo(), "[1.21889, 1.78184, 1.31879]");
   EXPECT_EQ(Call("rands", {N(1), N(1), N(4)}).Echo(), "[1, 1, 1, 1]");
   Outcome inf = Call("rands", {N(kInf), N(kInf), N(kInf), N(kInf)});
   EXPECT_EQ(inf.Echo(), "[-7.59217e+307]");
@@ -177,7 +176,8 @@ TEST(ScadBuiltinFunctions, SeededRandsAreOpenScads) {
   EXPECT_EQ(Call("rands", {N(1), N(5)}).warnings,
             Strings{"rands() number of parameters does not match: expected 3 or 4, found 2"});
   // Unseeded: a function of the evaluation's random state only.
-  EXPECT_EQ(Call("rands", {N(0), N(1), N(5)}, 42).value, Call("rands", {N(0), N(1), N(5)}, 42).value);
+  EXPECT_EQ(Call("rands", {N(0), N(1), N(5)}, 42).value,
+            Call("rands", {N(0), N(1), N(5)}, 42).value);
   EXPECT_FALSE(Call("rands", {N(0), N(1), N(5)}, 42).value ==
                Call("rands", {N(0), N(1), N(5)}, 43).value);
   Outcome huge = Call("rands", {N(0), N(1), N(1e12)});
@@ -196,9 +196,9 @@ TEST(ScadBuiltinFunctions, StrChrOrd) {
                 .value,
             S("ABCDEFGHI\u263A"));
   EXPECT_EQ(Call("chr", {Value::FromRange({70, 2, 80})}).value, S("FHJLNP"));
-  EXPECT_EQ(Call("chr", {L({N(65), L({N(66), V({67}), L({Value::FromRange({68, 1, 70})})})})})
-                .value,
-            S("ABCDEF"));
+  EXPECT_EQ(
+      Call("chr", {L({N(65), L({N(66), V({67}), L({Value::FromRange({68, 1, 70})})})})}).value,
+      S("ABCDEF"));
   EXPECT_EQ(Call("chr", {N(128512)}).value, S("\U0001F600"));
   EXPECT_EQ(Call("ord", {S("abc")}).value, N(97));
   EXPECT_EQ(Call("ord", {S("\U0001F603")}).value, N(128515));
@@ -232,18 +232,17 @@ TEST(ScadBuiltinFunctions, LenConcatLookup) {
 TEST(ScadBuiltinFunctions, SearchFormsAsTheCorpus) {
   // search-tests-expected.echo
   EXPECT_EQ(Call("search", {S("a"), S("abcdabcd")}).Echo(), "[0]");
-  EXPECT_EQ(Call("search", {S("adeq"), S("abcdeabcd"), N(0)}).Echo(),
-            "[[0, 5], [3, 8], [4], []]");
-  const Value t1 = L({L({S("a"), N(1)}), L({S("b"), N(2)}), L({S("c"), N(3)}),
-                      L({S("d"), N(4)}), L({S("a"), N(5)}), L({S("b"), N(6)}),
-                      L({S("c"), N(7)}), L({S("d"), N(8)}), L({S("e"), N(9)})});
+  EXPECT_EQ(Call("search", {S("adeq"), S("abcdeabcd"), N(0)}).Echo(), "[[0, 5], [3, 8], [4], []]");
+  const Value t1 = L({L({S("a"), N(1)}), L({S("b"), N(2)}), L({S("c"), N(3)}), L({S("d"), N(4)}),
+                      L({S("a"), N(5)}), L({S("b"), N(6)}), L({S("c"), N(7)}), L({S("d"), N(8)}),
+                      L({S("e"), N(9)})});
   EXPECT_EQ(Call("search", {S("abe"), t1}).Echo(), "[0, 1, 8]");
   EXPECT_EQ(Call("search", {S("abe"), t1, N(2)}).Echo(), "[[0, 4], [1, 5], [8]]");
   EXPECT_EQ(Call("search", {N(3), V({1, 2, 3})}).Echo(), "[2]");
   EXPECT_EQ(Call("search", {N(4), V({1, 2, 3})}).Echo(), "[]");
   EXPECT_EQ(Call("search", {L({V({1, 2})}), L({V({0, 1}), V({1, 2}), V({2, 3})})}).Echo(), "[1]");
-  const Value n1 = L({L({N(1), S("a")}), L({N(3), S("b")}), L({N(2), S("c")}),
-                      L({N(4), S("d")}), L({N(1), S("a")}), L({N(7), S("b")})});
+  const Value n1 = L({L({N(1), S("a")}), L({N(3), S("b")}), L({N(2), S("c")}), L({N(4), S("d")}),
+                      L({N(1), S("a")}), L({N(7), S("b")})});
   EXPECT_EQ(Call("search", {N(1), n1, N(0)}).Echo(), "[0, 4]");
   EXPECT_EQ(Call("search", {V({1, 3, 1000}), n1}).Echo(), "[0, 1, []]");
   EXPECT_EQ(Call("search", {L({S("a"), N(7)}), n1, N(0), N(1)}).Echo(), "[[0, 4], []]");

@@ -143,7 +143,7 @@ TEST(ScadRange, CountAsOpenScadDevelopment) {
   EXPECT_EQ((Range{0, 0.1, 1}.Count()), 11u);  // 1/0.1 lands just below 10
   EXPECT_EQ((Range{0, 2, 5}.Count()), 3u);
   EXPECT_EQ((Range{5, -1, 0}.Count()), 6u);
-  EXPECT_EQ((Range{5, 1, 0}.Count()), 0u);   // backwards: empty in the development branch
+  EXPECT_EQ((Range{5, 1, 0}.Count()), 0u);  // backwards: empty in the development branch
   EXPECT_EQ((Range{0, -1, 5}.Count()), 0u);
   // range-tests: for (a = [0:0:0]) runs no iteration, though numValues() is 1.
   EXPECT_EQ((Range{3, 0, 3}.Count()), 0u);
@@ -238,7 +238,8 @@ TEST(ScadOperators, Comparisons) {
   EXPECT_EQ(Bin(BinaryOp::kGreaterEqual, V({1, 2}), V({1, 2})).value, B(true));
   EXPECT_EQ(Bin(BinaryOp::kLessEqual, V({2}), V({1, 5})).value, B(false));
   OpResult bad = Bin(BinaryOp::kLess, L({N(1), S("a")}), V({1, 2}));
-  EXPECT_EQ(bad.warning, "undefined operation (string < number)\n\tin vector comparison at index 1");
+  EXPECT_EQ(bad.warning,
+            "undefined operation (string < number)\n\tin vector comparison at index 1");
   EXPECT_EQ(Bin(BinaryOp::kLess, R(0, 1, 3), R(0, 1, 4)).value, B(true));
   EXPECT_EQ(Bin(BinaryOp::kLess, N(kNan), N(1)).value, B(false));
 }

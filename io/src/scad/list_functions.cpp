@@ -61,9 +61,8 @@ Value SearchStringInString(const std::string& find, const std::string& table,
 
 // search(string, list): per character of `find`, the entries whose column `column` starts
 // with that character. An entry without that column stops the search with a warning.
-Value SearchStringInList(FunctionCall& call, const std::string& find,
-                         const Value::Vector& table, std::uint32_t perMatch,
-                         std::uint32_t column) {
+Value SearchStringInList(FunctionCall& call, const std::string& find, const Value::Vector& table,
+                         std::uint32_t perMatch, std::uint32_t column) {
   const std::vector<char32_t> f = CodePoints(find);
   Value::Vector out;
   for (char32_t c : f) {
@@ -73,8 +72,7 @@ Value SearchStringInList(FunctionCall& call, const std::string& find,
       if (entry.size() <= column) {
         call.diag.Warning("Invalid entry in search vector at index " + std::to_string(j) +
                               ", required number of values in the entry: " +
-                              std::to_string(std::uint64_t{column} + 1) +
-                              ". Invalid entry: " +
+                              std::to_string(std::uint64_t{column} + 1) + ". Invalid entry: " +
                               table[j].ToEchoString(kMaxStringBytes).value_or("..."),
                           call.loc);
         return Value::Vec(Value::Vector{});
@@ -138,9 +136,9 @@ Result<Value> BuiltinLookup(FunctionCall& call) {
   if (!CheckTypes(call, {Value::Type::kNumber, Value::Type::kVector})) return Value();
   const double p = call.args[0].value.AsNumber();
   if (!std::isfinite(p)) {
-    call.diag.Warning("lookup(" + call.args[0].value.ToEchoString() +
-                          ", ...) first argument is not a number",
-                      call.loc);
+    call.diag.Warning(
+        "lookup(" + call.args[0].value.ToEchoString() + ", ...) first argument is not a number",
+        call.loc);
     return Value();
   }
   const Value::Vector& table = call.args[1].value.AsVector();

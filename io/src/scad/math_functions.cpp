@@ -110,15 +110,15 @@ bool MinMaxArguments(FunctionCall& call, std::vector<double>& out) {
     const Value::Vector& items = call.args[0].value.AsVector();
     if (items.empty()) {
       std::string text(call.name);
-      text += "() number of parameters does not match: expected at least 1 vector element, "
-              "found 0";
+      text +=
+          "() number of parameters does not match: expected at least 1 vector element, "
+          "found 0";
       call.diag.Warning(std::move(text), call.loc);
       return false;
     }
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (!items[i].IsNumber()) {
-        WarnArgType(call, "vector element " + std::to_string(i), items[i],
-                    Value::Type::kNumber);
+        WarnArgType(call, "vector element " + std::to_string(i), items[i], Value::Type::kNumber);
         return false;
       }
       out.push_back(items[i].AsNumber());
@@ -283,10 +283,10 @@ Result<Value> BuiltinRands(FunctionCall& call) {
     return Value();
   }
   const bool seeded = call.args.size() == 4;
-  if (seeded ? !CheckTypes(call, {Value::Type::kNumber, Value::Type::kNumber,
-                                  Value::Type::kNumber, Value::Type::kNumber})
-             : !CheckTypes(call, {Value::Type::kNumber, Value::Type::kNumber,
-                                  Value::Type::kNumber})) {
+  if (seeded
+          ? !CheckTypes(call, {Value::Type::kNumber, Value::Type::kNumber, Value::Type::kNumber,
+                               Value::Type::kNumber})
+          : !CheckTypes(call, {Value::Type::kNumber, Value::Type::kNumber, Value::Type::kNumber})) {
     return Value();
   }
   double min = call.args[0].value.AsNumber();

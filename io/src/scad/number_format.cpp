@@ -62,8 +62,8 @@ bool SignificantDigitsFast(double a, char (&digits)[kPrecision], int& exponent) 
     if (frac == 0.5) {
       // Maybe an exact tie: the exact residual of the scaling (representable, so fma gives it
       // exactly) says on which side the exact value lies; a tie rounds up.
-      const double residual = k >= 0 ? std::fma(a, kPow10[k], -scaled)
-                                     : std::fma(-scaled, kPow10[-k], a);
+      const double residual =
+          k >= 0 ? std::fma(a, kPow10[k], -scaled) : std::fma(-scaled, kPow10[-k], a);
       up = residual >= 0;
     } else if (std::fabs(frac - 0.5) < 1e-7) {
       return false;

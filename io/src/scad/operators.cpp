@@ -94,13 +94,12 @@ OpResult VectorTimesMatrix(const Vector& v, const Vector& m) {
         return Undefined("Matrix must be rectangular. Problem at row " + std::to_string(j));
       }
       if (!v[j].IsNumber()) {
-        return Undefined("Vector must contain only numbers. Problem at index " +
-                         std::to_string(j));
+        return Undefined("Vector must contain only numbers. Problem at index " + std::to_string(j));
       }
       const Value& e = m[j].AsVector()[i];
       if (!e.IsNumber()) {
-        return Undefined("Matrix must contain only numbers. Problem at row " +
-                         std::to_string(j) + ", col " + std::to_string(i));
+        return Undefined("Matrix must contain only numbers. Problem at row " + std::to_string(j) +
+                         ", col " + std::to_string(i));
       }
       sum += v[j].AsNumber() * e.AsNumber();
     }
@@ -120,12 +119,11 @@ OpResult MatrixTimesVector(const Vector& m, const Vector& v) {
     double sum = 0.0;
     for (std::size_t j = 0; j < row.size(); ++j) {
       if (!row[j].IsNumber()) {
-        return Undefined("Matrix must contain only numbers. Problem at row " +
-                         std::to_string(i) + ", col " + std::to_string(j));
+        return Undefined("Matrix must contain only numbers. Problem at row " + std::to_string(i) +
+                         ", col " + std::to_string(j));
       }
       if (!v[j].IsNumber()) {
-        return Undefined("Vector must contain only numbers. Problem at index " +
-                         std::to_string(j));
+        return Undefined("Vector must contain only numbers. Problem at index " + std::to_string(j));
       }
       sum += row[j].AsNumber() * v[j].AsNumber();
     }
@@ -229,10 +227,9 @@ OpResult Shift(BinaryOp op, const Value& a, const Value& b) {
   const std::int64_t rhs = ToInt64(b.AsNumber());
   if (rhs < 0) return Undefined("negative shift");
   if (rhs >= 64) return Undefined("shift too large");
-  const std::int64_t r =
-      op == BinaryOp::kShiftLeft
-          ? static_cast<std::int64_t>(static_cast<std::uint64_t>(lhs) << rhs)
-          : lhs >> rhs;
+  const std::int64_t r = op == BinaryOp::kShiftLeft
+                             ? static_cast<std::int64_t>(static_cast<std::uint64_t>(lhs) << rhs)
+                             : lhs >> rhs;
   return Ok(Value::Number(static_cast<double>(r)));
 }
 
@@ -240,8 +237,9 @@ OpResult Bitwise(BinaryOp op, const Value& a, const Value& b) {
   if (!a.IsNumber() || !b.IsNumber()) return UndefinedOperation(ToString(op), a, b);
   const std::int64_t x = ToInt64(a.AsNumber());
   const std::int64_t y = ToInt64(b.AsNumber());
-  const std::int64_t r = op == BinaryOp::kBitAnd ? (x & y) : op == BinaryOp::kBitOr ? (x | y)
-                                                                                     : (x ^ y);
+  const std::int64_t r = op == BinaryOp::kBitAnd  ? (x & y)
+                         : op == BinaryOp::kBitOr ? (x | y)
+                                                  : (x ^ y);
   return Ok(Value::Number(static_cast<double>(r)));
 }
 
@@ -251,10 +249,14 @@ enum class Cmp { kLess, kGreater, kLessEqual, kGreaterEqual };
 
 const char* CmpText(Cmp c) {
   switch (c) {
-    case Cmp::kLess: return "<";
-    case Cmp::kGreater: return ">";
-    case Cmp::kLessEqual: return "<=";
-    case Cmp::kGreaterEqual: return ">=";
+    case Cmp::kLess:
+      return "<";
+    case Cmp::kGreater:
+      return ">";
+    case Cmp::kLessEqual:
+      return "<=";
+    case Cmp::kGreaterEqual:
+      return ">=";
   }
   return "<";
 }
@@ -262,10 +264,14 @@ const char* CmpText(Cmp c) {
 template <typename T>
 bool Compare(Cmp c, const T& a, const T& b) {
   switch (c) {
-    case Cmp::kLess: return a < b;
-    case Cmp::kGreater: return a > b;
-    case Cmp::kLessEqual: return a <= b;
-    case Cmp::kGreaterEqual: return a >= b;
+    case Cmp::kLess:
+      return a < b;
+    case Cmp::kGreater:
+      return a > b;
+    case Cmp::kLessEqual:
+      return a <= b;
+    case Cmp::kGreaterEqual:
+      return a >= b;
   }
   return false;
 }
@@ -277,8 +283,8 @@ bool CompareRanges(Cmp c, const Range& a, const Range& b) {
   auto lexicographic = [&](bool strict, bool greater) {
     if (greater) {
       return a.begin > b.begin ||
-             (a.begin == b.begin && (a.step > b.step || (a.step == b.step && (strict ? n1 > n2
-                                                                                 : n1 >= n2))));
+             (a.begin == b.begin &&
+              (a.step > b.step || (a.step == b.step && (strict ? n1 > n2 : n1 >= n2))));
     }
     return a.begin < b.begin ||
            (a.begin == b.begin &&
@@ -324,8 +330,10 @@ OpResult VectorLess(const Vector& a, const Vector& b) {
 
 OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b) {
   switch (c) {
-    case Cmp::kLess: return VectorLess(a, b);
-    case Cmp::kGreater: return VectorLess(b, a);
+    case Cmp::kLess:
+      return VectorLess(a, b);
+    case Cmp::kGreater:
+      return VectorLess(b, a);
     case Cmp::kLessEqual:
     case Cmp::kGreaterEqual: {
       OpResult r = c == Cmp::kLessEqual ? VectorLess(b, a) : VectorLess(a, b);
@@ -339,11 +347,16 @@ OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b) {
 OpResult CompareValues(Cmp c, const Value& a, const Value& b) {
   if (a.type() != b.type()) return UndefinedOperation(CmpText(c), a, b);
   switch (a.type()) {
-    case Value::Type::kNumber: return Ok(Value::Bool(Compare(c, a.AsNumber(), b.AsNumber())));
-    case Value::Type::kBool: return Ok(Value::Bool(Compare(c, a.AsBool(), b.AsBool())));
-    case Value::Type::kString: return Ok(Value::Bool(Compare(c, a.AsString(), b.AsString())));
-    case Value::Type::kVector: return CompareVectors(c, a.AsVector(), b.AsVector());
-    case Value::Type::kRange: return Ok(Value::Bool(CompareRanges(c, a.AsRange(), b.AsRange())));
+    case Value::Type::kNumber:
+      return Ok(Value::Bool(Compare(c, a.AsNumber(), b.AsNumber())));
+    case Value::Type::kBool:
+      return Ok(Value::Bool(Compare(c, a.AsBool(), b.AsBool())));
+    case Value::Type::kString:
+      return Ok(Value::Bool(Compare(c, a.AsString(), b.AsString())));
+    case Value::Type::kVector:
+      return CompareVectors(c, a.AsVector(), b.AsVector());
+    case Value::Type::kRange:
+      return Ok(Value::Bool(CompareRanges(c, a.AsRange(), b.AsRange())));
     case Value::Type::kUndef:
     case Value::Type::kFunction: {
       // OpenSCAD words these two differently from the mixed-type case.
@@ -377,43 +390,68 @@ std::uint32_t ToIndex(double d) {
 
 const char* ToString(BinaryOp op) {
   switch (op) {
-    case BinaryOp::kAdd: return "+";
-    case BinaryOp::kSub: return "-";
-    case BinaryOp::kMul: return "*";
-    case BinaryOp::kDiv: return "/";
-    case BinaryOp::kMod: return "%";
-    case BinaryOp::kPow: return "^";
-    case BinaryOp::kLess: return "<";
-    case BinaryOp::kLessEqual: return "<=";
-    case BinaryOp::kGreater: return ">";
-    case BinaryOp::kGreaterEqual: return ">=";
-    case BinaryOp::kEqual: return "==";
-    case BinaryOp::kNotEqual: return "!=";
-    case BinaryOp::kBitAnd: return "&";
-    case BinaryOp::kBitOr: return "|";
-    case BinaryOp::kBitXor: return "^";
-    case BinaryOp::kShiftLeft: return "<<";
-    case BinaryOp::kShiftRight: return ">>";
+    case BinaryOp::kAdd:
+      return "+";
+    case BinaryOp::kSub:
+      return "-";
+    case BinaryOp::kMul:
+      return "*";
+    case BinaryOp::kDiv:
+      return "/";
+    case BinaryOp::kMod:
+      return "%";
+    case BinaryOp::kPow:
+      return "^";
+    case BinaryOp::kLess:
+      return "<";
+    case BinaryOp::kLessEqual:
+      return "<=";
+    case BinaryOp::kGreater:
+      return ">";
+    case BinaryOp::kGreaterEqual:
+      return ">=";
+    case BinaryOp::kEqual:
+      return "==";
+    case BinaryOp::kNotEqual:
+      return "!=";
+    case BinaryOp::kBitAnd:
+      return "&";
+    case BinaryOp::kBitOr:
+      return "|";
+    case BinaryOp::kBitXor:
+      return "^";
+    case BinaryOp::kShiftLeft:
+      return "<<";
+    case BinaryOp::kShiftRight:
+      return ">>";
   }
   return "?";
 }
 
 const char* ToString(UnaryOp op) {
   switch (op) {
-    case UnaryOp::kNegate: return "-";
-    case UnaryOp::kPlus: return "+";
-    case UnaryOp::kNot: return "!";
-    case UnaryOp::kBitNot: return "~";
+    case UnaryOp::kNegate:
+      return "-";
+    case UnaryOp::kPlus:
+      return "+";
+    case UnaryOp::kNot:
+      return "!";
+    case UnaryOp::kBitNot:
+      return "~";
   }
   return "?";
 }
 
 OpResult ApplyBinary(BinaryOp op, const Value& a, const Value& b) {
   switch (op) {
-    case BinaryOp::kAdd: return Add(a, b);
-    case BinaryOp::kSub: return Sub(a, b);
-    case BinaryOp::kMul: return Mul(a, b);
-    case BinaryOp::kDiv: return Div(a, b);
+    case BinaryOp::kAdd:
+      return Add(a, b);
+    case BinaryOp::kSub:
+      return Sub(a, b);
+    case BinaryOp::kMul:
+      return Mul(a, b);
+    case BinaryOp::kDiv:
+      return Div(a, b);
     case BinaryOp::kMod:
       if (a.IsNumber() && b.IsNumber()) {
         return Ok(Value::Number(std::fmod(a.AsNumber(), b.AsNumber())));
@@ -424,26 +462,37 @@ OpResult ApplyBinary(BinaryOp op, const Value& a, const Value& b) {
         return Ok(Value::Number(std::pow(a.AsNumber(), b.AsNumber())));
       }
       return UndefinedOperation("^", a, b);
-    case BinaryOp::kLess: return CompareValues(Cmp::kLess, a, b);
-    case BinaryOp::kLessEqual: return CompareValues(Cmp::kLessEqual, a, b);
-    case BinaryOp::kGreater: return CompareValues(Cmp::kGreater, a, b);
-    case BinaryOp::kGreaterEqual: return CompareValues(Cmp::kGreaterEqual, a, b);
-    case BinaryOp::kEqual: return Ok(Value::Bool(a == b));
-    case BinaryOp::kNotEqual: return Ok(Value::Bool(!(a == b)));
+    case BinaryOp::kLess:
+      return CompareValues(Cmp::kLess, a, b);
+    case BinaryOp::kLessEqual:
+      return CompareValues(Cmp::kLessEqual, a, b);
+    case BinaryOp::kGreater:
+      return CompareValues(Cmp::kGreater, a, b);
+    case BinaryOp::kGreaterEqual:
+      return CompareValues(Cmp::kGreaterEqual, a, b);
+    case BinaryOp::kEqual:
+      return Ok(Value::Bool(a == b));
+    case BinaryOp::kNotEqual:
+      return Ok(Value::Bool(!(a == b)));
     case BinaryOp::kBitAnd:
     case BinaryOp::kBitOr:
-    case BinaryOp::kBitXor: return Bitwise(op, a, b);
+    case BinaryOp::kBitXor:
+      return Bitwise(op, a, b);
     case BinaryOp::kShiftLeft:
-    case BinaryOp::kShiftRight: return Shift(op, a, b);
+    case BinaryOp::kShiftRight:
+      return Shift(op, a, b);
   }
   return UndefinedOperation(ToString(op), a, b);
 }
 
 OpResult ApplyUnary(UnaryOp op, const Value& a) {
   switch (op) {
-    case UnaryOp::kNegate: return Negate(a);
-    case UnaryOp::kPlus: return Ok(a);
-    case UnaryOp::kNot: return Ok(Value::Bool(!a.Truthy()));
+    case UnaryOp::kNegate:
+      return Negate(a);
+    case UnaryOp::kPlus:
+      return Ok(a);
+    case UnaryOp::kNot:
+      return Ok(Value::Bool(!a.Truthy()));
     case UnaryOp::kBitNot:
       if (a.IsNumber()) return Ok(Value::Number(static_cast<double>(~ToInt64(a.AsNumber()))));
       return Undefined(std::string("undefined operation (~") + a.TypeName() + ")");
@@ -480,7 +529,8 @@ Value Index(const Value& container, const Value& index, bool* warn) {
       if (i == 2) return Value::Number(r.end);
       return Value();
     }
-    default: return Value();
+    default:
+      return Value();
   }
 }
 
@@ -488,15 +538,32 @@ namespace {
 
 int SwizzleIndex(char c, bool& xyzw) {
   switch (c) {
-    case 'x': xyzw = true; return 0;
-    case 'y': xyzw = true; return 1;
-    case 'z': xyzw = true; return 2;
-    case 'w': xyzw = true; return 3;
-    case 'r': xyzw = false; return 0;
-    case 'g': xyzw = false; return 1;
-    case 'b': xyzw = false; return 2;
-    case 'a': xyzw = false; return 3;
-    default: return -1;
+    case 'x':
+      xyzw = true;
+      return 0;
+    case 'y':
+      xyzw = true;
+      return 1;
+    case 'z':
+      xyzw = true;
+      return 2;
+    case 'w':
+      xyzw = true;
+      return 3;
+    case 'r':
+      xyzw = false;
+      return 0;
+    case 'g':
+      xyzw = false;
+      return 1;
+    case 'b':
+      xyzw = false;
+      return 2;
+    case 'a':
+      xyzw = false;
+      return 3;
+    default:
+      return -1;
   }
 }
 

@@ -30,9 +30,9 @@ bool AppendChr(FunctionCall& call, const Value& v, std::string& out) {
     const std::size_t n = r.Count();
     if (n >= kMaxChrRange) {
       // OpenSCAD's text, and like OpenSCAD without a location.
-      call.diag.Warning("Bad range parameter in for statement: too many elements (" +
-                            std::to_string(n) + ").",
-                        FileLoc{});
+      call.diag.Warning(
+          "Bad range parameter in for statement: too many elements (" + std::to_string(n) + ").",
+          FileLoc{});
       return;
     }
     for (std::size_t i = 0; i < n; ++i) number(r.At(i));

@@ -17,8 +17,7 @@ std::size_t Range::NumValues() const {
   if (begin == end || std::isinf(step)) return 1;
   if (std::isinf(begin) || std::isinf(end) || step == 0) return kMaxCount;
   // nextafter compensates a quotient that lands just below a whole number.
-  const double steps =
-      std::nextafter((end - begin) / step, static_cast<double>(kMaxCount));
+  const double steps = std::nextafter((end - begin) / step, static_cast<double>(kMaxCount));
   if (!(steps < static_cast<double>(kMaxCount))) return kMaxCount;
   const auto n = static_cast<std::size_t>(steps);
   return n + 1 >= kMaxCount ? kMaxCount : n + 1;
@@ -49,20 +48,21 @@ Value Value::String(std::string s) {
   return v;
 }
 
-// Destroys a vector without recursing into nested vectors it owns alone: those are moved to
-// a work list first, so that a vector nested a million deep does not exhaust the stack.
+// Frees the nested vectors that `items` alone owns without recursion: they are moved to a
+// work list, and each one's own children are moved out before it dies, so that a vector
+// nested a million deep does not exhaust the stack. (The friend of Value that may move the
+// pointers out of const elements that are about to die.)
 struct VectorDeleter {
-  void operator()(const Value::Vector* root) const {
+  static void ReleaseChildren(const Value::Vector& items) {
     std::vector<Value::VectorPtr> pending;
-    auto harvest = [&pending](const Value::Vector& items) {
-      for (const Value& item : items) {
+    auto harvest = [&pending](const Value::Vector& list) {
+      for (const Value& item : list) {
         if (!item.IsVector()) continue;
         auto& ptr = const_cast<Value::VectorPtr&>(std::get<Value::VectorPtr>(item.data_));
         if (ptr.use_count() == 1) pending.push_back(std::move(ptr));
       }
     };
-    harvest(*root);
-    delete root;
+    harvest(items);
     while (!pending.empty()) {
       Value::VectorPtr ptr = std::move(pending.back());
       pending.pop_back();
@@ -71,9 +71,23 @@ struct VectorDeleter {
   }
 };
 
+namespace {
+
+// A vector's elements and its reference count in one allocation (make_shared); the Value
+// holds an aliasing pointer to the elements.
+struct VectorBox {
+  Value::Vector items;
+  explicit VectorBox(Value::Vector v) : items(std::move(v)) {}
+  ~VectorBox() { VectorDeleter::ReleaseChildren(items); }
+};
+
+}  // namespace
+
 Value Value::Vec(Vector items) {
   Value v;
-  v.data_.emplace<VectorPtr>(VectorPtr(new Vector(std::move(items)), VectorDeleter{}));
+  auto box = std::make_shared<VectorBox>(std::move(items));
+  const Vector* elements = &box->items;
+  v.data_.emplace<VectorPtr>(std::move(box), elements);
   return v;
 }
 
@@ -110,13 +124,20 @@ bool Value::IsNumberVector(int n) const {
 
 bool Value::Truthy() const {
   switch (type()) {
-    case Type::kUndef: return false;
-    case Type::kBool: return AsBool();
-    case Type::kNumber: return AsNumber() != 0;  // NaN != 0: NaN is true, as in OpenSCAD
-    case Type::kString: return !AsString().empty();
-    case Type::kVector: return !AsVector().empty();
-    case Type::kRange: return true;
-    case Type::kFunction: return true;
+    case Type::kUndef:
+      return false;
+    case Type::kBool:
+      return AsBool();
+    case Type::kNumber:
+      return AsNumber() != 0;  // NaN != 0: NaN is true, as in OpenSCAD
+    case Type::kString:
+      return !AsString().empty();
+    case Type::kVector:
+      return !AsVector().empty();
+    case Type::kRange:
+      return true;
+    case Type::kFunction:
+      return true;
   }
   return false;
 }
@@ -125,13 +146,20 @@ const char* Value::TypeName() const { return TypeName(type()); }
 
 const char* Value::TypeName(Type t) {
   switch (t) {
-    case Type::kUndef: return "undefined";
-    case Type::kBool: return "bool";
-    case Type::kNumber: return "number";
-    case Type::kString: return "string";
-    case Type::kVector: return "vector";
-    case Type::kRange: return "range";
-    case Type::kFunction: return "function";
+    case Type::kUndef:
+      return "undefined";
+    case Type::kBool:
+      return "bool";
+    case Type::kNumber:
+      return "number";
+    case Type::kString:
+      return "string";
+    case Type::kVector:
+      return "vector";
+    case Type::kRange:
+      return "range";
+    case Type::kFunction:
+      return "function";
   }
   return "undefined";
 }
@@ -149,13 +177,20 @@ namespace {
 
 bool ScalarsEqual(const Value& a, const Value& b) {
   switch (a.type()) {
-    case Value::Type::kUndef: return true;
-    case Value::Type::kBool: return a.AsBool() == b.AsBool();
-    case Value::Type::kNumber: return a.AsNumber() == b.AsNumber();
-    case Value::Type::kString: return a.AsString() == b.AsString();
-    case Value::Type::kRange: return RangesEqual(a.AsRange(), b.AsRange());
-    case Value::Type::kFunction: return a.AsFunction() == b.AsFunction();
-    case Value::Type::kVector: break;
+    case Value::Type::kUndef:
+      return true;
+    case Value::Type::kBool:
+      return a.AsBool() == b.AsBool();
+    case Value::Type::kNumber:
+      return a.AsNumber() == b.AsNumber();
+    case Value::Type::kString:
+      return a.AsString() == b.AsString();
+    case Value::Type::kRange:
+      return RangesEqual(a.AsRange(), b.AsRange());
+    case Value::Type::kFunction:
+      return a.AsFunction() == b.AsFunction();
+    case Value::Type::kVector:
+      break;
   }
   return false;
 }
@@ -208,9 +243,15 @@ bool AppendEcho(const Value& root, bool quoteTopString, std::string& out,
   std::vector<Frame> stack;
   auto appendScalar = [&out](const Value& v, bool quote) {
     switch (v.type()) {
-      case Value::Type::kUndef: out += "undef"; break;
-      case Value::Type::kBool: out += v.AsBool() ? "true" : "false"; break;
-      case Value::Type::kNumber: out += FormatNumber(v.AsNumber()); break;
+      case Value::Type::kUndef:
+        out += "undef";
+        break;
+      case Value::Type::kBool:
+        out += v.AsBool() ? "true" : "false";
+        break;
+      case Value::Type::kNumber:
+        out += FormatNumber(v.AsNumber());
+        break;
       case Value::Type::kString:
         // OpenSCAD quotes strings in echo but does not escape them.
         if (quote) out += '"';
@@ -231,7 +272,8 @@ bool AppendEcho(const Value& root, bool quoteTopString, std::string& out,
       case Value::Type::kFunction:
         out += v.AsFunction() ? ToString(*v.AsFunction()) : std::string("function");
         break;
-      case Value::Type::kVector: break;
+      case Value::Type::kVector:
+        break;
     }
   };
   if (!root.IsVector()) {
@@ -288,7 +330,6 @@ std::string Value::ToStrString() const {
   AppendEcho(*this, false, out);
   return out;
 }
-
 
 // The evaluator, which owns Closure and the AST printer, defines the real one. Only it can
 // make closures, so without it this weak fallback is never reached with a closure; it keeps
