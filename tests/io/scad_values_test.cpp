@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "coons/kernel/large_stack.h"
 #include "scad/builtins.h"
 #include "scad/value.h"
 
@@ -242,6 +243,31 @@ TEST(ScadOperators, Comparisons) {
             "undefined operation (string < number)\n\tin vector comparison at index 1");
   EXPECT_EQ(Bin(BinaryOp::kLess, R(0, 1, 3), R(0, 1, 4)).value, B(true));
   EXPECT_EQ(Bin(BinaryOp::kLess, N(kNan), N(1)).value, B(false));
+}
+
+TEST(ScadOperators, DeepNestingStopsWithAWarning) {
+  // On the evaluator's large stack, as the evaluator runs.
+  Status run = kernel::RunWithLargeStack([] {
+    Value deep = N(1);
+    for (int i = 0; i < 150000; ++i) deep = L({deep});
+    OpResult r = ApplyUnary(UnaryOp::kNegate, deep);
+    EXPECT_FALSE(r.undefinedOperation);  // the cut-off is inside: an undef element deep down
+    Value inner = r.value;
+    int depth = 0;
+    while (inner.IsVector()) {
+      inner = inner.AsVector()[0];
+      ++depth;
+    }
+    EXPECT_TRUE(inner.IsUndef());
+    EXPECT_EQ(depth, 100001);
+    OpResult c = ApplyBinary(BinaryOp::kLess, deep, deep);
+    EXPECT_TRUE(c.undefinedOperation);
+    Value shallow = N(1);
+    for (int i = 0; i < 1000; ++i) shallow = L({shallow});
+    EXPECT_EQ(ApplyBinary(BinaryOp::kAdd, shallow, shallow).value.ToEchoString().substr(995, 11),
+              "[[[[[2]]]]]");
+  });
+  EXPECT_TRUE(run.ok());
 }
 
 TEST(ScadOperators, BitwiseAndShifts) {

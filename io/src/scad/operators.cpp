@@ -22,6 +22,16 @@ namespace {
 OpResult Ok(Value v) { return {std::move(v), false, {}}; }
 OpResult Undefined(std::string warning) { return {Value(), true, std::move(warning)}; }
 
+// Elementwise operators recurse into nested vectors; past this depth (far beyond any real
+// model, within the evaluator's stack) they give undef with a warning instead of exhausting
+// the stack.
+constexpr int kMaxNesting = 100000;
+
+OpResult TooDeep() {
+  return Undefined("vector nested more than " + std::to_string(kMaxNesting) +
+                   " deep in an operation");
+}
+
 OpResult UndefinedOperation(const char* op, const Value& a, const Value& b) {
   std::string text = "undefined operation (";
   text += a.TypeName();
@@ -62,25 +72,29 @@ Value Each(const Vector& a, F f) {
   return Value::Vec(std::move(out));
 }
 
-OpResult Add(const Value& a, const Value& b) {
+OpResult Add(const Value& a, const Value& b, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() + b.AsNumber()));
   if (a.IsVector() && b.IsVector()) {
-    return Ok(Elementwise(a.AsVector(), b.AsVector(),
-                          [](const Value& x, const Value& y) { return Add(x, y).value; }));
+    return Ok(Elementwise(a.AsVector(), b.AsVector(), [depth](const Value& x, const Value& y) {
+      return Add(x, y, depth + 1).value;
+    }));
   }
   return UndefinedOperation("+", a, b);
 }
 
-OpResult Sub(const Value& a, const Value& b) {
+OpResult Sub(const Value& a, const Value& b, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() - b.AsNumber()));
   if (a.IsVector() && b.IsVector()) {
-    return Ok(Elementwise(a.AsVector(), b.AsVector(),
-                          [](const Value& x, const Value& y) { return Sub(x, y).value; }));
+    return Ok(Elementwise(a.AsVector(), b.AsVector(), [depth](const Value& x, const Value& y) {
+      return Sub(x, y, depth + 1).value;
+    }));
   }
   return UndefinedOperation("-", a, b);
 }
 
-OpResult Mul(const Value& a, const Value& b);
+OpResult Mul(const Value& a, const Value& b, int depth = 0);
 
 // Every row of `m` a vector of `cols` numbers? Reports the first problem as OpenSCAD does.
 OpResult VectorTimesMatrix(const Vector& v, const Vector& m) {
@@ -198,25 +212,31 @@ OpResult MulVectors(const Vector& a, const Vector& b) {
                    a0.TypeName() + " and " + b0.TypeName());
 }
 
-OpResult Mul(const Value& a, const Value& b) {
+OpResult Mul(const Value& a, const Value& b, int depth) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() * b.AsNumber()));
   if (a.IsVector() && b.IsNumber()) {
-    return Ok(Each(a.AsVector(), [&b](const Value& x) { return Mul(x, b).value; }));
+    return Ok(
+        Each(a.AsVector(), [&b, depth](const Value& x) { return Mul(x, b, depth + 1).value; }));
   }
   if (a.IsNumber() && b.IsVector()) {
-    return Ok(Each(b.AsVector(), [&a](const Value& x) { return Mul(x, a).value; }));
+    return Ok(
+        Each(b.AsVector(), [&a, depth](const Value& x) { return Mul(x, a, depth + 1).value; }));
   }
   if (a.IsVector() && b.IsVector()) return MulVectors(a.AsVector(), b.AsVector());
   return UndefinedOperation("*", a, b);
 }
 
-OpResult Div(const Value& a, const Value& b) {
+OpResult Div(const Value& a, const Value& b, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() / b.AsNumber()));
   if (a.IsVector() && b.IsNumber()) {
-    return Ok(Each(a.AsVector(), [&b](const Value& x) { return Div(x, b).value; }));
+    return Ok(
+        Each(a.AsVector(), [&b, depth](const Value& x) { return Div(x, b, depth + 1).value; }));
   }
   if (a.IsNumber() && b.IsVector()) {
-    return Ok(Each(b.AsVector(), [&a](const Value& x) { return Div(a, x).value; }));
+    return Ok(
+        Each(b.AsVector(), [&a, depth](const Value& x) { return Div(a, x, depth + 1).value; }));
   }
   return UndefinedOperation("/", a, b);
 }
@@ -311,32 +331,33 @@ bool CompareRanges(Cmp c, const Range& a, const Range& b) {
   return false;
 }
 
-OpResult CompareValues(Cmp c, const Value& a, const Value& b);
+OpResult CompareValues(Cmp c, const Value& a, const Value& b, int depth = 0);
 
 // Lexicographic a < b, undef (with OpenSCAD's note of the index) when elements do not compare.
-OpResult VectorLess(const Vector& a, const Vector& b) {
+OpResult VectorLess(const Vector& a, const Vector& b, int depth) {
   const std::size_t n = std::min(a.size(), b.size());
   for (std::size_t i = 0; i < n; ++i) {
-    OpResult r = CompareValues(Cmp::kLess, a[i], b[i]);
+    OpResult r = CompareValues(Cmp::kLess, a[i], b[i], depth + 1);
     if (r.undefinedOperation) {
       r.warning += "\n\tin vector comparison at index " + std::to_string(i);
       return r;
     }
     if (r.value.Truthy()) return Ok(Value::Bool(true));
-    if (CompareValues(Cmp::kLess, b[i], a[i]).value.Truthy()) return Ok(Value::Bool(false));
+    if (CompareValues(Cmp::kLess, b[i], a[i], depth + 1).value.Truthy())
+      return Ok(Value::Bool(false));
   }
   return Ok(Value::Bool(a.size() < b.size()));
 }
 
-OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b) {
+OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b, int depth) {
   switch (c) {
     case Cmp::kLess:
-      return VectorLess(a, b);
+      return VectorLess(a, b, depth);
     case Cmp::kGreater:
-      return VectorLess(b, a);
+      return VectorLess(b, a, depth);
     case Cmp::kLessEqual:
     case Cmp::kGreaterEqual: {
-      OpResult r = c == Cmp::kLessEqual ? VectorLess(b, a) : VectorLess(a, b);
+      OpResult r = c == Cmp::kLessEqual ? VectorLess(b, a, depth) : VectorLess(a, b, depth);
       if (r.undefinedOperation) return r;
       return Ok(Value::Bool(!r.value.AsBool()));
     }
@@ -344,7 +365,8 @@ OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b) {
   return Ok(Value::Bool(false));
 }
 
-OpResult CompareValues(Cmp c, const Value& a, const Value& b) {
+OpResult CompareValues(Cmp c, const Value& a, const Value& b, int depth) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.type() != b.type()) return UndefinedOperation(CmpText(c), a, b);
   switch (a.type()) {
     case Value::Type::kNumber:
@@ -354,7 +376,7 @@ OpResult CompareValues(Cmp c, const Value& a, const Value& b) {
     case Value::Type::kString:
       return Ok(Value::Bool(Compare(c, a.AsString(), b.AsString())));
     case Value::Type::kVector:
-      return CompareVectors(c, a.AsVector(), b.AsVector());
+      return CompareVectors(c, a.AsVector(), b.AsVector(), depth);
     case Value::Type::kRange:
       return Ok(Value::Bool(CompareRanges(c, a.AsRange(), b.AsRange())));
     case Value::Type::kUndef:
@@ -373,9 +395,11 @@ OpResult CompareValues(Cmp c, const Value& a, const Value& b) {
   return UndefinedOperation(CmpText(c), a, b);
 }
 
-OpResult Negate(const Value& a) {
+OpResult Negate(const Value& a, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber()) return Ok(Value::Number(-a.AsNumber()));
-  if (a.IsVector()) return Ok(Each(a.AsVector(), [](const Value& x) { return Negate(x).value; }));
+  if (a.IsVector())
+    return Ok(Each(a.AsVector(), [depth](const Value& x) { return Negate(x, depth + 1).value; }));
   return Undefined(std::string("undefined operation (-") + a.TypeName() + ")");
 }
 
