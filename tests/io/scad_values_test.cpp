@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "coons/kernel/large_stack.h"
 #include "scad/builtins.h"
 #include "scad/value.h"
 
@@ -143,14 +144,19 @@ TEST(ScadRange, CountAsOpenScadDevelopment) {
   EXPECT_EQ((Range{0, 0.1, 1}.Count()), 11u);  // 1/0.1 lands just below 10
   EXPECT_EQ((Range{0, 2, 5}.Count()), 3u);
   EXPECT_EQ((Range{5, -1, 0}.Count()), 6u);
-  EXPECT_EQ((Range{5, 1, 0}.Count()), 0u);   // backwards: empty in the development branch
+  EXPECT_EQ((Range{5, 1, 0}.Count()), 0u);  // backwards: empty in the development branch
   EXPECT_EQ((Range{0, -1, 5}.Count()), 0u);
-  EXPECT_EQ((Range{3, 0, 3}.Count()), 1u);
+  // range-tests: for (a = [0:0:0]) runs no iteration, though numValues() is 1.
+  EXPECT_EQ((Range{3, 0, 3}.Count()), 0u);
+  EXPECT_EQ((Range{3, 0, 3}.NumValues()), 1u);
   EXPECT_EQ((Range{0, kInf, 5}.Count()), 1u);
   EXPECT_EQ((Range{0, 0, 5}.Count()), Range::kMaxCount);
   EXPECT_EQ((Range{0, 1, kInf}.Count()), Range::kMaxCount);
   EXPECT_EQ((Range{0, 1e-300, 1}.Count()), Range::kMaxCount);
   EXPECT_EQ((Range{0, 1, kNan}.Count()), 0u);
+  // for-tests: for (i = [0 : inf : 1]) echoes 0 once.
+  EXPECT_EQ((Range{0, kInf, 1}.At(0)), 0.0);
+  EXPECT_EQ((Range{1, 0.5, 2}.At(2)), 2.0);
 }
 
 OpResult Bin(BinaryOp op, const Value& a, const Value& b) { return ApplyBinary(op, a, b); }
@@ -233,9 +239,35 @@ TEST(ScadOperators, Comparisons) {
   EXPECT_EQ(Bin(BinaryOp::kGreaterEqual, V({1, 2}), V({1, 2})).value, B(true));
   EXPECT_EQ(Bin(BinaryOp::kLessEqual, V({2}), V({1, 5})).value, B(false));
   OpResult bad = Bin(BinaryOp::kLess, L({N(1), S("a")}), V({1, 2}));
-  EXPECT_EQ(bad.warning, "undefined operation (string < number)\n\tin vector comparison at index 1");
+  EXPECT_EQ(bad.warning,
+            "undefined operation (string < number)\n\tin vector comparison at index 1");
   EXPECT_EQ(Bin(BinaryOp::kLess, R(0, 1, 3), R(0, 1, 4)).value, B(true));
   EXPECT_EQ(Bin(BinaryOp::kLess, N(kNan), N(1)).value, B(false));
+}
+
+TEST(ScadOperators, DeepNestingStopsWithAWarning) {
+  // On the evaluator's large stack, as the evaluator runs.
+  Status run = kernel::RunWithLargeStack([] {
+    Value deep = N(1);
+    for (int i = 0; i < 150000; ++i) deep = L({deep});
+    OpResult r = ApplyUnary(UnaryOp::kNegate, deep);
+    EXPECT_FALSE(r.undefinedOperation);  // the cut-off is inside: an undef element deep down
+    Value inner = r.value;
+    int depth = 0;
+    while (inner.IsVector()) {
+      inner = inner.AsVector()[0];
+      ++depth;
+    }
+    EXPECT_TRUE(inner.IsUndef());
+    EXPECT_EQ(depth, 100001);
+    OpResult c = ApplyBinary(BinaryOp::kLess, deep, deep);
+    EXPECT_TRUE(c.undefinedOperation);
+    Value shallow = N(1);
+    for (int i = 0; i < 1000; ++i) shallow = L({shallow});
+    EXPECT_EQ(ApplyBinary(BinaryOp::kAdd, shallow, shallow).value.ToEchoString().substr(995, 11),
+              "[[[[[2]]]]]");
+  });
+  EXPECT_TRUE(run.ok());
 }
 
 TEST(ScadOperators, BitwiseAndShifts) {

@@ -1,4 +1,4 @@
-// ApplyBinary / ApplyUnary / Index / Member: OpenSCAD's operators on values.
+// ApplyBinary / ApplyUnary: OpenSCAD's operators on values.
 //
 // The rules and the warning texts follow OpenSCAD's development branch (src/core/Value.cc):
 // an operator on types it is not defined for gives undef and the warning "undefined operation
@@ -12,14 +12,24 @@
 #include <string>
 #include <utility>
 
-#include "utf8.h"
 #include "value.h"
 
 namespace coons::io::scad {
+
 namespace {
 
 OpResult Ok(Value v) { return {std::move(v), false, {}}; }
 OpResult Undefined(std::string warning) { return {Value(), true, std::move(warning)}; }
+
+// Elementwise operators recurse into nested vectors; past this depth (far beyond any real
+// model, within the evaluator's stack) they give undef with a warning instead of exhausting
+// the stack.
+constexpr int kMaxNesting = 100000;
+
+OpResult TooDeep() {
+  return Undefined("vector nested more than " + std::to_string(kMaxNesting) +
+                   " deep in an operation");
+}
 
 OpResult UndefinedOperation(const char* op, const Value& a, const Value& b) {
   std::string text = "undefined operation (";
@@ -61,25 +71,29 @@ Value Each(const Vector& a, F f) {
   return Value::Vec(std::move(out));
 }
 
-OpResult Add(const Value& a, const Value& b) {
+OpResult Add(const Value& a, const Value& b, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() + b.AsNumber()));
   if (a.IsVector() && b.IsVector()) {
-    return Ok(Elementwise(a.AsVector(), b.AsVector(),
-                          [](const Value& x, const Value& y) { return Add(x, y).value; }));
+    return Ok(Elementwise(a.AsVector(), b.AsVector(), [depth](const Value& x, const Value& y) {
+      return Add(x, y, depth + 1).value;
+    }));
   }
   return UndefinedOperation("+", a, b);
 }
 
-OpResult Sub(const Value& a, const Value& b) {
+OpResult Sub(const Value& a, const Value& b, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() - b.AsNumber()));
   if (a.IsVector() && b.IsVector()) {
-    return Ok(Elementwise(a.AsVector(), b.AsVector(),
-                          [](const Value& x, const Value& y) { return Sub(x, y).value; }));
+    return Ok(Elementwise(a.AsVector(), b.AsVector(), [depth](const Value& x, const Value& y) {
+      return Sub(x, y, depth + 1).value;
+    }));
   }
   return UndefinedOperation("-", a, b);
 }
 
-OpResult Mul(const Value& a, const Value& b);
+OpResult Mul(const Value& a, const Value& b, int depth = 0);
 
 // Every row of `m` a vector of `cols` numbers? Reports the first problem as OpenSCAD does.
 OpResult VectorTimesMatrix(const Vector& v, const Vector& m) {
@@ -93,13 +107,12 @@ OpResult VectorTimesMatrix(const Vector& v, const Vector& m) {
         return Undefined("Matrix must be rectangular. Problem at row " + std::to_string(j));
       }
       if (!v[j].IsNumber()) {
-        return Undefined("Vector must contain only numbers. Problem at index " +
-                         std::to_string(j));
+        return Undefined("Vector must contain only numbers. Problem at index " + std::to_string(j));
       }
       const Value& e = m[j].AsVector()[i];
       if (!e.IsNumber()) {
-        return Undefined("Matrix must contain only numbers. Problem at row " +
-                         std::to_string(j) + ", col " + std::to_string(i));
+        return Undefined("Matrix must contain only numbers. Problem at row " + std::to_string(j) +
+                         ", col " + std::to_string(i));
       }
       sum += v[j].AsNumber() * e.AsNumber();
     }
@@ -119,12 +132,11 @@ OpResult MatrixTimesVector(const Vector& m, const Vector& v) {
     double sum = 0.0;
     for (std::size_t j = 0; j < row.size(); ++j) {
       if (!row[j].IsNumber()) {
-        return Undefined("Matrix must contain only numbers. Problem at row " +
-                         std::to_string(i) + ", col " + std::to_string(j));
+        return Undefined("Matrix must contain only numbers. Problem at row " + std::to_string(i) +
+                         ", col " + std::to_string(j));
       }
       if (!v[j].IsNumber()) {
-        return Undefined("Vector must contain only numbers. Problem at index " +
-                         std::to_string(j));
+        return Undefined("Vector must contain only numbers. Problem at index " + std::to_string(j));
       }
       sum += row[j].AsNumber() * v[j].AsNumber();
     }
@@ -199,25 +211,31 @@ OpResult MulVectors(const Vector& a, const Vector& b) {
                    a0.TypeName() + " and " + b0.TypeName());
 }
 
-OpResult Mul(const Value& a, const Value& b) {
+OpResult Mul(const Value& a, const Value& b, int depth) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() * b.AsNumber()));
   if (a.IsVector() && b.IsNumber()) {
-    return Ok(Each(a.AsVector(), [&b](const Value& x) { return Mul(x, b).value; }));
+    return Ok(
+        Each(a.AsVector(), [&b, depth](const Value& x) { return Mul(x, b, depth + 1).value; }));
   }
   if (a.IsNumber() && b.IsVector()) {
-    return Ok(Each(b.AsVector(), [&a](const Value& x) { return Mul(x, a).value; }));
+    return Ok(
+        Each(b.AsVector(), [&a, depth](const Value& x) { return Mul(x, a, depth + 1).value; }));
   }
   if (a.IsVector() && b.IsVector()) return MulVectors(a.AsVector(), b.AsVector());
   return UndefinedOperation("*", a, b);
 }
 
-OpResult Div(const Value& a, const Value& b) {
+OpResult Div(const Value& a, const Value& b, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() / b.AsNumber()));
   if (a.IsVector() && b.IsNumber()) {
-    return Ok(Each(a.AsVector(), [&b](const Value& x) { return Div(x, b).value; }));
+    return Ok(
+        Each(a.AsVector(), [&b, depth](const Value& x) { return Div(x, b, depth + 1).value; }));
   }
   if (a.IsNumber() && b.IsVector()) {
-    return Ok(Each(b.AsVector(), [&a](const Value& x) { return Div(a, x).value; }));
+    return Ok(
+        Each(b.AsVector(), [&a, depth](const Value& x) { return Div(a, x, depth + 1).value; }));
   }
   return UndefinedOperation("/", a, b);
 }
@@ -228,10 +246,9 @@ OpResult Shift(BinaryOp op, const Value& a, const Value& b) {
   const std::int64_t rhs = ToInt64(b.AsNumber());
   if (rhs < 0) return Undefined("negative shift");
   if (rhs >= 64) return Undefined("shift too large");
-  const std::int64_t r =
-      op == BinaryOp::kShiftLeft
-          ? static_cast<std::int64_t>(static_cast<std::uint64_t>(lhs) << rhs)
-          : lhs >> rhs;
+  const std::int64_t r = op == BinaryOp::kShiftLeft
+                             ? static_cast<std::int64_t>(static_cast<std::uint64_t>(lhs) << rhs)
+                             : lhs >> rhs;
   return Ok(Value::Number(static_cast<double>(r)));
 }
 
@@ -239,8 +256,9 @@ OpResult Bitwise(BinaryOp op, const Value& a, const Value& b) {
   if (!a.IsNumber() || !b.IsNumber()) return UndefinedOperation(ToString(op), a, b);
   const std::int64_t x = ToInt64(a.AsNumber());
   const std::int64_t y = ToInt64(b.AsNumber());
-  const std::int64_t r = op == BinaryOp::kBitAnd ? (x & y) : op == BinaryOp::kBitOr ? (x | y)
-                                                                                     : (x ^ y);
+  const std::int64_t r = op == BinaryOp::kBitAnd  ? (x & y)
+                         : op == BinaryOp::kBitOr ? (x | y)
+                                                  : (x ^ y);
   return Ok(Value::Number(static_cast<double>(r)));
 }
 
@@ -250,10 +268,14 @@ enum class Cmp { kLess, kGreater, kLessEqual, kGreaterEqual };
 
 const char* CmpText(Cmp c) {
   switch (c) {
-    case Cmp::kLess: return "<";
-    case Cmp::kGreater: return ">";
-    case Cmp::kLessEqual: return "<=";
-    case Cmp::kGreaterEqual: return ">=";
+    case Cmp::kLess:
+      return "<";
+    case Cmp::kGreater:
+      return ">";
+    case Cmp::kLessEqual:
+      return "<=";
+    case Cmp::kGreaterEqual:
+      return ">=";
   }
   return "<";
 }
@@ -261,23 +283,27 @@ const char* CmpText(Cmp c) {
 template <typename T>
 bool Compare(Cmp c, const T& a, const T& b) {
   switch (c) {
-    case Cmp::kLess: return a < b;
-    case Cmp::kGreater: return a > b;
-    case Cmp::kLessEqual: return a <= b;
-    case Cmp::kGreaterEqual: return a >= b;
+    case Cmp::kLess:
+      return a < b;
+    case Cmp::kGreater:
+      return a > b;
+    case Cmp::kLessEqual:
+      return a <= b;
+    case Cmp::kGreaterEqual:
+      return a >= b;
   }
   return false;
 }
 
 // OpenSCAD orders ranges by begin, then step, then element count; empty ranges first.
 bool CompareRanges(Cmp c, const Range& a, const Range& b) {
-  const std::size_t n1 = a.Count();
-  const std::size_t n2 = b.Count();
+  const std::size_t n1 = a.NumValues();
+  const std::size_t n2 = b.NumValues();
   auto lexicographic = [&](bool strict, bool greater) {
     if (greater) {
       return a.begin > b.begin ||
-             (a.begin == b.begin && (a.step > b.step || (a.step == b.step && (strict ? n1 > n2
-                                                                                 : n1 >= n2))));
+             (a.begin == b.begin &&
+              (a.step > b.step || (a.step == b.step && (strict ? n1 > n2 : n1 >= n2))));
     }
     return a.begin < b.begin ||
            (a.begin == b.begin &&
@@ -304,30 +330,33 @@ bool CompareRanges(Cmp c, const Range& a, const Range& b) {
   return false;
 }
 
-OpResult CompareValues(Cmp c, const Value& a, const Value& b);
+OpResult CompareValues(Cmp c, const Value& a, const Value& b, int depth = 0);
 
 // Lexicographic a < b, undef (with OpenSCAD's note of the index) when elements do not compare.
-OpResult VectorLess(const Vector& a, const Vector& b) {
+OpResult VectorLess(const Vector& a, const Vector& b, int depth) {
   const std::size_t n = std::min(a.size(), b.size());
   for (std::size_t i = 0; i < n; ++i) {
-    OpResult r = CompareValues(Cmp::kLess, a[i], b[i]);
+    OpResult r = CompareValues(Cmp::kLess, a[i], b[i], depth + 1);
     if (r.undefinedOperation) {
       r.warning += "\n\tin vector comparison at index " + std::to_string(i);
       return r;
     }
     if (r.value.Truthy()) return Ok(Value::Bool(true));
-    if (CompareValues(Cmp::kLess, b[i], a[i]).value.Truthy()) return Ok(Value::Bool(false));
+    if (CompareValues(Cmp::kLess, b[i], a[i], depth + 1).value.Truthy())
+      return Ok(Value::Bool(false));
   }
   return Ok(Value::Bool(a.size() < b.size()));
 }
 
-OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b) {
+OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b, int depth) {
   switch (c) {
-    case Cmp::kLess: return VectorLess(a, b);
-    case Cmp::kGreater: return VectorLess(b, a);
+    case Cmp::kLess:
+      return VectorLess(a, b, depth);
+    case Cmp::kGreater:
+      return VectorLess(b, a, depth);
     case Cmp::kLessEqual:
     case Cmp::kGreaterEqual: {
-      OpResult r = c == Cmp::kLessEqual ? VectorLess(b, a) : VectorLess(a, b);
+      OpResult r = c == Cmp::kLessEqual ? VectorLess(b, a, depth) : VectorLess(a, b, depth);
       if (r.undefinedOperation) return r;
       return Ok(Value::Bool(!r.value.AsBool()));
     }
@@ -335,14 +364,20 @@ OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b) {
   return Ok(Value::Bool(false));
 }
 
-OpResult CompareValues(Cmp c, const Value& a, const Value& b) {
+OpResult CompareValues(Cmp c, const Value& a, const Value& b, int depth) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.type() != b.type()) return UndefinedOperation(CmpText(c), a, b);
   switch (a.type()) {
-    case Value::Type::kNumber: return Ok(Value::Bool(Compare(c, a.AsNumber(), b.AsNumber())));
-    case Value::Type::kBool: return Ok(Value::Bool(Compare(c, a.AsBool(), b.AsBool())));
-    case Value::Type::kString: return Ok(Value::Bool(Compare(c, a.AsString(), b.AsString())));
-    case Value::Type::kVector: return CompareVectors(c, a.AsVector(), b.AsVector());
-    case Value::Type::kRange: return Ok(Value::Bool(CompareRanges(c, a.AsRange(), b.AsRange())));
+    case Value::Type::kNumber:
+      return Ok(Value::Bool(Compare(c, a.AsNumber(), b.AsNumber())));
+    case Value::Type::kBool:
+      return Ok(Value::Bool(Compare(c, a.AsBool(), b.AsBool())));
+    case Value::Type::kString:
+      return Ok(Value::Bool(Compare(c, a.AsString(), b.AsString())));
+    case Value::Type::kVector:
+      return CompareVectors(c, a.AsVector(), b.AsVector(), depth);
+    case Value::Type::kRange:
+      return Ok(Value::Bool(CompareRanges(c, a.AsRange(), b.AsRange())));
     case Value::Type::kUndef:
     case Value::Type::kFunction: {
       // OpenSCAD words these two differently from the mixed-type case.
@@ -359,60 +394,80 @@ OpResult CompareValues(Cmp c, const Value& a, const Value& b) {
   return UndefinedOperation(CmpText(c), a, b);
 }
 
-OpResult Negate(const Value& a) {
+OpResult Negate(const Value& a, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber()) return Ok(Value::Number(-a.AsNumber()));
-  if (a.IsVector()) return Ok(Each(a.AsVector(), [](const Value& x) { return Negate(x).value; }));
+  if (a.IsVector())
+    return Ok(Each(a.AsVector(), [depth](const Value& x) { return Negate(x, depth + 1).value; }));
   return Undefined(std::string("undefined operation (-") + a.TypeName() + ")");
-}
-
-// OpenSCAD's index conversion: a finite number in [0, 2^32) truncated; anything else is out
-// of every container's range.
-std::uint32_t ToIndex(double d) {
-  if (!(d >= 0.0 && d < 4294967296.0)) return std::numeric_limits<std::uint32_t>::max();
-  return static_cast<std::uint32_t>(d);
 }
 
 }  // namespace
 
 const char* ToString(BinaryOp op) {
   switch (op) {
-    case BinaryOp::kAdd: return "+";
-    case BinaryOp::kSub: return "-";
-    case BinaryOp::kMul: return "*";
-    case BinaryOp::kDiv: return "/";
-    case BinaryOp::kMod: return "%";
-    case BinaryOp::kPow: return "^";
-    case BinaryOp::kLess: return "<";
-    case BinaryOp::kLessEqual: return "<=";
-    case BinaryOp::kGreater: return ">";
-    case BinaryOp::kGreaterEqual: return ">=";
-    case BinaryOp::kEqual: return "==";
-    case BinaryOp::kNotEqual: return "!=";
-    case BinaryOp::kBitAnd: return "&";
-    case BinaryOp::kBitOr: return "|";
-    case BinaryOp::kBitXor: return "^";
-    case BinaryOp::kShiftLeft: return "<<";
-    case BinaryOp::kShiftRight: return ">>";
+    case BinaryOp::kAdd:
+      return "+";
+    case BinaryOp::kSub:
+      return "-";
+    case BinaryOp::kMul:
+      return "*";
+    case BinaryOp::kDiv:
+      return "/";
+    case BinaryOp::kMod:
+      return "%";
+    case BinaryOp::kPow:
+      return "^";
+    case BinaryOp::kLess:
+      return "<";
+    case BinaryOp::kLessEqual:
+      return "<=";
+    case BinaryOp::kGreater:
+      return ">";
+    case BinaryOp::kGreaterEqual:
+      return ">=";
+    case BinaryOp::kEqual:
+      return "==";
+    case BinaryOp::kNotEqual:
+      return "!=";
+    case BinaryOp::kBitAnd:
+      return "&";
+    case BinaryOp::kBitOr:
+      return "|";
+    case BinaryOp::kBitXor:
+      return "^";
+    case BinaryOp::kShiftLeft:
+      return "<<";
+    case BinaryOp::kShiftRight:
+      return ">>";
   }
   return "?";
 }
 
 const char* ToString(UnaryOp op) {
   switch (op) {
-    case UnaryOp::kNegate: return "-";
-    case UnaryOp::kPlus: return "+";
-    case UnaryOp::kNot: return "!";
-    case UnaryOp::kBitNot: return "~";
+    case UnaryOp::kNegate:
+      return "-";
+    case UnaryOp::kPlus:
+      return "+";
+    case UnaryOp::kNot:
+      return "!";
+    case UnaryOp::kBitNot:
+      return "~";
   }
   return "?";
 }
 
 OpResult ApplyBinary(BinaryOp op, const Value& a, const Value& b) {
   switch (op) {
-    case BinaryOp::kAdd: return Add(a, b);
-    case BinaryOp::kSub: return Sub(a, b);
-    case BinaryOp::kMul: return Mul(a, b);
-    case BinaryOp::kDiv: return Div(a, b);
+    case BinaryOp::kAdd:
+      return Add(a, b);
+    case BinaryOp::kSub:
+      return Sub(a, b);
+    case BinaryOp::kMul:
+      return Mul(a, b);
+    case BinaryOp::kDiv:
+      return Div(a, b);
     case BinaryOp::kMod:
       if (a.IsNumber() && b.IsNumber()) {
         return Ok(Value::Number(std::fmod(a.AsNumber(), b.AsNumber())));
@@ -423,112 +478,42 @@ OpResult ApplyBinary(BinaryOp op, const Value& a, const Value& b) {
         return Ok(Value::Number(std::pow(a.AsNumber(), b.AsNumber())));
       }
       return UndefinedOperation("^", a, b);
-    case BinaryOp::kLess: return CompareValues(Cmp::kLess, a, b);
-    case BinaryOp::kLessEqual: return CompareValues(Cmp::kLessEqual, a, b);
-    case BinaryOp::kGreater: return CompareValues(Cmp::kGreater, a, b);
-    case BinaryOp::kGreaterEqual: return CompareValues(Cmp::kGreaterEqual, a, b);
-    case BinaryOp::kEqual: return Ok(Value::Bool(a == b));
-    case BinaryOp::kNotEqual: return Ok(Value::Bool(!(a == b)));
+    case BinaryOp::kLess:
+      return CompareValues(Cmp::kLess, a, b);
+    case BinaryOp::kLessEqual:
+      return CompareValues(Cmp::kLessEqual, a, b);
+    case BinaryOp::kGreater:
+      return CompareValues(Cmp::kGreater, a, b);
+    case BinaryOp::kGreaterEqual:
+      return CompareValues(Cmp::kGreaterEqual, a, b);
+    case BinaryOp::kEqual:
+      return Ok(Value::Bool(a == b));
+    case BinaryOp::kNotEqual:
+      return Ok(Value::Bool(!(a == b)));
     case BinaryOp::kBitAnd:
     case BinaryOp::kBitOr:
-    case BinaryOp::kBitXor: return Bitwise(op, a, b);
+    case BinaryOp::kBitXor:
+      return Bitwise(op, a, b);
     case BinaryOp::kShiftLeft:
-    case BinaryOp::kShiftRight: return Shift(op, a, b);
+    case BinaryOp::kShiftRight:
+      return Shift(op, a, b);
   }
   return UndefinedOperation(ToString(op), a, b);
 }
 
 OpResult ApplyUnary(UnaryOp op, const Value& a) {
   switch (op) {
-    case UnaryOp::kNegate: return Negate(a);
-    case UnaryOp::kPlus: return Ok(a);
-    case UnaryOp::kNot: return Ok(Value::Bool(!a.Truthy()));
+    case UnaryOp::kNegate:
+      return Negate(a);
+    case UnaryOp::kPlus:
+      return Ok(a);
+    case UnaryOp::kNot:
+      return Ok(Value::Bool(!a.Truthy()));
     case UnaryOp::kBitNot:
       if (a.IsNumber()) return Ok(Value::Number(static_cast<double>(~ToInt64(a.AsNumber()))));
       return Undefined(std::string("undefined operation (~") + a.TypeName() + ")");
   }
   return Ok(a);
-}
-
-Value Index(const Value& container, const Value& index, bool* warn) {
-  // OpenSCAD gives undef without a warning for every failed lookup.
-  if (warn) *warn = false;
-  if (!index.IsNumber()) return Value();
-  const std::uint32_t i = ToIndex(index.AsNumber());
-  switch (container.type()) {
-    case Value::Type::kVector: {
-      const Vector& items = container.AsVector();
-      return i < items.size() ? items[i] : Value();
-    }
-    case Value::Type::kString: {
-      // The i-th character, stepped over by lead bytes as OpenSCAD (GLib) does.
-      const std::string& s = container.AsString();
-      std::size_t count = 0;
-      for (std::size_t p = 0; p < s.size();) {
-        const std::size_t n =
-            std::min(Utf8CharSize(static_cast<unsigned char>(s[p])), s.size() - p);
-        if (count++ == i) return Value::String(s.substr(p, n));
-        p += n;
-      }
-      return Value();
-    }
-    case Value::Type::kRange: {
-      const Range& r = container.AsRange();
-      if (i == 0) return Value::Number(r.begin);
-      if (i == 1) return Value::Number(r.step);
-      if (i == 2) return Value::Number(r.end);
-      return Value();
-    }
-    default: return Value();
-  }
-}
-
-namespace {
-
-int SwizzleIndex(char c, bool& xyzw) {
-  switch (c) {
-    case 'x': xyzw = true; return 0;
-    case 'y': xyzw = true; return 1;
-    case 'z': xyzw = true; return 2;
-    case 'w': xyzw = true; return 3;
-    case 'r': xyzw = false; return 0;
-    case 'g': xyzw = false; return 1;
-    case 'b': xyzw = false; return 2;
-    case 'a': xyzw = false; return 3;
-    default: return -1;
-  }
-}
-
-Value At(const Vector& items, int i) {
-  return static_cast<std::size_t>(i) < items.size() ? items[i] : Value();
-}
-
-}  // namespace
-
-Value Member(const Value& v, std::string_view name) {
-  if (v.IsRange()) {
-    if (name == "begin") return Value::Number(v.AsRange().begin);
-    if (name == "step") return Value::Number(v.AsRange().step);
-    if (name == "end") return Value::Number(v.AsRange().end);
-    return Value();
-  }
-  if (!v.IsVector() || name.empty() || name.size() > 4) return Value();
-  const Vector& items = v.AsVector();
-  // One to four letters, all of xyzw or all of rgba.
-  bool firstSet = false;
-  int indices[4];
-  for (std::size_t k = 0; k < name.size(); ++k) {
-    bool xyzw = false;
-    indices[k] = SwizzleIndex(name[k], xyzw);
-    if (indices[k] < 0) return Value();
-    if (k == 0) firstSet = xyzw;
-    if (xyzw != firstSet) return Value();
-  }
-  if (name.size() == 1) return At(items, indices[0]);
-  Vector out;
-  out.reserve(name.size());
-  for (std::size_t k = 0; k < name.size(); ++k) out.push_back(At(items, indices[k]));
-  return Value::Vec(std::move(out));
 }
 
 }  // namespace coons::io::scad
