@@ -108,6 +108,12 @@ Discretizer ReadDiscretizer(ModuleCall& call, const ModuleArgs& args) {
   return d;
 }
 
+void NoChildren(ModuleCall& call) {
+  if (call.children.empty()) return;
+  Warn(call, "module " + std::string(call.name) + "() does not support child modules");
+  call.children.clear();
+}
+
 void Warn(ModuleCall& call, std::string message) { call.diag.Warning(std::move(message), call.loc); }
 
 Error InvalidArgument(const ModuleCall& call, std::string message) {

@@ -44,6 +44,10 @@ struct Discretizer {
 };
 Discretizer ReadDiscretizer(ModuleCall& call, const ModuleArgs& args);
 
+/// For modules that take no children (the primitives): drops them with OpenSCAD's warning
+/// "module cube() does not support child modules".
+void NoChildren(ModuleCall& call);
+
 /// An OpenSCAD-style warning at the call.
 void Warn(ModuleCall& call, std::string message);
 

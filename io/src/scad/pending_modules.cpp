@@ -53,6 +53,7 @@ std::optional<double> LookupRadius(ModuleCall& call, const Value& d, const Value
 }
 
 Result<InstancePtr> Square(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"size", "center"};
   ModuleArgs a = BindModuleArgs(call, kParams);
   double size[2] = {1.0, 1.0};
@@ -74,6 +75,7 @@ Result<InstancePtr> Square(ModuleCall& call) {
 }
 
 Result<InstancePtr> Circle(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"r"};
   static constexpr std::string_view kNamed[] = {"d"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
@@ -103,6 +105,7 @@ std::vector<std::size_t> ReadPath(ModuleCall& call, const Value& path, std::size
 }
 
 Result<InstancePtr> Polygon(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"points", "paths", "convexity"};
   ModuleArgs a = BindModuleArgs(call, kParams);
   std::vector<std::array<double, 2>> points;
@@ -168,6 +171,7 @@ Result<InstancePtr> Polygon(ModuleCall& call) {
 }
 
 Result<InstancePtr> Text(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"text", "size", "font"};
   static constexpr std::string_view kNamed[] = {"direction", "language", "script", "halign",
                                                "valign",    "spacing",  "em"};
@@ -363,6 +367,7 @@ Result<InstancePtr> Projection(ModuleCall& call) {
 }
 
 Result<InstancePtr> Surface(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"file", "center", "convexity"};
   static constexpr std::string_view kNamed[] = {"invert"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);

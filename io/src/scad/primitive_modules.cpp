@@ -40,6 +40,7 @@ std::string Vec3Text(const double v[3]) {
 }
 
 Result<InstancePtr> Cube(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"size", "center"};
   ModuleArgs a = BindModuleArgs(call, kParams);
   double size[3] = {1.0, 1.0, 1.0};
@@ -82,6 +83,7 @@ std::optional<double> LookupRadius(ModuleCall& call, const Value& d, const Value
 }
 
 Result<InstancePtr> Sphere(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"r"};
   static constexpr std::string_view kNamed[] = {"d"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
@@ -95,6 +97,7 @@ Result<InstancePtr> Sphere(ModuleCall& call) {
 }
 
 Result<InstancePtr> Cylinder(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"h", "r1", "r2", "center"};
   static constexpr std::string_view kNamed[] = {"r", "d", "d1", "d2"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
@@ -140,6 +143,7 @@ std::string PolyhedronText(const tessellate::PolyhedronSpec& s, int convexity) {
 }
 
 Result<InstancePtr> Polyhedron(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"points", "faces", "convexity"};
   static constexpr std::string_view kNamed[] = {"triangles"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
@@ -218,6 +222,7 @@ Result<InstancePtr> Polyhedron(ModuleCall& call) {
 }
 
 Result<InstancePtr> Torus(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"r1", "r2"};
   ModuleArgs a = BindModuleArgs(call, kParams);
   Discretizer disc = ReadDiscretizer(call, a);
@@ -237,6 +242,7 @@ Result<InstancePtr> Torus(ModuleCall& call) {
 // import("part.stl"): a mesh file, relative to the folder of the file the call is in. A file
 // that cannot be read keeps its error in the instance: dumps still work, conversion fails.
 Result<InstancePtr> Import(ModuleCall& call) {
+  NoChildren(call);
   static constexpr std::string_view kParams[] = {"file", "layer", "convexity", "origin", "scale"};
   static constexpr std::string_view kNamed[] = {"width", "height", "filename", "center", "dpi",
                                                "id"};
