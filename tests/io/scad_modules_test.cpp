@@ -99,6 +99,13 @@ TEST(ScadModules, CubeArgumentsAndVolume) {
   ASSERT_EQ(h.Warnings().size(), 1u);
   EXPECT_EQ(h.Warnings()[0],
             "Unable to convert cube(size=\"big\", ...) parameter to a number or a vec3 of numbers");
+  // A primitive drops children, as OpenSCAD does.
+  h.diag.Take();
+  auto withKids = h.Call("cube", {}, {*c});
+  ASSERT_TRUE(withKids.ok());
+  EXPECT_TRUE((*withKids)->children.empty());
+  EXPECT_EQ(h.Warnings(),
+            std::vector<std::string>{"module cube() does not support child modules"});
 }
 
 TEST(ScadModules, CylinderRadiusPrecedence) {
@@ -192,7 +199,7 @@ TEST(ScadModules, TransformsDumpAsMultmatrix) {
     EXPECT_TRUE(p.x == -1.0 || p.x == 0.0) << p.x;
     EXPECT_TRUE(p.y == 0.0 || p.y == 1.0) << p.y;
   }
-  h.Call("translate", {Pos(S("x"))}, {*cube});
+  EXPECT_TRUE(h.Call("translate", {Pos(S("x"))}, {*cube}).ok());
   EXPECT_EQ(h.Warnings(), std::vector<std::string>{
                               "Unable to convert translate(\"x\") parameter to a vec3 or vec2 of "
                               "numbers"});

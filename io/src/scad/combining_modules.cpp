@@ -32,9 +32,7 @@ Result<InstancePtr> Group(ModuleCall& call) {
 Result<InstancePtr> Render(ModuleCall& call) {
   static constexpr std::string_view kParams[] = {"convexity"};
   ModuleArgs a = BindModuleArgs(call, kParams);
-  int convexity = 1;
-  if (a[0].IsNumber() && std::fabs(a[0].AsNumber()) < 2147483647.0)
-    convexity = static_cast<int>(a[0].AsNumber());
+  const int convexity = a[0].IsNumber() ? ToInt(a[0]) : 1;
   // Coons evaluates every boolean exactly, so render() is the union of its children.
   return MakeInstance(call, "render", "convexity = " + std::to_string(convexity),
                       csg::NodeKind(csg::BooleanNode{csg::BooleanOp::kUnion, {}}));
@@ -86,7 +84,7 @@ Result<InstancePtr> Color(ModuleCall& call) {
   kernel::Vec4 colour(rgba[0], rgba[1], rgba[2], rgba[3] < 0.0f ? 1.0f : rgba[3]);
   for (int i = 0; i < 4; ++i) colour[i] = std::clamp(colour[i], 0.0, 1.0);
   return MakeInstance(call, "color", std::move(text),
-                      csg::NodeKind(csg::ColorNode{colour, {}}));
+                      csg::NodeKind(csg::ColorNode{colour, {}, std::nullopt}));
 }
 
 constexpr BuiltinModule kCombining[] = {

@@ -131,16 +131,38 @@ InstancePtr MakeInstance(ModuleCall& call, std::string name, std::string dumpArg
   return call.builder.Make(std::move(inst));
 }
 
-InstancePtr MakeUnsupported(ModuleCall& call, std::string name, std::string dumpArgs) {
+InstancePtr MakeFailing(ModuleCall& call, std::string name, std::string dumpArgs, Error error) {
   Instance inst;
-  inst.unsupported =
-      MakeError(ErrorCode::kUnsupported, std::string(call.name) + " is not supported yet")
-          .At(call.loc);
   inst.name = std::move(name);
   inst.dumpArgs = std::move(dumpArgs);
   inst.loc = call.loc;
   inst.children = std::move(call.children);
+  inst.unsupported = std::move(error);
   return call.builder.Make(std::move(inst));
+}
+
+InstancePtr MakeUnsupported(ModuleCall& call, std::string name, std::string dumpArgs) {
+  return MakeFailing(
+      call, std::move(name), std::move(dumpArgs),
+      MakeError(ErrorCode::kUnsupported, std::string(call.name) + " is not supported yet")
+          .At(call.loc));
+}
+
+std::optional<double> LookupRadius(ModuleCall& call, const Value& d, const Value& r,
+                                   std::string_view dName, std::string_view rName) {
+  if (d.IsNumber()) {
+    if (r.IsNumber())
+      Warn(call, "Ignoring radius variable \"" + std::string(rName) + "\" as diameter \"" +
+                     std::string(dName) + "\" is defined too.");
+    return d.AsNumber() / 2.0;
+  }
+  if (r.IsNumber()) return r.AsNumber();
+  return std::nullopt;
+}
+
+int ToInt(const Value& v) {
+  if (!v.IsNumber() || !(std::fabs(v.AsNumber()) < 2147483647.0)) return 0;
+  return static_cast<int>(v.AsNumber());
 }
 
 bool GetVec2(const Value& v, double out[2]) {

@@ -58,6 +58,10 @@ Error InvalidArgument(const ModuleCall& call, std::string message);
 InstancePtr MakeInstance(ModuleCall& call, std::string name, std::string dumpArgs,
                          std::optional<csg::NodeKind> geometry);
 
+/// As MakeInstance, for an instance that dumps but cannot be converted: ToCsg gives `error`
+/// (e.g. a sphere of radius -2.5, which the kernel cannot take; OpenSCAD would draw nothing).
+InstancePtr MakeFailing(ModuleCall& call, std::string name, std::string dumpArgs, Error error);
+
 /// As MakeInstance, for a module whose geometry does not exist yet: converting it gives
 /// "`name` is not supported yet" (kUnsupported) at the call.
 InstancePtr MakeUnsupported(ModuleCall& call, std::string name, std::string dumpArgs);
@@ -66,6 +70,16 @@ InstancePtr MakeUnsupported(ModuleCall& call, std::string name, std::string dump
 bool GetVec3(const Value& v, double out[3], double dflt);
 /// A vector of exactly 2 numbers.
 bool GetVec2(const Value& v, double out[2]);
+
+/// OpenSCAD's lookup_radius: the diameter `d` (halved) wins over the radius `r`, with the
+/// warning "Ignoring radius variable "r" as diameter "d" is defined too."; nullopt when
+/// neither is a number.
+std::optional<double> LookupRadius(ModuleCall& call, const Value& d, const Value& r,
+                                   std::string_view dName, std::string_view rName);
+
+/// OpenSCAD's static_cast<int>(v.toDouble()), without its undefined behaviour out of range
+/// (0 for non-numbers and for values past int's range).
+int ToInt(const Value& v);
 
 /// The dump's text of a bool.
 inline const char* DumpBool(bool b) { return b ? "true" : "false"; }

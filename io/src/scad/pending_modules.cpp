@@ -36,22 +36,6 @@ std::optional<double> ValidNumber(ModuleCall& call, std::string_view name, const
   return v.AsNumber();
 }
 
-// static_cast<int>(toDouble()), without its undefined behaviour out of range.
-int ToInt(const Value& v) {
-  if (!v.IsNumber() || !(std::fabs(v.AsNumber()) < 2147483647.0)) return 0;
-  return static_cast<int>(v.AsNumber());
-}
-
-std::optional<double> LookupRadius(ModuleCall& call, const Value& d, const Value& r) {
-  if (d.IsNumber()) {
-    if (r.IsNumber())
-      Warn(call, "Ignoring radius variable \"r\" as diameter \"d\" is defined too.");
-    return d.AsNumber() / 2.0;
-  }
-  if (r.IsNumber()) return r.AsNumber();
-  return std::nullopt;
-}
-
 Result<InstancePtr> Square(ModuleCall& call) {
   NoChildren(call);
   static constexpr std::string_view kParams[] = {"size", "center"};
@@ -80,7 +64,7 @@ Result<InstancePtr> Circle(ModuleCall& call) {
   static constexpr std::string_view kNamed[] = {"d"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
   Discretizer disc = ReadDiscretizer(call, a);
-  const double r = LookupRadius(call, a[1], a[0]).value_or(1.0);
+  const double r = LookupRadius(call, a[1], a[0], "d", "r").value_or(1.0);
   return MakeUnsupported(call, "circle", disc.Dump() + ", r = " + DumpNumber(r));
 }
 

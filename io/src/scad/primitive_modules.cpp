@@ -18,15 +18,8 @@ using Params = std::initializer_list<std::string_view>;
 template <typename Spec>
 InstancePtr Leaf(ModuleCall& call, std::string name, std::string dumpArgs, Spec spec) {
   Status s = tessellate::Validate(spec);
-  if (!s.ok()) {
-    Instance inst;
-    inst.name = std::move(name);
-    inst.dumpArgs = std::move(dumpArgs);
-    inst.loc = call.loc;
-    inst.children = std::move(call.children);
-    inst.unsupported = std::move(s).error().At(call.loc);
-    return call.builder.Make(std::move(inst));
-  }
+  if (!s.ok())
+    return MakeFailing(call, std::move(name), std::move(dumpArgs), std::move(s).error().At(call.loc));
   return MakeInstance(call, std::move(name), std::move(dumpArgs), csg::NodeKind(std::move(spec)));
 }
 
@@ -67,19 +60,6 @@ Result<InstancePtr> Cube(ModuleCall& call) {
   spec.size = kernel::Vec3(size[0], size[1], size[2]);
   spec.center = center;
   return Leaf(call, "cube", std::move(text), spec);
-}
-
-// OpenSCAD's lookup_radius: the diameter wins over the radius (with a warning).
-std::optional<double> LookupRadius(ModuleCall& call, const Value& d, const Value& r,
-                                   std::string_view dName, std::string_view rName) {
-  if (d.IsNumber()) {
-    if (r.IsNumber())
-      Warn(call, "Ignoring radius variable \"" + std::string(rName) + "\" as diameter \"" +
-                     std::string(dName) + "\" is defined too.");
-    return d.AsNumber() / 2.0;
-  }
-  if (r.IsNumber()) return r.AsNumber();
-  return std::nullopt;
 }
 
 Result<InstancePtr> Sphere(ModuleCall& call) {
@@ -215,10 +195,7 @@ Result<InstancePtr> Polyhedron(ModuleCall& call) {
     }
     ++faceIndex;
   }
-  int convexity = 1;
-  if (a[2].IsNumber() && a[2].AsNumber() >= 1.0 && a[2].AsNumber() < 2147483647.0)
-    convexity = static_cast<int>(a[2].AsNumber());
-  return finish(convexity);
+  return finish(std::max(1, ToInt(a[2])));
 }
 
 Result<InstancePtr> Torus(ModuleCall& call) {
@@ -258,10 +235,7 @@ Result<InstancePtr> Import(ModuleCall& call) {
   std::filesystem::path path(file.AsString());
   if (path.is_relative() && !call.fileDirectory.empty())
     path = std::filesystem::path(std::string(call.fileDirectory)) / path;
-  const int convexity =
-      a[2].IsNumber() && a[2].AsNumber() >= 1 && a[2].AsNumber() < 2147483647.0
-          ? static_cast<int>(a[2].AsNumber())
-          : 1;
+  const int convexity = std::max(1, ToInt(a[2]));
   const double scale = a[4].IsNumber() && a[4].AsNumber() > 0 ? a[4].AsNumber() : 1.0;
   double origin[2] = {0.0, 0.0};
   GetVec2(a[3], origin);
@@ -273,13 +247,9 @@ Result<InstancePtr> Import(ModuleCall& call) {
   auto mesh = ReadMesh(path.string());
   if (!mesh.ok()) {
     Error e = std::move(mesh).error();
-    Instance inst;
-    inst.name = "import";
-    inst.dumpArgs = std::move(text);
-    inst.loc = call.loc;
     // Keep the mesh file's own location when the error is inside it.
-    inst.unsupported = e.loc() ? std::move(e) : std::move(e).At(call.loc);
-    return call.builder.Make(std::move(inst));
+    if (!e.loc()) e = std::move(e).At(call.loc);
+    return MakeFailing(call, "import", std::move(text), std::move(e));
   }
   csg::MeshLeaf leaf{std::make_shared<const kernel::Mesh>(std::move(mesh).value()), path.string()};
   return MakeInstance(call, "import", std::move(text), csg::NodeKind(std::move(leaf)));

@@ -50,14 +50,9 @@ InstancePtr Multmatrix(ModuleCall& call, const Matrix& t) {
   kernel::Transform xf = kernel::Transform::FromRows(t.m);
   if (!xf.IsFinite()) {
     // The kernel cannot transform by inf or nan (OpenSCAD draws nothing).
-    Instance inst;
-    inst.name = "multmatrix";
-    inst.dumpArgs = std::move(text);
-    inst.loc = call.loc;
-    inst.children = std::move(call.children);
-    inst.unsupported = InvalidArgument(
-        call, std::string(call.name) + " must have finite values (got " + inst.dumpArgs + ")");
-    return call.builder.Make(std::move(inst));
+    Error e = InvalidArgument(call, std::string(call.name) + " must have finite values (got " +
+                                        text + ")");
+    return MakeFailing(call, "multmatrix", std::move(text), std::move(e));
   }
   return MakeInstance(call, "multmatrix", std::move(text),
                       csg::NodeKind(csg::TransformNode{xf, {}}));
@@ -220,12 +215,6 @@ Result<InstancePtr> MultMatrix(ModuleCall& call) {
   return Multmatrix(call, t);
 }
 
-int Convexity(const Value& v) {
-  // static_cast<int>(toDouble()), without its undefined behaviour out of range.
-  if (!v.IsNumber() || !(std::fabs(v.AsNumber()) < 2147483647.0)) return 0;
-  return static_cast<int>(v.AsNumber());
-}
-
 Result<InstancePtr> Resize(ModuleCall& call) {
   static constexpr std::string_view kParams[] = {"newsize", "auto", "convexity"};
   ModuleArgs a = BindModuleArgs(call, kParams);
@@ -252,7 +241,7 @@ Result<InstancePtr> Resize(ModuleCall& call) {
     if (i) text += ',';
     text += autosize[i] ? '1' : '0';
   }
-  text += "], convexity = " + std::to_string(Convexity(a[2]));
+  text += "], convexity = " + std::to_string(ToInt(a[2]));
   return MakeUnsupported(call, "resize", std::move(text));
 }
 
