@@ -1,7 +1,6 @@
 // The instance tree of the scene language: interning, the .csg dump, conversion to the CSG tree
 // (modifiers, unsupported modules), and constant stack on deep trees.
 #include <gtest/gtest.h>
-
 #include <pthread.h>
 
 #include <algorithm>
@@ -110,8 +109,8 @@ TEST(ScadInstance, RepeatedSubtreesAreShared) {
 TEST(ScadInstance, DumpIsOpenScadCsgText) {
   InstanceBuilder b;
   InstancePtr cube = Cube(b, 2);
-  InstancePtr t = Translate(b, {1, 0, 0}, {cube},
-                            "[[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]");
+  InstancePtr t =
+      Translate(b, {1, 0, 0}, {cube}, "[[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]");
   InstancePtr diff = Boolean(b, "difference", csg::BooleanOp::kDifference,
                              {cube, b.WithModifiers(t, Modifiers{true, true})});
   InstancePtr empty = b.Group({}, At(9));

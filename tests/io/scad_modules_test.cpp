@@ -49,10 +49,14 @@ struct Harness {
                            std::vector<InstancePtr> children = {}) {
     for (const BuiltinModule& m : BuiltinModules())
       if (m.name == name) {
-        ModuleCall call{name,     FileLoc{"m.scad", 3, 5},
-                        std::move(args), specials,
-                        std::move(children), diag,
-                        builder,  settings,
+        ModuleCall call{name,
+                        FileLoc{"m.scad", 3, 5},
+                        std::move(args),
+                        specials,
+                        std::move(children),
+                        diag,
+                        builder,
+                        settings,
                         directory};
         return m.handler(call);
       }
@@ -89,8 +93,9 @@ TEST(ScadModules, CubeArgumentsAndVolume) {
   EXPECT_EQ(h.Dump("cube", {}), "cube(size = [1, 1, 1], center = false);");
   EXPECT_EQ(h.Dump("cube", {Pos(N(2)), Pos(Value::Bool(true))}),
             "cube(size = [2, 2, 2], center = true);");
-  EXPECT_EQ(h.Dump("cube", {Arg("center", Value::Bool(true)), Arg("size", V({1e10, 0.5, 1.0 / 3}))}),
-            "cube(size = [1e+10, 0.5, 0.333333], center = true);");
+  EXPECT_EQ(
+      h.Dump("cube", {Arg("center", Value::Bool(true)), Arg("size", V({1e10, 0.5, 1.0 / 3}))}),
+      "cube(size = [1e+10, 0.5, 0.333333], center = true);");
   auto c = h.Call("cube", {Pos(V({2, 3, 4}))});
   ASSERT_TRUE(c.ok());
   EXPECT_NEAR(Volume(*c), 24.0, 1e-9);
@@ -104,8 +109,7 @@ TEST(ScadModules, CubeArgumentsAndVolume) {
   auto withKids = h.Call("cube", {}, {*c});
   ASSERT_TRUE(withKids.ok());
   EXPECT_TRUE((*withKids)->children.empty());
-  EXPECT_EQ(h.Warnings(),
-            std::vector<std::string>{"module cube() does not support child modules"});
+  EXPECT_EQ(h.Warnings(), std::vector<std::string>{"module cube() does not support child modules"});
 }
 
 TEST(ScadModules, CylinderRadiusPrecedence) {
@@ -122,10 +126,9 @@ TEST(ScadModules, CylinderRadiusPrecedence) {
   h.diag.Take();
   EXPECT_EQ(h.Dump("cylinder", {Arg("r", N(1)), Arg("d", N(10)), Arg("d2", N(4))}),
             "cylinder($fn = 0, $fa = 12, $fs = 2, h = 1, r1 = 5, r2 = 2, center = false);");
-  EXPECT_EQ(h.Warnings(),
-            (std::vector<std::string>{
-                "Ignoring radius variable \"r\" as diameter \"d\" is defined too.",
-                "Cylinder parameters ambiguous"}));
+  EXPECT_EQ(h.Warnings(), (std::vector<std::string>{
+                              "Ignoring radius variable \"r\" as diameter \"d\" is defined too.",
+                              "Cylinder parameters ambiguous"}));
 }
 
 TEST(ScadModules, SpecialVariablesAndFragments) {
@@ -154,7 +157,8 @@ TEST(ScadModules, BadRadiusDumpsButDoesNotConvert) {
   auto node = ToCsg(*s);
   ASSERT_FALSE(node.ok());
   EXPECT_EQ(node.error().code(), ErrorCode::kInvalidArgument);
-  EXPECT_EQ(node.error().ToString(), "m.scad:3:5: sphere radius must be finite and >= 0 (got -2.5)");
+  EXPECT_EQ(node.error().ToString(),
+            "m.scad:3:5: sphere radius must be finite and >= 0 (got -2.5)");
 }
 
 TEST(ScadModules, TransformsDumpAsMultmatrix) {
@@ -180,8 +184,8 @@ TEST(ScadModules, TransformsDumpAsMultmatrix) {
             "multmatrix([[-1, -0, -0, 0], [-0, 1, -0, 0], [-0, -0, 1, 0], [0, 0, 0, 1]]) {");
   EXPECT_EQ(dumpOf("scale", {Pos(N(2))}),
             "multmatrix([[2, 0, 0, 0], [0, 2, 0, 0], [0, 0, 2, 0], [0, 0, 0, 1]]) {");
-  EXPECT_EQ(dumpOf("multmatrix", {Pos(Value::Vec({V({2, 0, 0, 4}), V({0, 2, 0, 0}),
-                                                  V({0, 0, 2, 0}), V({0, 0, 0, 2})}))}),
+  EXPECT_EQ(dumpOf("multmatrix", {Pos(Value::Vec({V({2, 0, 0, 4}), V({0, 2, 0, 0}), V({0, 0, 2, 0}),
+                                                  V({0, 0, 0, 2})}))}),
             "multmatrix([[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) {");
   EXPECT_TRUE(h.Warnings().empty());
   // Geometry: a 1-cube scaled by [2, 3, 4] and rotated by 30 degrees keeps volume 24.
@@ -234,8 +238,8 @@ TEST(ScadModules, PolyhedronDropsBadFacesWithWarnings) {
   EXPECT_NEAR(std::fabs(Volume(*p)), 1.0 / 6.0, 1e-12);
   EXPECT_EQ(h.Dump("polyhedron", {Arg("points", V({0})), Arg("faces", Value::Vec({V({0})}))}),
             "polyhedron(points = [[0, 0, 0]], faces = [], convexity = 1);");
-  EXPECT_EQ(h.Warnings(), std::vector<std::string>{
-                              "Unable to convert points[0] = 0 to a vec3 of numbers"});
+  EXPECT_EQ(h.Warnings(),
+            std::vector<std::string>{"Unable to convert points[0] = 0 to a vec3 of numbers"});
 }
 
 TEST(ScadModules, PendingGeometryIsKeptAndUnsupported) {

@@ -57,8 +57,8 @@ Result<InstancePtr> Color(ModuleCall& call) {
       rgba[i] = i < vec.size() ? (vec[i].IsNumber() ? static_cast<float>(vec[i].AsNumber()) : 0.0f)
                                : 1.0f;
       if (rgba[i] > 1 || rgba[i] < 0)
-        Warn(call, "color() expects numbers between 0.0 and 1.0. Value of " +
-                       OneDecimal(rgba[i]) + " is out of range");
+        Warn(call, "color() expects numbers between 0.0 and 1.0. Value of " + OneDecimal(rgba[i]) +
+                       " is out of range");
     }
   } else if (c.IsString()) {
     if (std::optional<kernel::Vec4> named = LookupColor(c.AsString())) {
@@ -88,8 +88,8 @@ Result<InstancePtr> Color(ModuleCall& call) {
 }
 
 constexpr BuiltinModule kCombining[] = {
-    {"union", Union},   {"difference", Difference}, {"intersection", Intersection},
-    {"group", Group},   {"render", Render},         {"color", Color},
+    {"union", Union}, {"difference", Difference}, {"intersection", Intersection},
+    {"group", Group}, {"render", Render},         {"color", Color},
 };
 
 }  // namespace

@@ -114,7 +114,18 @@ void NoChildren(ModuleCall& call) {
   call.children.clear();
 }
 
-void Warn(ModuleCall& call, std::string message) { call.diag.Warning(std::move(message), call.loc); }
+FileLoc ArgumentLoc(const ModuleCall& call, std::string_view name, std::size_t position) {
+  for (auto it = call.args.rbegin(); it != call.args.rend(); ++it)
+    if (it->name == name) return it->loc;
+  std::size_t seen = 0;
+  for (const Argument& a : call.args)
+    if (a.name.empty() && seen++ == position) return a.loc;
+  return call.loc;
+}
+
+void Warn(ModuleCall& call, std::string message) {
+  call.diag.Warning(std::move(message), call.loc);
+}
 
 Error InvalidArgument(const ModuleCall& call, std::string message) {
   return MakeError(ErrorCode::kInvalidArgument, std::move(message)).At(call.loc);
@@ -195,12 +206,23 @@ std::string DumpString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\t': out += "\\t"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      default: out += c;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        out += c;
     }
   }
   out += '"';

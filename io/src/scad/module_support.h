@@ -48,6 +48,10 @@ Discretizer ReadDiscretizer(ModuleCall& call, const ModuleArgs& args);
 /// "module cube() does not support child modules".
 void NoChildren(ModuleCall& call);
 
+/// Where the call gives parameter `name`: its named argument, else its positional one at
+/// `position`; the call's location when it gives neither.
+FileLoc ArgumentLoc(const ModuleCall& call, std::string_view name, std::size_t position);
+
 /// An OpenSCAD-style warning at the call.
 void Warn(ModuleCall& call, std::string message);
 

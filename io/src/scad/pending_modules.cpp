@@ -16,9 +16,8 @@ namespace {
 // OpenSCAD's print_argConvert_warning.
 void WarnType(ModuleCall& call, std::string_view argName, const Value& found,
               const char* expected) {
-  Warn(call, std::string(call.name) + "(..., " + std::string(argName) + "=" +
-                 found.ToEchoString() + ") Invalid type: expected " + expected + ", found " +
-                 found.TypeName());
+  Warn(call, std::string(call.name) + "(..., " + std::string(argName) + "=" + found.ToEchoString() +
+                 ") Invalid type: expected " + expected + ", found " + found.TypeName());
 }
 
 // A finite number, or nullopt with OpenSCAD's warnings (Parameters::validate_number).
@@ -29,8 +28,8 @@ std::optional<double> ValidNumber(ModuleCall& call, std::string_view name, const
     return std::nullopt;
   }
   if (!std::isfinite(v.AsNumber())) {
-    Warn(call, std::string(call.name) + "(..., " + std::string(name) + "=" +
-                   v.ToStrString() + ") argument cannot be infinite or nan");
+    Warn(call, std::string(call.name) + "(..., " + std::string(name) + "=" + v.ToStrString() +
+                   ") argument cannot be infinite or nan");
     return std::nullopt;
   }
   return v.AsNumber();
@@ -75,8 +74,8 @@ std::vector<std::size_t> ReadPath(ModuleCall& call, const Value& path, std::size
   std::size_t k = 0;
   for (const Value& i : path.AsVector()) {
     if (!i.IsNumber()) {
-      Warn(call, "Unable to convert paths[" + std::to_string(pathIndex) + "][" +
-                     std::to_string(k) + "] = " + i.ToEchoString() + " to a number");
+      Warn(call, "Unable to convert paths[" + std::to_string(pathIndex) + "][" + std::to_string(k) +
+                     "] = " + i.ToEchoString() + " to a number");
     } else if (i.AsNumber() >= 0.0 && i.AsNumber() < static_cast<double>(pointCount)) {
       out.push_back(static_cast<std::size_t>(i.AsNumber()));
     } else {
@@ -121,15 +120,14 @@ Result<InstancePtr> Polygon(ModuleCall& call) {
     return MakeUnsupported(call, "polygon", std::move(t));
   };
   if (!a[0].IsVector()) {
-    Warn(call, "Unable to convert points = " + a[0].ToEchoString() +
-                   " to a vector of coordinates");
+    Warn(call, "Unable to convert points = " + a[0].ToEchoString() + " to a vector of coordinates");
     return finish();
   }
   for (const Value& p : a[0].AsVector()) {
     double xy[2];
     if (!GetVec2(p, xy) || !std::isfinite(xy[0]) || !std::isfinite(xy[1])) {
-      Warn(call, "Unable to convert points[" + std::to_string(points.size()) + "] = " +
-                     p.ToEchoString() + " to a vec2 of numbers");
+      Warn(call, "Unable to convert points[" + std::to_string(points.size()) +
+                     "] = " + p.ToEchoString() + " to a vec2 of numbers");
       points.push_back({0.0, 0.0});
     } else {
       points.push_back({xy[0], xy[1]});
@@ -139,8 +137,8 @@ Result<InstancePtr> Polygon(ModuleCall& call) {
     std::size_t pathIndex = 0;
     for (const Value& path : a[1].AsVector()) {
       if (!path.IsVector())
-        Warn(call, "Unable to convert paths[" + std::to_string(pathIndex) + "] = " +
-                       path.ToEchoString() + " to a vector of numbers");
+        Warn(call, "Unable to convert paths[" + std::to_string(pathIndex) +
+                       "] = " + path.ToEchoString() + " to a vector of numbers");
       else
         paths.push_back(ReadPath(call, path, pathIndex, points.size()));
       ++pathIndex;
@@ -158,7 +156,7 @@ Result<InstancePtr> Text(ModuleCall& call) {
   NoChildren(call);
   static constexpr std::string_view kParams[] = {"text", "size", "font"};
   static constexpr std::string_view kNamed[] = {"direction", "language", "script", "halign",
-                                               "valign",    "spacing",  "em"};
+                                                "valign",    "spacing",  "em"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
   Discretizer disc = ReadDiscretizer(call, a);
   auto str = [&](std::size_t i, const char* dflt) {
@@ -172,8 +170,8 @@ Result<InstancePtr> Text(ModuleCall& call) {
                   ", direction = " + DumpString(str(3, "ltr")) +
                   ", language = " + DumpString(str(4, "en"));
   if (!script.empty()) t += ", script = " + DumpString(script);
-  t += ", halign = " + DumpString(str(6, "left")) + ", valign = " +
-       DumpString(str(7, "baseline")) + ", " + disc.Dump();
+  t += ", halign = " + DumpString(str(6, "left")) + ", valign = " + DumpString(str(7, "baseline")) +
+       ", " + disc.Dump();
   return MakeUnsupported(call, "text", std::move(t));
 }
 
@@ -208,7 +206,7 @@ Result<InstancePtr> Offset(ModuleCall& call) {
 
 Result<InstancePtr> LinearExtrude(ModuleCall& call) {
   static constexpr std::string_view kParams[] = {"height", "v",      "scale",   "center",
-                                                "twist",  "slices", "segments"};
+                                                 "twist",  "slices", "segments"};
   static constexpr std::string_view kNamed[] = {"convexity", "h"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
   Discretizer disc = ReadDiscretizer(call, a);
@@ -228,8 +226,10 @@ Result<InstancePtr> LinearExtrude(ModuleCall& call) {
   Value heightValue;
   if (!a[0].IsUndef()) heightValue = a[0];
   if (!a[8].IsUndef()) {
-    if (!heightValue.IsUndef()) Warn(call, "Specified both \"height\" and \"h\"");
-    else heightValue = a[8];
+    if (!heightValue.IsUndef())
+      Warn(call, "Specified both \"height\" and \"h\"");
+    else
+      heightValue = a[8];
   }
   if (!heightValue.IsUndef()) {
     if (heightValue.IsNumber() && std::isfinite(heightValue.AsNumber())) {
@@ -270,8 +270,9 @@ Result<InstancePtr> LinearExtrude(ModuleCall& call) {
   std::optional<double> slicesIn = ValidNumber(call, "slices", a[5]);
   std::optional<double> segmentsIn = ValidNumber(call, "segments", a[6]);
   auto clampUnsigned = [](double x, double lo) {
-    return x < lo ? static_cast<unsigned>(lo)
-                  : x > 4294967295.0 ? 4294967295u : static_cast<unsigned>(x);
+    return x < lo             ? static_cast<unsigned>(lo)
+           : x > 4294967295.0 ? 4294967295u
+                              : static_cast<unsigned>(x);
   };
   double twist = 0.0;
   if (a[4].IsNumber() && std::isfinite(a[4].AsNumber())) twist = a[4].AsNumber();
@@ -303,8 +304,10 @@ Result<InstancePtr> RotateExtrude(ModuleCall& call) {
   Value angleValue;
   if (!a[0].IsUndef()) angleValue = a[0];
   if (!a[3].IsUndef()) {
-    if (!angleValue.IsUndef()) Warn(call, "Specified both \"angle\" and \"a\"");
-    else angleValue = a[3];
+    if (!angleValue.IsUndef())
+      Warn(call, "Specified both \"angle\" and \"a\"");
+    else
+      angleValue = a[3];
   }
   double angle = 360.0, start = 180.0;
   const bool hasAngle = angleValue.IsNumber() && std::isfinite(angleValue.AsNumber());
@@ -346,8 +349,9 @@ Result<InstancePtr> Projection(ModuleCall& call) {
   static constexpr std::string_view kNamed[] = {"convexity"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
   const bool cut = a[0].IsBool() && a[0].AsBool();
-  return MakeUnsupported(call, "projection", std::string("cut = ") + DumpBool(cut) +
-                                                 ", convexity = " + std::to_string(ToInt(a[1])));
+  return MakeUnsupported(
+      call, "projection",
+      std::string("cut = ") + DumpBool(cut) + ", convexity = " + std::to_string(ToInt(a[1])));
 }
 
 Result<InstancePtr> Surface(ModuleCall& call) {
@@ -382,9 +386,9 @@ Result<InstancePtr> Roof(ModuleCall& call) {
   int convexity = 0;
   if (a[1].IsNumber() && std::isfinite(a[1].AsNumber())) convexity = ToInt(a[1]);
   if (convexity <= 0) convexity = 1;
-  return MakeUnsupported(call, "roof",
-                         "method = \"" + method + "\", " + disc.Dump() +
-                             ", convexity = " + std::to_string(convexity));
+  return MakeUnsupported(
+      call, "roof",
+      "method = \"" + method + "\", " + disc.Dump() + ", convexity = " + std::to_string(convexity));
 }
 
 constexpr BuiltinModule kPending[] = {

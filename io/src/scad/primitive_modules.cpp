@@ -19,7 +19,8 @@ template <typename Spec>
 InstancePtr Leaf(ModuleCall& call, std::string name, std::string dumpArgs, Spec spec) {
   Status s = tessellate::Validate(spec);
   if (!s.ok())
-    return MakeFailing(call, std::move(name), std::move(dumpArgs), std::move(s).error().At(call.loc));
+    return MakeFailing(call, std::move(name), std::move(dumpArgs),
+                       std::move(s).error().At(call.loc));
   return MakeInstance(call, std::move(name), std::move(dumpArgs), csg::NodeKind(std::move(spec)));
 }
 
@@ -137,8 +138,8 @@ Result<InstancePtr> Polyhedron(ModuleCall& call) {
   };
   const Value& points = a[0];
   if (!points.IsVector()) {
-    Warn(call, "Unable to convert points = " + points.ToEchoString() +
-                   " to a vector of coordinates");
+    Warn(call,
+         "Unable to convert points = " + points.ToEchoString() + " to a vector of coordinates");
     return finish(1);
   }
   for (const Value& p : points.AsVector()) {
@@ -167,8 +168,8 @@ Result<InstancePtr> Polyhedron(ModuleCall& call) {
   std::size_t faceIndex = 0;
   for (const Value& f : faces.AsVector()) {
     if (!f.IsVector()) {
-      Warn(call, "Unable to convert faces[" + std::to_string(faceIndex) + "] = " +
-                     f.ToEchoString() + " to a vector of numbers");
+      Warn(call, "Unable to convert faces[" + std::to_string(faceIndex) +
+                     "] = " + f.ToEchoString() + " to a vector of numbers");
     } else {
       std::vector<std::uint32_t> loop;
       std::size_t k = 0;
@@ -182,9 +183,9 @@ Result<InstancePtr> Polyhedron(ModuleCall& call) {
           if (x >= 0.0 && x < static_cast<double>(spec.points.size())) {
             loop.push_back(static_cast<std::uint32_t>(x));
           } else {
-            const std::string shown =
-                x >= 0.0 && x < 1.8e19 ? std::to_string(static_cast<unsigned long long>(x))
-                                       : DumpNumber(x);
+            const std::string shown = x >= 0.0 && x < 1.8e19
+                                          ? std::to_string(static_cast<unsigned long long>(x))
+                                          : DumpNumber(x);
             Warn(call, "Point index " + shown + " is out of bounds (from faces[" +
                            std::to_string(faceIndex) + "][" + std::to_string(k) + "])");
           }
@@ -207,8 +208,8 @@ Result<InstancePtr> Torus(ModuleCall& call) {
   spec.fragments = disc.fragments();
   for (int i = 0; i < 2; ++i)
     if (!a[i].IsUndef() && !a[i].IsNumber())
-      Warn(call, "Unable to convert torus(" + std::string(kParams[i]) + "=" +
-                     a[i].ToEchoString() + ") parameter to a number");
+      Warn(call, "Unable to convert torus(" + std::string(kParams[i]) + "=" + a[i].ToEchoString() +
+                     ") parameter to a number");
   if (a[0].IsNumber()) spec.majorRadius = a[0].AsNumber();
   if (a[1].IsNumber()) spec.minorRadius = a[1].AsNumber();
   std::string text = disc.Dump() + ", r1 = " + DumpNumber(spec.majorRadius) +
@@ -221,8 +222,8 @@ Result<InstancePtr> Torus(ModuleCall& call) {
 Result<InstancePtr> Import(ModuleCall& call) {
   NoChildren(call);
   static constexpr std::string_view kParams[] = {"file", "layer", "convexity", "origin", "scale"};
-  static constexpr std::string_view kNamed[] = {"width", "height", "filename", "center", "dpi",
-                                               "id"};
+  static constexpr std::string_view kNamed[] = {"width",  "height", "filename",
+                                                "center", "dpi",    "id"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
   Discretizer disc = ReadDiscretizer(call, a);
   Value file = a[0];
@@ -230,8 +231,8 @@ Result<InstancePtr> Import(ModuleCall& call) {
     Warn(call, "filename= is deprecated. Please use file=");
     file = a[7];
   }
-  if (!file.IsString()) return InvalidArgument(call, "import needs a file name (got " +
-                                                         file.ToEchoString() + ")");
+  if (!file.IsString())
+    return InvalidArgument(call, "import needs a file name (got " + file.ToEchoString() + ")");
   std::filesystem::path path(file.AsString());
   if (path.is_relative() && !call.fileDirectory.empty())
     path = std::filesystem::path(std::string(call.fileDirectory)) / path;
@@ -248,7 +249,8 @@ Result<InstancePtr> Import(ModuleCall& call) {
   if (!mesh.ok()) {
     Error e = std::move(mesh).error();
     // Keep the mesh file's own location when the error is inside it.
-    if (!e.loc()) e = std::move(e).At(call.loc);
+    if (!e.loc())
+      e = std::move(e).At(ArgumentLoc(call, a.given[7] && !a.given[0] ? "filename" : "file", 0));
     return MakeFailing(call, "import", std::move(text), std::move(e));
   }
   csg::MeshLeaf leaf{std::make_shared<const kernel::Mesh>(std::move(mesh).value()), path.string()};
@@ -256,8 +258,8 @@ Result<InstancePtr> Import(ModuleCall& call) {
 }
 
 constexpr BuiltinModule kPrimitives[] = {
-    {"cube", Cube},         {"sphere", Sphere}, {"cylinder", Cylinder},
-    {"polyhedron", Polyhedron}, {"torus", Torus}, {"import", Import},
+    {"cube", Cube},   {"sphere", Sphere}, {"cylinder", Cylinder}, {"polyhedron", Polyhedron},
+    {"torus", Torus}, {"import", Import},
 };
 
 }  // namespace

@@ -50,8 +50,8 @@ InstancePtr Multmatrix(ModuleCall& call, const Matrix& t) {
   kernel::Transform xf = kernel::Transform::FromRows(t.m);
   if (!xf.IsFinite()) {
     // The kernel cannot transform by inf or nan (OpenSCAD draws nothing).
-    Error e = InvalidArgument(call, std::string(call.name) + " must have finite values (got " +
-                                        text + ")");
+    Error e = InvalidArgument(
+        call, std::string(call.name) + " must have finite values (got " + text + ")");
     return MakeFailing(call, "multmatrix", std::move(text), std::move(e));
   }
   return MakeInstance(call, "multmatrix", std::move(text),
@@ -106,8 +106,10 @@ Result<InstancePtr> Rotate(ModuleCall& call) {
     const auto& angles = va.AsVector();
     double x = 0.0;  // shared: a non-number keeps the previous angle, as in OpenSCAD
     auto angle = [&](std::size_t i, double& s, double& c) {
-      if (angles[i].IsNumber()) x = angles[i].AsNumber();
-      else ok = false;
+      if (angles[i].IsNumber())
+        x = angles[i].AsNumber();
+      else
+        ok = false;
       ok = ok && std::isfinite(x);
       s = kernel::SinDegrees(x);
       c = kernel::CosDegrees(x);
@@ -123,8 +125,8 @@ Result<InstancePtr> Rotate(ModuleCall& call) {
         Warn(call, "When parameter a is supplied as vector, v is ignored rotate(a=" + aText +
                        ", v=" + vv.ToEchoString() + ")");
     } else if (!vv.IsUndef()) {
-      Warn(call, "Problem converting rotate(a=" + aText + ", v=" + vv.ToEchoString() +
-                     ") parameter");
+      Warn(call,
+           "Problem converting rotate(a=" + aText + ", v=" + vv.ToEchoString() + ") parameter");
     } else {
       Warn(call, "Problem converting rotate(a=" + aText + ") parameter");
     }
@@ -166,8 +168,8 @@ Result<InstancePtr> Rotate(ModuleCall& call) {
     if (aConverted)
       Warn(call, "Problem converting rotate(..., v=" + vv.ToEchoString() + ") parameter");
     else
-      Warn(call, "Problem converting rotate(a=" + va.ToEchoString() + ", v=" +
-                     vv.ToEchoString() + ") parameter");
+      Warn(call, "Problem converting rotate(a=" + va.ToEchoString() + ", v=" + vv.ToEchoString() +
+                     ") parameter");
   } else if (!aConverted) {
     Warn(call, "Problem converting rotate(a=" + va.ToEchoString() + ") parameter");
   }
