@@ -1,9 +1,11 @@
 // translate, rotate, scale, mirror, multmatrix (all dumped as multmatrix) and resize.
 //
-// The matrices are computed as OpenSCAD computes them, down to the sign of zero entries
-// (the dump prints "-0"), with its degree-exact sin/cos; the geometry uses the same matrix.
+// The dump's matrices are computed as OpenSCAD computes them, down to the sign of zero entries
+// (the dump prints "-0"). The geometry uses the kernel's transforms, as the flat reader did
+// (degree-exact rotations); the two agree to rounding.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "coons/kernel/math.h"
 #include "module_support.h"
@@ -45,10 +47,12 @@ std::string MatrixText(const Matrix& t) {
   return s + "]";
 }
 
-InstancePtr Multmatrix(ModuleCall& call, const Matrix& t) {
+InstancePtr Multmatrix(ModuleCall& call, const Matrix& t,
+                       std::optional<kernel::Transform> geometry = std::nullopt) {
   std::string text = MatrixText(t);
-  kernel::Transform xf = kernel::Transform::FromRows(t.m);
-  if (!xf.IsFinite()) {
+  const kernel::Transform asDumped = kernel::Transform::FromRows(t.m);
+  const kernel::Transform xf = geometry ? *geometry : asDumped;
+  if (!xf.IsFinite() || !asDumped.IsFinite()) {
     // The kernel cannot transform by inf or nan (OpenSCAD draws nothing).
     Error e = InvalidArgument(
         call, std::string(call.name) + " must have finite values (got " + text + ")");
@@ -69,10 +73,10 @@ Result<InstancePtr> Translate(ModuleCall& call) {
   if (ok) {
     // translation() += linear() * v: 0 + v[i] (so -0 becomes 0).
     for (int i = 0; i < 3; ++i) t.m[i][3] = 0.0 + v[i];
-  } else {
-    Warn(call, "Unable to convert translate(" + a[0].ToEchoString() +
-                   ") parameter to a vec3 or vec2 of numbers");
+    return Multmatrix(call, t, kernel::Transform::Translate(kernel::Vec3(v[0], v[1], v[2])));
   }
+  Warn(call, "Unable to convert translate(" + a[0].ToEchoString() +
+                 ") parameter to a vec3 or vec2 of numbers");
   return Multmatrix(call, t);
 }
 
@@ -91,7 +95,7 @@ Result<InstancePtr> Scale(ModuleCall& call) {
   Matrix t;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) t.m[i][j] *= v[j];
-  return Multmatrix(call, t);
+  return Multmatrix(call, t, kernel::Transform::Scale(kernel::Vec3(v[0], v[1], v[2])));
 }
 
 Result<InstancePtr> Rotate(ModuleCall& call) {
@@ -105,11 +109,13 @@ Result<InstancePtr> Rotate(ModuleCall& call) {
     bool ok = true;
     const auto& angles = va.AsVector();
     double x = 0.0;  // shared: a non-number keeps the previous angle, as in OpenSCAD
+    double used[3] = {0.0, 0.0, 0.0};
     auto angle = [&](std::size_t i, double& s, double& c) {
       if (angles[i].IsNumber())
         x = angles[i].AsNumber();
       else
         ok = false;
+      used[i] = x;
       ok = ok && std::isfinite(x);
       s = kernel::SinDegrees(x);
       c = kernel::CosDegrees(x);
@@ -136,7 +142,8 @@ Result<InstancePtr> Rotate(ModuleCall& call) {
         {-sy, cy * sx, cx * cy},
     };
     RotateBy(t, r);
-    return Multmatrix(call, t);
+    return Multmatrix(call, t,
+                      kernel::Transform::RotateEuler(kernel::Vec3(used[0], used[1], used[2])));
   }
   double angle = 0.0;
   bool aConverted = va.IsNumber();
@@ -173,7 +180,9 @@ Result<InstancePtr> Rotate(ModuleCall& call) {
   } else if (!aConverted) {
     Warn(call, "Problem converting rotate(a=" + va.ToEchoString() + ") parameter");
   }
-  return Multmatrix(call, t);
+  const double deg = aConverted ? angle : 0.0;
+  if (vv.IsUndef()) return Multmatrix(call, t, kernel::Transform::RotateEuler({0.0, 0.0, deg}));
+  return Multmatrix(call, t, kernel::Transform::RotateAxis(deg, kernel::Vec3(v[0], v[1], v[2])));
 }
 
 Result<InstancePtr> Mirror(ModuleCall& call) {
@@ -194,7 +203,7 @@ Result<InstancePtr> Mirror(ModuleCall& call) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) t.m[i][j] = r[i][j];
   }
-  return Multmatrix(call, t);
+  return Multmatrix(call, t, kernel::Transform::Mirror(kernel::Vec3(x, y, z)));
 }
 
 Result<InstancePtr> MultMatrix(ModuleCall& call) {
