@@ -49,26 +49,32 @@ Result<InstancePtr> Color(ModuleCall& call) {
   static constexpr std::string_view kParams[] = {"c", "alpha"};
   ModuleArgs a = BindModuleArgs(call, kParams);
   // OpenSCAD keeps colours in floats: the dump prints 128/255 as 0.501961.
+  // The geometry keeps the doubles, as the flat reader did.
   float rgba[4] = {-1.0f, -1.0f, -1.0f, -1.0f};
+  double exact[4] = {-1.0, -1.0, -1.0, -1.0};
   const Value& c = a[0];
   if (c.IsVector()) {
     const auto& vec = c.AsVector();
     for (std::size_t i = 0; i < 4; ++i) {
-      rgba[i] = i < vec.size() ? (vec[i].IsNumber() ? static_cast<float>(vec[i].AsNumber()) : 0.0f)
-                               : 1.0f;
+      exact[i] = i < vec.size() ? (vec[i].IsNumber() ? vec[i].AsNumber() : 0.0) : 1.0;
+      rgba[i] = static_cast<float>(exact[i]);
       if (rgba[i] > 1 || rgba[i] < 0)
         Warn(call, "color() expects numbers between 0.0 and 1.0. Value of " + OneDecimal(rgba[i]) +
                        " is out of range");
     }
   } else if (c.IsString()) {
     if (std::optional<kernel::Vec4> named = LookupColor(c.AsString())) {
-      for (int i = 0; i < 4; ++i) rgba[i] = static_cast<float>((*named)[i]);
+      for (int i = 0; i < 4; ++i) {
+        exact[i] = (*named)[i];
+        rgba[i] = static_cast<float>(exact[i]);
+      }
     } else {
       Warn(call, "Unable to parse color \"" + c.AsString() + "\"");
     }
   }
   if (a[1].IsNumber()) {
-    rgba[3] = static_cast<float>(a[1].AsNumber());
+    exact[3] = a[1].AsNumber();
+    rgba[3] = static_cast<float>(exact[3]);
     if (rgba[3] < 0.0f || rgba[3] > 1.0f)
       Warn(call, "color() expects alpha between 0.0 and 1.0. Value of " + OneDecimal(rgba[3]) +
                      " is out of range");
@@ -81,7 +87,7 @@ Result<InstancePtr> Color(ModuleCall& call) {
   text += ']';
   // No colour given (OpenSCAD's -1): the children keep theirs.
   if (!(rgba[0] >= 0.0f)) return MakeInstance(call, "color", std::move(text), std::nullopt);
-  kernel::Vec4 colour(rgba[0], rgba[1], rgba[2], rgba[3] < 0.0f ? 1.0f : rgba[3]);
+  kernel::Vec4 colour(exact[0], exact[1], exact[2], exact[3] < 0.0 ? 1.0 : exact[3]);
   for (int i = 0; i < 4; ++i) colour[i] = std::clamp(colour[i], 0.0, 1.0);
   return MakeInstance(call, "color", std::move(text),
                       csg::NodeKind(csg::ColorNode{colour, {}, std::nullopt}));
