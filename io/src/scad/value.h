@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -17,6 +18,12 @@ namespace coons::io::scad {
 
 /// A function literal with its captured scope; defined by the evaluator.
 struct Closure;
+
+/// Size limits that keep an evaluation from exhausting memory; passing one is a located
+/// kLimitExceeded error. A list holds at most kMaxListElements elements (512 MiB of values);
+/// a string, and the text of echo() or str(), at most kMaxStringBytes bytes.
+inline constexpr std::size_t kMaxListElements = std::size_t{1} << 24;
+inline constexpr std::size_t kMaxStringBytes = std::size_t{1} << 28;
 
 /// OpenSCAD's [begin : step : end] range. Iteration follows OpenSCAD's development branch:
 /// begin, begin + step, ... while <= end (step > 0) or >= end (step < 0); a zero or
@@ -64,7 +71,7 @@ class Value {
   const std::string& AsString() const { return *std::get<StringPtr>(data_); }
   const Vector& AsVector() const { return *std::get<VectorPtr>(data_); }
   const std::shared_ptr<const Vector>& VectorPtrOf() const { return std::get<VectorPtr>(data_); }
-  const Range& AsRange() const { return std::get<Range>(data_); }
+  const Range& AsRange() const { return *std::get<RangePtr>(data_); }
   const std::shared_ptr<const Closure>& AsFunction() const { return std::get<ClosurePtr>(data_); }
 
   /// True for a finite or infinite number (not NaN).
@@ -90,13 +97,19 @@ class Value {
   std::string ToEchoString() const;
   /// The text str() gives: as ToEchoString, but a top-level string is not quoted.
   std::string ToStrString() const;
+  /// As ToEchoString / ToStrString, but nullopt as soon as the text passes `maxBytes` (a
+  /// vector that shares its subvectors can print exponentially long).
+  std::optional<std::string> ToEchoString(std::size_t maxBytes) const;
+  std::optional<std::string> ToStrString(std::size_t maxBytes) const;
 
  private:
   using StringPtr = std::shared_ptr<const std::string>;
   using VectorPtr = std::shared_ptr<const Vector>;
   using ClosurePtr = std::shared_ptr<const Closure>;
+  // Ranges are rare and three words long: held by pointer, they keep a Value at 24 bytes.
+  using RangePtr = std::shared_ptr<const Range>;
   // The variant's index is the Type (keep the orders equal).
-  std::variant<std::monostate, bool, double, StringPtr, VectorPtr, Range, ClosurePtr> data_;
+  std::variant<std::monostate, bool, double, StringPtr, VectorPtr, RangePtr, ClosurePtr> data_;
   friend struct VectorDeleter;  // frees deeply nested vectors without recursion
 };
 
