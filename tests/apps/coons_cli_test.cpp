@@ -89,7 +89,8 @@ bool IsWhite(const kernel::Image& img, int x, int y) {
 
 TEST(CoonsCli, RenderDemoToPng) {
   const std::string png = (Scratch() / "demo.png").string();
-  CliRun r = RunCli("render " + kDemo + " -o " + png + " --size 320x240");
+  // --camera auto: the demo's own camera() is overridden by the framing this test checks.
+  CliRun r = RunCli("render " + kDemo + " -o " + png + " --size 320x240 --camera auto");
   ASSERT_EQ(r.code, 0) << r.output;
   auto img = io::ReadPng(png);
   ASSERT_TRUE(img.ok()) << img.error().ToString();
