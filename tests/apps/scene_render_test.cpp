@@ -148,5 +148,34 @@ TEST(SceneRender, MaterialDiffuseColourReachesThePixels) {
   EXPECT_EQ(Pixel(red, 40, 30), (std::vector<int>{255, 0, 0, 255}));
 }
 
+TEST(SceneRender, MaterialTextureIsProjectedOntoTheModel) {
+  // An 8 x 8 texture, red in its left half (u < 0.5) and blue in its right. Projected along
+  // z over the model's 10-unit extent, u = x / 10 (repeating): the cube's front face
+  // (x in [-5, 5]) is blue left of the centre (u in [-0.5, 0), read as [0.5, 1)) and red
+  // right of it. 2.5 units either side of the centre is 5.6 pixels (60 px for
+  // 2 * 50 * tan(15 deg) = 26.8 units).
+  kernel::Image tex(8, 8, 3);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) tex.At(x, y, x < 4 ? 0 : 2) = 255;
+  ASSERT_TRUE(io::WritePng((Scratch() / "halves.png").string(), tex).ok());
+  const kernel::Image img = Render("texture",
+                                   "camera(eye = [0, -50, 0], fov = 30);\n"
+                                   "light(direction = [0, 1, 0], shadows = false);\n"
+                                   "material(diffuse = \"white\", specular = 0, texture = "
+                                   "\"halves.png\") cube(10, center = true);\n");
+  EXPECT_GT(img.At(34, 30, 2), img.At(34, 30, 0) + 150);
+  EXPECT_GT(img.At(46, 30, 0), img.At(46, 30, 2) + 150);
+  // A texture that is not a PNG is an error at the material() call.
+  std::ofstream(Scratch() / "bad.png") << "not a png";
+  const fs::path in = Scratch() / "bad_texture.scad";
+  std::ofstream(in) << "material(texture = \"bad.png\") cube(1);\n";
+  const test::ProcessResult r = test::RunProcess(
+      {COONS_CLI, "render", in.string(), "-o", (Scratch() / "bad.png.png").string()}, 60);
+  EXPECT_TRUE(r.exited && r.code == 1) << test::Describe(r);
+  EXPECT_NE(r.output.find("bad_texture.scad:1:1: material \"\": cannot use texture"),
+            std::string::npos)
+      << r.output;
+}
+
 }  // namespace
 }  // namespace coons
