@@ -21,6 +21,14 @@ const Value* Evaluator::FindSpecial(Sym s, const Frame& f) const {
   return builtinFrame_->FindLocal(s);
 }
 
+const Value* Evaluator::LookupQuiet(Sym s, const Frame& f) const {
+  if (prog_.symbols.IsSpecial(s)) return FindSpecial(s, f);
+  for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
+    if (const Value* v = fr->FindLocal(s)) return v;
+  }
+  return nullptr;
+}
+
 Value Evaluator::Lookup(Sym s, const Frame& f, const Loc& loc) {
   if (prog_.symbols.IsSpecial(s)) {
     if (s == symDollarChildren_) {
@@ -73,7 +81,16 @@ Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
       const Value b = Eval(*e.kids[0], f);
       const Value s = e.kids.size() > 2 ? Eval(*e.kids[1], f) : Value::Number(1.0);
       const Value en = Eval(*e.kids[e.kids.size() > 2 ? 2 : 1], f);
-      if (!b.IsNumber() || !s.IsNumber() || !en.IsNumber()) return {};
+      if (!b.IsNumber() || !en.IsNumber()) {
+        Warn("Unable to convert [" + b.ToEchoString() + ":...:" + en.ToEchoString() +
+                 "] to a range",
+             e.loc);
+        return {};
+      }
+      if (!s.IsNumber()) {
+        Warn("Unable to convert [...:" + s.ToEchoString() + ":...] to a step value", e.loc);
+        return {};
+      }
       Range r{b.AsNumber(), s.AsNumber(), en.AsNumber()};
       if (r.step > 0 && r.begin > r.end) {
         Warn("begin is greater than the end, but step is positive", e.loc);
@@ -137,7 +154,7 @@ Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
       if (e.kids.empty()) return {};
       return EvalTail(*e.kids[0], f, tail);
     case ExprKind::kEcho:
-      diag_.Echo(EchoText(e.bindings, f));
+      sink_->Echo(EchoText(e.bindings, f));
       if (e.kids.empty()) return {};
       return EvalTail(*e.kids[0], f, tail);
     case ExprKind::kFunctionLit: {
@@ -227,6 +244,22 @@ std::vector<std::pair<Sym, Value>> Evaluator::EvalArgs(const std::vector<Binding
   return out;
 }
 
+void Evaluator::FillBuiltinArgs(const std::vector<Binding>& args, const FramePtr& f,
+                                std::vector<Argument>& out) {
+  out.resize(args.size());
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const Binding& b = args[i];
+    Argument& a = out[i];
+    if (b.name != kNoSym) {
+      a.name.assign(Name(b.name));
+    } else {
+      a.name.clear();
+    }
+    a.value = Eval(*b.expr, f);
+    SetLoc(a.loc, b.loc);
+  }
+}
+
 std::vector<Argument> Evaluator::EvalBuiltinArgs(const std::vector<Binding>& args,
                                                  const FramePtr& f) {
   std::vector<Argument> out;
@@ -280,6 +313,9 @@ void Evaluator::BindParams(const std::vector<Binding>& params,
     while (p < params.size() && params[p].name != n) ++p;
     if (p == params.size()) {
       if (prog_.symbols.IsSpecial(n)) {
+        if (frame->FindLocal(n)) {
+          Warn("argument \"" + Name(n) + "\" supplied more than once", loc);
+        }
         frame->Set(n, args[i].second);
       } else {
         if (warnUnknown) Warn("variable \"" + Name(n) + "\" not specified as parameter", loc);
@@ -382,32 +418,39 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
 
 Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
   FoundFunction out;
-  const Frame* last = nullptr;
+  if (prog_.symbols.IsSpecial(name)) {
+    if (const Value* v = FindSpecial(name, *f); v && v->IsFunction()) {
+      out.closure = v->AsFunction();
+      out.env = out.closure->env;
+    }
+    return out;
+  }
+  const Frame* lastBlock = nullptr;
   for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get()) {
     if (const Value* v = fr->FindLocal(name); v && v->IsFunction()) {
       out.closure = v->AsFunction();
       out.env = out.closure->env;
       return out;
     }
-    if (fr->block) {
-      for (const auto& fd : fr->block->functions) {
-        if (fd->name == name) {
-          out.def = fd.get();
-          out.env = const_cast<Frame*>(fr)->shared_from_this();
-          return out;
-        }
+    if (!fr->block) continue;
+    lastBlock = fr;
+    const auto& fns = fr->block->functions;
+    // The last definition of a name in a scope is the one OpenSCAD uses.
+    for (auto it = fns.rbegin(); it != fns.rend(); ++it) {
+      if ((*it)->name == name) {
+        out.def = it->get();
+        out.env = const_cast<Frame*>(fr)->shared_from_this();
+        return out;
       }
     }
-    last = fr;
   }
   // Functions of use<>d files, visible from the file's top level.
-  if (last && last->block) {
-    const std::uint32_t file = last->block->file;
-    for (std::uint32_t u : prog_.files[file]->uses) {
-      const Block* top = prog_.files[u]->top.get();
-      for (const auto& fd : top->functions) {
-        if (fd->name == name) {
-          out.def = fd.get();
+  if (lastBlock) {
+    for (std::uint32_t u : prog_.files[lastBlock->block->file]->uses) {
+      const auto& fns = prog_.files[u]->top->functions;
+      for (auto it = fns.rbegin(); it != fns.rend(); ++it) {
+        if ((*it)->name == name) {
+          out.def = it->get();
           out.env = UsedFileFrame(u);
           return out;
         }
@@ -458,11 +501,20 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
     if (name == symParentModule_) {
       return ParentModule(EvalBuiltinArgs(e.bindings, f), e.loc);
     }
+    if (name == symIsUndef_ && e.bindings.size() == 1 && e.bindings[0].name == kNoSym &&
+        e.bindings[0].expr->kind == ExprKind::kVariable) {
+      // OpenSCAD's is_undef(x) asks whether x is defined without warning when it is not.
+      return Value::Bool(LookupQuiet(e.bindings[0].expr->sym, *f) == nullptr ||
+                         LookupQuiet(e.bindings[0].expr->sym, *f)->IsUndef());
+    }
     if (name < builtinFunctions_.size() && builtinFunctions_[name]) {
       CheckStack("function", name, e.loc);
-      FunctionCall call{Name(name), prog_.ToFileLoc(e.loc), EvalBuiltinArgs(e.bindings, f), diag_,
-                        randomState_};
+      std::vector<Argument> args = TakeArgs();
+      FillBuiltinArgs(e.bindings, f, args);
+      FunctionCall call{Name(name), TakeLoc(e.loc), std::move(args), *sink_, randomState_};
       Result<Value> r = builtinFunctions_[name](call);
+      ReturnArgs(std::move(call.args));
+      ReturnLoc(std::move(call.loc));
       if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(e.loc)), {}};
       return std::move(r).value();
     }
@@ -548,14 +600,12 @@ void Evaluator::AppendElement(const Expr& e, const FramePtr& f, Value::Vector& o
         } else {
           push(Eval(body, frame));
         }
+        // The updates run in order, each seeing the ones before it.
         FramePtr next = NewFrame(f, f.get());
-        // The update sees the previous iteration's variables.
+        for (const auto& [k, v] : frame->vars) next->vars.emplace_back(k, v);
         for (const Binding& b : e.bindings2) {
           if (b.name == kNoSym) continue;
-          next->Set(b.name, Eval(*b.expr, frame));
-        }
-        for (const auto& [k, v] : frame->vars) {
-          if (!next->FindLocal(k)) next->vars.emplace_back(k, v);
+          next->Set(b.name, Eval(*b.expr, next));
         }
         frame = std::move(next);
       }

@@ -46,7 +46,7 @@ Value Vec3(double a, double b, double c) {
 
 Evaluator::Evaluator(const Program& program, const EvalOptions& options, Diagnostics& diag,
                      InstanceBuilder& builder)
-    : prog_(program), options_(options), diag_(diag), builder_(builder) {
+    : prog_(program), options_(options), diag_(diag), builder_(builder), sink_(&diag) {
   const SymbolTable& st = prog_.symbols;
   symChildren_ = st.Find("children");
   symDollarChildren_ = st.Find("$children");
@@ -65,6 +65,7 @@ Evaluator::Evaluator(const Program& program, const EvalOptions& options, Diagnos
   symVpt_ = st.Find("$vpt");
   symVpd_ = st.Find("$vpd");
   symVpf_ = st.Find("$vpf");
+  symIsUndef_ = st.Find("is_undef");
   builtinFunctions_.assign(st.size(), nullptr);
   builtinModules_.assign(st.size(), nullptr);
   for (const BuiltinFunction& b : BuiltinFunctions()) {
@@ -98,9 +99,10 @@ Evaluator::FoundModule Evaluator::FindModule(Sym name, const FramePtr& f) {
   for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get()) {
     if (!fr->block) continue;
     lastBlock = fr;
-    for (const auto& md : fr->block->modules) {
-      if (md->name == name) {
-        out.def = md.get();
+    const auto& mods = fr->block->modules;
+    for (auto it = mods.rbegin(); it != mods.rend(); ++it) {
+      if ((*it)->name == name) {
+        out.def = it->get();
         out.env = const_cast<Frame*>(fr)->shared_from_this();
         return out;
       }
@@ -108,9 +110,10 @@ Evaluator::FoundModule Evaluator::FindModule(Sym name, const FramePtr& f) {
   }
   if (lastBlock) {
     for (std::uint32_t u : prog_.files[lastBlock->block->file]->uses) {
-      for (const auto& md : prog_.files[u]->top->modules) {
-        if (md->name == name) {
-          out.def = md.get();
+      const auto& mods = prog_.files[u]->top->modules;
+      for (auto it = mods.rbegin(); it != mods.rend(); ++it) {
+        if ((*it)->name == name) {
+          out.def = it->get();
           out.env = UsedFileFrame(u);
           return out;
         }
@@ -203,7 +206,7 @@ InstancePtr Evaluator::InstantiateInner(const Statement& s, const FramePtr& f) {
     return GroupOf(std::move(kids), s.loc);
   }
   if (name == symEcho_) {
-    diag_.Echo(EchoText(s.args, f));
+    sink_->Echo(EchoText(s.args, f));
     std::vector<InstancePtr> kids;
     EvalBlockInto(*s.body, NewFrame(f, f.get()), kids);
     return GroupOf(std::move(kids), s.loc);
@@ -281,13 +284,28 @@ InstancePtr Evaluator::CallBuiltinModule(ModuleHandler handler, const Statement&
       cf->Set(s.args[i].name, args[i].value);
     }
   }
+  // OpenSCAD makes the node (and warns about its arguments) before it instantiates the
+  // children: what the children say is held back until the handler has run.
   std::vector<InstancePtr> kids;
-  EvalBlockInto(*s.body, NewFrame(cf, cf.get()), kids);
+  Diagnostics held;
+  Diagnostics* outer = sink_;
+  if (!s.body->statements.empty() || !s.body->assignments.empty()) {
+    sink_ = &held;
+    try {
+      EvalBlockInto(*s.body, NewFrame(cf, cf.get()), kids);
+    } catch (EvalAbort&) {
+      sink_ = outer;
+      for (Diagnostic& d : held.Take()) sink_->Add(std::move(d));
+      throw;
+    }
+    sink_ = outer;
+  }
   FrameSpecials specials(*this, prog_.symbols, *cf);
   ModuleCall call{Name(s.name),       prog_.ToFileLoc(s.loc), std::move(args),
-                  specials,           std::move(kids),        diag_,
+                  specials,           std::move(kids),        *sink_,
                   builder_,           settings_,              prog_.files[s.loc.file]->directory};
   Result<InstancePtr> r = handler(call);
+  for (Diagnostic& d : held.Take()) sink_->Add(std::move(d));
   if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(s.loc)), {}};
   return std::move(r).value();
 }

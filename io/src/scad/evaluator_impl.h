@@ -20,12 +20,44 @@ struct ChildrenInfo {
   std::shared_ptr<Frame> scope;  ///< where the instantiation was written
 };
 
+/// A scope's variables: a few inline (most scopes have one to four), more on the heap.
+class SmallVars {
+ public:
+  using Entry = std::pair<Sym, Value>;
+  Entry* begin() { return heap_.empty() ? inline_ : heap_.data(); }
+  Entry* end() { return begin() + size_; }
+  const Entry* begin() const { return heap_.empty() ? inline_ : heap_.data(); }
+  const Entry* end() const { return begin() + size_; }
+  std::size_t size() const { return size_; }
+  Entry& operator[](std::size_t i) { return begin()[i]; }
+  void reserve(std::size_t) {}
+  void emplace_back(Sym s, Value v) {
+    if (heap_.empty() && size_ < kInline) {
+      inline_[size_].first = s;
+      inline_[size_].second = std::move(v);
+    } else {
+      if (heap_.empty()) {
+        heap_.reserve(kInline * 2);
+        for (std::size_t i = 0; i < size_; ++i) heap_.push_back(std::move(inline_[i]));
+      }
+      heap_.emplace_back(s, std::move(v));
+    }
+    ++size_;
+  }
+
+ private:
+  static constexpr std::size_t kInline = 4;
+  Entry inline_[kInline];
+  std::vector<Entry> heap_;
+  std::size_t size_ = 0;
+};
+
 struct Frame : std::enable_shared_from_this<Frame> {
   std::shared_ptr<Frame> lexParent;
   Frame* dynParent = nullptr;
   const Block* block = nullptr;      ///< definitions visible here
   const ChildrenInfo* children = nullptr;
-  std::vector<std::pair<Sym, Value>> vars;
+  SmallVars vars;
 
   const Value* FindLocal(Sym s) const {
     for (const auto& [k, v] : vars) {
@@ -44,6 +76,74 @@ struct Frame : std::enable_shared_from_this<Frame> {
   }
 };
 using FramePtr = std::shared_ptr<Frame>;
+
+/// Recycles the memory of frames (one size: a Frame with its shared_ptr control block), so
+/// that a call costs no trip to malloc. One per evaluation; outlives every frame it gave.
+class FramePool {
+ public:
+  FramePool() = default;
+  FramePool(const FramePool&) = delete;
+  FramePool& operator=(const FramePool&) = delete;
+  ~FramePool() {
+    for (void* p : blocks_) ::operator delete(p);
+  }
+  void* Get(std::size_t bytes) {
+    if (bytes == size_ && free_) {
+      Node* n = free_;
+      free_ = n->next;
+      return n;
+    }
+    if (size_ == 0) size_ = bytes;
+    if (bytes != size_) return ::operator new(bytes);
+    if (!free_) Refill();
+    Node* n = free_;
+    free_ = n->next;
+    return n;
+  }
+  void Put(void* p, std::size_t bytes) {
+    if (bytes != size_) {
+      ::operator delete(p);
+      return;
+    }
+    Node* n = static_cast<Node*>(p);
+    n->next = free_;
+    free_ = n;
+  }
+
+ private:
+  struct Node {
+    Node* next;
+  };
+  void Refill() {
+    constexpr std::size_t kPerBlock = 256;
+    const std::size_t stride = (std::max(size_, sizeof(Node)) + 15) / 16 * 16;
+    char* block = static_cast<char*>(::operator new(stride * kPerBlock));
+    blocks_.push_back(block);
+    for (std::size_t i = 0; i < kPerBlock; ++i) {
+      Node* n = reinterpret_cast<Node*>(block + i * stride);
+      n->next = free_;
+      free_ = n;
+    }
+  }
+  std::size_t size_ = 0;
+  Node* free_ = nullptr;
+  std::vector<void*> blocks_;
+};
+
+template <typename T>
+struct PoolAllocator {
+  using value_type = T;
+  FramePool* pool;
+  explicit PoolAllocator(FramePool* p) : pool(p) {}
+  template <typename U>
+  PoolAllocator(const PoolAllocator<U>& o) : pool(o.pool) {}  // NOLINT: rebinding
+  T* allocate(std::size_t n) { return static_cast<T*>(pool->Get(sizeof(T) * n)); }
+  void deallocate(T* p, std::size_t n) { pool->Put(p, sizeof(T) * n); }
+  template <typename U>
+  bool operator==(const PoolAllocator<U>& o) const {
+    return pool == o.pool;
+  }
+};
 
 /// An evaluation error on its way up: the error and the TRACE lines added as it leaves
 /// calls.
@@ -74,6 +174,7 @@ class Evaluator {
   Value EvalTail(const Expr& e, const FramePtr& f, TailCall* tail);
   void AppendElement(const Expr& e, const FramePtr& f, Value::Vector& out);
   Value Lookup(Sym s, const Frame& f, const Loc& loc);
+  const Value* LookupQuiet(Sym s, const Frame& f) const;
   const Value* FindSpecial(Sym s, const Frame& f) const;
   Value EvalCall(const Expr& e, const FramePtr& f, TailCall* tail);
   Value CallUser(const FunctionDef* def, std::shared_ptr<const Closure> closure, FramePtr env,
@@ -83,6 +184,35 @@ class Evaluator {
   std::vector<std::pair<Sym, Value>> EvalArgs(const std::vector<Binding>& args,
                                               const FramePtr& f);
   std::vector<Argument> EvalBuiltinArgs(const std::vector<Binding>& args, const FramePtr& f);
+  // Built-in calls reuse argument vectors and locations (their strings keep their capacity),
+  // so that a call of sin() costs no allocation.
+  void FillBuiltinArgs(const std::vector<Binding>& args, const FramePtr& f,
+                       std::vector<Argument>& out);
+  std::vector<Argument> TakeArgs() {
+    if (argScratch_.empty()) return {};
+    std::vector<Argument> v = std::move(argScratch_.back());
+    argScratch_.pop_back();
+    return v;
+  }
+  void ReturnArgs(std::vector<Argument>&& v) {
+    for (Argument& a : v) a.value = Value();
+    argScratch_.push_back(std::move(v));
+  }
+  FileLoc TakeLoc(const Loc& l) {
+    FileLoc out;
+    if (!locScratch_.empty()) {
+      out = std::move(locScratch_.back());
+      locScratch_.pop_back();
+    }
+    SetLoc(out, l);
+    return out;
+  }
+  void SetLoc(FileLoc& out, const Loc& l) const {
+    out.file.assign(prog_.files[l.file]->display);
+    out.line = l.line;
+    out.column = l.column;
+  }
+  void ReturnLoc(FileLoc&& l) { locScratch_.push_back(std::move(l)); }
   void EvalLetBindings(const std::vector<Binding>& bindings, const FramePtr& target,
                        const FramePtr& evalIn, bool warnDuplicates);
   std::string EchoText(const std::vector<Binding>& args, const FramePtr& f);
@@ -97,6 +227,7 @@ class Evaluator {
         return;
       case Value::Type::kRange: {
         const Range& r = v.AsRange();
+        if (r.step == 0) return;  // OpenSCAD iterates nothing
         const std::size_t n = r.Count();
         if (n >= kMaxRangeSteps) {
           Warn("Bad range parameter in for statement: too many elements (" +
@@ -159,13 +290,13 @@ class Evaluator {
   FoundFunction FindFunction(Sym name, const FramePtr& f);
   FramePtr UsedFileFrame(std::uint32_t file);
   FramePtr NewFrame(FramePtr lex, Frame* dyn, const Block* block = nullptr) {
-    auto fr = std::make_shared<Frame>();
+    auto fr = std::allocate_shared<Frame>(PoolAllocator<Frame>(&pool_));
     fr->lexParent = std::move(lex);
     fr->dynParent = dyn;
     fr->block = block;
     return fr;
   }
-  void Warn(std::string msg, const Loc& loc) { diag_.Warning(std::move(msg), prog_.ToFileLoc(loc)); }
+  void Warn(std::string msg, const Loc& loc) { sink_->Warning(std::move(msg), prog_.ToFileLoc(loc)); }
   [[noreturn]] void Abort(ErrorCode code, std::string msg, const Loc& loc) {
     throw EvalAbort{MakeError(code, std::move(msg)).At(prog_.ToFileLoc(loc)), {}};
   }
@@ -173,10 +304,12 @@ class Evaluator {
   const std::string& Name(Sym s) const { return prog_.symbols.Name(s); }
   Value ParentModule(const std::vector<Argument>& args, const Loc& loc);
 
+  FramePool pool_;  // first: destroyed after every frame the members hold
   const Program& prog_;
   const EvalOptions& options_;
   Diagnostics& diag_;
   InstanceBuilder& builder_;
+  Diagnostics* sink_ = nullptr;  ///< where module children report (buffered, see CallBuiltinModule)
   SceneSettings settings_;
   std::uint64_t randomState_ = 0;
   FramePtr builtinFrame_;
@@ -185,6 +318,8 @@ class Evaluator {
   std::vector<FunctionHandler> builtinFunctions_;  ///< by symbol
   std::vector<ModuleHandler> builtinModules_;      ///< by symbol
   std::vector<Sym> moduleStack_;
+  std::vector<std::vector<Argument>> argScratch_;
+  std::vector<FileLoc> locScratch_;
   std::size_t depth_ = 0;
   const char* stackBase_ = nullptr;
   InstancePtr root_;
@@ -193,7 +328,7 @@ class Evaluator {
   // Frequently used symbols.
   Sym symChildren_, symDollarChildren_, symParentModule_, symParentModules_, symFor_,
       symIntersectionFor_, symEcho_, symAssert_, symLet_, symEach_, symFn_, symFa_, symFs_,
-      symVpr_, symVpt_, symVpd_, symVpf_;
+      symVpr_, symVpt_, symVpd_, symVpf_, symIsUndef_;
 };
 
 }  // namespace coons::io::scad
