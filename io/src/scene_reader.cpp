@@ -20,18 +20,12 @@ class SceneTree {
   std::vector<scad::InstancePtr> top;
   bool rootModifier = false;
 
+  // The top-level instances (a `!` one is written itself, even when it is a group), then
+  // the empty line OpenSCAD ends its .csg files with.
   std::string Dump() const {
-    std::string out;
-    if (rootModifier) {
-      // A `!` instance is written itself, even when it is a group.
-      scad::InstanceBuilder b;
-      for (const auto& t : top) out += scad::DumpCsg(b.Group({t}, t ? t->loc : FileLoc{}));
-      return out;
-    }
-    for (const auto& t : top) {
-      scad::InstanceBuilder b;
-      out += scad::DumpCsg(b.Group({t}, t ? t->loc : FileLoc{}));
-    }
+    scad::InstanceBuilder b;
+    std::string out = scad::DumpCsg(b.Group(top, FileLoc{}));
+    out += '\n';
     return out;
   }
 

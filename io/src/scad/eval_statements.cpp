@@ -180,8 +180,9 @@ InstancePtr Evaluator::InstantiateInner(const Statement& s, const FramePtr& f) {
   if (s.kind == Statement::Kind::kIf) {
     const bool c = Eval(*s.cond, f).Truthy();
     const Block* b = c ? s.body.get() : s.elseBody.get();
+    if (!b) return nullptr;  // no branch taken: no node
     std::vector<InstancePtr> kids;
-    if (b) EvalBlockInto(*b, NewFrame(f, f.get()), kids);
+    EvalBlockInto(*b, NewFrame(f, f.get()), kids);
     return GroupOf(std::move(kids), s.loc);
   }
   const Sym name = s.name;
@@ -190,29 +191,22 @@ InstancePtr Evaluator::InstantiateInner(const Statement& s, const FramePtr& f) {
     std::vector<InstancePtr> kids;
     if (!s.args.empty()) {
       ForBindings(s.args, 0, f, [&](const FramePtr& inner) {
-        if (intersect) {
-          std::vector<InstancePtr> one;
-          EvalBlockInto(*s.body, NewFrame(inner, inner.get()), one);
-          kids.push_back(GroupOf(std::move(one), s.loc));
-        } else {
-          EvalBlockInto(*s.body, NewFrame(inner, inner.get()), kids);
-        }
+        EvalBlockInto(*s.body, NewFrame(inner, inner.get()), kids);
       });
     }
-    if (intersect) {
-      if (kids.empty()) return GroupOf({}, s.loc);
-      return builder_.Intersection(std::move(kids), prog_.ToFileLoc(s.loc));
-    }
+    if (intersect) return builder_.Intersection(std::move(kids), prog_.ToFileLoc(s.loc));
     return GroupOf(std::move(kids), s.loc);
   }
   if (name == symEcho_) {
     sink_->Echo(EchoText(s.args, f));
+    if (s.body->statements.empty()) return nullptr;  // OpenSCAD keeps no node for it
     std::vector<InstancePtr> kids;
     EvalBlockInto(*s.body, NewFrame(f, f.get()), kids);
     return GroupOf(std::move(kids), s.loc);
   }
   if (name == symAssert_) {
     CheckAssert(s.args, f, s.loc);
+    if (s.body->statements.empty()) return nullptr;
     std::vector<InstancePtr> kids;
     EvalBlockInto(*s.body, NewFrame(f, f.get()), kids);
     return GroupOf(std::move(kids), s.loc);
