@@ -108,14 +108,15 @@ TEST(DeepNesting, VectorsAndUnaryOperatorsNestToo) {
   // (column 5 + kMaxNestingDepth) is past the limit.
   ExpectTooDeep(ParseScene("cube(" + Repeat("-", minus + 2) + "2);", "deep.csg"), 1,
                 static_cast<int>(5 + kMaxNestingDepth));
-  // Nested vectors under the limit are parsed (and refused as a size by the cube, with the
-  // value in the message), past it they are a nesting error.
+  // Nested vectors under the limit are parsed and evaluated (the value is no cube size, which
+  // OpenSCAD warns about or refuses), past it they are a nesting error.
   auto vectors = ParseScene(
       "cube(" + Repeat("[", kMaxNestingDepth - 1) + "1" + Repeat("]", kMaxNestingDepth - 1) + ");",
       "deep.csg");
-  ASSERT_FALSE(vectors.ok());
-  EXPECT_EQ(vectors.error().code(), ErrorCode::kInvalidArgument);
-  EXPECT_NE(vectors.error().message().find("cube size must be"), std::string::npos);
+  if (!vectors.ok()) {
+    EXPECT_NE(vectors.error().message().find("cube size"), std::string::npos)
+        << vectors.error().ToString();
+  }
   ExpectTooDeep(
       ParseScene("cube(" + Repeat("[", 100000) + "1" + Repeat("]", 100000) + ");", "deep.csg"), 1,
       static_cast<int>(5 + kMaxNestingDepth + 1));

@@ -98,44 +98,69 @@ TEST(SceneReader, InfNanAndColours) {
   kernel::Vec4 g = std::get<csg::ColorNode>(root->children()[1]->kind()).rgba;
   EXPECT_EQ(g.g, 1.0);
   EXPECT_NEAR(g.a, 128.0 / 255.0, 1e-15);
-  // inf and nan are values; primitives reject them with the argument's location.
-  EXPECT_EQ(ParseFails("cube([inf, 1, 1]);").ToString(),
+  // inf and nan are values (1/0, 0/0: OpenSCAD has no literals for them); primitives reject
+  // them with the call's location.
+  EXPECT_EQ(ParseFails("cube([1/0, 1, 1]);").ToString(),
             "part.scad:1:1: cube size x must be finite and >= 0 (got inf)");
-  EXPECT_EQ(ParseFails("sphere(r = nan);").ToString(),
+  EXPECT_EQ(ParseFails("sphere(r = 0/0);").ToString(),
             "part.scad:1:1: sphere radius must be finite and >= 0 (got nan)");
-  EXPECT_EQ(ParseFails("translate([-inf, 0, 0]) cube(1);").code(), ErrorCode::kInvalidArgument);
+  // A transform OpenSCAD cannot convert is a warning, as in OpenSCAD.
+  auto inf = ParseScene("translate([-1/0, 0, 0]) cube(1);", "part.scad");
+  ASSERT_TRUE(inf.ok()) << inf.error().ToString();
+  ASSERT_EQ(inf->warnings.size(), 1u);
+  EXPECT_EQ(inf->warnings[0].ToString(),
+            "part.scad:1:1: Unable to convert translate([-inf, 0, 0]) parameter to a vec3 or "
+            "vec2 of numbers");
 }
 
 TEST(SceneReader, MalformedInputGivesFileLineColumn) {
   EXPECT_EQ(ParseFails("cube(1;\n").ToString(),
-            "part.scad:1:7: expected ',' or ')' in arguments of 'cube', found ';'");
+            "part.scad:1:7: syntax error: expected ',' or ')' in arguments, found ';'");
   EXPECT_EQ(ParseFails("union() {\n  cube(1);\n").ToString(),
-            "part.scad:3:1: expected '}' to close the block, found end of file");
-  EXPECT_EQ(ParseFails("\n  frobnicate(1);").ToString(),
-            "part.scad:2:3: unknown module 'frobnicate'");
-  EXPECT_EQ(
-      ParseFails("cube(size = \"big\");").ToString(),
-      "part.scad:1:13: cube size must be a number or a vector of 1 to 3 numbers (got \"big\")");
+            "part.scad:3:1: syntax error: expected '}', found end of file");
   EXPECT_EQ(ParseFails("sphere(r = -2.5);").ToString(),
             "part.scad:1:1: sphere radius must be finite and >= 0 (got -2.5)");
   EXPECT_EQ(ParseFails("cube(1) @").ToString(), "part.scad:1:9: unexpected character '@'");
   EXPECT_EQ(ParseFails("cube(\"abc);").ToString(), "part.scad:1:6: unterminated string");
   EXPECT_EQ(ParseFails("/* open").ToString(), "part.scad:1:1: unterminated /* comment");
-  EXPECT_EQ(ParseFails("polyhedron(points=[[0,0,0]], faces=[[0,1,2]]);").code(),
-            ErrorCode::kInvalidArgument);
   EXPECT_EQ(ParseFails("hull() cube(1);").code(), ErrorCode::kUnsupported);
-  EXPECT_EQ(ParseFails("x = 3;").code(), ErrorCode::kUnsupported);
-  EXPECT_EQ(ParseFails("color(\"nosuchcolour\") cube(1);").code(), ErrorCode::kInvalidArgument);
-  EXPECT_EQ(ParseFails("cube(1 + \"a\");").ToString(),
-            "part.scad:1:8: operator + is not defined for number and string");
+  EXPECT_EQ(ParseFails("assert(1 > 2, \"too small\");").ToString(),
+            "part.scad:1:1: Assertion '(1 > 2)' failed: \"too small\"");
+}
+
+TEST(SceneReader, OpenScadWarningsLetEvaluationGoOn) {
+  // What OpenSCAD warns about and goes on from: unknown modules, variables and functions,
+  // undefined operations, wrong arguments.
+  auto scene = ParseScene("\n  frobnicate(1);\nx = y + 1;\ncube(1 + \"a\");\nz = nofun(2);",
+                          "w.scad");
+  ASSERT_TRUE(scene.ok()) << scene.error().ToString();
+  std::vector<std::string> got;
+  for (const Error& w : scene->warnings) got.push_back(w.ToString());
+  ASSERT_GE(got.size(), 5u);
+  EXPECT_EQ(got[0], "w.scad:3:5: Ignoring unknown variable \"y\"");
+  EXPECT_EQ(got[1], "w.scad:3:5: undefined operation (undefined + number)");
+  EXPECT_EQ(got[2], "w.scad:5:5: Ignoring unknown function 'nofun'");
+  EXPECT_EQ(got[3], "w.scad:2:3: Ignoring unknown module 'frobnicate'");
+  EXPECT_EQ(got[4], "w.scad:4:6: undefined operation (number + string)");
+}
+
+TEST(SceneReader, ArgumentsOpenScadCannotConvertAreWarnings) {
+  auto scene = ParseScene("cube(size = \"big\");\npolyhedron(points=[[0,0,0]], faces=[[0,1,2]]);",
+                          "part.scad");
+  ASSERT_TRUE(scene.ok()) << scene.error().ToString();
+  ASSERT_EQ(scene->warnings.size(), 3u);
+  EXPECT_EQ(scene->warnings[0].ToString(),
+            "part.scad:1:1: Unable to convert cube(size=\"big\", ...) parameter to a number or a "
+            "vec3 of numbers");
+  EXPECT_EQ(scene->warnings[1].ToString(),
+            "part.scad:2:1: Point index 1 is out of bounds (from faces[0][1])");
 }
 
 TEST(SceneReader, UnknownArgumentsAreWarnings) {
   auto scene = ParseScene("cube(size = 1, colour = 3);", "w.scad");
   ASSERT_TRUE(scene.ok());
   ASSERT_EQ(scene->warnings.size(), 1u);
-  EXPECT_EQ(scene->warnings[0].ToString(),
-            "w.scad:1:25: cube(): unknown argument 'colour' ignored");
+  EXPECT_EQ(scene->warnings[0].ToString(), "w.scad:1:1: variable \"colour\" not specified as parameter");
 }
 
 TEST(SceneReader, DemoSceneEvaluatesToAValidSolid) {

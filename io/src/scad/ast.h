@@ -79,6 +79,12 @@ enum class ExprKind : std::uint8_t {
 };
 
 struct Expr {
+  Expr() = default;
+  Expr(const Expr&) = delete;
+  Expr& operator=(const Expr&) = delete;
+  /// Frees nested operands iteratively: a tree as deep as the nesting limit never
+  /// overflows the stack of the thread that drops it.
+  ~Expr();
   ExprKind kind;
   std::uint8_t op = 0;  ///< BinaryOp / UnaryOp
   /// kVector: true when some element is a comprehension element (else a plain literal).
@@ -123,6 +129,11 @@ struct ModuleDef {
 /// A scope as the parser builds it: assignments (the last one of a name takes the first
 /// one's place), instantiations in order, and the modules and functions defined in it.
 struct Block {
+  Block() = default;
+  Block(const Block&) = delete;
+  Block& operator=(const Block&) = delete;
+  /// Frees nested statements iteratively (see ~Expr).
+  ~Block();
   std::vector<Assignment> assignments;
   std::vector<StatementPtr> statements;
   std::vector<std::unique_ptr<ModuleDef>> modules;

@@ -157,6 +157,55 @@ void Print(const Expr& e, const SymbolTable& st, std::string& out) {
 
 }  // namespace
 
+namespace {
+void TakeExprs(std::vector<ExprPtr>& from, std::vector<ExprPtr>& to) {
+  for (ExprPtr& e : from) {
+    if (e) to.push_back(std::move(e));
+  }
+  from.clear();
+}
+void TakeBindings(std::vector<Binding>& from, std::vector<ExprPtr>& to) {
+  for (Binding& b : from) {
+    if (b.expr) to.push_back(std::move(b.expr));
+  }
+}
+}  // namespace
+
+Expr::~Expr() {
+  if (kids.empty() && bindings.empty() && bindings2.empty()) return;
+  std::vector<ExprPtr> work;
+  TakeExprs(kids, work);
+  TakeBindings(bindings, work);
+  TakeBindings(bindings2, work);
+  while (!work.empty()) {
+    ExprPtr e = std::move(work.back());
+    work.pop_back();
+    TakeExprs(e->kids, work);
+    TakeBindings(e->bindings, work);
+    TakeBindings(e->bindings2, work);
+  }
+}
+
+Block::~Block() {
+  std::vector<std::unique_ptr<Block>> work;
+  auto takeFrom = [&work](Block& b) {
+    for (StatementPtr& s : b.statements) {
+      if (!s) continue;
+      if (s->body) work.push_back(std::move(s->body));
+      if (s->elseBody) work.push_back(std::move(s->elseBody));
+    }
+    for (auto& m : b.modules) {
+      if (m && m->body) work.push_back(std::move(m->body));
+    }
+  };
+  takeFrom(*this);
+  while (!work.empty()) {
+    std::unique_ptr<Block> b = std::move(work.back());
+    work.pop_back();
+    takeFrom(*b);
+  }
+}
+
 std::string ExprToString(const Expr& e, const SymbolTable& symbols) {
   std::string out;
   Print(e, symbols, out);

@@ -116,7 +116,7 @@ class Lexer {
         Advance();
         for (;;) {
           if (AtEnd()) {
-            err = Error("unterminated comment", line, col);
+            err = Error("unterminated /* comment", line, col);
             return false;
           }
           if (Peek() == '*' && Peek(1) == '/') {
