@@ -6,11 +6,13 @@
 //
 // A file passes when:
 // - it has an expected .csg: `coons dump FILE -o OUT.csg` exits 0 and OUT.csg equals the
-//   expectation line by line, after upstream's one normalisation (", timestamp = N" removed),
+//   expectation line by line, after upstream's normalisation (", timestamp = N" removed, line
+//   breaks at the start and the end dropped, CRLF as LF),
 //   numbers compared as OpenSCAD prints them (6 significant digits, so "1e+06" and "1000000"
 //   are the same number);
 // - it has an expected .echo: `coons echo FILE -o OUT.echo` (with the flags upstream gives two
-//   files) writes exactly the expectation, and exits 0, or 1 when the expectation holds an
+//   files) writes exactly the expectation (up to line breaks at the ends, as upstream
+//   compares), and exits 0, or 1 when the expectation holds an
 //   ERROR line;
 // - it has neither (inputs upstream checks by image only, or include/use targets):
 //   `coons dump` exits 0;
@@ -83,9 +85,11 @@ inline std::vector<CorpusFile> ReadManifest(const fs::path& corpus) {
     std::getline(row, expected, '\t');
     if (f.path.empty()) continue;
     f.name = fs::path(f.path).stem().string();
+    // Several expectations are separated by ';'.
+    std::replace(expected.begin(), expected.end(), ',', ';');
     std::istringstream list(expected);
     std::string e;
-    while (std::getline(list, e, ',')) {
+    while (std::getline(list, e, ';')) {
       if (e.ends_with(".csg")) f.expectedCsg = e;
       if (e.ends_with(".echo")) f.expectedEcho = e;
     }
@@ -102,6 +106,18 @@ inline std::string ReadAll(const fs::path& p, bool* ok = nullptr) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Upstream's normalisation of every text output (tests/test_cmdline_tool.py,
+// get_normalized_text): leading and trailing line breaks dropped, CRLF read as LF.
+inline std::string NormalizeText(const std::string& text) {
+  const std::size_t first = text.find_first_not_of("\r\n");
+  if (first == std::string::npos) return "";
+  std::string t = text.substr(first, text.find_last_not_of("\r\n") + 1 - first);
+  std::string out;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (!(t[i] == '\r' && i + 1 < t.size() && t[i + 1] == '\n')) out += t[i];
+  return out;
 }
 
 inline std::vector<std::string> Lines(const std::string& text) {
@@ -171,9 +187,17 @@ inline std::string Quote(const std::string& s, std::size_t max = 160) {
   return "`" + q + "`";
 }
 
-// The first line of a message: what a failure reason quotes.
+// What a failure reason quotes: the first error line of a run's output, else its first line.
 inline std::string FirstMessage(const std::string& output) {
-  for (const std::string& l : Lines(output))
+  const std::vector<std::string> lines = Lines(output);
+  for (const std::string& l : lines)
+    if (l.find("error") != std::string::npos || l.find("ERROR") != std::string::npos) return l;
+  // A located message that is not a warning ("file:1:2: message"; context lines are indented).
+  for (const std::string& l : lines)
+    if (!l.empty() && l[0] != ' ' && l.find(": warning:") == std::string::npos &&
+        l.find("WARNING") == std::string::npos && l.find(".scad:") != std::string::npos)
+      return l;
+  for (const std::string& l : lines)
     if (l.find_first_not_of(" \t\r") != std::string::npos) return l;
   return "(no message)";
 }
@@ -183,7 +207,8 @@ inline std::string FirstMessage(const std::string& output) {
 /// Empty when `actual` is the dump `expected` is (see the file comment), else where and how
 /// they first differ.
 inline std::string CompareDump(const std::string& expected, const std::string& actual) {
-  const std::vector<std::string> e = detail::Lines(expected), a = detail::Lines(actual);
+  const std::vector<std::string> e = detail::Lines(detail::NormalizeText(expected)),
+                                 a = detail::Lines(detail::NormalizeText(actual));
   for (std::size_t i = 0; i < std::max(e.size(), a.size()); ++i) {
     if (i >= e.size())
       return "dump line " + std::to_string(i + 1) + ": extra " + detail::Quote(a[i]);
@@ -198,8 +223,11 @@ inline std::string CompareDump(const std::string& expected, const std::string& a
   return "";
 }
 
-/// Empty when `actual` is exactly `expected`, else where they first differ.
-inline std::string CompareEcho(const std::string& expected, const std::string& actual) {
+/// Empty when `actual` is exactly `expected` (after upstream's normalisation of line breaks at
+/// the ends), else where they first differ.
+inline std::string CompareEcho(const std::string& expectedText, const std::string& actualText) {
+  const std::string expected = detail::NormalizeText(expectedText);
+  const std::string actual = detail::NormalizeText(actualText);
   if (expected == actual) return "";
   const std::vector<std::string> e = detail::Lines(expected), a = detail::Lines(actual);
   for (std::size_t i = 0; i < std::max(e.size(), a.size()); ++i) {
@@ -211,7 +239,7 @@ inline std::string CompareEcho(const std::string& expected, const std::string& a
       return "echo line " + std::to_string(i + 1) + ": expected " + detail::Quote(e[i]) + ", got " +
              detail::Quote(a[i]);
   }
-  return "echo: the same lines, but the final newline differs";
+  return "echo: the same lines, but not the same bytes";
 }
 
 struct CorpusOptions {
@@ -332,7 +360,26 @@ inline FileResult CheckFile(const CorpusFile& f, const CorpusOptions& o, const f
   }
   res.passed = reasons.empty();
   for (std::size_t i = 0; i < reasons.size(); ++i) res.reason += (i ? "; " : "") + reasons[i];
+  // Messages name the input by its absolute path: the corpus-relative one reads better.
+  const std::string root = o.corpus.string() + "/";
+  for (std::size_t at = res.reason.find(root); at != std::string::npos;
+       at = res.reason.find(root, at))
+    res.reason.erase(at, root.size());
   return res;
+}
+
+/// Calls `job(i)` for every i < n, `threads` at a time (0: the machine's cores, at most 4).
+template <class Job>
+void ParallelFor(std::size_t n, int threads, const Job& job) {
+  if (threads <= 0)
+    threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4);
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&]() {
+      for (std::size_t i = next++; i < n; i = next++) job(i);
+    });
+  for (std::thread& t : pool) t.join();
 }
 
 /// Every manifest file, `o.threads` at a time; the results are in manifest order whatever
@@ -343,17 +390,9 @@ inline std::vector<FileResult> RunCorpus(const CorpusOptions& o) {
   std::error_code ec;
   fs::remove_all(o.workDir, ec);
   fs::create_directories(o.workDir, ec);
-  int threads = o.threads;
-  if (threads <= 0)
-    threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&]() {
-    for (std::size_t i = next++; i < files.size(); i = next++)
-      results[i] = CheckFile(files[i], o, o.workDir / files[i].name);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  ParallelFor(files.size(), o.threads, [&](std::size_t i) {
+    results[i] = CheckFile(files[i], o, o.workDir / files[i].name);
+  });
   return results;
 }
 

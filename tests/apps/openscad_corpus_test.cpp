@@ -23,10 +23,10 @@ struct TierThreshold {
   double floor;
 };
 constexpr TierThreshold kThresholds[] = {
-    {"1", 0.98, 0.0},
-    {"2", 0.98, 0.0},
-    {"3", 0.90, 0.0},
-    {"parse-error", 1.0, 0.0},
+    {"1", 0.98, 0.98},
+    {"2", 0.98, 0.90},
+    {"3", 0.90, 0.75},
+    {"parse-error", 1.0, 1.0},
 };
 
 const fs::path kCorpus = fs::path(COONS_SHARED_DIR) / "corpus" / "openscad";
@@ -49,6 +49,15 @@ TEST(OpenScadCorpus, EveryFileAgainstUpstreamsExpectations) {
   const std::vector<FileResult> results = RunCorpus(o);
   ASSERT_EQ(results.size(), 289u);
 
+  int dumps = 0, echoes = 0;
+  for (const FileResult& r : results) {
+    dumps += !r.file.expectedCsg.empty();
+    echoes += !r.file.expectedEcho.empty();
+    if (!r.file.expectedCsg.empty()) EXPECT_TRUE(fs::exists(kCorpus / r.file.expectedCsg));
+    if (!r.file.expectedEcho.empty()) EXPECT_TRUE(fs::exists(kCorpus / r.file.expectedEcho));
+  }
+  EXPECT_EQ(dumps, 74);  // the corpus README's counts
+  EXPECT_EQ(echoes, 93);
   const std::map<std::string, TierCount> counts = CountByTier(results);
   ASSERT_EQ(counts.at("1").total, 94);
   ASSERT_EQ(counts.at("2").total, 122);
@@ -107,7 +116,9 @@ TEST(OpenScadCorpus, DumpComparisonNormalisesOnlyWhatUpstreamDoes) {
   EXPECT_NE(CompareDump("multmatrix([[-0, 1]]);", "multmatrix([[0, 1]]);"), "");
   EXPECT_EQ(CompareEcho("ECHO: 1\n", "ECHO: 1\n"), "");
   EXPECT_NE(CompareEcho("ECHO: 1\n", "ECHO: 1.0\n"), "");
-  EXPECT_NE(CompareEcho("ECHO: 1\n", "ECHO: 1"), "");
+  EXPECT_EQ(CompareEcho("ECHO: 1\n", "ECHO: 1"), "");  // upstream strips line breaks at the ends
+  EXPECT_NE(CompareEcho("ECHO: 1\nECHO: 2\n", "ECHO: 1\n\nECHO: 2\n"), "");
+  EXPECT_NE(CompareEcho("ECHO: 1 \n", "ECHO: 1\n"), "");
   EXPECT_TRUE(detail::Located("/x/issue1890-use.scad:3:7: expected ';'", "issue1890-use.scad"));
   EXPECT_FALSE(detail::Located("issue1890-use.scad: cannot parse", "issue1890-use.scad"));
 }
@@ -220,14 +231,8 @@ TEST(OpenScadCorpus, TierOneGeometryIsValid) {
     if (f.tier == "1") files.push_back(f);
   ASSERT_EQ(files.size(), 94u);
   std::vector<Info> infos(files.size());
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  for (int t = 0; t < 2; ++t)
-    pool.emplace_back([&]() {
-      for (std::size_t i = next++; i < files.size(); i = next++)
-        infos[i] = RunInfo(kCorpus / files[i].path, true);
-    });
-  for (std::thread& t : pool) t.join();
+  ParallelFor(files.size(), 0,
+              [&](std::size_t i) { infos[i] = RunInfo(kCorpus / files[i].path, true); });
   int valid = 0, refused = 0, defects = 0;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const std::string& name = files[i].name;
@@ -241,18 +246,19 @@ TEST(OpenScadCorpus, TierOneGeometryIsValid) {
       continue;
     }
     const std::string v = infos[i].Field("valid");
-    if (kValid.count(name)) {
+    if (kValid.count(name) || kRefused.count(name)) {
+      // A refusal that evaluates now (as OpenSCAD, which warns and goes on) must be valid.
       EXPECT_EQ(v, "yes") << r.output;
       ++valid;
     } else {
       // The rest keep defects their input has (open, non-manifold or self-intersecting
-      // polyhedra are kept as given), or are refusals that now evaluate: a valid one
-      // belongs in kValid.
+      // polyhedra are kept as given): a valid one belongs in kValid.
       EXPECT_EQ(v, "no") << "valid now: add it to kValid\n" << r.output;
       ++defects;
     }
   }
-  EXPECT_EQ(valid, static_cast<int>(kValid.size()));
+  EXPECT_GE(valid, static_cast<int>(kValid.size()));
+  EXPECT_EQ(valid + refused + defects, 94);
   RecordProperty("valid", valid);
   RecordProperty("refused", refused);
   RecordProperty("evaluated_with_defects", defects);
@@ -264,12 +270,23 @@ TEST(OpenScadCorpus, TierOneGeometryIsValid) {
 // within 5e-7 relative of the exact ones: the volume agrees to 1e-5.
 TEST(OpenScadCorpus, TierOneScenesMatchOpenScadsOwnDumps) {
   if (!fs::exists(kCorpus / "manifest.tsv")) GTEST_SKIP() << "no corpus at " << kCorpus;
+  std::vector<CorpusFile> files;
+  for (const CorpusFile& f : ReadManifest(kCorpus))
+    if (f.tier == "1" && !f.expectedCsg.empty()) files.push_back(f);
+  std::vector<Info> scad(files.size()), csg(files.size());
+  ParallelFor(2 * files.size(), 0, [&](std::size_t i) {
+    const CorpusFile& f = files[i / 2];
+    if (i % 2)
+      csg[i / 2] = RunInfo(kCorpus / f.expectedCsg, false);
+    else
+      scad[i / 2] = RunInfo(kCorpus / f.path, false);
+  });
   int compared = 0, bothRefused = 0;
-  for (const CorpusFile& f : ReadManifest(kCorpus)) {
-    if (f.tier != "1" || f.expectedCsg.empty()) continue;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const CorpusFile& f = files[i];
     SCOPED_TRACE(f.name);
-    const Info mine = RunInfo(kCorpus / f.path, false);
-    const Info theirs = RunInfo(kCorpus / f.expectedCsg, false);
+    const Info& mine = scad[i];
+    const Info& theirs = csg[i];
     ASSERT_TRUE(mine.run.exited && mine.run.code <= 1) << Describe(mine.run);
     ASSERT_TRUE(theirs.run.exited && theirs.run.code <= 1) << Describe(theirs.run);
     ASSERT_EQ(mine.run.code, theirs.run.code) << mine.run.output << theirs.run.output;
