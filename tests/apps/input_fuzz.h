@@ -391,6 +391,15 @@ inline bool ParseInProcess(const FuzzInput& in, std::uint64_t maxTriangles) {
   return io::ParseOff(in.bytes, in.name, mesh).ok();
 }
 
+// Whether an echo log says why the run failed (an "ERROR:" line, as OpenSCAD writes it).
+inline bool LogHasError(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("ERROR:", 0) == 0) return true;
+  return false;
+}
+
 inline void WriteBytes(const std::filesystem::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary)
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -445,7 +454,8 @@ inline InputFuzzReport RunInputFuzz(const InputFuzzOptions& o) {
                                   : command == "echo"   ? "out.echo"
                                   : command == "dump"   ? "out.csg"
                                                         : "out.stl";
-      // `echo` writes the log also when the program fails (as OpenSCAD does).
+      // `echo` writes the log also when the program fails (as OpenSCAD does), and says why
+      // there.
       const bool keepsOutputOnFailure = command == "echo";
       const bool language = command == "echo" || command == "dump";
       const fs::path output = run / outName;
@@ -461,7 +471,8 @@ inline InputFuzzReport RunInputFuzz(const InputFuzzOptions& o) {
       std::string why;
       if (r.timedOut || !r.exited || (r.code != 0 && r.code != 1)) {
         why = command + " " + Describe(r);
-      } else if (r.code == 1 && r.output.find_first_not_of(" \n") == std::string::npos) {
+      } else if (r.code == 1 && r.output.find_first_not_of(" \n") == std::string::npos &&
+                 !(keepsOutputOnFailure && detail::LogHasError(output))) {
         why = command + " exit 1 without a message";
       } else if (r.code != 0 && command != "info" && !keepsOutputOnFailure && fs::exists(output)) {
         why = command + " exit " + std::to_string(r.code) + " left " + outName + " behind";
