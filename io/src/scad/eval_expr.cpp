@@ -71,66 +71,92 @@ bool IsLc(const Expr& e) {
 
 }  // namespace
 
+Value Evaluator::EvalRange(const Expr& e, const FramePtr& f) {
+    const Value b = Eval(*e.kids[0], f);
+    const Value s = e.kids.size() > 2 ? Eval(*e.kids[1], f) : Value::Number(1.0);
+    const Value en = Eval(*e.kids[e.kids.size() > 2 ? 2 : 1], f);
+    if (!b.IsNumber() || !en.IsNumber()) {
+      Warn("Unable to convert [" + b.ToEchoString() + ":...:" + en.ToEchoString() +
+               "] to a range",
+           e.loc);
+      return {};
+    }
+    if (!s.IsNumber()) {
+      Warn("Unable to convert [...:" + s.ToEchoString() + ":...] to a step value", e.loc);
+      return {};
+    }
+    Range r{b.AsNumber(), s.AsNumber(), en.AsNumber()};
+    if (r.step > 0 && r.begin > r.end) {
+      Warn("begin is greater than the end, but step is positive", e.loc);
+    } else if (r.step < 0 && r.begin < r.end) {
+      Warn("begin is smaller than the end, but step is negative", e.loc);
+    }
+    return Value::FromRange(r);
+}
+
+Value Evaluator::EvalVector(const Expr& e, const FramePtr& f) {
+    if (e.kids.empty()) return Value::Vec(Value::Vector{});
+    Value::Vector out;
+    out.reserve(e.kids.size());
+    for (const ExprPtr& k : e.kids) {
+      if (IsLc(*k)) {
+        AppendElement(*k, f, out);
+      } else {
+        out.push_back(Eval(*k, f));
+      }
+    }
+    return Value::Vec(std::move(out));
+}
+
+Value Evaluator::EvalBinary(const Expr& e, const FramePtr& f) {
+    const Value a = Eval(*e.kids[0], f);
+    const Value b = Eval(*e.kids[1], f);
+    const BinaryOp op = static_cast<BinaryOp>(e.op);
+    OpResult r = ApplyBinary(op, a, b);
+    if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
+    return std::move(r.value);
+}
+
+Value Evaluator::EvalUnary(const Expr& e, const FramePtr& f) {
+    const Value a = Eval(*e.kids[0], f);
+    const UnaryOp op = static_cast<UnaryOp>(e.op);
+    OpResult r = ApplyUnary(op, a);
+    if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
+    return std::move(r.value);
+}
+
+Value Evaluator::EvalFunctionLiteral(const Expr& e, const FramePtr& f) {
+    auto c = std::make_shared<Closure>();
+    c->literal = &e;
+    c->env = f;
+    c->symbols = &prog_.symbols;
+    return Value::Function(std::move(c));
+}
+
+FramePtr Evaluator::EvalLetFrame(const Expr& e, const FramePtr& f) {
+  FramePtr lf = NewFrame(f, f.get());
+  EvalLetBindings(e.bindings, lf, lf, true);
+  return lf;
+}
+
 Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
   switch (e.kind) {
     case ExprKind::kLiteral:
       return e.value;
     case ExprKind::kVariable:
       return Lookup(e.sym, *f, e.loc);
-    case ExprKind::kRange: {
-      const Value b = Eval(*e.kids[0], f);
-      const Value s = e.kids.size() > 2 ? Eval(*e.kids[1], f) : Value::Number(1.0);
-      const Value en = Eval(*e.kids[e.kids.size() > 2 ? 2 : 1], f);
-      if (!b.IsNumber() || !en.IsNumber()) {
-        Warn("Unable to convert [" + b.ToEchoString() + ":...:" + en.ToEchoString() +
-                 "] to a range",
-             e.loc);
-        return {};
-      }
-      if (!s.IsNumber()) {
-        Warn("Unable to convert [...:" + s.ToEchoString() + ":...] to a step value", e.loc);
-        return {};
-      }
-      Range r{b.AsNumber(), s.AsNumber(), en.AsNumber()};
-      if (r.step > 0 && r.begin > r.end) {
-        Warn("begin is greater than the end, but step is positive", e.loc);
-      } else if (r.step < 0 && r.begin < r.end) {
-        Warn("begin is smaller than the end, but step is negative", e.loc);
-      }
-      return Value::FromRange(r);
-    }
-    case ExprKind::kVector: {
-      if (e.kids.empty()) return Value::Vec(Value::Vector{});
-      Value::Vector out;
-      out.reserve(e.kids.size());
-      for (const ExprPtr& k : e.kids) {
-        if (IsLc(*k)) {
-          AppendElement(*k, f, out);
-        } else {
-          out.push_back(Eval(*k, f));
-        }
-      }
-      return Value::Vec(std::move(out));
-    }
-    case ExprKind::kBinary: {
-      const Value a = Eval(*e.kids[0], f);
-      const Value b = Eval(*e.kids[1], f);
-      const BinaryOp op = static_cast<BinaryOp>(e.op);
-      OpResult r = ApplyBinary(op, a, b);
-      if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
-      return std::move(r.value);
-    }
+    case ExprKind::kRange:
+      return EvalRange(e, f);
+    case ExprKind::kVector:
+      return EvalVector(e, f);
+    case ExprKind::kBinary:
+      return EvalBinary(e, f);
     case ExprKind::kAnd:
       return Value::Bool(Eval(*e.kids[0], f).Truthy() && Eval(*e.kids[1], f).Truthy());
     case ExprKind::kOr:
       return Value::Bool(Eval(*e.kids[0], f).Truthy() || Eval(*e.kids[1], f).Truthy());
-    case ExprKind::kUnary: {
-      const Value a = Eval(*e.kids[0], f);
-      const UnaryOp op = static_cast<UnaryOp>(e.op);
-      OpResult r = ApplyUnary(op, a);
-      if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
-      return std::move(r.value);
-    }
+    case ExprKind::kUnary:
+      return EvalUnary(e, f);
     case ExprKind::kTernary:
       return EvalTail(*e.kids[Eval(*e.kids[0], f).Truthy() ? 1 : 2], f, tail);
     case ExprKind::kCall:
@@ -145,8 +171,7 @@ Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
       return Member(a, Name(e.sym));
     }
     case ExprKind::kLet: {
-      FramePtr lf = NewFrame(f, f.get());
-      EvalLetBindings(e.bindings, lf, lf, true);
+      FramePtr lf = EvalLetFrame(e, f);
       return EvalTail(*e.kids[0], lf, tail);
     }
     case ExprKind::kAssert:
@@ -157,22 +182,14 @@ Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
       sink_->Echo(EchoText(e.bindings, f));
       if (e.kids.empty()) return {};
       return EvalTail(*e.kids[0], f, tail);
-    case ExprKind::kFunctionLit: {
-      auto c = std::make_shared<Closure>();
-      c->literal = &e;
-      c->env = f;
-      c->symbols = &prog_.symbols;
-      return Value::Function(std::move(c));
-    }
+    case ExprKind::kFunctionLit:
+      return EvalFunctionLiteral(e, f);
     case ExprKind::kLcFor:
     case ExprKind::kLcForC:
     case ExprKind::kLcIf:
     case ExprKind::kLcEach:
-    case ExprKind::kLcLet: {
-      Value::Vector out;
-      AppendElement(e, f, out);
-      return Value::Vec(std::move(out));
-    }
+    case ExprKind::kLcLet:
+      return EvalVector(e, f);
   }
   return {};
 }
@@ -478,6 +495,19 @@ Value Evaluator::ParentModule(const std::vector<Argument>& args, const Loc& loc)
   return Value::String(Name(moduleStack_[size - 1 - static_cast<std::size_t>(n)]));
 }
 
+Value Evaluator::CallBuiltinFunction(FunctionHandler handler, const Expr& e, const FramePtr& f) {
+  const Sym name = e.kids[0]->sym;
+  CheckStack("function", name, e.loc);
+  std::vector<Argument> args = TakeArgs();
+  FillBuiltinArgs(e.bindings, f, args);
+  FunctionCall call{Name(name), TakeLoc(e.loc), std::move(args), *sink_, randomState_};
+  Result<Value> r = handler(call);
+  ReturnArgs(std::move(call.args));
+  ReturnLoc(std::move(call.loc));
+  if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(e.loc)), {}};
+  return std::move(r).value();
+}
+
 Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
   const Expr& callee = *e.kids[0];
   if (callee.kind == ExprKind::kVariable) {
@@ -508,15 +538,7 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
                          LookupQuiet(e.bindings[0].expr->sym, *f)->IsUndef());
     }
     if (name < builtinFunctions_.size() && builtinFunctions_[name]) {
-      CheckStack("function", name, e.loc);
-      std::vector<Argument> args = TakeArgs();
-      FillBuiltinArgs(e.bindings, f, args);
-      FunctionCall call{Name(name), TakeLoc(e.loc), std::move(args), *sink_, randomState_};
-      Result<Value> r = builtinFunctions_[name](call);
-      ReturnArgs(std::move(call.args));
-      ReturnLoc(std::move(call.loc));
-      if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(e.loc)), {}};
-      return std::move(r).value();
+      return CallBuiltinFunction(builtinFunctions_[name], e, f);
     }
     Warn("Ignoring unknown function '" + Name(name) + "'", e.loc);
     return {};

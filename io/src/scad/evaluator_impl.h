@@ -172,6 +172,16 @@ class Evaluator {
   // ---- expressions (eval_expr.cpp) ----
   Value Eval(const Expr& e, const FramePtr& f);
   Value EvalTail(const Expr& e, const FramePtr& f, TailCall* tail);
+  // The cases of EvalTail with large frames, kept out of it so that the frames of deep
+  // recursion stay small.
+  [[gnu::noinline]] Value EvalRange(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalVector(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalBinary(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalUnary(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalFunctionLiteral(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] FramePtr EvalLetFrame(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value CallBuiltinFunction(FunctionHandler handler, const Expr& e,
+                                              const FramePtr& f);
   void AppendElement(const Expr& e, const FramePtr& f, Value::Vector& out);
   Value Lookup(Sym s, const Frame& f, const Loc& loc);
   const Value* LookupQuiet(Sym s, const Frame& f) const;
