@@ -256,6 +256,10 @@ void Evaluator::CheckAssert(const std::vector<Binding>& args, const FramePtr& f,
 std::vector<std::pair<Sym, Value>> Evaluator::EvalArgs(const std::vector<Binding>& args,
                                                        const FramePtr& f) {
   std::vector<std::pair<Sym, Value>> out;
+  if (!userArgScratch_.empty()) {
+    out = std::move(userArgScratch_.back());
+    userArgScratch_.pop_back();
+  }
   out.reserve(args.size());
   for (const Binding& b : args) out.emplace_back(b.name, Eval(*b.expr, f));
   return out;
@@ -401,6 +405,7 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
     }
     if (!tc.pending) {
       --depth_;
+      RecycleArgs(std::move(args));
       return v;
     }
     if (++iterations >= options_.limits.maxTailCalls) {
@@ -429,6 +434,7 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
     def = tc.def;
     closure = std::move(tc.closure);
     env = std::move(tc.env);
+    RecycleArgs(std::move(args));
     args = std::move(tc.args);
   }
 }

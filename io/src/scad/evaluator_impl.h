@@ -330,6 +330,11 @@ class Evaluator {
   std::vector<Sym> moduleStack_;
   std::vector<std::vector<Argument>> argScratch_;
   std::vector<FileLoc> locScratch_;
+  std::vector<std::vector<std::pair<Sym, Value>>> userArgScratch_;
+  void RecycleArgs(std::vector<std::pair<Sym, Value>>&& v) {
+    v.clear();
+    if (userArgScratch_.size() < 64) userArgScratch_.push_back(std::move(v));
+  }
   std::size_t depth_ = 0;
   const char* stackBase_ = nullptr;
   InstancePtr root_;
