@@ -339,7 +339,11 @@ void Evaluator::BindParams(const std::vector<Binding>& params,
         }
         frame->Set(n, args[i].second);
       } else {
-        if (warnUnknown) Warn("variable \"" + Name(n) + "\" not specified as parameter", loc);
+        if (frame->FindLocal(n)) {
+          Warn("argument \"" + Name(n) + "\" supplied more than once", loc);
+        } else if (warnUnknown) {
+          Warn("variable \"" + Name(n) + "\" not specified as parameter", loc);
+        }
         frame->Set(n, args[i].second);
       }
       continue;

@@ -237,7 +237,7 @@ class Evaluator {
         return;
       case Value::Type::kRange: {
         const Range& r = v.AsRange();
-        if (r.step == 0) return;  // OpenSCAD iterates nothing
+        if (r.step == 0 && r.begin == r.end) return;  // OpenSCAD iterates nothing
         const std::size_t n = r.Count();
         if (n >= kMaxRangeSteps) {
           Warn("Bad range parameter in for statement: too many elements (" +
@@ -245,7 +245,8 @@ class Evaluator {
                loc);
           return;
         }
-        for (std::size_t i = 0; i < n; ++i) body(Value::Number(r.At(i)));
+        // The first element is begin itself (begin + 0 * inf would be nan).
+        for (std::size_t i = 0; i < n; ++i) body(Value::Number(i == 0 ? r.begin : r.At(i)));
         return;
       }
       case Value::Type::kVector: {
