@@ -172,6 +172,16 @@ class Evaluator {
   // ---- expressions (eval_expr.cpp) ----
   Value Eval(const Expr& e, const FramePtr& f);
   Value EvalTail(const Expr& e, const FramePtr& f, TailCall* tail);
+  // The cases of EvalTail with large frames, kept out of it so that the frames of deep
+  // recursion stay small.
+  [[gnu::noinline]] Value EvalRange(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalVector(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalBinary(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalUnary(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalFunctionLiteral(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] FramePtr EvalLetFrame(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value CallBuiltinFunction(FunctionHandler handler, const Expr& e,
+                                              const FramePtr& f);
   void AppendElement(const Expr& e, const FramePtr& f, Value::Vector& out);
   Value Lookup(Sym s, const Frame& f, const Loc& loc);
   const Value* LookupQuiet(Sym s, const Frame& f) const;
@@ -227,7 +237,7 @@ class Evaluator {
         return;
       case Value::Type::kRange: {
         const Range& r = v.AsRange();
-        if (r.step == 0) return;  // OpenSCAD iterates nothing
+        if (r.step == 0 && r.begin == r.end) return;  // OpenSCAD iterates nothing
         const std::size_t n = r.Count();
         if (n >= kMaxRangeSteps) {
           Warn("Bad range parameter in for statement: too many elements (" +
@@ -235,7 +245,8 @@ class Evaluator {
                loc);
           return;
         }
-        for (std::size_t i = 0; i < n; ++i) body(Value::Number(r.At(i)));
+        // The first element is begin itself (begin + 0 * inf would be nan).
+        for (std::size_t i = 0; i < n; ++i) body(Value::Number(i == 0 ? r.begin : r.At(i)));
         return;
       }
       case Value::Type::kVector: {
@@ -320,6 +331,11 @@ class Evaluator {
   std::vector<Sym> moduleStack_;
   std::vector<std::vector<Argument>> argScratch_;
   std::vector<FileLoc> locScratch_;
+  std::vector<std::vector<std::pair<Sym, Value>>> userArgScratch_;
+  void RecycleArgs(std::vector<std::pair<Sym, Value>>&& v) {
+    v.clear();
+    if (userArgScratch_.size() < 64) userArgScratch_.push_back(std::move(v));
+  }
   std::size_t depth_ = 0;
   const char* stackBase_ = nullptr;
   InstancePtr root_;
