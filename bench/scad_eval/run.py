@@ -74,7 +74,8 @@ def normalize_dump(text):
     def num(m):
         return "%.6g" % float(m.group(0))
     out = []
-    for line in text.splitlines():
+    # Upstream's normalisation: line breaks at the ends dropped (tests/test_cmdline_tool.py).
+    for line in text.strip("\r\n").replace("\r\n", "\n").split("\n"):
         line = re.sub(r", timestamp = \d+", "", line)
         out.append(re.sub(r"(?<![A-Za-z0-9_$])(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", num, line))
     return out
