@@ -8,10 +8,10 @@
 
 namespace coons::io::scad {
 
-std::size_t Range::Count() const {
-  // OpenSCAD's RangeType::numValues, widened to size_t: NaN anywhere or a step pointing away
-  // from end gives 0; a single value or an infinite step gives 1; infinite bounds or a zero
-  // step saturate at kMaxCount.
+// OpenSCAD's RangeType::numValues, widened to size_t: NaN anywhere or a step pointing away
+// from end gives 0; a single value or an infinite step gives 1; infinite bounds or a zero
+// step saturate at kMaxCount. Range comparisons use it as OpenSCAD does.
+std::size_t Range::NumValues() const {
   if (std::isnan(begin) || std::isnan(step) || std::isnan(end)) return 0;
   if (step < 0 ? begin < end : begin > end) return 0;
   if (begin == end || std::isinf(step)) return 1;
@@ -21,6 +21,13 @@ std::size_t Range::Count() const {
   if (!(steps < static_cast<double>(kMaxCount))) return kMaxCount;
   const auto n = static_cast<std::size_t>(steps);
   return n + 1 >= kMaxCount ? kMaxCount : n + 1;
+}
+
+std::size_t Range::Count() const {
+  // OpenSCAD's iterator yields nothing for a zero step, though numValues says 1 for
+  // [x:0:x] (and "too many" for other zero steps, which stays kMaxCount here).
+  if (step == 0 && begin == end) return 0;
+  return NumValues();
 }
 
 Value Value::Bool(bool b) {
@@ -41,20 +48,21 @@ Value Value::String(std::string s) {
   return v;
 }
 
-// Destroys a vector without recursing into nested vectors it owns alone: those are moved to
-// a work list first, so that a vector nested a million deep does not exhaust the stack.
+// Frees the nested vectors that `items` alone owns without recursion: they are moved to a
+// work list, and each one's own children are moved out before it dies, so that a vector
+// nested a million deep does not exhaust the stack. (The friend of Value that may move the
+// pointers out of const elements that are about to die.)
 struct VectorDeleter {
-  void operator()(const Value::Vector* root) const {
+  static void ReleaseChildren(const Value::Vector& items) {
     std::vector<Value::VectorPtr> pending;
-    auto harvest = [&pending](const Value::Vector& items) {
-      for (const Value& item : items) {
+    auto harvest = [&pending](const Value::Vector& list) {
+      for (const Value& item : list) {
         if (!item.IsVector()) continue;
         auto& ptr = const_cast<Value::VectorPtr&>(std::get<Value::VectorPtr>(item.data_));
         if (ptr.use_count() == 1) pending.push_back(std::move(ptr));
       }
     };
-    harvest(*root);
-    delete root;
+    harvest(items);
     while (!pending.empty()) {
       Value::VectorPtr ptr = std::move(pending.back());
       pending.pop_back();
@@ -63,9 +71,23 @@ struct VectorDeleter {
   }
 };
 
+namespace {
+
+// A vector's elements and its reference count in one allocation (make_shared); the Value
+// holds an aliasing pointer to the elements.
+struct VectorBox {
+  Value::Vector items;
+  explicit VectorBox(Value::Vector v) : items(std::move(v)) {}
+  ~VectorBox() { VectorDeleter::ReleaseChildren(items); }
+};
+
+}  // namespace
+
 Value Value::Vec(Vector items) {
   Value v;
-  v.data_.emplace<VectorPtr>(VectorPtr(new Vector(std::move(items)), VectorDeleter{}));
+  auto box = std::make_shared<VectorBox>(std::move(items));
+  const Vector* elements = &box->items;
+  v.data_.emplace<VectorPtr>(std::move(box), elements);
   return v;
 }
 
@@ -78,7 +100,7 @@ Value Value::Vec(std::shared_ptr<const Vector> items) {
 
 Value Value::FromRange(Range r) {
   Value v;
-  v.data_.emplace<Range>(r);
+  v.data_.emplace<RangePtr>(std::make_shared<const Range>(r));
   return v;
 }
 
@@ -102,13 +124,20 @@ bool Value::IsNumberVector(int n) const {
 
 bool Value::Truthy() const {
   switch (type()) {
-    case Type::kUndef: return false;
-    case Type::kBool: return AsBool();
-    case Type::kNumber: return AsNumber() != 0;  // NaN != 0: NaN is true, as in OpenSCAD
-    case Type::kString: return !AsString().empty();
-    case Type::kVector: return !AsVector().empty();
-    case Type::kRange: return true;
-    case Type::kFunction: return true;
+    case Type::kUndef:
+      return false;
+    case Type::kBool:
+      return AsBool();
+    case Type::kNumber:
+      return AsNumber() != 0;  // NaN != 0: NaN is true, as in OpenSCAD
+    case Type::kString:
+      return !AsString().empty();
+    case Type::kVector:
+      return !AsVector().empty();
+    case Type::kRange:
+      return true;
+    case Type::kFunction:
+      return true;
   }
   return false;
 }
@@ -117,13 +146,20 @@ const char* Value::TypeName() const { return TypeName(type()); }
 
 const char* Value::TypeName(Type t) {
   switch (t) {
-    case Type::kUndef: return "undefined";
-    case Type::kBool: return "bool";
-    case Type::kNumber: return "number";
-    case Type::kString: return "string";
-    case Type::kVector: return "vector";
-    case Type::kRange: return "range";
-    case Type::kFunction: return "function";
+    case Type::kUndef:
+      return "undefined";
+    case Type::kBool:
+      return "bool";
+    case Type::kNumber:
+      return "number";
+    case Type::kString:
+      return "string";
+    case Type::kVector:
+      return "vector";
+    case Type::kRange:
+      return "range";
+    case Type::kFunction:
+      return "function";
   }
   return "undefined";
 }
@@ -131,8 +167,8 @@ const char* Value::TypeName(Type t) {
 static bool RangesEqual(const Range& a, const Range& b) {
   // OpenSCAD compares ranges by what they iterate: empty ranges are all equal, others by
   // begin, step and element count (so [0:1:5] == [0:1:5.5]).
-  const std::size_t n1 = a.Count();
-  const std::size_t n2 = b.Count();
+  const std::size_t n1 = a.NumValues();
+  const std::size_t n2 = b.NumValues();
   if (n1 == 0 || n2 == 0) return n1 == n2;
   return a.begin == b.begin && a.step == b.step && n1 == n2;
 }
@@ -141,13 +177,20 @@ namespace {
 
 bool ScalarsEqual(const Value& a, const Value& b) {
   switch (a.type()) {
-    case Value::Type::kUndef: return true;
-    case Value::Type::kBool: return a.AsBool() == b.AsBool();
-    case Value::Type::kNumber: return a.AsNumber() == b.AsNumber();
-    case Value::Type::kString: return a.AsString() == b.AsString();
-    case Value::Type::kRange: return RangesEqual(a.AsRange(), b.AsRange());
-    case Value::Type::kFunction: return a.AsFunction() == b.AsFunction();
-    case Value::Type::kVector: break;
+    case Value::Type::kUndef:
+      return true;
+    case Value::Type::kBool:
+      return a.AsBool() == b.AsBool();
+    case Value::Type::kNumber:
+      return a.AsNumber() == b.AsNumber();
+    case Value::Type::kString:
+      return a.AsString() == b.AsString();
+    case Value::Type::kRange:
+      return RangesEqual(a.AsRange(), b.AsRange());
+    case Value::Type::kFunction:
+      return a.AsFunction() == b.AsFunction();
+    case Value::Type::kVector:
+      break;
   }
   return false;
 }
@@ -200,9 +243,15 @@ bool AppendEcho(const Value& root, bool quoteTopString, std::string& out,
   std::vector<Frame> stack;
   auto appendScalar = [&out](const Value& v, bool quote) {
     switch (v.type()) {
-      case Value::Type::kUndef: out += "undef"; break;
-      case Value::Type::kBool: out += v.AsBool() ? "true" : "false"; break;
-      case Value::Type::kNumber: out += FormatNumber(v.AsNumber()); break;
+      case Value::Type::kUndef:
+        out += "undef";
+        break;
+      case Value::Type::kBool:
+        out += v.AsBool() ? "true" : "false";
+        break;
+      case Value::Type::kNumber:
+        out += FormatNumber(v.AsNumber());
+        break;
       case Value::Type::kString:
         // OpenSCAD quotes strings in echo but does not escape them.
         if (quote) out += '"';
@@ -223,7 +272,8 @@ bool AppendEcho(const Value& root, bool quoteTopString, std::string& out,
       case Value::Type::kFunction:
         out += v.AsFunction() ? ToString(*v.AsFunction()) : std::string("function");
         break;
-      case Value::Type::kVector: break;
+      case Value::Type::kVector:
+        break;
     }
   };
   if (!root.IsVector()) {
@@ -280,7 +330,6 @@ std::string Value::ToStrString() const {
   AppendEcho(*this, false, out);
   return out;
 }
-
 
 // The evaluator, which owns Closure and the AST printer, defines the real one. Only it can
 // make closures, so without it this weak fallback is never reached with a closure; it keeps

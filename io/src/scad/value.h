@@ -32,13 +32,17 @@ struct Range {
   double begin = 0.0;
   double step = 1.0;
   double end = 0.0;
-  /// Number of elements as OpenSCAD counts them (floor((end - begin) / step) + 1, or 0);
-  /// saturates at kMaxCount for huge or infinite ranges and for a zero step (OpenSCAD's
-  /// uint32 maximum, which its "too many elements (4294967295)" warnings print).
+  /// Number of elements as OpenSCAD iterates them (floor((end - begin) / step) + 1, or 0;
+  /// 0 for [x : 0 : x]); saturates at kMaxCount for huge or infinite ranges and for a zero
+  /// step between different bounds (OpenSCAD's uint32 maximum, which its "too many elements
+  /// (4294967295)" warnings print).
   std::size_t Count() const;
+  /// OpenSCAD's numValues(): as Count() but 1 for [x : 0 : x]; what range comparisons use.
+  std::size_t NumValues() const;
   static constexpr std::size_t kMaxCount = 4294967295u;
-  /// Element i (precondition: i < Count()): begin + i * step.
-  double At(std::size_t i) const { return begin + static_cast<double>(i) * step; }
+  /// Element i (precondition: i < Count()): begin, then begin + i * step (the first is begin
+  /// itself, so that [0 : inf : 1] starts at 0 as in OpenSCAD, not at 0 * inf).
+  double At(std::size_t i) const { return i == 0 ? begin : begin + static_cast<double>(i) * step; }
   bool operator==(const Range&) const = default;
 };
 
@@ -71,7 +75,7 @@ class Value {
   const std::string& AsString() const { return *std::get<StringPtr>(data_); }
   const Vector& AsVector() const { return *std::get<VectorPtr>(data_); }
   const std::shared_ptr<const Vector>& VectorPtrOf() const { return std::get<VectorPtr>(data_); }
-  const Range& AsRange() const { return std::get<Range>(data_); }
+  const Range& AsRange() const { return *std::get<RangePtr>(data_); }
   const std::shared_ptr<const Closure>& AsFunction() const { return std::get<ClosurePtr>(data_); }
 
   /// True for a finite or infinite number (not NaN).
@@ -106,8 +110,10 @@ class Value {
   using StringPtr = std::shared_ptr<const std::string>;
   using VectorPtr = std::shared_ptr<const Vector>;
   using ClosurePtr = std::shared_ptr<const Closure>;
+  // Ranges are rare and three words long: held by pointer, they keep a Value at 24 bytes.
+  using RangePtr = std::shared_ptr<const Range>;
   // The variant's index is the Type (keep the orders equal).
-  std::variant<std::monostate, bool, double, StringPtr, VectorPtr, Range, ClosurePtr> data_;
+  std::variant<std::monostate, bool, double, StringPtr, VectorPtr, RangePtr, ClosurePtr> data_;
   friend struct VectorDeleter;  // frees deeply nested vectors without recursion
 };
 
