@@ -68,6 +68,7 @@ void FuzzLanguage(const std::string& command, std::uint64_t seed, int runs) {
   o.cliRuns = runs;
   o.commands = {command};
   o.languageSeeds = true;
+  o.smallSeeds = true;
   o.sharedDir = COONS_SHARED_DIR;
   InputFuzzReport r = RunInputFuzz(o);
   ExpectNoFailures(o, r);

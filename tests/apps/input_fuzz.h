@@ -120,8 +120,10 @@ inline std::vector<FuzzInput> FuzzSeeds(const std::string& sourceDir) {
 /// Scene-language seeds, for the fuzz of the lexer, parser and evaluator through `coons echo`
 /// and `coons dump`: every .scad of OpenSCAD's corpus and of the evaluator benchmarks (under
 /// `sharedDir`: corpus/openscad, peers/scad-eval) when they are there, and small generated
-/// programs that cover the language when they are not.
-inline std::vector<FuzzInput> LanguageFuzzSeeds(const std::string& sharedDir) {
+/// programs that cover the language when they are not. `small` shrinks the benchmarks' loop
+/// counts (every number of 3 or more digits becomes 9), so that a bounded run (ctest, under
+/// sanitizers too) spends its time on many inputs rather than on a few million-element loops.
+inline std::vector<FuzzInput> LanguageFuzzSeeds(const std::string& sharedDir, bool small = false) {
   namespace fs = std::filesystem;
   std::vector<FuzzInput> seeds;
   std::vector<fs::path> files;
@@ -137,7 +139,25 @@ inline std::vector<FuzzInput> LanguageFuzzSeeds(const std::string& sharedDir) {
     std::ifstream in(f, std::ios::binary);
     std::ostringstream s;
     s << in.rdbuf();
-    seeds.push_back({f.filename().string(), s.str()});
+    std::string text = s.str();
+    if (small && f.parent_path().filename() == "scad-eval") {
+      std::string shrunk;
+      for (std::size_t i = 0; i < text.size();) {
+        std::size_t j = i;
+        while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+        if (j - i >= 3) {
+          shrunk += '9';
+          i = j;
+        } else if (j > i) {
+          shrunk.append(text, i, j - i);
+          i = j;
+        } else {
+          shrunk += text[i++];
+        }
+      }
+      text = shrunk;
+    }
+    seeds.push_back({f.filename().string(), text});
   }
   seeds.push_back({"language.scad",
                    "function f(x, k = 2) = let(y = x * k) y < 10 ? f(y) : y;\n"
@@ -350,6 +370,7 @@ struct InputFuzzOptions {
   /// Seeds from LanguageFuzzSeeds(sharedDir) instead of FuzzSeeds(sourceDir): for the
   /// language subcommands (`echo`, `dump`).
   bool languageSeeds = false;
+  bool smallSeeds = false;     ///< LanguageFuzzSeeds(sharedDir, small)
   std::string sharedDir;       ///< the ../shared folder (may be absent)
   std::string cli;             ///< path of the `coons` binary (needed for CLI runs)
   std::string sourceDir;       ///< repository root (for the example seeds)
@@ -416,7 +437,7 @@ inline InputFuzzReport RunInputFuzz(const InputFuzzOptions& o) {
     if (o.log) o.log(line);
   };
   const std::vector<FuzzInput> seeds =
-      o.languageSeeds ? LanguageFuzzSeeds(o.sharedDir) : FuzzSeeds(o.sourceDir);
+      o.languageSeeds ? LanguageFuzzSeeds(o.sharedDir, o.smallSeeds) : FuzzSeeds(o.sourceDir);
   Mutator mutator(o.seed, seeds);
   const fs::path work(o.workDir);
   std::error_code ec;

@@ -9,7 +9,8 @@
 //   expectation line by line, after upstream's normalisation (", timestamp = N" removed, line
 //   breaks at the start and the end dropped, CRLF as LF),
 //   numbers compared as OpenSCAD prints them (6 significant digits, so "1e+06" and "1000000"
-//   are the same number);
+//   are the same number); where OpenSCAD's dump is empty because the evaluation stopped with
+//   an error (its .echo expectation has the ERROR line), `coons dump` exits 1 and writes none;
 // - it has an expected .echo: `coons echo FILE -o OUT.echo` (with the flags upstream gives two
 //   files) writes exactly the expectation (up to line breaks at the ends, as upstream
 //   compares), and exits 0, or 1 when the expectation holds an
@@ -323,8 +324,17 @@ inline FileResult CheckFile(const CorpusFile& f, const CorpusOptions& o, const f
     if (!f.expectedCsg.empty() || f.expectedEcho.empty()) {
       const fs::path out = work / (f.name + ".csg");
       ProcessResult r = run("dump", out, {});
+      // OpenSCAD writes an empty dump where the evaluation stops with an error; Coons exits 1
+      // and writes none. The same outcome, when the echo expectation shows the error.
+      const bool expectsErrorAndNoTree =
+          !f.expectedCsg.empty() && !f.expectedEcho.empty() &&
+          detail::NormalizeText(detail::ReadAll(o.corpus / f.expectedCsg)).empty() &&
+          detail::ReadAll(o.corpus / f.expectedEcho).find("ERROR:") != std::string::npos;
       if (!res.crashed) {
-        if (r.code != 0) {
+        if (r.code == 1 && expectsErrorAndNoTree) {
+          if (fs::exists(out))
+            reasons.push_back("`coons dump` failed but wrote " + out.filename().string());
+        } else if (r.code != 0) {
           reasons.push_back("`coons dump` exit " + std::to_string(r.code) + ": " +
                             detail::Quote(detail::FirstMessage(r.output)));
         } else if (!f.expectedCsg.empty()) {
