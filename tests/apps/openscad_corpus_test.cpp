@@ -24,8 +24,8 @@ struct TierThreshold {
 };
 constexpr TierThreshold kThresholds[] = {
     {"1", 0.98, 0.98},
-    {"2", 0.98, 0.90},
-    {"3", 0.90, 0.75},
+    {"2", 0.98, 0.97},
+    {"3", 0.90, 0.88},
     {"parse-error", 1.0, 1.0},
 };
 
