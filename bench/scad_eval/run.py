@@ -81,6 +81,15 @@ def normalize_dump(text):
     return out
 
 
+def error_line(stderr):
+    """The error of a failed run: its first message that is not a warning or a source line."""
+    lines = [l for l in stderr.splitlines() if l.strip()]
+    for l in lines:
+        if not l.startswith(" ") and "warning:" not in l and "deprecated:" not in l:
+            return l.replace(str(CORPUS) + "/tests/data/scad/", "")
+    return lines[0] if lines else ""
+
+
 def fmt_s(s):
     return "%.3f s" % s if s < 10 else "%.1f s" % s
 
@@ -115,8 +124,8 @@ def bench_eval(coons, runs, work, timeout):
         a = (d / ("openscad" + ext))
         b = (d / ("coons" + ext))
         if not b.exists():
-            same = "coons wrote nothing (exit %s: %s)" % (
-                codes["coons"], (errs["coons"].strip().splitlines() or [""])[0][:100])
+            same = "coons wrote nothing (exit %s: %s)" % (codes["coons"],
+                                                         error_line(errs["coons"])[:160])
         elif ext == ".echo":
             same = "identical" if a.read_bytes() == b.read_bytes() else "differs"
         else:
@@ -185,7 +194,7 @@ def bench_e2e(coons, runs, work, timeout, minimum):
             dropped += 1
             continue
         note = "" if codes["coons"] == 0 else "coons exit %s: %s" % (
-            codes["coons"], (errs["coons"].strip().splitlines() or [""])[0][:120])
+            codes["coons"], error_line(errs["coons"])[:160])
         rows.append((rel, mo, mc, rss["openscad"], rss["coons"], note))
         print("e2e %s: openscad %.2f s, coons %.2f s %s" % (rel, mo, mc, note), file=sys.stderr)
     print("| file | OpenSCAD 2021.01 median | coons median | speed-up | peak RSS OpenSCAD | "
