@@ -1,4 +1,4 @@
-// ApplyBinary / ApplyUnary / Index / Member: OpenSCAD's operators on values.
+// ApplyBinary / ApplyUnary: OpenSCAD's operators on values.
 //
 // The rules and the warning texts follow OpenSCAD's development branch (src/core/Value.cc):
 // an operator on types it is not defined for gives undef and the warning "undefined operation
@@ -12,7 +12,6 @@
 #include <string>
 #include <utility>
 
-#include "utf8.h"
 #include "value.h"
 
 namespace coons::io::scad {
@@ -21,6 +20,16 @@ namespace {
 
 OpResult Ok(Value v) { return {std::move(v), false, {}}; }
 OpResult Undefined(std::string warning) { return {Value(), true, std::move(warning)}; }
+
+// Elementwise operators recurse into nested vectors; past this depth (far beyond any real
+// model, within the evaluator's stack) they give undef with a warning instead of exhausting
+// the stack.
+constexpr int kMaxNesting = 100000;
+
+OpResult TooDeep() {
+  return Undefined("vector nested more than " + std::to_string(kMaxNesting) +
+                   " deep in an operation");
+}
 
 OpResult UndefinedOperation(const char* op, const Value& a, const Value& b) {
   std::string text = "undefined operation (";
@@ -62,25 +71,29 @@ Value Each(const Vector& a, F f) {
   return Value::Vec(std::move(out));
 }
 
-OpResult Add(const Value& a, const Value& b) {
+OpResult Add(const Value& a, const Value& b, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() + b.AsNumber()));
   if (a.IsVector() && b.IsVector()) {
-    return Ok(Elementwise(a.AsVector(), b.AsVector(),
-                          [](const Value& x, const Value& y) { return Add(x, y).value; }));
+    return Ok(Elementwise(a.AsVector(), b.AsVector(), [depth](const Value& x, const Value& y) {
+      return Add(x, y, depth + 1).value;
+    }));
   }
   return UndefinedOperation("+", a, b);
 }
 
-OpResult Sub(const Value& a, const Value& b) {
+OpResult Sub(const Value& a, const Value& b, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() - b.AsNumber()));
   if (a.IsVector() && b.IsVector()) {
-    return Ok(Elementwise(a.AsVector(), b.AsVector(),
-                          [](const Value& x, const Value& y) { return Sub(x, y).value; }));
+    return Ok(Elementwise(a.AsVector(), b.AsVector(), [depth](const Value& x, const Value& y) {
+      return Sub(x, y, depth + 1).value;
+    }));
   }
   return UndefinedOperation("-", a, b);
 }
 
-OpResult Mul(const Value& a, const Value& b);
+OpResult Mul(const Value& a, const Value& b, int depth = 0);
 
 // Every row of `m` a vector of `cols` numbers? Reports the first problem as OpenSCAD does.
 OpResult VectorTimesMatrix(const Vector& v, const Vector& m) {
@@ -198,25 +211,31 @@ OpResult MulVectors(const Vector& a, const Vector& b) {
                    a0.TypeName() + " and " + b0.TypeName());
 }
 
-OpResult Mul(const Value& a, const Value& b) {
+OpResult Mul(const Value& a, const Value& b, int depth) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() * b.AsNumber()));
   if (a.IsVector() && b.IsNumber()) {
-    return Ok(Each(a.AsVector(), [&b](const Value& x) { return Mul(x, b).value; }));
+    return Ok(
+        Each(a.AsVector(), [&b, depth](const Value& x) { return Mul(x, b, depth + 1).value; }));
   }
   if (a.IsNumber() && b.IsVector()) {
-    return Ok(Each(b.AsVector(), [&a](const Value& x) { return Mul(x, a).value; }));
+    return Ok(
+        Each(b.AsVector(), [&a, depth](const Value& x) { return Mul(x, a, depth + 1).value; }));
   }
   if (a.IsVector() && b.IsVector()) return MulVectors(a.AsVector(), b.AsVector());
   return UndefinedOperation("*", a, b);
 }
 
-OpResult Div(const Value& a, const Value& b) {
+OpResult Div(const Value& a, const Value& b, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber() && b.IsNumber()) return Ok(Value::Number(a.AsNumber() / b.AsNumber()));
   if (a.IsVector() && b.IsNumber()) {
-    return Ok(Each(a.AsVector(), [&b](const Value& x) { return Div(x, b).value; }));
+    return Ok(
+        Each(a.AsVector(), [&b, depth](const Value& x) { return Div(x, b, depth + 1).value; }));
   }
   if (a.IsNumber() && b.IsVector()) {
-    return Ok(Each(b.AsVector(), [&a](const Value& x) { return Div(a, x).value; }));
+    return Ok(
+        Each(b.AsVector(), [&a, depth](const Value& x) { return Div(a, x, depth + 1).value; }));
   }
   return UndefinedOperation("/", a, b);
 }
@@ -311,32 +330,33 @@ bool CompareRanges(Cmp c, const Range& a, const Range& b) {
   return false;
 }
 
-OpResult CompareValues(Cmp c, const Value& a, const Value& b);
+OpResult CompareValues(Cmp c, const Value& a, const Value& b, int depth = 0);
 
 // Lexicographic a < b, undef (with OpenSCAD's note of the index) when elements do not compare.
-OpResult VectorLess(const Vector& a, const Vector& b) {
+OpResult VectorLess(const Vector& a, const Vector& b, int depth) {
   const std::size_t n = std::min(a.size(), b.size());
   for (std::size_t i = 0; i < n; ++i) {
-    OpResult r = CompareValues(Cmp::kLess, a[i], b[i]);
+    OpResult r = CompareValues(Cmp::kLess, a[i], b[i], depth + 1);
     if (r.undefinedOperation) {
       r.warning += "\n\tin vector comparison at index " + std::to_string(i);
       return r;
     }
     if (r.value.Truthy()) return Ok(Value::Bool(true));
-    if (CompareValues(Cmp::kLess, b[i], a[i]).value.Truthy()) return Ok(Value::Bool(false));
+    if (CompareValues(Cmp::kLess, b[i], a[i], depth + 1).value.Truthy())
+      return Ok(Value::Bool(false));
   }
   return Ok(Value::Bool(a.size() < b.size()));
 }
 
-OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b) {
+OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b, int depth) {
   switch (c) {
     case Cmp::kLess:
-      return VectorLess(a, b);
+      return VectorLess(a, b, depth);
     case Cmp::kGreater:
-      return VectorLess(b, a);
+      return VectorLess(b, a, depth);
     case Cmp::kLessEqual:
     case Cmp::kGreaterEqual: {
-      OpResult r = c == Cmp::kLessEqual ? VectorLess(b, a) : VectorLess(a, b);
+      OpResult r = c == Cmp::kLessEqual ? VectorLess(b, a, depth) : VectorLess(a, b, depth);
       if (r.undefinedOperation) return r;
       return Ok(Value::Bool(!r.value.AsBool()));
     }
@@ -344,7 +364,8 @@ OpResult CompareVectors(Cmp c, const Vector& a, const Vector& b) {
   return Ok(Value::Bool(false));
 }
 
-OpResult CompareValues(Cmp c, const Value& a, const Value& b) {
+OpResult CompareValues(Cmp c, const Value& a, const Value& b, int depth) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.type() != b.type()) return UndefinedOperation(CmpText(c), a, b);
   switch (a.type()) {
     case Value::Type::kNumber:
@@ -354,7 +375,7 @@ OpResult CompareValues(Cmp c, const Value& a, const Value& b) {
     case Value::Type::kString:
       return Ok(Value::Bool(Compare(c, a.AsString(), b.AsString())));
     case Value::Type::kVector:
-      return CompareVectors(c, a.AsVector(), b.AsVector());
+      return CompareVectors(c, a.AsVector(), b.AsVector(), depth);
     case Value::Type::kRange:
       return Ok(Value::Bool(CompareRanges(c, a.AsRange(), b.AsRange())));
     case Value::Type::kUndef:
@@ -373,17 +394,12 @@ OpResult CompareValues(Cmp c, const Value& a, const Value& b) {
   return UndefinedOperation(CmpText(c), a, b);
 }
 
-OpResult Negate(const Value& a) {
+OpResult Negate(const Value& a, int depth = 0) {
+  if (depth > kMaxNesting) return TooDeep();
   if (a.IsNumber()) return Ok(Value::Number(-a.AsNumber()));
-  if (a.IsVector()) return Ok(Each(a.AsVector(), [](const Value& x) { return Negate(x).value; }));
+  if (a.IsVector())
+    return Ok(Each(a.AsVector(), [depth](const Value& x) { return Negate(x, depth + 1).value; }));
   return Undefined(std::string("undefined operation (-") + a.TypeName() + ")");
-}
-
-// OpenSCAD's index conversion: a finite number in [0, 2^32) truncated; anything else is out
-// of every container's range.
-std::uint32_t ToIndex(double d) {
-  if (!(d >= 0.0 && d < 4294967296.0)) return std::numeric_limits<std::uint32_t>::max();
-  return static_cast<std::uint32_t>(d);
 }
 
 }  // namespace
@@ -498,105 +514,6 @@ OpResult ApplyUnary(UnaryOp op, const Value& a) {
       return Undefined(std::string("undefined operation (~") + a.TypeName() + ")");
   }
   return Ok(a);
-}
-
-Value Index(const Value& container, const Value& index, bool* warn) {
-  // OpenSCAD gives undef without a warning for every failed lookup.
-  if (warn) *warn = false;
-  if (!index.IsNumber()) return Value();
-  const std::uint32_t i = ToIndex(index.AsNumber());
-  switch (container.type()) {
-    case Value::Type::kVector: {
-      const Vector& items = container.AsVector();
-      return i < items.size() ? items[i] : Value();
-    }
-    case Value::Type::kString: {
-      // The i-th character, stepped over by lead bytes as OpenSCAD (GLib) does.
-      const std::string& s = container.AsString();
-      std::size_t count = 0;
-      for (std::size_t p = 0; p < s.size();) {
-        const std::size_t n =
-            std::min(Utf8CharSize(static_cast<unsigned char>(s[p])), s.size() - p);
-        if (count++ == i) return Value::String(s.substr(p, n));
-        p += n;
-      }
-      return Value();
-    }
-    case Value::Type::kRange: {
-      const Range& r = container.AsRange();
-      if (i == 0) return Value::Number(r.begin);
-      if (i == 1) return Value::Number(r.step);
-      if (i == 2) return Value::Number(r.end);
-      return Value();
-    }
-    default:
-      return Value();
-  }
-}
-
-namespace {
-
-int SwizzleIndex(char c, bool& xyzw) {
-  switch (c) {
-    case 'x':
-      xyzw = true;
-      return 0;
-    case 'y':
-      xyzw = true;
-      return 1;
-    case 'z':
-      xyzw = true;
-      return 2;
-    case 'w':
-      xyzw = true;
-      return 3;
-    case 'r':
-      xyzw = false;
-      return 0;
-    case 'g':
-      xyzw = false;
-      return 1;
-    case 'b':
-      xyzw = false;
-      return 2;
-    case 'a':
-      xyzw = false;
-      return 3;
-    default:
-      return -1;
-  }
-}
-
-Value At(const Vector& items, int i) {
-  return static_cast<std::size_t>(i) < items.size() ? items[i] : Value();
-}
-
-}  // namespace
-
-Value Member(const Value& v, std::string_view name) {
-  if (v.IsRange()) {
-    if (name == "begin") return Value::Number(v.AsRange().begin);
-    if (name == "step") return Value::Number(v.AsRange().step);
-    if (name == "end") return Value::Number(v.AsRange().end);
-    return Value();
-  }
-  if (!v.IsVector() || name.empty() || name.size() > 4) return Value();
-  const Vector& items = v.AsVector();
-  // One to four letters, all of xyzw or all of rgba.
-  bool firstSet = false;
-  int indices[4];
-  for (std::size_t k = 0; k < name.size(); ++k) {
-    bool xyzw = false;
-    indices[k] = SwizzleIndex(name[k], xyzw);
-    if (indices[k] < 0) return Value();
-    if (k == 0) firstSet = xyzw;
-    if (xyzw != firstSet) return Value();
-  }
-  if (name.size() == 1) return At(items, indices[0]);
-  Vector out;
-  out.reserve(name.size());
-  for (std::size_t k = 0; k < name.size(); ++k) out.push_back(At(items, indices[k]));
-  return Value::Vec(std::move(out));
 }
 
 }  // namespace coons::io::scad
