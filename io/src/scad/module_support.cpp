@@ -114,7 +114,18 @@ void NoChildren(ModuleCall& call) {
   call.children.clear();
 }
 
-void Warn(ModuleCall& call, std::string message) { call.diag.Warning(std::move(message), call.loc); }
+FileLoc ArgumentLoc(const ModuleCall& call, std::string_view name, std::size_t position) {
+  for (auto it = call.args.rbegin(); it != call.args.rend(); ++it)
+    if (it->name == name) return it->loc;
+  std::size_t seen = 0;
+  for (const Argument& a : call.args)
+    if (a.name.empty() && seen++ == position) return a.loc;
+  return call.loc;
+}
+
+void Warn(ModuleCall& call, std::string message) {
+  call.diag.Warning(std::move(message), call.loc);
+}
 
 Error InvalidArgument(const ModuleCall& call, std::string message) {
   return MakeError(ErrorCode::kInvalidArgument, std::move(message)).At(call.loc);
@@ -131,16 +142,38 @@ InstancePtr MakeInstance(ModuleCall& call, std::string name, std::string dumpArg
   return call.builder.Make(std::move(inst));
 }
 
-InstancePtr MakeUnsupported(ModuleCall& call, std::string name, std::string dumpArgs) {
+InstancePtr MakeFailing(ModuleCall& call, std::string name, std::string dumpArgs, Error error) {
   Instance inst;
-  inst.unsupported =
-      MakeError(ErrorCode::kUnsupported, std::string(call.name) + " is not supported yet")
-          .At(call.loc);
   inst.name = std::move(name);
   inst.dumpArgs = std::move(dumpArgs);
   inst.loc = call.loc;
   inst.children = std::move(call.children);
+  inst.unsupported = std::move(error);
   return call.builder.Make(std::move(inst));
+}
+
+InstancePtr MakeUnsupported(ModuleCall& call, std::string name, std::string dumpArgs) {
+  return MakeFailing(
+      call, std::move(name), std::move(dumpArgs),
+      MakeError(ErrorCode::kUnsupported, std::string(call.name) + " is not supported yet")
+          .At(call.loc));
+}
+
+std::optional<double> LookupRadius(ModuleCall& call, const Value& d, const Value& r,
+                                   std::string_view dName, std::string_view rName) {
+  if (d.IsNumber()) {
+    if (r.IsNumber())
+      Warn(call, "Ignoring radius variable \"" + std::string(rName) + "\" as diameter \"" +
+                     std::string(dName) + "\" is defined too.");
+    return d.AsNumber() / 2.0;
+  }
+  if (r.IsNumber()) return r.AsNumber();
+  return std::nullopt;
+}
+
+int ToInt(const Value& v) {
+  if (!v.IsNumber() || !(std::fabs(v.AsNumber()) < 2147483647.0)) return 0;
+  return static_cast<int>(v.AsNumber());
 }
 
 bool GetVec2(const Value& v, double out[2]) {
@@ -173,12 +206,23 @@ std::string DumpString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\t': out += "\\t"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      default: out += c;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        out += c;
     }
   }
   out += '"';

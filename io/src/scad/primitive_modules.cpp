@@ -18,15 +18,9 @@ using Params = std::initializer_list<std::string_view>;
 template <typename Spec>
 InstancePtr Leaf(ModuleCall& call, std::string name, std::string dumpArgs, Spec spec) {
   Status s = tessellate::Validate(spec);
-  if (!s.ok()) {
-    Instance inst;
-    inst.name = std::move(name);
-    inst.dumpArgs = std::move(dumpArgs);
-    inst.loc = call.loc;
-    inst.children = std::move(call.children);
-    inst.unsupported = std::move(s).error().At(call.loc);
-    return call.builder.Make(std::move(inst));
-  }
+  if (!s.ok())
+    return MakeFailing(call, std::move(name), std::move(dumpArgs),
+                       std::move(s).error().At(call.loc));
   return MakeInstance(call, std::move(name), std::move(dumpArgs), csg::NodeKind(std::move(spec)));
 }
 
@@ -67,19 +61,6 @@ Result<InstancePtr> Cube(ModuleCall& call) {
   spec.size = kernel::Vec3(size[0], size[1], size[2]);
   spec.center = center;
   return Leaf(call, "cube", std::move(text), spec);
-}
-
-// OpenSCAD's lookup_radius: the diameter wins over the radius (with a warning).
-std::optional<double> LookupRadius(ModuleCall& call, const Value& d, const Value& r,
-                                   std::string_view dName, std::string_view rName) {
-  if (d.IsNumber()) {
-    if (r.IsNumber())
-      Warn(call, "Ignoring radius variable \"" + std::string(rName) + "\" as diameter \"" +
-                     std::string(dName) + "\" is defined too.");
-    return d.AsNumber() / 2.0;
-  }
-  if (r.IsNumber()) return r.AsNumber();
-  return std::nullopt;
 }
 
 Result<InstancePtr> Sphere(ModuleCall& call) {
@@ -157,8 +138,8 @@ Result<InstancePtr> Polyhedron(ModuleCall& call) {
   };
   const Value& points = a[0];
   if (!points.IsVector()) {
-    Warn(call, "Unable to convert points = " + points.ToEchoString() +
-                   " to a vector of coordinates");
+    Warn(call,
+         "Unable to convert points = " + points.ToEchoString() + " to a vector of coordinates");
     return finish(1);
   }
   for (const Value& p : points.AsVector()) {
@@ -187,8 +168,8 @@ Result<InstancePtr> Polyhedron(ModuleCall& call) {
   std::size_t faceIndex = 0;
   for (const Value& f : faces.AsVector()) {
     if (!f.IsVector()) {
-      Warn(call, "Unable to convert faces[" + std::to_string(faceIndex) + "] = " +
-                     f.ToEchoString() + " to a vector of numbers");
+      Warn(call, "Unable to convert faces[" + std::to_string(faceIndex) +
+                     "] = " + f.ToEchoString() + " to a vector of numbers");
     } else {
       std::vector<std::uint32_t> loop;
       std::size_t k = 0;
@@ -202,9 +183,9 @@ Result<InstancePtr> Polyhedron(ModuleCall& call) {
           if (x >= 0.0 && x < static_cast<double>(spec.points.size())) {
             loop.push_back(static_cast<std::uint32_t>(x));
           } else {
-            const std::string shown =
-                x >= 0.0 && x < 1.8e19 ? std::to_string(static_cast<unsigned long long>(x))
-                                       : DumpNumber(x);
+            const std::string shown = x >= 0.0 && x < 1.8e19
+                                          ? std::to_string(static_cast<unsigned long long>(x))
+                                          : DumpNumber(x);
             Warn(call, "Point index " + shown + " is out of bounds (from faces[" +
                            std::to_string(faceIndex) + "][" + std::to_string(k) + "])");
           }
@@ -215,10 +196,7 @@ Result<InstancePtr> Polyhedron(ModuleCall& call) {
     }
     ++faceIndex;
   }
-  int convexity = 1;
-  if (a[2].IsNumber() && a[2].AsNumber() >= 1.0 && a[2].AsNumber() < 2147483647.0)
-    convexity = static_cast<int>(a[2].AsNumber());
-  return finish(convexity);
+  return finish(std::max(1, ToInt(a[2])));
 }
 
 Result<InstancePtr> Torus(ModuleCall& call) {
@@ -230,8 +208,8 @@ Result<InstancePtr> Torus(ModuleCall& call) {
   spec.fragments = disc.fragments();
   for (int i = 0; i < 2; ++i)
     if (!a[i].IsUndef() && !a[i].IsNumber())
-      Warn(call, "Unable to convert torus(" + std::string(kParams[i]) + "=" +
-                     a[i].ToEchoString() + ") parameter to a number");
+      Warn(call, "Unable to convert torus(" + std::string(kParams[i]) + "=" + a[i].ToEchoString() +
+                     ") parameter to a number");
   if (a[0].IsNumber()) spec.majorRadius = a[0].AsNumber();
   if (a[1].IsNumber()) spec.minorRadius = a[1].AsNumber();
   std::string text = disc.Dump() + ", r1 = " + DumpNumber(spec.majorRadius) +
@@ -244,8 +222,8 @@ Result<InstancePtr> Torus(ModuleCall& call) {
 Result<InstancePtr> Import(ModuleCall& call) {
   NoChildren(call);
   static constexpr std::string_view kParams[] = {"file", "layer", "convexity", "origin", "scale"};
-  static constexpr std::string_view kNamed[] = {"width", "height", "filename", "center", "dpi",
-                                               "id"};
+  static constexpr std::string_view kNamed[] = {"width",  "height", "filename",
+                                                "center", "dpi",    "id"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
   Discretizer disc = ReadDiscretizer(call, a);
   Value file = a[0];
@@ -253,15 +231,12 @@ Result<InstancePtr> Import(ModuleCall& call) {
     Warn(call, "filename= is deprecated. Please use file=");
     file = a[7];
   }
-  if (!file.IsString()) return InvalidArgument(call, "import needs a file name (got " +
-                                                         file.ToEchoString() + ")");
+  if (!file.IsString())
+    return InvalidArgument(call, "import needs a file name (got " + file.ToEchoString() + ")");
   std::filesystem::path path(file.AsString());
   if (path.is_relative() && !call.fileDirectory.empty())
     path = std::filesystem::path(std::string(call.fileDirectory)) / path;
-  const int convexity =
-      a[2].IsNumber() && a[2].AsNumber() >= 1 && a[2].AsNumber() < 2147483647.0
-          ? static_cast<int>(a[2].AsNumber())
-          : 1;
+  const int convexity = std::max(1, ToInt(a[2]));
   const double scale = a[4].IsNumber() && a[4].AsNumber() > 0 ? a[4].AsNumber() : 1.0;
   double origin[2] = {0.0, 0.0};
   GetVec2(a[3], origin);
@@ -273,21 +248,18 @@ Result<InstancePtr> Import(ModuleCall& call) {
   auto mesh = ReadMesh(path.string());
   if (!mesh.ok()) {
     Error e = std::move(mesh).error();
-    Instance inst;
-    inst.name = "import";
-    inst.dumpArgs = std::move(text);
-    inst.loc = call.loc;
     // Keep the mesh file's own location when the error is inside it.
-    inst.unsupported = e.loc() ? std::move(e) : std::move(e).At(call.loc);
-    return call.builder.Make(std::move(inst));
+    if (!e.loc())
+      e = std::move(e).At(ArgumentLoc(call, a.given[7] && !a.given[0] ? "filename" : "file", 0));
+    return MakeFailing(call, "import", std::move(text), std::move(e));
   }
   csg::MeshLeaf leaf{std::make_shared<const kernel::Mesh>(std::move(mesh).value()), path.string()};
   return MakeInstance(call, "import", std::move(text), csg::NodeKind(std::move(leaf)));
 }
 
 constexpr BuiltinModule kPrimitives[] = {
-    {"cube", Cube},         {"sphere", Sphere}, {"cylinder", Cylinder},
-    {"polyhedron", Polyhedron}, {"torus", Torus}, {"import", Import},
+    {"cube", Cube},   {"sphere", Sphere}, {"cylinder", Cylinder}, {"polyhedron", Polyhedron},
+    {"torus", Torus}, {"import", Import},
 };
 
 }  // namespace
