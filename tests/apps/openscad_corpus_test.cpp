@@ -24,7 +24,7 @@ struct TierThreshold {
 };
 constexpr TierThreshold kThresholds[] = {
     {"1", 0.98, 0.98},
-    {"2", 0.98, 0.97},
+    {"2", 0.98, 0.98},
     {"3", 0.90, 0.88},
     {"parse-error", 1.0, 1.0},
 };
