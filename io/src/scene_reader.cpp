@@ -61,17 +61,22 @@ namespace {
 
 SceneDiagnostic::Kind KindOf(scad::Diagnostic::Kind k) {
   switch (k) {
-    case scad::Diagnostic::Kind::kEcho: return SceneDiagnostic::Kind::kEcho;
-    case scad::Diagnostic::Kind::kWarning: return SceneDiagnostic::Kind::kWarning;
-    case scad::Diagnostic::Kind::kDeprecated: return SceneDiagnostic::Kind::kDeprecated;
-    case scad::Diagnostic::Kind::kError: return SceneDiagnostic::Kind::kError;
-    case scad::Diagnostic::Kind::kTrace: return SceneDiagnostic::Kind::kTrace;
+    case scad::Diagnostic::Kind::kEcho:
+      return SceneDiagnostic::Kind::kEcho;
+    case scad::Diagnostic::Kind::kWarning:
+      return SceneDiagnostic::Kind::kWarning;
+    case scad::Diagnostic::Kind::kDeprecated:
+      return SceneDiagnostic::Kind::kDeprecated;
+    case scad::Diagnostic::Kind::kError:
+      return SceneDiagnostic::Kind::kError;
+    case scad::Diagnostic::Kind::kTrace:
+      return SceneDiagnostic::Kind::kTrace;
   }
   return SceneDiagnostic::Kind::kEcho;
 }
 
-void Evaluate(const std::string& text, const std::string& fileName,
-              const SceneReadOptions& options, SceneReport& report) {
+void Evaluate(const std::string& text, const std::string& fileName, const SceneReadOptions& options,
+              SceneReport& report) {
   scad::Diagnostics diag;
   scad::ParseOptions parse;
   parse.libraryPaths = options.libraryPaths;
@@ -100,6 +105,7 @@ void Evaluate(const std::string& text, const std::string& fileName,
   eval.limits.maxListElements = options.limits.maxListElements;
   eval.limits.maxForIterations = options.limits.maxForIterations;
   eval.preview = options.preview;
+  eval.traceUserModuleParameters = options.traceUserModuleParameters;
   scad::InstanceBuilder builder;
   auto out = scad::Evaluate(*tree->program, eval, diag, builder);
   if (!out.ok()) {
@@ -182,11 +188,20 @@ Result<Scene> ReadScene(const std::string& path, const SceneReadOptions& options
 std::string FormatOpenScadLine(const SceneDiagnostic& d) {
   std::string prefix;
   switch (d.kind) {
-    case SceneDiagnostic::Kind::kEcho: return "ECHO: " + d.message;
-    case SceneDiagnostic::Kind::kWarning: prefix = "WARNING: "; break;
-    case SceneDiagnostic::Kind::kDeprecated: prefix = "DEPRECATED: "; break;
-    case SceneDiagnostic::Kind::kError: prefix = "ERROR: "; break;
-    case SceneDiagnostic::Kind::kTrace: prefix = "TRACE: "; break;
+    case SceneDiagnostic::Kind::kEcho:
+      return "ECHO: " + d.message;
+    case SceneDiagnostic::Kind::kWarning:
+      prefix = "WARNING: ";
+      break;
+    case SceneDiagnostic::Kind::kDeprecated:
+      prefix = "DEPRECATED: ";
+      break;
+    case SceneDiagnostic::Kind::kError:
+      prefix = "ERROR: ";
+      break;
+    case SceneDiagnostic::Kind::kTrace:
+      prefix = "TRACE: ";
+      break;
   }
   std::string out = prefix + d.message;
   if (d.loc.line > 0) {

@@ -33,6 +33,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -203,6 +204,20 @@ inline std::string FirstMessage(const std::string& output) {
   return "(no message)";
 }
 
+// Upstream's one excluded line (tests/CMakeLists.txt, OPENSCAD_TEST_EXCLUDE_LINE): the count
+// in "TRACE:   *** Excluding N frames ***" depends on how deep the recursion got before the
+// stack check stopped it, so the line is dropped from both sides before comparing.
+inline std::string DropExcludedLines(const std::string& text) {
+  static const std::regex kExcluded(R"(^TRACE:\s*\*\*\* Excluding \d+ frames \*\*\*\s*$)");
+  std::string out;
+  for (const std::string& line : Lines(text)) {
+    if (std::regex_match(line, kExcluded)) continue;
+    if (!out.empty()) out += '\n';
+    out += line;
+  }
+  return out;
+}
+
 }  // namespace detail
 
 /// Empty when `actual` is the dump `expected` is (see the file comment), else where and how
@@ -224,11 +239,11 @@ inline std::string CompareDump(const std::string& expected, const std::string& a
   return "";
 }
 
-/// Empty when `actual` is exactly `expected` (after upstream's normalisation of line breaks at
-/// the ends), else where they first differ.
+/// Empty when `actual` is exactly `expected` (after upstream's normalisation: line breaks at
+/// the ends, the "Excluding N frames" trace line), else where they first differ.
 inline std::string CompareEcho(const std::string& expectedText, const std::string& actualText) {
-  const std::string expected = detail::NormalizeText(expectedText);
-  const std::string actual = detail::NormalizeText(actualText);
+  const std::string expected = detail::DropExcludedLines(detail::NormalizeText(expectedText));
+  const std::string actual = detail::DropExcludedLines(detail::NormalizeText(actualText));
   if (expected == actual) return "";
   const std::vector<std::string> e = detail::Lines(expected), a = detail::Lines(actual);
   for (std::size_t i = 0; i < std::max(e.size(), a.size()); ++i) {

@@ -17,6 +17,8 @@ struct SceneOpts {
   std::string output;
   SceneInputOptions scene;
   bool preview = false;
+  bool traceUserModuleParameters = true;
+  bool quiet = false;
 };
 
 void AddSceneInput(CLI::App* cmd, SceneOpts& o, const char* outputHelp) {
@@ -36,6 +38,7 @@ io::SceneReadOptions ReadOptions(const SceneOpts& o) {
   read.libraryPaths = o.scene.libraryPaths;
   read.buildCsg = false;
   read.preview = o.preview;
+  read.traceUserModuleParameters = o.traceUserModuleParameters;
   return read;
 }
 
@@ -87,6 +90,12 @@ void AddEchoCommand(CLI::App& app, int& exitCode) {
       "to stdout, or atomically to -o. Exit 1 when the evaluation stopped with an error (the\n"
       "log up to the error is still written).");
   AddSceneInput(cmd, *o, "Output .echo file (default: stdout)");
+  cmd->add_option("--trace-usermodule-parameters", o->traceUserModuleParameters,
+                  "Whether an error's TRACE lines name the user modules it passes through with "
+                  "their arguments, \"call of 'm(a = 1)'\" (true, the default, or false; as "
+                  "OpenSCAD's option of that name)");
+  cmd->add_flag("-q,--quiet", o->quiet,
+                "Write only the ERROR line of the log, as OpenSCAD's --quiet does");
   cmd->callback([o, &exitCode]() {
     io::SceneReadOptions read = ReadOptions(*o);
     read.displayName = std::filesystem::path(o->input).filename().string();
@@ -99,6 +108,7 @@ void AddEchoCommand(CLI::App& app, int& exitCode) {
     }
     std::string text;
     for (const io::SceneDiagnostic& d : report.log) {
+      if (o->quiet && d.kind != io::SceneDiagnostic::Kind::kError) continue;
       text += io::FormatOpenScadLine(d);
       text += '\n';
     }
@@ -107,9 +117,9 @@ void AddEchoCommand(CLI::App& app, int& exitCode) {
       exitCode = rc;
       return;
     }
-    exitCode = report.error ? (report.error->code() == ErrorCode::kInternal ? kExitInternal
-                                                                             : kExitBadInput)
-                            : kExitOk;
+    exitCode = report.error
+                   ? (report.error->code() == ErrorCode::kInternal ? kExitInternal : kExitBadInput)
+                   : kExitOk;
   });
 }
 

@@ -21,8 +21,10 @@ struct Diagnostic {
   FileLoc loc;
 };
 
-/// The sink every part of the evaluator reports into. Appending is linear in the total size;
-/// after `maxWarnings` warnings further ones are counted, not stored (the count is reported).
+/// The sink every part of the evaluator reports into. Appending is linear in the total size.
+/// As OpenSCAD does, a warning, error or trace line equal (same kind, text, file and line) to
+/// each of the five such lines before it is dropped (echo and deprecation lines in between do
+/// not count): a warning repeated in a loop is printed five times, and the log stays small.
 class Diagnostics {
  public:
   void Echo(std::string text) { Add({Diagnostic::Kind::kEcho, std::move(text), {}}); }
@@ -38,13 +40,41 @@ class Diagnostics {
   void Trace(std::string message, FileLoc loc) {
     Add({Diagnostic::Kind::kTrace, std::move(message), std::move(loc)});
   }
-  void Add(Diagnostic d) { items_.push_back(std::move(d)); }
+  void Add(Diagnostic d) {
+    if (Repeats(d)) {
+      ++suppressed_;
+      return;
+    }
+    items_.push_back(std::move(d));
+  }
 
   const std::vector<Diagnostic>& items() const { return items_; }
   std::vector<Diagnostic> Take() { return std::move(items_); }
+  /// How many lines were dropped as repeats.
+  std::size_t suppressed() const { return suppressed_; }
 
  private:
+  static constexpr std::size_t kMaxRepeats = 5;
+
+  // Whether `d` is the sixth (or later) equal line in a row; records it otherwise.
+  bool Repeats(const Diagnostic& d) {
+    using Kind = Diagnostic::Kind;
+    if (d.kind != Kind::kWarning && d.kind != Kind::kError && d.kind != Kind::kTrace) return false;
+    const auto same = [&d](const Diagnostic& r) {
+      return r.kind == d.kind && r.loc.line == d.loc.line && r.message == d.message &&
+             r.loc.file == d.loc.file;
+    };
+    std::size_t run = 0;
+    while (run < recent_.size() && same(recent_[recent_.size() - 1 - run])) ++run;
+    if (run == kMaxRepeats) return true;
+    if (recent_.size() == kMaxRepeats) recent_.erase(recent_.begin());
+    recent_.push_back(d);
+    return false;
+  }
+
   std::vector<Diagnostic> items_;
+  std::vector<Diagnostic> recent_;  ///< the last kMaxRepeats warning/error/trace lines
+  std::size_t suppressed_ = 0;
 };
 
 }  // namespace coons::io::scad

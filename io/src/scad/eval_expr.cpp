@@ -2,7 +2,10 @@
 // loop), let/assert/echo, function literals and list comprehensions.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "evaluator_impl.h"
 
@@ -69,68 +72,94 @@ bool IsLc(const Expr& e) {
   }
 }
 
+// OpenSCAD converts a vector to echo text recursively and stops with this error when the
+// stack runs out; Coons converts without recursion and stops at this depth instead, which no
+// model written by hand reaches.
+constexpr std::size_t kMaxEchoNesting = 10000;
+
+// Whether `v` nests vectors deeper than kMaxEchoNesting (explicit stack: values may nest
+// deeper than the C++ stack allows). Stops after kMaxStringBytes elements, as many as the
+// echo text may have bytes, so shared subvectors cannot make it exponential.
+bool NestsTooDeep(const Value& v) {
+  if (!v.IsVector()) return false;
+  std::vector<std::pair<const Value::Vector*, std::size_t>> stack{{&v.AsVector(), 0}};
+  std::size_t visited = 0;
+  while (!stack.empty()) {
+    auto& top = stack.back();
+    if (top.second == top.first->size()) {
+      stack.pop_back();
+      continue;
+    }
+    const Value& item = (*top.first)[top.second++];
+    if (++visited > kMaxStringBytes) return false;
+    if (!item.IsVector()) continue;
+    stack.emplace_back(&item.AsVector(), 0);
+    if (stack.size() > kMaxEchoNesting) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Value Evaluator::EvalRange(const Expr& e, const FramePtr& f) {
-    const Value b = Eval(*e.kids[0], f);
-    const Value s = e.kids.size() > 2 ? Eval(*e.kids[1], f) : Value::Number(1.0);
-    const Value en = Eval(*e.kids[e.kids.size() > 2 ? 2 : 1], f);
-    if (!b.IsNumber() || !en.IsNumber()) {
-      Warn("Unable to convert [" + b.ToEchoString() + ":...:" + en.ToEchoString() +
-               "] to a range",
-           e.loc);
-      return {};
-    }
-    if (!s.IsNumber()) {
-      Warn("Unable to convert [...:" + s.ToEchoString() + ":...] to a step value", e.loc);
-      return {};
-    }
-    Range r{b.AsNumber(), s.AsNumber(), en.AsNumber()};
-    if (r.step > 0 && r.begin > r.end) {
-      Warn("begin is greater than the end, but step is positive", e.loc);
-    } else if (r.step < 0 && r.begin < r.end) {
-      Warn("begin is smaller than the end, but step is negative", e.loc);
-    }
-    return Value::FromRange(r);
+  const Value b = Eval(*e.kids[0], f);
+  const Value s = e.kids.size() > 2 ? Eval(*e.kids[1], f) : Value::Number(1.0);
+  const Value en = Eval(*e.kids[e.kids.size() > 2 ? 2 : 1], f);
+  if (!b.IsNumber() || !en.IsNumber()) {
+    Warn("Unable to convert [" + b.ToEchoString() + ":...:" + en.ToEchoString() + "] to a range",
+         e.loc);
+    return {};
+  }
+  if (!s.IsNumber()) {
+    Warn("Unable to convert [...:" + s.ToEchoString() + ":...] to a step value", e.loc);
+    return {};
+  }
+  Range r{b.AsNumber(), s.AsNumber(), en.AsNumber()};
+  if (r.step > 0 && r.begin > r.end) {
+    Warn("begin is greater than the end, but step is positive", e.loc);
+  } else if (r.step < 0 && r.begin < r.end) {
+    Warn("begin is smaller than the end, but step is negative", e.loc);
+  }
+  return Value::FromRange(r);
 }
 
 Value Evaluator::EvalVector(const Expr& e, const FramePtr& f) {
-    if (e.kids.empty()) return Value::Vec(Value::Vector{});
-    Value::Vector out;
-    out.reserve(e.kids.size());
-    for (const ExprPtr& k : e.kids) {
-      if (IsLc(*k)) {
-        AppendElement(*k, f, out);
-      } else {
-        out.push_back(Eval(*k, f));
-      }
+  if (e.kids.empty()) return Value::Vec(Value::Vector{});
+  Value::Vector out;
+  out.reserve(e.kids.size());
+  for (const ExprPtr& k : e.kids) {
+    if (IsLc(*k)) {
+      AppendElement(*k, f, out);
+    } else {
+      out.push_back(Eval(*k, f));
     }
-    return Value::Vec(std::move(out));
+  }
+  return Value::Vec(std::move(out));
 }
 
 Value Evaluator::EvalBinary(const Expr& e, const FramePtr& f) {
-    const Value a = Eval(*e.kids[0], f);
-    const Value b = Eval(*e.kids[1], f);
-    const BinaryOp op = static_cast<BinaryOp>(e.op);
-    OpResult r = ApplyBinary(op, a, b);
-    if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
-    return std::move(r.value);
+  const Value a = Eval(*e.kids[0], f);
+  const Value b = Eval(*e.kids[1], f);
+  const BinaryOp op = static_cast<BinaryOp>(e.op);
+  OpResult r = ApplyBinary(op, a, b);
+  if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
+  return std::move(r.value);
 }
 
 Value Evaluator::EvalUnary(const Expr& e, const FramePtr& f) {
-    const Value a = Eval(*e.kids[0], f);
-    const UnaryOp op = static_cast<UnaryOp>(e.op);
-    OpResult r = ApplyUnary(op, a);
-    if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
-    return std::move(r.value);
+  const Value a = Eval(*e.kids[0], f);
+  const UnaryOp op = static_cast<UnaryOp>(e.op);
+  OpResult r = ApplyUnary(op, a);
+  if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
+  return std::move(r.value);
 }
 
 Value Evaluator::EvalFunctionLiteral(const Expr& e, const FramePtr& f) {
-    auto c = std::make_shared<Closure>();
-    c->literal = &e;
-    c->env = f;
-    c->symbols = &prog_.symbols;
-    return Value::Function(std::move(c));
+  auto c = std::make_shared<Closure>();
+  c->literal = &e;
+  c->env = f;
+  c->symbols = &prog_.symbols;
+  return Value::Function(std::move(c));
 }
 
 FramePtr Evaluator::EvalLetFrame(const Expr& e, const FramePtr& f) {
@@ -202,8 +231,8 @@ void Evaluator::EvalLetBindings(const std::vector<Binding>& bindings, const Fram
       continue;
     }
     if (warnDuplicates && target->FindLocal(b.name)) {
-      Warn("Ignoring duplicate variable assignment \"" + Name(b.name) + "\" = " +
-               ExprToString(*b.expr, prog_.symbols),
+      Warn("Ignoring duplicate variable assignment \"" + Name(b.name) +
+               "\" = " + ExprToString(*b.expr, prog_.symbols),
            b.loc);
       continue;
     }
@@ -222,7 +251,21 @@ std::string Evaluator::EchoText(const std::vector<Binding>& args, const FramePtr
       text += Name(b.name);
       text += " = ";
     }
-    text += Eval(*b.expr, f).ToEchoString();
+    const Value v = Eval(*b.expr, f);
+    if (NestsTooDeep(v)) {
+      // OpenSCAD's text, which its log prints without a place; stderr still gets one.
+      EvalAbort abort{MakeError(ErrorCode::kLimitExceeded,
+                                "Stack exhausted while trying to convert a vector to EchoString")
+                          .At(prog_.ToFileLoc(b.loc)),
+                      {}};
+      abort.unlocatedInLog = true;
+      throw abort;
+    }
+    std::optional<std::string> part = v.ToEchoString(kMaxStringBytes - text.size());
+    if (!part)
+      Abort(ErrorCode::kLimitExceeded,
+            "echo text longer than " + std::to_string(kMaxStringBytes) + " bytes", b.loc);
+    text += *part;
   }
   return text;
 }
@@ -235,8 +278,10 @@ void Evaluator::CheckAssert(const std::vector<Binding>& args, const FramePtr& f,
   for (const Binding& b : args) {
     const std::string_view n = b.name == kNoSym ? std::string_view() : Name(b.name);
     if (n.empty()) {
-      if (positional == 0 && !condExpr) condExpr = b.expr.get();
-      else if (!msgExpr) msgExpr = b.expr.get();
+      if (positional == 0 && !condExpr)
+        condExpr = b.expr.get();
+      else if (!msgExpr)
+        msgExpr = b.expr.get();
       ++positional;
     } else if (n == kParams[0]) {
       condExpr = b.expr.get();
@@ -371,8 +416,8 @@ void Evaluator::BindParams(const std::vector<Binding>& params,
 
 void Evaluator::CheckStack(const char* kind, Sym name, const Loc& loc) {
   char here;
-  const std::size_t used = static_cast<std::size_t>(
-      stackBase_ > &here ? stackBase_ - &here : &here - stackBase_);
+  const std::size_t used =
+      static_cast<std::size_t>(stackBase_ > &here ? stackBase_ - &here : &here - stackBase_);
   if (depth_ >= options_.limits.maxRecursionDepth || used > options_.limits.maxStackBytes) {
     Abort(ErrorCode::kLimitExceeded,
           std::string("Recursion detected calling ") + kind + " '" + Name(name) + "'", loc);
@@ -402,8 +447,7 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
       v = EvalTail(body, frame, &tc);
     } catch (EvalAbort& a) {
       --depth_;
-      a.traces.emplace_back("called by '" + (def ? Name(def->name) : std::string("function")) +
-                                "'",
+      a.traces.emplace_back("called by '" + (def ? Name(def->name) : std::string("function")) + "'",
                             loc);
       throw;
     }
@@ -419,8 +463,7 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
                                 (tc.def ? Name(tc.def->name) : std::string("function")) + "'")
                       .At(prog_.ToFileLoc(tc.loc)),
                   {}};
-      a.traces.emplace_back("called by '" + (def ? Name(def->name) : std::string("function")) +
-                                "'",
+      a.traces.emplace_back("called by '" + (def ? Name(def->name) : std::string("function")) + "'",
                             tc.loc);
       throw a;
     }
@@ -498,7 +541,8 @@ Value Evaluator::ParentModule(const std::vector<Argument>& args, const Loc& loc)
   }
   const std::size_t size = moduleStack_.size();
   if (n >= static_cast<double>(size)) {
-    Warn("Parent module index (" + FormatNumber(n) + ") greater than the number of modules on the stack",
+    Warn("Parent module index (" + FormatNumber(n) +
+             ") greater than the number of modules on the stack",
          loc);
     return {};
   }
@@ -535,8 +579,7 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
         tail->site = f;
         return {};
       }
-      return CallUser(ff.def, std::move(ff.closure), std::move(ff.env), std::move(args), *f,
-                      e.loc);
+      return CallUser(ff.def, std::move(ff.closure), std::move(ff.env), std::move(args), *f, e.loc);
     }
     if (name == symParentModule_) {
       return ParentModule(EvalBuiltinArgs(e.bindings, f), e.loc);
@@ -574,8 +617,8 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
   return CallUser(nullptr, std::move(c), std::move(env), std::move(args), *f, e.loc);
 }
 
-void Evaluator::ForBindings(const std::vector<Binding>& bindings, std::size_t i,
-                            const FramePtr& f, const std::function<void(const FramePtr&)>& body) {
+void Evaluator::ForBindings(const std::vector<Binding>& bindings, std::size_t i, const FramePtr& f,
+                            const std::function<void(const FramePtr&)>& body) {
   if (i == bindings.size()) {
     body(f);
     return;

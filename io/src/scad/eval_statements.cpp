@@ -1,6 +1,7 @@
 // Statements: scopes, module instantiations (user modules with children(), built-in modules
 // from the registry, for/intersection_for/if/let/echo/assert), modifiers, and the top level.
 #include <cmath>
+#include <deque>
 #include <string>
 
 #include "evaluator_impl.h"
@@ -134,7 +135,7 @@ void Evaluator::EvalAssignments(const Block& block, const FramePtr& f) {
                                       "\" (this is where the assignment is evaluated)",
                                   a.loc);
         abort.traces.emplace_back("overwriting assignment to \"" + Name(a.name) + "\"",
-                                  a.overwriteLoc);
+                                  a.overwriteLoc, true);
       } else {
         abort.traces.emplace_back("assignment to \"" + Name(a.name) + "\"", a.loc);
       }
@@ -228,17 +229,16 @@ InstancePtr Evaluator::InstantiateInner(const Statement& s, const FramePtr& f) {
   return nullptr;
 }
 
-InstancePtr Evaluator::CallUserModule(const ModuleDef* def, const FramePtr& env,
-                                      const Statement& s, const FramePtr& f) {
-  CheckStack("module", def->name, s.loc);
+InstancePtr Evaluator::CallUserModule(const ModuleDef* def, const FramePtr& env, const Statement& s,
+                                      const FramePtr& f) {
+  CheckStack("module", def->name, def->loc);  // OpenSCAD locates it at the definition
   auto args = EvalArgs(s.args, f);
   FramePtr frame = NewFrame(env, f.get(), def->body.get());
   ChildrenInfo info{s.body.get(), f};
   frame->children = &info;
   BindParams(def->params, args, frame, s.loc, true);
   if (symDollarChildren_ != kNoSym) {
-    frame->Set(symDollarChildren_,
-               Value::Number(static_cast<double>(s.body->statements.size())));
+    frame->Set(symDollarChildren_, Value::Number(static_cast<double>(s.body->statements.size())));
   }
   DepthScope scope(depth_, &moduleStack_, def->name);
   if (symParentModules_ != kNoSym) {
@@ -257,6 +257,7 @@ InstancePtr Evaluator::CallUserModule(const ModuleDef* def, const FramePtr& env,
   try {
     for (const StatementPtr& st : def->body->statements) Instantiate(*st, frame, kids);
   } catch (EvalAbort& a) {
+    if (!options_.traceUserModuleParameters) throw;
     std::string call = Name(def->name) + "(";
     for (std::size_t i = 0; i < def->params.size(); ++i) {
       if (i) call += ", ";
@@ -295,9 +296,15 @@ InstancePtr Evaluator::CallBuiltinModule(ModuleHandler handler, const Statement&
     sink_ = outer;
   }
   FrameSpecials specials(*this, prog_.symbols, *cf);
-  ModuleCall call{Name(s.name),       prog_.ToFileLoc(s.loc), std::move(args),
-                  specials,           std::move(kids),        *sink_,
-                  builder_,           settings_,              prog_.files[s.loc.file]->directory};
+  ModuleCall call{Name(s.name),
+                  prog_.ToFileLoc(s.loc),
+                  std::move(args),
+                  specials,
+                  std::move(kids),
+                  *sink_,
+                  builder_,
+                  settings_,
+                  prog_.files[s.loc.file]->directory};
   Result<InstancePtr> r = handler(call);
   for (Diagnostic& d : held.Take()) sink_->Add(std::move(d));
   if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(s.loc)), {}};
@@ -392,8 +399,9 @@ Result<EvalOutput> Evaluator::Run() {
   try {
     EvalBlockInto(top, topFrame_, out.top);
   } catch (EvalAbort& a) {
-    diag_.ErrorLine(a.error.message(), a.error.loc().value_or(FileLoc{}));
-    for (auto& [msg, loc] : a.traces) diag_.Trace(msg, prog_.ToFileLoc(loc));
+    diag_.ErrorLine(a.error.message(),
+                    a.unlocatedInLog ? FileLoc{} : a.error.loc().value_or(FileLoc{}));
+    ReportTraces(a.traces);
     return std::move(a.error);
   }
   if (rootSeen_) {
@@ -421,10 +429,36 @@ Result<EvalOutput> Evaluator::Run() {
   return out;
 }
 
-Result<EvalOutput> Evaluate(const Program& program, const EvalOptions& options,
-                            Diagnostics& diag, InstanceBuilder& builder) {
+Result<EvalOutput> Evaluate(const Program& program, const EvalOptions& options, Diagnostics& diag,
+                            InstanceBuilder& builder) {
   Evaluator ev(program, options, diag, builder);
   return ev.Run();
+}
+
+// OpenSCAD prints the first kTraceDepth frames' lines of a trace as the error travels up, keeps
+// the lines of the last frames in a ring of kTraceDepth lines, and when the error is dropped
+// prints "*** Excluding N frames ***" (N counted as OpenSCAD counts it: frames past the first
+// kTraceDepth, less the kept lines) and then the ring. Deep recursion thus gives a trace of
+// bounded length whose shape the corpus's recursion tests check.
+void Evaluator::ReportTraces(const std::vector<TraceLine>& traces) {
+  constexpr long kTraceDepth = 12;  // OpenSCAD's default traceDepth
+  long depth = kTraceDepth;
+  std::deque<const TraceLine*> ring;
+  for (std::size_t i = 0; i < traces.size(); ++i) {
+    const TraceLine& t = traces[i];
+    if (depth > 0) {
+      diag_.Trace(t.message, prog_.ToFileLoc(t.loc));
+    } else {
+      if (ring.size() == static_cast<std::size_t>(kTraceDepth)) ring.pop_front();
+      ring.push_back(&t);
+    }
+    const bool frameEnds = i + 1 == traces.size() || !traces[i + 1].sameFrame;
+    if (frameEnds) --depth;
+  }
+  const long skipped = -(depth + static_cast<long>(ring.size()));
+  if (skipped > 0)
+    diag_.Trace("  *** Excluding " + std::to_string(skipped) + " frames ***", FileLoc{});
+  for (const TraceLine* t : ring) diag_.Trace(t->message, prog_.ToFileLoc(t->loc));
 }
 
 }  // namespace coons::io::scad

@@ -39,8 +39,9 @@ struct EvalLimits {
 
 struct EvalOptions {
   EvalLimits limits;
-  bool preview = false;   ///< $preview
-  double time = 0.0;      ///< $t
+  bool preview = false;                   ///< $preview
+  bool traceUserModuleParameters = true;  ///< "call of 'm(a = 1)'" trace lines
+  double time = 0.0;                      ///< $t
   std::uint64_t randomSeed = 0;
 };
 
@@ -54,7 +55,7 @@ struct EvalOutput {
 /// Evaluates `program`. Echo lines, warnings, and (on failure) the ERROR line and its TRACE
 /// lines go to `diag` in order. Errors: the first evaluation error (a failed assert, a limit,
 /// a built-in's error), located, after which evaluation stops as OpenSCAD's does.
-Result<EvalOutput> Evaluate(const Program& program, const EvalOptions& options,
-                            Diagnostics& diag, InstanceBuilder& builder);
+Result<EvalOutput> Evaluate(const Program& program, const EvalOptions& options, Diagnostics& diag,
+                            InstanceBuilder& builder);
 
 }  // namespace coons::io::scad

@@ -1,12 +1,12 @@
 #pragma once
 // The evaluator's internals, shared by its expression and statement halves (private).
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <utility>
-#include <algorithm>
 #include <vector>
 
 #include "closure.h"
@@ -55,7 +55,7 @@ class SmallVars {
 struct Frame : std::enable_shared_from_this<Frame> {
   std::shared_ptr<Frame> lexParent;
   Frame* dynParent = nullptr;
-  const Block* block = nullptr;      ///< definitions visible here
+  const Block* block = nullptr;  ///< definitions visible here
   const ChildrenInfo* children = nullptr;
   SmallVars vars;
 
@@ -117,7 +117,7 @@ class FramePool {
   void Refill() {
     constexpr std::size_t kPerBlock = 256;
     const std::size_t stride = (std::max(size_, sizeof(Node)) + 15) / 16 * 16;
-    char* block = static_cast<char*>(::operator new(stride * kPerBlock));
+    char* block = static_cast<char*>(::operator new(stride* kPerBlock));
     blocks_.push_back(block);
     for (std::size_t i = 0; i < kPerBlock; ++i) {
       Node* n = reinterpret_cast<Node*>(block + i * stride);
@@ -147,9 +147,18 @@ struct PoolAllocator {
 
 /// An evaluation error on its way up: the error and the TRACE lines added as it leaves
 /// calls.
+struct TraceLine {
+  std::string message;
+  Loc loc;
+  /// Set on the second line of a frame that OpenSCAD reports with two (an overwritten
+  /// assignment): trace folding counts frames, not lines.
+  bool sameFrame = false;
+};
 struct EvalAbort {
   Error error;
-  std::vector<std::pair<std::string, Loc>> traces;
+  std::vector<TraceLine> traces;
+  /// OpenSCAD prints this error's ERROR line without "in file ..., line N".
+  bool unlocatedInLog = false;
 };
 
 /// A tail call found in tail position: the function to call next and its arguments.
@@ -191,8 +200,7 @@ class Evaluator {
                  std::vector<std::pair<Sym, Value>> args, Frame& caller, const Loc& loc);
   void BindParams(const std::vector<Binding>& params, std::vector<std::pair<Sym, Value>>& args,
                   const FramePtr& frame, const Loc& loc, bool warnUnknown);
-  std::vector<std::pair<Sym, Value>> EvalArgs(const std::vector<Binding>& args,
-                                              const FramePtr& f);
+  std::vector<std::pair<Sym, Value>> EvalArgs(const std::vector<Binding>& args, const FramePtr& f);
   std::vector<Argument> EvalBuiltinArgs(const std::vector<Binding>& args, const FramePtr& f);
   // Built-in calls reuse argument vectors and locations (their strings keep their capacity),
   // so that a call of sin() costs no allocation.
@@ -259,9 +267,12 @@ class Evaluator {
         for (std::size_t i = 0; i < s.size();) {
           std::size_t n = 1;
           const unsigned char c = static_cast<unsigned char>(s[i]);
-          if (c >= 0xF0) n = 4;
-          else if (c >= 0xE0) n = 3;
-          else if (c >= 0xC0) n = 2;
+          if (c >= 0xF0)
+            n = 4;
+          else if (c >= 0xE0)
+            n = 3;
+          else if (c >= 0xC0)
+            n = 2;
           n = std::min(n, s.size() - i);
           body(Value::String(s.substr(i, n)));
           i += n;
@@ -307,11 +318,15 @@ class Evaluator {
     fr->block = block;
     return fr;
   }
-  void Warn(std::string msg, const Loc& loc) { sink_->Warning(std::move(msg), prog_.ToFileLoc(loc)); }
+  void Warn(std::string msg, const Loc& loc) {
+    sink_->Warning(std::move(msg), prog_.ToFileLoc(loc));
+  }
   [[noreturn]] void Abort(ErrorCode code, std::string msg, const Loc& loc) {
     throw EvalAbort{MakeError(code, std::move(msg)).At(prog_.ToFileLoc(loc)), {}};
   }
   void CheckStack(const char* kind, Sym name, const Loc& loc);
+  // Logs an abort's trace lines (innermost first) folded as OpenSCAD folds them.
+  void ReportTraces(const std::vector<TraceLine>& traces);
   const std::string& Name(Sym s) const { return prog_.symbols.Name(s); }
   Value ParentModule(const std::vector<Argument>& args, const Loc& loc);
 
@@ -343,8 +358,8 @@ class Evaluator {
   bool rootSeen_ = false;
   // Frequently used symbols.
   Sym symChildren_, symDollarChildren_, symParentModule_, symParentModules_, symFor_,
-      symIntersectionFor_, symEcho_, symAssert_, symLet_, symEach_, symFn_, symFa_, symFs_,
-      symVpr_, symVpt_, symVpd_, symVpf_, symIsUndef_;
+      symIntersectionFor_, symEcho_, symAssert_, symLet_, symEach_, symFn_, symFa_, symFs_, symVpr_,
+      symVpt_, symVpd_, symVpf_, symIsUndef_;
 };
 
 }  // namespace coons::io::scad

@@ -69,6 +69,9 @@ struct SceneReadOptions {
   bool buildCsg = true;
   /// $preview's value.
   bool preview = false;
+  /// Whether an error's trace names the user modules it passes through with their arguments
+  /// ("call of 'm(angle = 270)'"), as OpenSCAD's --trace-usermodule-parameters does.
+  bool traceUserModuleParameters = true;
 };
 
 /// One line of the evaluation's log, in order: echo() output, warnings, deprecations, the
