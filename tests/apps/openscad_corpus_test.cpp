@@ -13,10 +13,9 @@
 namespace coons::test::corpus {
 namespace {
 
-// The pass rates each tier must keep. `goal` is issue 12's; `floor` is what the test
-// enforces today, raised towards the goal as the language lands (never above the measured
-// rate: docs/compatibility.md has it). Files once passing are locked in separately, by
-// openscad_corpus_passing.txt.
+// The pass rates each tier must keep: issue 12's goals, which the language meets
+// (docs/compatibility.md has the measured rates). `floor` is what the test enforces, equal to
+// the goal. Files once passing are locked in separately, by openscad_corpus_passing.txt.
 struct TierThreshold {
   const char* tier;
   double goal;
@@ -25,7 +24,7 @@ struct TierThreshold {
 constexpr TierThreshold kThresholds[] = {
     {"1", 0.98, 0.98},
     {"2", 0.98, 0.98},
-    {"3", 0.90, 0.88},
+    {"3", 0.90, 0.90},
     {"parse-error", 1.0, 1.0},
 };
 
