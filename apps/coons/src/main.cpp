@@ -4,9 +4,11 @@
 #include <new>
 
 #include "commands.h"
+#include "malloc_tuning.h"
 
 int main(int argc, char** argv) {
   using namespace coons::app;
+  TuneMalloc(argv);
   CLI::App app{
       "coons: a solid-modeling kernel. Reads OpenSCAD-style scenes (.scad, .csg) and meshes\n"
       "(.obj, .stl, .off), evaluates CSG exactly, exports OBJ/STL and renders PNG images.\n"
