@@ -2,9 +2,11 @@
 // loop), let/assert/echo, function literals and list comprehensions.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "evaluator_impl.h"
+#include "number_ops.h"
 
 namespace coons::io::scad {
 
@@ -112,6 +114,9 @@ Value Evaluator::EvalBinary(const Expr& e, const FramePtr& f) {
     const Value a = Eval(*e.kids[0], f);
     const Value b = Eval(*e.kids[1], f);
     const BinaryOp op = static_cast<BinaryOp>(e.op);
+    if (a.IsNumber() && b.IsNumber()) {
+      if (std::optional<Value> v = ApplyNumbers(op, a.AsNumber(), b.AsNumber())) return *v;
+    }
     OpResult r = ApplyBinary(op, a, b);
     if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
     return std::move(r.value);

@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "number_ops.h"
 #include "value.h"
 
 namespace coons::io::scad {
@@ -470,7 +471,7 @@ OpResult ApplyBinary(BinaryOp op, const Value& a, const Value& b) {
       return Div(a, b);
     case BinaryOp::kMod:
       if (a.IsNumber() && b.IsNumber()) {
-        return Ok(Value::Number(std::fmod(a.AsNumber(), b.AsNumber())));
+        return Ok(Value::Number(ModNumbers(a.AsNumber(), b.AsNumber())));
       }
       return UndefinedOperation("%", a, b);
     case BinaryOp::kPow:
