@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <new>
+#include <type_traits>
 #include <utility>
 
 namespace coons::io::scad {
@@ -30,21 +32,30 @@ std::size_t Range::Count() const {
   return NumValues();
 }
 
-Value Value::Bool(bool b) {
-  Value v;
-  v.data_.emplace<bool>(b);
-  return v;
-}
-
-Value Value::Number(double d) {
-  Value v;
-  v.data_.emplace<double>(d);
-  return v;
+template <typename Ptr>
+void Value::Emplace(Type t, Ptr p) {
+  switch (t) {
+    case Type::kString:
+      if constexpr (std::is_same_v<Ptr, StringPtr>) new (&u_.s) StringPtr(std::move(p));
+      break;
+    case Type::kVector:
+      if constexpr (std::is_same_v<Ptr, VectorPtr>) new (&u_.v) VectorPtr(std::move(p));
+      break;
+    case Type::kRange:
+      if constexpr (std::is_same_v<Ptr, RangePtr>) new (&u_.r) RangePtr(std::move(p));
+      break;
+    case Type::kFunction:
+      if constexpr (std::is_same_v<Ptr, ClosurePtr>) new (&u_.c) ClosurePtr(std::move(p));
+      break;
+    default:
+      return;
+  }
+  type_ = t;
 }
 
 Value Value::String(std::string s) {
   Value v;
-  v.data_.emplace<StringPtr>(std::make_shared<const std::string>(std::move(s)));
+  v.Emplace(Type::kString, StringPtr(std::make_shared<const std::string>(std::move(s))));
   return v;
 }
 
@@ -58,7 +69,7 @@ struct VectorDeleter {
     auto harvest = [&pending](const Value::Vector& list) {
       for (const Value& item : list) {
         if (!item.IsVector()) continue;
-        auto& ptr = const_cast<Value::VectorPtr&>(std::get<Value::VectorPtr>(item.data_));
+        auto& ptr = const_cast<Value::VectorPtr&>(item.u_.v);
         if (ptr.use_count() == 1) pending.push_back(std::move(ptr));
       }
     };
@@ -87,26 +98,26 @@ Value Value::Vec(Vector items) {
   Value v;
   auto box = std::make_shared<VectorBox>(std::move(items));
   const Vector* elements = &box->items;
-  v.data_.emplace<VectorPtr>(std::move(box), elements);
+  v.Emplace(Type::kVector, VectorPtr(std::move(box), elements));
   return v;
 }
 
 Value Value::Vec(std::shared_ptr<const Vector> items) {
   Value v;
   if (!items) items = std::make_shared<const Vector>();
-  v.data_.emplace<VectorPtr>(std::move(items));
+  v.Emplace(Type::kVector, VectorPtr(std::move(items)));
   return v;
 }
 
 Value Value::FromRange(Range r) {
   Value v;
-  v.data_.emplace<RangePtr>(std::make_shared<const Range>(r));
+  v.Emplace(Type::kRange, RangePtr(std::make_shared<const Range>(r)));
   return v;
 }
 
 Value Value::Function(std::shared_ptr<const Closure> f) {
   Value v;
-  v.data_.emplace<ClosurePtr>(std::move(f));
+  v.Emplace(Type::kFunction, ClosurePtr(std::move(f)));
   return v;
 }
 

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -51,16 +52,52 @@ class Value {
   enum class Type : std::uint8_t { kUndef, kBool, kNumber, kString, kVector, kRange, kFunction };
   using Vector = std::vector<Value>;
 
-  Value() = default;  ///< undef
-  static Value Bool(bool b);
-  static Value Number(double d);
+  Value() noexcept {}  ///< undef
+  Value(const Value& o) : type_(o.type_) { CopyFrom(o); }
+  Value(Value&& o) noexcept : type_(o.type_) { MoveFrom(o); }
+  Value& operator=(const Value& o) {
+    if (this != &o) {
+      Value copy(o);  // first: `o` may live inside what this value releases
+      *this = std::move(copy);
+    }
+    return *this;
+  }
+  Value& operator=(Value&& o) noexcept {
+    if (this == &o) return *this;
+    if (type_ <= Type::kNumber) {
+      type_ = o.type_;
+      MoveFrom(o);
+      return *this;
+    }
+    // `o` may live inside what this value releases: release the old payload after taking o's.
+    Value old(std::move(*this));
+    type_ = o.type_;
+    MoveFrom(o);
+    return *this;
+  }
+  ~Value() {
+    if (type_ > Type::kNumber) Release();
+  }
+
+  static Value Bool(bool b) {
+    Value v;
+    v.type_ = Type::kBool;
+    v.u_.b = b;
+    return v;
+  }
+  static Value Number(double d) {
+    Value v;
+    v.type_ = Type::kNumber;
+    v.u_.d = d;
+    return v;
+  }
   static Value String(std::string s);
   static Value Vec(Vector items);
   static Value Vec(std::shared_ptr<const Vector> items);
   static Value FromRange(Range r);
   static Value Function(std::shared_ptr<const Closure> f);
 
-  Type type() const { return static_cast<Type>(data_.index()); }
+  Type type() const { return type_; }
   bool IsUndef() const { return type() == Type::kUndef; }
   bool IsBool() const { return type() == Type::kBool; }
   bool IsNumber() const { return type() == Type::kNumber; }
@@ -70,13 +107,14 @@ class Value {
   bool IsFunction() const { return type() == Type::kFunction; }
 
   /// Accessors; precondition: the matching Is*().
-  bool AsBool() const { return std::get<bool>(data_); }
-  double AsNumber() const { return std::get<double>(data_); }
-  const std::string& AsString() const { return *std::get<StringPtr>(data_); }
-  const Vector& AsVector() const { return *std::get<VectorPtr>(data_); }
-  const std::shared_ptr<const Vector>& VectorPtrOf() const { return std::get<VectorPtr>(data_); }
-  const Range& AsRange() const { return *std::get<RangePtr>(data_); }
-  const std::shared_ptr<const Closure>& AsFunction() const { return std::get<ClosurePtr>(data_); }
+  /// (A wrong type throws std::bad_variant_access, an internal error.)
+  bool AsBool() const { return Check(Type::kBool).u_.b; }
+  double AsNumber() const { return Check(Type::kNumber).u_.d; }
+  const std::string& AsString() const { return *Check(Type::kString).u_.s; }
+  const Vector& AsVector() const { return *Check(Type::kVector).u_.v; }
+  const std::shared_ptr<const Vector>& VectorPtrOf() const { return Check(Type::kVector).u_.v; }
+  const Range& AsRange() const { return *Check(Type::kRange).u_.r; }
+  const std::shared_ptr<const Closure>& AsFunction() const { return Check(Type::kFunction).u_.c; }
 
   /// True for a finite or infinite number (not NaN).
   bool IsNumberNotNan() const;
@@ -112,8 +150,107 @@ class Value {
   using ClosurePtr = std::shared_ptr<const Closure>;
   // Ranges are rare and three words long: held by pointer, they keep a Value at 24 bytes.
   using RangePtr = std::shared_ptr<const Range>;
-  // The variant's index is the Type (keep the orders equal).
-  std::variant<std::monostate, bool, double, StringPtr, VectorPtr, RangePtr, ClosurePtr> data_;
+  // A tagged union rather than std::variant: copies, moves and destruction of numbers and
+  // bools (most values) are then a branch and a word, not a visit through a jump table.
+  union Payload {
+    bool b;
+    double d;
+    StringPtr s;
+    VectorPtr v;
+    RangePtr r;
+    ClosurePtr c;
+    unsigned char raw[sizeof(StringPtr)];
+    Payload() : raw{} {}  // all bytes set: no reads of indeterminate memory in moves
+    ~Payload() {}
+  };
+  const Value& Check(Type t) const {
+    if (type_ != t) [[unlikely]]
+      throw std::bad_variant_access();
+    return *this;
+  }
+  // Precondition of both: this value holds nothing to release (just constructed or
+  // released); `type_` is already o's.
+  void CopyFrom(const Value& o) {
+    switch (o.type_) {
+      case Type::kUndef:
+        break;
+      case Type::kBool:
+        u_.b = o.u_.b;
+        break;
+      case Type::kNumber:
+        u_.d = o.u_.d;
+        break;
+      case Type::kString:
+        new (&u_.s) StringPtr(o.u_.s);
+        break;
+      case Type::kVector:
+        new (&u_.v) VectorPtr(o.u_.v);
+        break;
+      case Type::kRange:
+        new (&u_.r) RangePtr(o.u_.r);
+        break;
+      case Type::kFunction:
+        new (&u_.c) ClosurePtr(o.u_.c);
+        break;
+    }
+  }
+  // Leaves `o` undef.
+  void MoveFrom(Value& o) noexcept {
+    switch (o.type_) {
+      case Type::kUndef:
+        break;
+      case Type::kBool:
+        u_.b = o.u_.b;
+        break;
+      case Type::kNumber:
+        u_.d = o.u_.d;
+        break;
+      case Type::kString:
+        new (&u_.s) StringPtr(std::move(o.u_.s));
+        o.u_.s.~StringPtr();
+        break;
+      case Type::kVector:
+        new (&u_.v) VectorPtr(std::move(o.u_.v));
+        o.u_.v.~VectorPtr();
+        break;
+      case Type::kRange:
+        new (&u_.r) RangePtr(std::move(o.u_.r));
+        o.u_.r.~RangePtr();
+        break;
+      case Type::kFunction:
+        new (&u_.c) ClosurePtr(std::move(o.u_.c));
+        o.u_.c.~ClosurePtr();
+        break;
+    }
+    o.type_ = Type::kUndef;
+  }
+  // Destroys the payload; leaves undef.
+  void Release() noexcept {
+    const Type t = type_;
+    type_ = Type::kUndef;
+    switch (t) {
+      case Type::kString:
+        u_.s.~StringPtr();
+        break;
+      case Type::kVector:
+        u_.v.~VectorPtr();
+        break;
+      case Type::kRange:
+        u_.r.~RangePtr();
+        break;
+      case Type::kFunction:
+        u_.c.~ClosurePtr();
+        break;
+      default:
+        break;
+    }
+  }
+  // Sets a pointer payload (precondition: undef).
+  template <typename Ptr>
+  void Emplace(Type t, Ptr p);
+  Type type_ = Type::kUndef;
+  Payload u_;
+  static_assert(sizeof(Payload) == sizeof(StringPtr));
   friend struct VectorDeleter;  // frees deeply nested vectors without recursion
 };
 
