@@ -12,6 +12,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -168,9 +170,11 @@ class Value {
       throw std::bad_variant_access();
     return *this;
   }
-  // Precondition of both: this value holds nothing to release (just constructed or
-  // released); `type_` is already o's.
-  void CopyFrom(const Value& o) {
+  // Copies (o a const lvalue) or moves (o an rvalue, left undef) o's payload in.
+  // Precondition: this value holds nothing to release (just constructed or released) and
+  // `type_` is already o's.
+  template <typename V>
+  void Take(V&& o) {
     switch (o.type_) {
       case Type::kUndef:
         break;
@@ -181,49 +185,22 @@ class Value {
         u_.d = o.u_.d;
         break;
       case Type::kString:
-        new (&u_.s) StringPtr(o.u_.s);
+        new (&u_.s) StringPtr(std::forward<V>(o).u_.s);
         break;
       case Type::kVector:
-        new (&u_.v) VectorPtr(o.u_.v);
+        new (&u_.v) VectorPtr(std::forward<V>(o).u_.v);
         break;
       case Type::kRange:
-        new (&u_.r) RangePtr(o.u_.r);
+        new (&u_.r) RangePtr(std::forward<V>(o).u_.r);
         break;
       case Type::kFunction:
-        new (&u_.c) ClosurePtr(o.u_.c);
+        new (&u_.c) ClosurePtr(std::forward<V>(o).u_.c);
         break;
     }
+    if constexpr (!std::is_lvalue_reference_v<V>) o.Release();
   }
-  // Leaves `o` undef.
-  void MoveFrom(Value& o) noexcept {
-    switch (o.type_) {
-      case Type::kUndef:
-        break;
-      case Type::kBool:
-        u_.b = o.u_.b;
-        break;
-      case Type::kNumber:
-        u_.d = o.u_.d;
-        break;
-      case Type::kString:
-        new (&u_.s) StringPtr(std::move(o.u_.s));
-        o.u_.s.~StringPtr();
-        break;
-      case Type::kVector:
-        new (&u_.v) VectorPtr(std::move(o.u_.v));
-        o.u_.v.~VectorPtr();
-        break;
-      case Type::kRange:
-        new (&u_.r) RangePtr(std::move(o.u_.r));
-        o.u_.r.~RangePtr();
-        break;
-      case Type::kFunction:
-        new (&u_.c) ClosurePtr(std::move(o.u_.c));
-        o.u_.c.~ClosurePtr();
-        break;
-    }
-    o.type_ = Type::kUndef;
-  }
+  void CopyFrom(const Value& o) { Take(o); }
+  void MoveFrom(Value& o) noexcept { Take(std::move(o)); }
   // Destroys the payload; leaves undef.
   void Release() noexcept {
     const Type t = type_;
