@@ -19,6 +19,12 @@ ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_
   LSAN_OPTIONS=report_objects=1
 # ctest labels left out of the sanitizer pass (none today).
 ASAN_EXCLUDE_LABELS ?=
+# Tests left out of the sanitizer pass (they run in the Release pass): they parse 10,000
+# nesting levels, which take about 160 MiB of stack under ASan. ASan cannot unwind an
+# exception thrown from more than 64 MiB deep ("ASan is ignoring requested
+# __asan_handle_no_return", google/sanitizers#189), so ASan builds of the scene language stop
+# nesting and recursing at 48 MiB of stack, below the limits these tests reach.
+ASAN_EXCLUDE_TESTS ?= ^DeepNesting\.(ExpressionsNestUpToTheLimitTooWithinAStatement|VectorsAndUnaryOperatorsNestToo)$$
 
 # Debian packages the build, the tests and the benchmarks need.
 PACKAGES := cmake make g++ pkg-config \
@@ -75,7 +81,8 @@ asan-build: deps
 
 test-asan: asan-build
 	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) --timeout 3000 \
-	  $(if $(ASAN_EXCLUDE_LABELS),--label-exclude '$(ASAN_EXCLUDE_LABELS)')
+	  $(if $(ASAN_EXCLUDE_LABELS),--label-exclude '$(ASAN_EXCLUDE_LABELS)') \
+	  $(if $(ASAN_EXCLUDE_TESTS),--exclude-regex '$(ASAN_EXCLUDE_TESTS)')
 
 bench: build
 	bash bench/run_all.sh $(BUILD)

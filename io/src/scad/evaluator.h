@@ -33,8 +33,14 @@ struct EvalLimits {
   /// Most iterations of one C-style for ("For loop counter exceeded limit").
   std::size_t maxForIterations = 1000000;
   /// Stack bytes the evaluation may use before a recursion is reported (the evaluator runs
-  /// on kernel::RunWithLargeStack's 512 MiB stack).
+  /// on kernel::RunWithLargeStack's 512 MiB stack). AddressSanitizer builds stop at 48 MiB:
+  /// their frames are several times larger, and ASan cannot unwind an exception thrown from
+  /// more than 64 MiB deep without false reports (google/sanitizers#189).
+#if defined(__SANITIZE_ADDRESS__)
+  std::size_t maxStackBytes = std::size_t{48} << 20;
+#else
   std::size_t maxStackBytes = std::size_t{400} << 20;
+#endif
 };
 
 struct EvalOptions {

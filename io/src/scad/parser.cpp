@@ -88,7 +88,10 @@ struct ParseFailure {
 class Parser {
  public:
   Parser(Program& program, const ParseOptions& options, Diagnostics& diag)
-      : prog_(program), options_(options), diag_(diag) {}
+      : prog_(program), options_(options), diag_(diag) {
+    char base;
+    stackBase_ = reinterpret_cast<std::uintptr_t>(&base);  // compared with, never read
+  }
 
   // Parses a whole file into `block`; `fileIndex` names it in locations.
   void ParseFileInto(std::uint32_t fileIndex, Block& block) {
@@ -98,8 +101,8 @@ class Parser {
     s.file = fileIndex;
     streams_.push_back(std::move(s));
     openFiles_.push_back(fs::weakly_canonical(f.path).string());
-    while (Cur().kind != Tok::kEnd) ParseStatement(block, /*topLevel=*/streams_.size() == 1 ||
-                                                             atTop_);
+    while (Cur().kind != Tok::kEnd)
+      ParseStatement(block, /*topLevel=*/streams_.size() == 1 || atTop_);
     streams_.pop_back();
     openFiles_.pop_back();
   }
@@ -145,8 +148,8 @@ class Parser {
 
   [[noreturn]] void Fail(const std::string& what) {
     const Token& t = Cur();
-    std::string msg = t.kind == Tok::kError ? t.text : "syntax error: " + what + ", found " +
-                                                           Describe(t);
+    std::string msg =
+        t.kind == Tok::kError ? t.text : "syntax error: " + what + ", found " + Describe(t);
     throw ParseFailure{MakeError(ErrorCode::kParse, msg).At(prog_.ToFileLoc(LocOf(t)))};
   }
   void Expect(Tok k, const char* what) {
@@ -158,12 +161,15 @@ class Parser {
     Parser& p;
     std::size_t& depth;
     DepthGuard(Parser& parser, std::size_t& d) : p(parser), depth(d) {
-      if (++depth > p.options_.maxNesting) {
+      char here;
+      const auto at = reinterpret_cast<std::uintptr_t>(&here);
+      const std::size_t used = p.stackBase_ > at ? p.stackBase_ - at : at - p.stackBase_;
+      if (++depth > p.options_.maxNesting || used > kStackBudget) {
         const Token& t = p.Cur();
-        throw ParseFailure{MakeError(ErrorCode::kParse,
-                                     "nesting deeper than " +
-                                         std::to_string(p.options_.maxNesting) + " levels")
-                               .At(p.prog_.ToFileLoc(p.LocOf(t)))};
+        throw ParseFailure{
+            MakeError(ErrorCode::kParse,
+                      "nesting deeper than " + std::to_string(p.options_.maxNesting) + " levels")
+                .At(p.prog_.ToFileLoc(p.LocOf(t)))};
       }
     }
     ~DepthGuard() { --depth; }
@@ -245,8 +251,8 @@ class Parser {
     std::string msg;
     if (prevMain && curMain) {
       msg = quoted + " was assigned on line " + line + " but was overwritten";
-    } else if (prev.loc.file == loc.file || prog_.files[prev.loc.file]->path ==
-                                               prog_.files[loc.file]->path) {
+    } else if (prev.loc.file == loc.file ||
+               prog_.files[prev.loc.file]->path == prog_.files[loc.file]->path) {
       if (prev.loc.line == loc.line) return;
       msg = quoted + " was assigned on line " + line + " of \"" +
             prog_.files[prev.loc.file]->display + "\" but was overwritten";
@@ -324,12 +330,18 @@ class Parser {
 
   Sym KeywordSym(const Token& t) {
     switch (t.kind) {
-      case Tok::kFor: return prog_.symbols.Intern("for");
-      case Tok::kLet: return prog_.symbols.Intern("let");
-      case Tok::kAssert: return prog_.symbols.Intern("assert");
-      case Tok::kEcho: return prog_.symbols.Intern("echo");
-      case Tok::kEach: return prog_.symbols.Intern("each");
-      default: return prog_.symbols.Intern(t.text);
+      case Tok::kFor:
+        return prog_.symbols.Intern("for");
+      case Tok::kLet:
+        return prog_.symbols.Intern("let");
+      case Tok::kAssert:
+        return prog_.symbols.Intern("assert");
+      case Tok::kEcho:
+        return prog_.symbols.Intern("echo");
+      case Tok::kEach:
+        return prog_.symbols.Intern("each");
+      default:
+        return prog_.symbols.Intern(t.text);
     }
   }
 
@@ -429,16 +441,13 @@ class Parser {
 
   // ---- include / use ---------------------------------------------------------------
 
-  std::string CurrentDirectory() const {
-    return prog_.files[streams_.back().file]->directory;
-  }
+  std::string CurrentDirectory() const { return prog_.files[streams_.back().file]->directory; }
 
   std::uint32_t AddFile(const std::string& path, std::string text) {
     auto file = std::make_unique<SourceFile>();
     file->path = path;
-    const fs::path mainDir = fs::path(prog_.files[0]->directory.empty()
-                                          ? "."
-                                          : prog_.files[0]->directory);
+    const fs::path mainDir =
+        fs::path(prog_.files[0]->directory.empty() ? "." : prog_.files[0]->directory);
     std::error_code ec;
     fs::path rel = fs::path(path).lexically_relative(mainDir);
     if (rel.empty()) {
@@ -448,10 +457,10 @@ class Parser {
     file->directory = fs::path(path).parent_path().string();
     file->text = std::move(text);
     if (prog_.files.size() >= options_.maxFiles) {
-      throw ParseFailure{MakeError(ErrorCode::kLimitExceeded,
-                                   "more than " + std::to_string(options_.maxFiles) +
-                                       " files read through include<> and use<>")
-                             .At(prog_.ToFileLoc(Here()))};
+      throw ParseFailure{
+          MakeError(ErrorCode::kLimitExceeded, "more than " + std::to_string(options_.maxFiles) +
+                                                   " files read through include<> and use<>")
+              .At(prog_.ToFileLoc(Here()))};
     }
     prog_.files.push_back(std::move(file));
     return static_cast<std::uint32_t>(prog_.files.size() - 1);
@@ -519,7 +528,6 @@ class Parser {
   }
 
  private:
-
   // ---- expressions -----------------------------------------------------------------
 
   ExprPtr Make(ExprKind k, const Loc& loc) {
@@ -596,10 +604,22 @@ class Parser {
 
   static bool StartsExpr(Tok k) {
     switch (k) {
-      case Tok::kNumber: case Tok::kString: case Tok::kIdent: case Tok::kTrue:
-      case Tok::kFalse: case Tok::kUndef: case Tok::kLParen: case Tok::kLBracket:
-      case Tok::kMinus: case Tok::kPlus: case Tok::kBang: case Tok::kTilde:
-      case Tok::kFunction: case Tok::kLet: case Tok::kAssert: case Tok::kEcho:
+      case Tok::kNumber:
+      case Tok::kString:
+      case Tok::kIdent:
+      case Tok::kTrue:
+      case Tok::kFalse:
+      case Tok::kUndef:
+      case Tok::kLParen:
+      case Tok::kLBracket:
+      case Tok::kMinus:
+      case Tok::kPlus:
+      case Tok::kBang:
+      case Tok::kTilde:
+      case Tok::kFunction:
+      case Tok::kLet:
+      case Tok::kAssert:
+      case Tok::kEcho:
         return true;
       default:
         return false;
@@ -614,24 +634,59 @@ class Parser {
   };
   static bool BinaryOf(Tok k, BinInfo& out) {
     switch (k) {
-      case Tok::kOr: out = {0, ExprKind::kOr, BinaryOp::kAdd}; return true;
-      case Tok::kAnd: out = {1, ExprKind::kAnd, BinaryOp::kAdd}; return true;
-      case Tok::kEq: out = {2, ExprKind::kBinary, BinaryOp::kEqual}; return true;
-      case Tok::kNe: out = {2, ExprKind::kBinary, BinaryOp::kNotEqual}; return true;
-      case Tok::kLess: out = {3, ExprKind::kBinary, BinaryOp::kLess}; return true;
-      case Tok::kLe: out = {3, ExprKind::kBinary, BinaryOp::kLessEqual}; return true;
-      case Tok::kGreater: out = {3, ExprKind::kBinary, BinaryOp::kGreater}; return true;
-      case Tok::kGe: out = {3, ExprKind::kBinary, BinaryOp::kGreaterEqual}; return true;
-      case Tok::kPipe: out = {4, ExprKind::kBinary, BinaryOp::kBitOr}; return true;
-      case Tok::kAmp: out = {5, ExprKind::kBinary, BinaryOp::kBitAnd}; return true;
-      case Tok::kShl: out = {6, ExprKind::kBinary, BinaryOp::kShiftLeft}; return true;
-      case Tok::kShr: out = {6, ExprKind::kBinary, BinaryOp::kShiftRight}; return true;
-      case Tok::kPlus: out = {7, ExprKind::kBinary, BinaryOp::kAdd}; return true;
-      case Tok::kMinus: out = {7, ExprKind::kBinary, BinaryOp::kSub}; return true;
-      case Tok::kStar: out = {8, ExprKind::kBinary, BinaryOp::kMul}; return true;
-      case Tok::kSlash: out = {8, ExprKind::kBinary, BinaryOp::kDiv}; return true;
-      case Tok::kPercent: out = {8, ExprKind::kBinary, BinaryOp::kMod}; return true;
-      default: return false;
+      case Tok::kOr:
+        out = {0, ExprKind::kOr, BinaryOp::kAdd};
+        return true;
+      case Tok::kAnd:
+        out = {1, ExprKind::kAnd, BinaryOp::kAdd};
+        return true;
+      case Tok::kEq:
+        out = {2, ExprKind::kBinary, BinaryOp::kEqual};
+        return true;
+      case Tok::kNe:
+        out = {2, ExprKind::kBinary, BinaryOp::kNotEqual};
+        return true;
+      case Tok::kLess:
+        out = {3, ExprKind::kBinary, BinaryOp::kLess};
+        return true;
+      case Tok::kLe:
+        out = {3, ExprKind::kBinary, BinaryOp::kLessEqual};
+        return true;
+      case Tok::kGreater:
+        out = {3, ExprKind::kBinary, BinaryOp::kGreater};
+        return true;
+      case Tok::kGe:
+        out = {3, ExprKind::kBinary, BinaryOp::kGreaterEqual};
+        return true;
+      case Tok::kPipe:
+        out = {4, ExprKind::kBinary, BinaryOp::kBitOr};
+        return true;
+      case Tok::kAmp:
+        out = {5, ExprKind::kBinary, BinaryOp::kBitAnd};
+        return true;
+      case Tok::kShl:
+        out = {6, ExprKind::kBinary, BinaryOp::kShiftLeft};
+        return true;
+      case Tok::kShr:
+        out = {6, ExprKind::kBinary, BinaryOp::kShiftRight};
+        return true;
+      case Tok::kPlus:
+        out = {7, ExprKind::kBinary, BinaryOp::kAdd};
+        return true;
+      case Tok::kMinus:
+        out = {7, ExprKind::kBinary, BinaryOp::kSub};
+        return true;
+      case Tok::kStar:
+        out = {8, ExprKind::kBinary, BinaryOp::kMul};
+        return true;
+      case Tok::kSlash:
+        out = {8, ExprKind::kBinary, BinaryOp::kDiv};
+        return true;
+      case Tok::kPercent:
+        out = {8, ExprKind::kBinary, BinaryOp::kMod};
+        return true;
+      default:
+        return false;
     }
   }
 
@@ -742,9 +797,15 @@ class Parser {
     const Loc loc = Here();
     const Token& t = Cur();
     switch (t.kind) {
-      case Tok::kTrue: Next(); return Literal(Value::Bool(true), loc);
-      case Tok::kFalse: Next(); return Literal(Value::Bool(false), loc);
-      case Tok::kUndef: Next(); return Literal(Value(), loc);
+      case Tok::kTrue:
+        Next();
+        return Literal(Value::Bool(true), loc);
+      case Tok::kFalse:
+        Next();
+        return Literal(Value::Bool(false), loc);
+      case Tok::kUndef:
+        Next();
+        return Literal(Value(), loc);
       case Tok::kNumber: {
         const double d = t.number;
         Next();
@@ -812,9 +873,8 @@ class Parser {
   }
 
   static bool IsComprehension(const Expr& e) {
-    return e.kind == ExprKind::kLcFor || e.kind == ExprKind::kLcForC ||
-           e.kind == ExprKind::kLcIf || e.kind == ExprKind::kLcEach ||
-           e.kind == ExprKind::kLcLet;
+    return e.kind == ExprKind::kLcFor || e.kind == ExprKind::kLcForC || e.kind == ExprKind::kLcIf ||
+           e.kind == ExprKind::kLcEach || e.kind == ExprKind::kLcLet;
   }
 
   // vector_element: a comprehension element (optionally parenthesized) or an expression.
@@ -941,6 +1001,16 @@ class Parser {
   Diagnostics& diag_;
   std::vector<Stream> streams_;
   std::vector<std::string> openFiles_;
+  // Only AddressSanitizer builds need a stack budget besides the nesting limit: their frames
+  // are several times larger (10,000 levels take about 160 MiB), and ASan cannot unwind an
+  // exception thrown from more than 64 MiB deep without false reports
+  // (google/sanitizers#189), so they stop nesting at 48 MiB.
+#if defined(__SANITIZE_ADDRESS__)
+  static constexpr std::size_t kStackBudget = std::size_t{48} << 20;
+#else
+  static constexpr std::size_t kStackBudget = SIZE_MAX;
+#endif
+  std::uintptr_t stackBase_ = 0;
   std::size_t stmtDepth_ = 0;
   std::size_t exprDepth_ = 0;
   bool defining_ = false;
