@@ -163,6 +163,7 @@ Value Evaluator::EvalFunctionLiteral(const Expr& e, const FramePtr& f) {
   c->literal = &e;
   c->env = f;
   c->symbols = &prog_.symbols;
+  if (closureEnvs_.empty() || closureEnvs_.back().lock() != f) closureEnvs_.push_back(f);
   return Value::Function(std::move(c));
 }
 

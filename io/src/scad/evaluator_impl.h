@@ -176,6 +176,15 @@ class Evaluator {
  public:
   Evaluator(const Program& program, const EvalOptions& options, Diagnostics& diag,
             InstanceBuilder& builder);
+  // A closure stored in the scope it captured (f = function(x) ...;) makes a reference cycle
+  // of shared pointers; the scopes closures captured are emptied here, when no value of the
+  // evaluation is used any more, so that the cycles are freed.
+  ~Evaluator() {
+    for (const std::weak_ptr<Frame>& w : closureEnvs_)
+      if (FramePtr f = w.lock()) f->vars = SmallVars();
+  }
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
   Result<EvalOutput> Run();
 
   // ---- expressions (eval_expr.cpp) ----
@@ -331,6 +340,7 @@ class Evaluator {
   Value ParentModule(const std::vector<Argument>& args, const Loc& loc);
 
   FramePool pool_;  // first: destroyed after every frame the members hold
+  std::vector<std::weak_ptr<Frame>> closureEnvs_;  ///< scopes captured by closures
   const Program& prog_;
   const EvalOptions& options_;
   Diagnostics& diag_;
