@@ -177,11 +177,12 @@ class Evaluator {
   Evaluator(const Program& program, const EvalOptions& options, Diagnostics& diag,
             InstanceBuilder& builder);
   // A closure stored in the scope it captured (f = function(x) ...;) makes a reference cycle
-  // of shared pointers; the scopes closures captured are emptied here, when no value of the
-  // evaluation is used any more, so that the cycles are freed.
+  // of shared pointers, directly or through the captured scope's parents (a = f(0) where f
+  // returns a closure); the scopes closures captured, and their lexical parents, are emptied
+  // here, when no value of the evaluation is used any more, so that the cycles are freed.
   ~Evaluator() {
     for (const std::weak_ptr<Frame>& w : closureEnvs_)
-      if (FramePtr f = w.lock()) f->vars = SmallVars();
+      for (FramePtr f = w.lock(); f; f = f->lexParent) f->vars = SmallVars();
   }
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
