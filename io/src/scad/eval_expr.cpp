@@ -509,26 +509,17 @@ Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
     }
     if (!fr->block) continue;
     lastBlock = fr;
-    const auto& fns = fr->block->functions;
-    // The last definition of a name in a scope is the one OpenSCAD uses.
-    for (auto it = fns.rbegin(); it != fns.rend(); ++it) {
-      if ((*it)->name == name) {
-        out.def = it->get();
-        out.env = const_cast<Frame*>(fr)->shared_from_this();
-        return out;
-      }
+    if ((out.def = FindLastNamed(fr->block->functions, name))) {
+      out.env = const_cast<Frame*>(fr)->shared_from_this();
+      return out;
     }
   }
   // Functions of use<>d files, visible from the file's top level.
   if (lastBlock) {
     for (std::uint32_t u : prog_.files[lastBlock->block->file]->uses) {
-      const auto& fns = prog_.files[u]->top->functions;
-      for (auto it = fns.rbegin(); it != fns.rend(); ++it) {
-        if ((*it)->name == name) {
-          out.def = it->get();
-          out.env = UsedFileFrame(u);
-          return out;
-        }
+      if ((out.def = FindLastNamed(prog_.files[u]->top->functions, name))) {
+        out.env = UsedFileFrame(u);
+        return out;
       }
     }
   }

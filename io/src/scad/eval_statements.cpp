@@ -100,24 +100,16 @@ Evaluator::FoundModule Evaluator::FindModule(Sym name, const FramePtr& f) {
   for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get()) {
     if (!fr->block) continue;
     lastBlock = fr;
-    const auto& mods = fr->block->modules;
-    for (auto it = mods.rbegin(); it != mods.rend(); ++it) {
-      if ((*it)->name == name) {
-        out.def = it->get();
-        out.env = const_cast<Frame*>(fr)->shared_from_this();
-        return out;
-      }
+    if ((out.def = FindLastNamed(fr->block->modules, name))) {
+      out.env = const_cast<Frame*>(fr)->shared_from_this();
+      return out;
     }
   }
   if (lastBlock) {
     for (std::uint32_t u : prog_.files[lastBlock->block->file]->uses) {
-      const auto& mods = prog_.files[u]->top->modules;
-      for (auto it = mods.rbegin(); it != mods.rend(); ++it) {
-        if ((*it)->name == name) {
-          out.def = it->get();
-          out.env = UsedFileFrame(u);
-          return out;
-        }
+      if ((out.def = FindLastNamed(prog_.files[u]->top->modules, name))) {
+        out.env = UsedFileFrame(u);
+        return out;
       }
     }
   }

@@ -172,6 +172,15 @@ struct TailCall {
   FramePtr site;  ///< the frame the call was evaluated in
 };
 
+/// The last definition called `name` in `defs` (a scope's modules or functions: the last one
+/// is the one OpenSCAD uses), or nullptr.
+template <typename Defs>
+auto FindLastNamed(const Defs& defs, Sym name) -> decltype(defs.front().get()) {
+  for (auto it = defs.rbegin(); it != defs.rend(); ++it)
+    if ((*it)->name == name) return it->get();
+  return nullptr;
+}
+
 class Evaluator {
  public:
   Evaluator(const Program& program, const EvalOptions& options, Diagnostics& diag,
