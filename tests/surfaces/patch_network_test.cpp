@@ -50,7 +50,8 @@ TEST(PatchNetwork, ReversedAndFlippedNeighbours) {
   for (double t : {0.0, 0.3, 1.0}) {
     kernel::Vec2 ua = EdgeUV(p[0], e.a.side, t),
                  ub = EdgeUV(p[1], e.b.side, OtherEdgeParameter(e, t));
-    EXPECT_EQ(*p[0].Point(ua.x, ua.y), *p[1].Point(ub.x, ub.y));
+    // 1 - t rounds, so the two evaluations agree to rounding, not bit for bit.
+    EXPECT_LT(glm::distance(*p[0].Point(ua.x, ua.y), *p[1].Point(ub.x, ub.y)), 1e-15);
   }
 }
 
