@@ -19,6 +19,7 @@
 #include "raster_core.h"
 #include "sample_shading.h"
 #include "shading.h"
+#include "surface_analysis.h"
 #include "tile_pass.h"
 
 namespace coons::render {
@@ -58,6 +59,7 @@ void VertexStage(detail::Frame& f, const glm::dmat4& viewProj, std::vector<glm::
         a[f.layout.uv] = s.uvs[i].x;
         a[f.layout.uv + 1] = s.uvs[i].y;
       }
+      if (f.layout.curvature >= 0) a[f.layout.curvature] = f.curvature[i];
       if (f.layout.gouraud >= 0) {
         const Material& m = s.materials[vmat[i]];
         const glm::vec3 albedo(m.baseColor);
@@ -127,6 +129,14 @@ Status ValidateOptions(const RenderOptions& o) {
   for (int c = 0; c < 4; ++c) {
     if (!std::isfinite(o.background[c])) return bad("background colour is not finite");
   }
+  if (o.zebra.stripes < 1 || o.zebra.stripes > 1000)
+    return bad("zebra stripes (" + std::to_string(o.zebra.stripes) + ") must be in [1, 1000]");
+  if (!std::isfinite(o.zebra.axis.x) || !std::isfinite(o.zebra.axis.y) ||
+      !std::isfinite(o.zebra.axis.z))
+    return bad("zebra axis is not finite");
+  if (!(o.curvature.range >= 0.0 && std::isfinite(o.curvature.range)))
+    return bad("curvature range (" + kernel::FormatNumber(o.curvature.range) +
+               ") must be finite and >= 0");
   return {};
 }
 
@@ -162,6 +172,20 @@ Status SetUpFrame(const detail::PreparedData& s, const RenderOptions& o, Frame& 
   if (s.anyTexture) {
     f.layout.uv = K;
     K += 2;
+  }
+  if (o.shading == Shading::kCurvature) {
+    f.curvature = detail::PreparedMeanCurvature(s);
+    f.curvatureRange = detail::CurvatureRange(f.curvature, o.curvature);
+    f.layout.curvature = K;
+    K += 1;
+  }
+  if (o.shading == Shading::kZebra) {
+    const kernel::Vec3 axis =
+        o.zebra.axis == kernel::Vec3(0.0)
+            ? cam.up - glm::dot(cam.up, glm::normalize(cam.center - cam.eye)) *
+                           glm::normalize(cam.center - cam.eye)
+            : o.zebra.axis;
+    f.zebraAxis = glm::vec3(glm::normalize(axis));
   }
   if (K > kMaxClipAttributes) {
     return MakeError(ErrorCode::kUnsupported,

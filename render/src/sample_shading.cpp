@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "coons/render/clipping.h"
+#include "surface_analysis.h"
 
 namespace coons::render::detail {
 namespace {
@@ -113,6 +114,12 @@ glm::vec4 ShadeSample(const Frame& f, const TriangleBins& b, std::uint32_t id, f
   }
   if (T.backFacing) n = -n;
   if (m.bumpMap && uv) n = Bump(m, s, T.tri, n, uv);
+  if (f.o->shading == Shading::kZebra)
+    return glm::vec4(ZebraColor(n, toEye, f.zebraAxis, f.o->zebra.stripes), alpha);
+  if (f.o->shading == Shading::kCurvature) {
+    const float shade = 0.55f + 0.45f * std::abs(glm::dot(n, toEye));
+    return glm::vec4(shade * CurvatureColor(a[f.layout.curvature], f.curvatureRange), alpha);
+  }
   glm::vec3 c = glm::vec3(m.emissive) +
                 static_cast<float>(m.ambient) * albedo * glm::vec3(s.scene.ambientLight);
   for (const FastLight& l : f.lights) {

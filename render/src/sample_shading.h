@@ -13,7 +13,7 @@ namespace coons::render::detail {
 
 // Attribute layout of the main pass (floats per vertex).
 struct Layout {
-  int pos = 0, normal = 3, gouraud = -1, shadowBase = -1, uv = -1, count = 6;
+  int pos = 0, normal = 3, gouraud = -1, shadowBase = -1, uv = -1, curvature = -1, count = 6;
 };
 
 struct Frame {
@@ -27,6 +27,11 @@ struct Frame {
   std::vector<ShadowMap> shadows;
   TriangleBins* opaque = nullptr;
   TriangleBins* transparent = nullptr;
+  // Shading::kCurvature: mean curvature per prepared vertex and the |H| shown at full colour.
+  std::vector<float> curvature;
+  float curvatureRange = 1.0f;
+  // Shading::kZebra: the unit stripe axis.
+  glm::vec3 zebraAxis{0.0f, 0.0f, 1.0f};
 };
 
 // Linear RGBA of the surface of primitive `id` of `b` at sample-space point (px, py): the

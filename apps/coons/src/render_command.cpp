@@ -97,7 +97,8 @@ struct RenderArgs {
   std::string filter = "box", aa = "super";
   ModelInput model;
   double fov = 30.0, crease = 30.0;
-  int ssaa = 1, threads = 0, depth = 8, shadowMap = 2048;
+  int ssaa = 1, threads = 0, depth = 8, shadowMap = 2048, zebraStripes = 16;
+  double curvatureRange = 0.0;
   bool shadows = false, wireframe = false, edges = false, ortho = false, painter = false;
   bool noCull = false;
   // Given on the command line (they override the scene's settings).
@@ -137,9 +138,21 @@ void AddViewOptions(CLI::App* cmd, RenderArgs& o) {
 
 // Shading, sampling, shadows and overlays.
 void AddLookOptions(CLI::App* cmd, RenderArgs& o) {
-  cmd->add_option("--shading", o.shading, "Shading: flat, gouraud or phong")
+  cmd->add_option("--shading", o.shading,
+                  "Shading: flat, gouraud or phong; or a continuity check: zebra (reflected "
+                  "black and white stripes: they kink where surfaces meet only G1 and break at "
+                  "a crease) or curvature (mean curvature, blue concave, white flat, red convex)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+      ->check(CLI::IsMember({"flat", "gouraud", "phong", "zebra", "curvature"}));
+  cmd->add_option("--zebra-stripes", o.zebraStripes,
+                  "Zebra: stripe pairs over 180 degrees of reflection angle, in [1, 1000]")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--curvature-range", o.curvatureRange,
+                  "Curvature: the |mean curvature| shown as full red or blue (1/length units); "
+                  "0 = the 95th percentile of the model's")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e300));
   cmd->add_option("--ssaa", o.ssaa, "Supersampling: N x N samples per pixel, N in [1, 4]")
       ->capture_default_str()
       ->check(CLI::Range(1, 4));
@@ -207,9 +220,13 @@ kernel::Vec4 LinearRgba(const kernel::Vec4& srgb) {
 render::RenderOptions ToRenderOptions(const RenderArgs& o, const io::SceneSettings& scene) {
   render::RenderOptions ro;
   ParseSize(o.size, ro.width, ro.height);
-  ro.shading = o.shading == "flat"      ? render::Shading::kFlat
-               : o.shading == "gouraud" ? render::Shading::kGouraud
-                                        : render::Shading::kPhong;
+  ro.shading = o.shading == "flat"        ? render::Shading::kFlat
+               : o.shading == "gouraud"   ? render::Shading::kGouraud
+               : o.shading == "zebra"     ? render::Shading::kZebra
+               : o.shading == "curvature" ? render::Shading::kCurvature
+                                          : render::Shading::kPhong;
+  ro.zebra.stripes = o.zebraStripes;
+  ro.curvature.range = o.curvatureRange;
   ro.ssaa = o.ssaa;
   ro.antiAliasing =
       o.aa == "multi" ? render::AntiAliasing::kMultisample : render::AntiAliasing::kSupersample;

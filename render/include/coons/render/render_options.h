@@ -11,6 +11,31 @@ enum class Shading {
   kFlat,     ///< One normal per triangle (lighting evaluated per pixel for shadows).
   kGouraud,  ///< Lighting at the vertices, colours interpolated (shadows per pixel).
   kPhong,    ///< Normals interpolated, lighting per pixel.
+  /// Continuity check: normals interpolated, the colour is black and white stripes of an
+  /// environment reflected in the surface (RenderOptions::zebra). Stripes stay continuous and
+  /// smooth across a G2 joint, bend sharply at a G1-only joint and break at a G0 crease.
+  kZebra,
+  /// Continuity check: the signed discrete mean curvature (kernel::MeanCurvature) as a
+  /// blue-white-red colour map (RenderOptions::curvature), shaded lightly by the view angle.
+  kCurvature,
+};
+
+/// Zebra stripes: the reflected view direction r = reflect(-toEye, n) is measured as the angle
+/// theta = acos(r . axis) in [0, 180] degrees; the colour is white where
+/// floor(theta * stripes / 180) is even, black where odd.
+struct ZebraOptions {
+  int stripes = 16;  ///< Stripe pairs over 180 degrees of reflection angle, in [1, 1000].
+  /// World direction the stripes are measured about; zero means the camera's up vector (the
+  /// stripes then run horizontally across a flat surface facing the camera).
+  kernel::Vec3 axis{0.0, 0.0, 0.0};
+};
+
+/// Mean-curvature colour map: H / range is clamped to [-1, 1]; -1 is blue (0.1, 0.2, 0.9), 0
+/// white, +1 red (0.9, 0.1, 0.1), linear in between (in linear RGB).
+struct CurvatureOptions {
+  /// The |H| shown as full blue or red; 0 picks the 95th percentile of |H| over the vertices
+  /// (so a few noisy vertices do not wash out the map), or 1 when every vertex is flat.
+  double range = 0.0;
 };
 
 enum class AntiAliasing {
@@ -62,6 +87,8 @@ struct RenderOptions {
   /// Overlay silhouette and feature edges (dihedral angle above the crease angle).
   bool featureEdges = false;
   kernel::Vec3 lineColor{0.0, 0.0, 0.0};
+  ZebraOptions zebra;
+  CurvatureOptions curvature;
   /// Called with the completed fraction in [0, 1], in increasing order, serialized (it may
   /// run on a worker thread). The renderer itself never prints.
   std::function<void(double)> progress;
