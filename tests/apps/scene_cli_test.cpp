@@ -70,6 +70,20 @@ TEST(SceneCli, FailedAssertExitsOneButWritesTheLog) {
             "TRACE: called by 'assert' in file a.scad, line 2\n");
 }
 
+TEST(SceneCli, ExportAndInfoShowTheEchoLinesAndWarnings) {
+  // As OpenSCAD does while exporting: the log in evaluation order (top-level assignments run
+  // before the statements), warnings with their source line.
+  const std::string f = Write("x.scad", "echo(\"n\", n);\nn = m;\ncube(1);\n");
+  const std::string expected = "ECHO: \"n\", undef\n";
+  CliResult r = Cli("export " + f + " -o " + (Dir() / "x.stl").string());
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, f + ":2:5: warning: Ignoring unknown variable \"m\"\n"
+                       "  n = m;\n"
+                       "      ^\n"
+                       "ECHO: \"n\", undef\n");
+  EXPECT_NE(Cli("info " + f).out.find(expected), std::string::npos);
+}
+
 TEST(SceneCli, DefinesAndLibraryPaths) {
   Write("lib/util.scad", "function twice(v) = 2 * v;\n");
   const std::string f = Write("d.scad", "use <util.scad>\nn = 1;\necho(twice(n));\n");

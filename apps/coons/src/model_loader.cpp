@@ -58,7 +58,7 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   read.defines = options.defines;
   read.libraryPaths = options.libraryPaths;
   io::SceneReport report = io::EvaluateSceneFile(path, read);
-  PrintSceneWarnings(report);
+  PrintSceneLog(report);
   if (report.error) return WithSourceContext(report, *report.error);
   io::Scene scene = std::move(*report.scene);
   model.settings = scene.settings;

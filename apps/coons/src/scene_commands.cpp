@@ -64,13 +64,14 @@ void AddDumpCommand(CLI::App& app, int& exitCode) {
       "Evaluate a scene (.scad/.csg) and write the evaluated tree as `openscad -o x.csg`\n"
       "does: one line per node (multmatrix for every transform, group for modules, for and\n"
       "if), with OpenSCAD's argument names and number formatting. Modules whose geometry\n"
-      "Coons does not have yet (2D, extrusions, hull, ...) are dumped too. Warnings go to\n"
-      "stderr as file:line:col: warning: message, with the source line. Output goes to\n"
+      "Coons does not have yet (2D, extrusions, hull, ...) are dumped too. echo() output\n"
+      "(ECHO: lines) and warnings (file:line:col: warning: message, with the source line)\n"
+      "go to stderr in evaluation order. Output goes to\n"
       "stdout, or atomically to -o. Exit 1 on a syntax or evaluation error.");
   AddSceneInput(cmd, *o, "Output .csg file (default: stdout)");
   cmd->callback([o, &exitCode]() {
     io::SceneReport report = io::EvaluateSceneFile(o->input, ReadOptions(*o));
-    PrintSceneWarnings(report);
+    PrintSceneLog(report);
     if (report.error) {
       exitCode = ReportError(WithSourceContext(report, *report.error));
       return;

@@ -15,8 +15,12 @@ std::string SourceContext(const io::SceneReport& report, const FileLoc& loc) {
   return "  " + line + "\n  " + caret + "^\n";
 }
 
-void PrintSceneWarnings(const io::SceneReport& report) {
+void PrintSceneLog(const io::SceneReport& report) {
   for (const io::SceneDiagnostic& d : report.log) {
+    if (d.kind == io::SceneDiagnostic::Kind::kEcho) {
+      std::cerr << "ECHO: " << d.message << "\n";
+      continue;
+    }
     const bool warning = d.kind == io::SceneDiagnostic::Kind::kWarning;
     const bool deprecated = d.kind == io::SceneDiagnostic::Kind::kDeprecated;
     if (!warning && !deprecated) continue;

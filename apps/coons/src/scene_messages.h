@@ -12,8 +12,10 @@ namespace coons::app {
 /// "  <source line>\n  <spaces>^\n" for `loc` (empty when the line is unknown).
 std::string SourceContext(const io::SceneReport& report, const FileLoc& loc);
 
-/// Prints the warnings and deprecations of `report`'s log (not echo lines) to stderr.
-void PrintSceneWarnings(const io::SceneReport& report);
+/// Prints `report`'s log to stderr in order, as OpenSCAD does while it exports: echo() lines as
+/// "ECHO: text", warnings and deprecations located, with their source line. (Errors and traces
+/// are not printed: the caller reports the error that stopped the evaluation.)
+void PrintSceneLog(const io::SceneReport& report);
 
 /// `error` with the source line and caret of its location appended to the message.
 Error WithSourceContext(const io::SceneReport& report, const Error& error);
