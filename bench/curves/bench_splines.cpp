@@ -272,6 +272,15 @@ void SurfaceCases(const Inputs& in) {
       for (int b = 0; b < kGrid; ++b) s += Sum(surf.Point(a / 999.0, b / 999.0).value());
     return s;
   });
+  Measure("bspline_surface D1", "Coons pointwise (PointD1)", ref1, [&] {
+    double s = 0;
+    for (int a = 0; a < kGrid; ++a)
+      for (int b = 0; b < kGrid; ++b) {
+        const auto d = surf.PointD1(a / 999.0, b / 999.0).value();
+        s += Sum(d.du) + Sum(d.dv);
+      }
+    return s;
+  });
   Measure("bspline_surface D1", "Coons grid (EvaluateGridD1)", ref1, [&] {
     if (!surf.EvaluateGridD1(in.grid, in.grid, out1).ok()) return std::nan("");
     double s = 0;
@@ -380,6 +389,16 @@ void PatchCases(const Inputs& in) {
       for (int b = 0; b < kGrid; ++b) s += Sum(patch.Point(a / 999.0, b / 999.0).value());
     return s;
   });
+  const double ref1 = -804853.321982158;
+  Measure("bezier_patch D1", "Coons pointwise (PointD1)", ref1, [&] {
+    double s = 0;
+    for (int a = 0; a < kGrid; ++a)
+      for (int b = 0; b < kGrid; ++b) {
+        const auto d = patch.PointD1(a / 999.0, b / 999.0).value();
+        s += Sum(d.du) + Sum(d.dv);
+      }
+    return s;
+  });
   TColgp_Array2OfPnt poles(1, 4, 1, 4);
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
@@ -408,6 +427,29 @@ void PatchCases(const Inputs& in) {
       }
     return s;
   });
+  Measure("bezier_patch D1", "OCCT Geom D1", ref1, [&] {
+    double s = 0;
+    gp_Pnt p;
+    gp_Vec du, dv;
+    for (int a = 0; a < kGrid; ++a)
+      for (int b = 0; b < kGrid; ++b) {
+        occ->D1(a / 999.0, b / 999.0, p, du, dv);
+        s += Sum(du) + Sum(dv);
+      }
+    return s;
+  });
+  Measure("bezier_patch D1", "OCCT GeomAdaptor D1", ref1, [&] {
+    GeomAdaptor_Surface ad(occ);
+    double s = 0;
+    gp_Pnt p;
+    gp_Vec du, dv;
+    for (int a = 0; a < kGrid; ++a)
+      for (int b = 0; b < kGrid; ++b) {
+        ad.D1(a / 999.0, b / 999.0, p, du, dv);
+        s += Sum(du) + Sum(dv);
+      }
+    return s;
+  });
   std::vector<double> coef;
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 4; ++i) {
@@ -416,18 +458,21 @@ void PatchCases(const Inputs& in) {
     }
   std::vector<double> k1{0, 0, 0, 0, 1, 1, 1, 1}, k2 = k1;
   SISLSurf* ss = newSurf(4, 4, 4, 4, k1.data(), k2.data(), coef.data(), 1, 3, 1);
-  Measure("bezier_patch D0", "SISL s1421 D0", ref0, [&] {
-    double s = 0, d[3], nrm[3], par[2];
-    int l1 = 0, l2 = 0, stat = 0;
-    for (int a = 0; a < kGrid; ++a)
-      for (int b = 0; b < kGrid; ++b) {
-        par[0] = a / 999.0;
-        par[1] = b / 999.0;
-        s1421(ss, 0, par, &l1, &l2, d, nrm, &stat);
-        s += d[0] + d[1] + d[2];
-      }
-    return s;
-  });
+  for (int der = 0; der <= 1; ++der) {
+    Measure(std::string("bezier_patch ") + (der ? "D1" : "D0"),
+            der ? "SISL s1421 D1" : "SISL s1421 D0", der ? ref1 : ref0, [&] {
+              double s = 0, d[9], nrm[3], par[2];
+              int l1 = 0, l2 = 0, stat = 0;
+              for (int a = 0; a < kGrid; ++a)
+                for (int b = 0; b < kGrid; ++b) {
+                  par[0] = a / 999.0;
+                  par[1] = b / 999.0;
+                  s1421(ss, der, par, &l1, &l2, d, nrm, &stat);
+                  s += der ? d[3] + d[4] + d[5] + d[6] + d[7] + d[8] : d[0] + d[1] + d[2];
+                }
+              return s;
+            });
+  }
   freeSurf(ss);
 }
 

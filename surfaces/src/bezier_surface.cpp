@@ -5,6 +5,7 @@
 #include <string>
 
 #include "coons/kernel/format.h"
+#include "span_cache.h"
 
 namespace coons::surfaces {
 
@@ -38,6 +39,18 @@ Result<double> CheckUnit(double t, const char* name, DomainPolicy policy) {
 
 }  // namespace
 
+namespace {
+
+[[gnu::noinline]] Result<Vec3> PointSlow(const BezierSurface& s, const detail::SpanTable* t,
+                                         double u, double v, DomainPolicy policy) {
+  COONS_ASSIGN_OR_RETURN(double uu, CheckUnit(u, "u", policy));
+  COONS_ASSIGN_OR_RETURN(double vv, CheckUnit(v, "v", policy));
+  if (t) return detail::TablePoint(*t, uu, vv);
+  return s.PointByDeCasteljau(uu, vv, policy);
+}
+
+}  // namespace
+
 Result<BezierSurface> BezierSurface::Create(int degreeU, int degreeV,
                                             std::vector<Vec3> controlPoints,
                                             std::vector<double> weights) {
@@ -64,6 +77,7 @@ Result<BezierSurface> BezierSurface::Create(int degreeU, int degreeV,
   s.degreeV_ = degreeV;
   s.points_ = std::move(controlPoints);
   s.weights_ = std::move(weights);
+  s.cache_ = std::make_shared<detail::SpanCache>();
   return s;
 }
 
@@ -73,7 +87,33 @@ kernel::AABB BezierSurface::ControlBox() const {
   return b;
 }
 
+[[gnu::always_inline]] inline const detail::SpanTable* BezierSurface::Table() const {
+  return detail::GetTable(cache_.get(), [this] {
+    const int p = degreeU_, q = degreeV_;
+    std::vector<double> ku(2 * (p + 1), 0.0), kv(2 * (q + 1), 0.0);
+    std::fill(ku.begin() + p + 1, ku.end(), 1.0);
+    std::fill(kv.begin() + q + 1, kv.end(), 1.0);
+    std::vector<Vec4> h(points_.size());
+    for (size_t i = 0; i < h.size(); ++i) {
+      const double w = weights_.empty() ? 1.0 : weights_[i];
+      h[i] = Vec4(points_[i] * w, w);
+    }
+    return detail::BuildSpanTable(p, q, ku, kv, p + 1, q + 1, h, IsRational());
+  });
+}
+
 Result<Vec3> BezierSurface::Point(double u, double v, DomainPolicy policy) const {
+  // In-domain parameters skip the Result-returning checks (false for NaN); the rest of the
+  // work is out of line so that the fast path stays small.
+  const detail::SpanTable* t = Table();
+  if (t && u >= 0 && u <= 1 && v >= 0 && v <= 1) {
+    if (t->bicubicPolynomial) return detail::TablePointBicubic(*t, u, v);
+    return detail::TablePoint(*t, u, v);
+  }
+  return PointSlow(*this, t, u, v, policy);
+}
+
+Result<Vec3> BezierSurface::PointByDeCasteljau(double u, double v, DomainPolicy policy) const {
   COONS_ASSIGN_OR_RETURN(double uu, CheckUnit(u, "u", policy));
   COONS_ASSIGN_OR_RETURN(double vv, CheckUnit(v, "v", policy));
   const int p = degreeU_, q = degreeV_;
@@ -107,7 +147,21 @@ Result<std::vector<Vec3>> BezierSurface::Derivatives(double u, double v, int ord
 }
 
 Result<SurfacePoint> BezierSurface::PointD1(double u, double v, DomainPolicy policy) const {
-  return ToBSpline().PointD1(u, v, policy);
+  const detail::SpanTable* t = Table();
+  if (t && u >= 0 && u <= 1 && v >= 0 && v <= 1) {
+    if (t->bicubicPolynomial) return detail::TablePointD1Bicubic(*t, u, v);
+    return detail::TablePointD1(*t, u, v);
+  }
+  // Out of line so that the fast path above stays small.
+  auto slow = [&]() __attribute__((noinline))->Result<SurfacePoint> {
+    if (t) {
+      COONS_ASSIGN_OR_RETURN(double uu, CheckUnit(u, "u", policy));
+      COONS_ASSIGN_OR_RETURN(double vv, CheckUnit(v, "v", policy));
+      return detail::TablePointD1(*t, uu, vv);
+    }
+    return ToBSpline().PointD1(u, v, policy);
+  };
+  return slow();
 }
 
 Status BezierSurface::EvaluateGrid(std::span<const double> us, std::span<const double> vs,

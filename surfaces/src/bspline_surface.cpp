@@ -5,6 +5,7 @@
 #include <string>
 
 #include "coons/kernel/format.h"
+#include "span_cache.h"
 
 namespace coons::surfaces {
 
@@ -71,6 +72,7 @@ Result<BSplineSurface> BSplineSurface::Create(int degreeU, int degreeV, std::vec
     const double w = s.weights_.empty() ? 1.0 : s.weights_[i];
     s.homog_[i] = Vec4(s.points_[i] * w, w);
   }
+  s.cache_ = std::make_shared<detail::SpanCache>();
   return s;
 }
 
@@ -138,9 +140,33 @@ void BSplineSurface::DersAt(double u, double v, int d, std::span<Vec3> out) cons
   }
 }
 
+bool BSplineSurface::InDomain(double u, double v) const {
+  return u >= knotsU_[degreeU_] && u <= knotsU_[numU_] && v >= knotsV_[degreeV_] &&
+         v <= knotsV_[numV_];
+}
+
+[[gnu::always_inline]] inline const detail::SpanTable* BSplineSurface::Table() const {
+  return detail::GetTable(cache_.get(), [this] {
+    return detail::BuildSpanTable(degreeU_, degreeV_, knotsU_, knotsV_, numU_, numV_, homog_,
+                                  IsRational());
+  });
+}
+
 Result<Vec3> BSplineSurface::Point(double u, double v, DomainPolicy policy) const {
+  // In-domain parameters skip the Result-returning checks (false for NaN); the rest of the
+  // work is out of line so that the fast path stays small.
+  const detail::SpanTable* t = Table();
+  if (t && InDomain(u, v)) {
+    if (t->bicubicPolynomial) return detail::TablePointBicubic(*t, u, v);
+    return detail::TablePoint(*t, u, v);
+  }
+  return PointSlow(u, v, policy);
+}
+
+Result<Vec3> BSplineSurface::PointSlow(double u, double v, DomainPolicy policy) const {
   COONS_ASSIGN_OR_RETURN(double uu, Check(u, DomainU(), "u", policy));
   COONS_ASSIGN_OR_RETURN(double vv, Check(v, DomainV(), "v", policy));
+  if (const detail::SpanTable* t = Table()) return detail::TablePoint(*t, uu, vv);
   const int p = degreeU_, q = degreeV_;
   const int su = curves::FindSpan(p, knotsU_, numU_, uu);
   const int sv = curves::FindSpan(q, knotsV_, numV_, vv);
@@ -168,8 +194,22 @@ Result<std::vector<Vec3>> BSplineSurface::Derivatives(double u, double v, int or
 }
 
 Result<SurfacePoint> BSplineSurface::PointD1(double u, double v, DomainPolicy policy) const {
-  COONS_ASSIGN_OR_RETURN(auto d, Derivatives(u, v, 1, policy));
-  return SurfacePoint{d[0], d[2], d[1]};
+  const detail::SpanTable* t = Table();
+  if (t && InDomain(u, v)) {
+    if (t->bicubicPolynomial) return detail::TablePointD1Bicubic(*t, u, v);
+    return detail::TablePointD1(*t, u, v);
+  }
+  // Out of line so that the fast path above stays small.
+  auto slow = [&]() __attribute__((noinline))->Result<SurfacePoint> {
+    if (t) {
+      COONS_ASSIGN_OR_RETURN(double uu, Check(u, DomainU(), "u", policy));
+      COONS_ASSIGN_OR_RETURN(double vv, Check(v, DomainV(), "v", policy));
+      return detail::TablePointD1(*t, uu, vv);
+    }
+    COONS_ASSIGN_OR_RETURN(auto d, Derivatives(u, v, 1, policy));
+    return SurfacePoint{d[0], d[2], d[1]};
+  };
+  return slow();
 }
 
 Result<Vec3> BSplineSurface::Normal(double u, double v, DomainPolicy policy) const {

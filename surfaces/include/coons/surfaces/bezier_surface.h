@@ -26,9 +26,14 @@ class BezierSurface {
   bool IsRational() const { return !weights_.empty(); }
   kernel::AABB ControlBox() const;
 
-  /// S(u, v) by de Casteljau along v then u (homogeneous). Errors: a parameter not finite, or
-  /// outside [0, 1] with kError.
+  /// S(u, v). Degrees <= 7 use a power-basis table built on the first call (built once, shared
+  /// by copies, safe to call concurrently; agrees with de Casteljau to ~1e-15 relative); higher
+  /// degrees use de Casteljau. Errors: a parameter not finite, or outside [0, 1] with kError.
   Result<Vec3> Point(double u, double v, DomainPolicy policy = DomainPolicy::kError) const;
+  /// S(u, v) by de Casteljau along v then u (homogeneous), the reference definition. Errors as
+  /// Point.
+  Result<Vec3> PointByDeCasteljau(double u, double v,
+                                  DomainPolicy policy = DomainPolicy::kError) const;
   /// Partial derivatives up to `order`, layout as BSplineSurface::Derivatives. Errors as Point
   /// and order outside [0, 8].
   Result<std::vector<Vec3>> Derivatives(double u, double v, int order,
@@ -45,9 +50,11 @@ class BezierSurface {
 
  private:
   BezierSurface() = default;
+  const detail::SpanTable* Table() const;
   int degreeU_ = 0, degreeV_ = 0;
   std::vector<Vec3> points_;
   std::vector<double> weights_;
+  std::shared_ptr<detail::SpanCache> cache_;
 };
 
 }  // namespace coons::surfaces

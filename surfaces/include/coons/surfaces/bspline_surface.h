@@ -5,6 +5,7 @@
 // numV + j], i along u, j along v. Evaluation uses the curves library's FindSpan/BasisFuns/
 // DersBasisFuns; rational surfaces use homogeneous coordinates and the NURBS Book's A4.4.
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -18,6 +19,11 @@ using curves::DomainPolicy;
 using curves::Interval;
 using kernel::Vec3;
 using kernel::Vec4;
+
+namespace detail {
+struct SpanCache;  // per-span power form for pointwise evaluation (src/span_cache.h)
+struct SpanTable;
+}  // namespace detail
 
 /// Point and first partial derivatives of a surface.
 struct SurfacePoint {
@@ -58,7 +64,10 @@ class BSplineSurface {
   /// Box of the control points (contains the surface).
   kernel::AABB ControlBox() const;
 
-  /// S(u, v). Errors: a parameter not finite, or outside its domain with kError ("u 1.5 outside
+  /// S(u, v). For degrees <= 7 the first pointwise call builds a power-basis table of every span
+  /// (shared by copies, built once, safe to call concurrently); later calls cost a span lookup
+  /// and one Horner evaluation (agrees with the basis-function path to ~1e-15 relative).
+  /// Errors: a parameter not finite, or outside its domain with kError ("u 1.5 outside
   /// the domain [0, 1]").
   Result<Vec3> Point(double u, double v, DomainPolicy policy = DomainPolicy::kError) const;
   /// Partial derivatives d^(k+l) S / du^k dv^l for k + l <= order, returned as a
@@ -89,12 +98,16 @@ class BSplineSurface {
   BSplineSurface() = default;
   Result<double> Check(double t, const Interval& d, const char* name, DomainPolicy policy) const;
   void DersAt(double u, double v, int order, std::span<Vec3> out) const;
+  const detail::SpanTable* Table() const;
+  bool InDomain(double u, double v) const;
+  Result<Vec3> PointSlow(double u, double v, DomainPolicy policy) const;
 
   int degreeU_ = 0, degreeV_ = 0, numU_ = 0, numV_ = 0;
   std::vector<double> knotsU_, knotsV_;
   std::vector<Vec3> points_;
   std::vector<double> weights_;
   std::vector<Vec4> homog_;
+  std::shared_ptr<detail::SpanCache> cache_;
 };
 
 }  // namespace coons::surfaces
