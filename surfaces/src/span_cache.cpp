@@ -20,6 +20,9 @@ SpanAxis BuildAxis(int p, std::span<const double> knots, int num) {
   a.uniform = true;
   for (int i = 1; i < n; ++i)
     if (std::abs(a.breaks[i] - (t0 + len * i / n)) > 1e-9 * len) a.uniform = false;
+  a.n = n;
+  for (int i = 0; i < n; ++i)
+    a.packed.push_back({a.breaks[i], a.breaks[i + 1], a.mid[i], a.invHalf[i]});
   a.t0 = t0;
   a.invStep = n / len;
   return a;

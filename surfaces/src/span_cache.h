@@ -29,6 +29,12 @@ inline constexpr size_t kMaxCachedCoefficients = size_t{1} << 20;
 struct SpanAxis {
   std::vector<double> breaks;  // spans + 1 increasing values covering the domain
   std::vector<double> mid, invHalf;
+  /// The same per span, packed so that a lookup touches one cache line.
+  struct Span {
+    double lo, hi, mid, invHalf;
+  };
+  std::vector<Span> packed;
+  int n = 0;                   // number of spans
   double t0 = 0, invStep = 0;  // for the uniform first guess
   bool uniform = false;
   int Spans() const { return static_cast<int>(mid.size()); }
@@ -79,12 +85,11 @@ std::unique_ptr<SpanTable> BuildSpanTable(int p, int q, std::span<const double> 
                                           std::span<const Vec4> homog, bool rational);
 
 [[gnu::always_inline]] inline int SpanAxis::Find(double t) const {
-  const int n = Spans();
   if (uniform) {
     // The uniform guess is exact up to rounding; the two loops fix a neighbour off by one.
     int i = std::clamp(static_cast<int>((t - t0) * invStep), 0, n - 1);
-    while (i > 0 && t < breaks[i]) --i;
-    while (i < n - 1 && t >= breaks[i + 1]) ++i;
+    while (i > 0 && t < packed[i].lo) --i;
+    while (i < n - 1 && t >= packed[i].hi) ++i;
     return i;
   }
   const auto it = std::upper_bound(breaks.begin() + 1, breaks.end() - 1, t);
@@ -155,9 +160,10 @@ struct Local {
 [[gnu::always_inline]] inline Local Locate(const SpanTable& t, double u, double v) {
   const int a = t.u.Find(u), b = t.v.Find(v);
   const size_t per = static_cast<size_t>(t.p + 1) * (t.q + 1) * 4;
-  return {&t.coef[(static_cast<size_t>(a) * t.v.Spans() + b) * per],
-          (u - t.u.mid[a]) * t.u.invHalf[a], (v - t.v.mid[b]) * t.v.invHalf[b], t.u.invHalf[a],
-          t.v.invHalf[b]};
+  return {&t.coef[(static_cast<size_t>(a) * t.v.n + b) * per],
+          (u - t.u.packed[a].mid) * t.u.packed[a].invHalf,
+          (v - t.v.packed[b].mid) * t.v.packed[b].invHalf, t.u.packed[a].invHalf,
+          t.v.packed[b].invHalf};
 }
 
 /// S(u, v), any cached degree. Precondition: u, v inside the domain.
@@ -173,9 +179,10 @@ struct BicubicLocal {
 
 [[gnu::always_inline]] inline BicubicLocal LocateBicubic(const SpanTable& t, double u, double v) {
   const int a = t.u.Find(u), b = t.v.Find(v);
-  return {&t.bicubic[(static_cast<size_t>(a) * t.v.Spans() + b) * 48],
-          (u - t.u.mid[a]) * t.u.invHalf[a], (v - t.v.mid[b]) * t.v.invHalf[b], t.u.invHalf[a],
-          t.v.invHalf[b]};
+  return {&t.bicubic[(static_cast<size_t>(a) * t.v.n + b) * 48],
+          (u - t.u.packed[a].mid) * t.u.packed[a].invHalf,
+          (v - t.v.packed[b].mid) * t.v.packed[b].invHalf, t.u.packed[a].invHalf,
+          t.v.packed[b].invHalf};
 }
 
 // Two doubles (GCC/Clang vector extension: one SSE2 register on x86-64).
