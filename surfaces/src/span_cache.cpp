@@ -91,11 +91,14 @@ std::unique_ptr<SpanTable> BuildSpanTable(int p, int q, std::span<const double> 
         for (int l = 0; l < 4; ++l)
           for (int k = 0; k < 4; ++k)
             t->bicubic[sp * 48 + m * 16 + l * 4 + k] = t->coef[(sp * 16 + k * 4 + l) * 4 + m];
+    // Every evaluation of a bicubic polynomial table reads `bicubic` only.
+    std::vector<double>().swap(t->coef);
   }
   return t;
 }
 
 Vec3 TablePoint(const SpanTable& t, double u, double v) {
+  if (t.bicubicPolynomial) return TablePointBicubic(t, u, v);
   const Local l = Locate(t, u, v);
   double h[4];
   const bool bicubic = t.p == 3 && t.q == 3;
@@ -114,6 +117,7 @@ Vec3 TablePoint(const SpanTable& t, double u, double v) {
 }
 
 SurfacePoint TablePointD1(const SpanTable& t, double u, double v) {
+  if (t.bicubicPolynomial) return TablePointD1Bicubic(t, u, v);
   const Local l = Locate(t, u, v);
   double h[4], hs[4], hr[4];
   const bool bicubic = t.p == 3 && t.q == 3;
