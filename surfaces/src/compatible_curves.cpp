@@ -38,18 +38,15 @@ Result<curves::BSplineCurve> Reparametrized(const curves::BSplineCurve& c, doubl
     return Invalid("reparametrization needs t0 < t1 (" + kernel::FormatNumber(t0) + ", " +
                    kernel::FormatNumber(t1) + ")");
   const curves::Interval d = c.Domain();
-  std::vector<double> knots = c.Knots();
+  const std::vector<double>& old = c.Knots();
+  std::vector<double> knots(old.size());
   const double scale = (t1 - t0) / d.Length();
-  for (double& k : knots) k = t0 + (k - d.t0) * scale;
-  // Pin the domain ends exactly (rounding of the affine map).
-  for (double& k : knots) {
-    if (k == knots[c.Degree()]) k = t0;
-  }
-  knots[c.Degree()] = t0;
-  knots[c.NumControlPoints()] = t1;
-  for (int i = c.NumControlPoints(); i < static_cast<int>(knots.size()); ++i)
-    knots[i] = std::max(knots[i], t1);
-  for (int i = 0; i <= c.Degree(); ++i) knots[i] = std::min(knots[i], t0);
+  // The domain ends map exactly onto t0 and t1 (the affine map alone may round past them).
+  for (size_t i = 0; i < old.size(); ++i)
+    knots[i] = old[i] == d.t0                   ? t0
+               : old[i] == d.t1                 ? t1
+               : old[i] > d.t0 && old[i] < d.t1 ? std::clamp(t0 + (old[i] - d.t0) * scale, t0, t1)
+                                                : t0 + (old[i] - d.t0) * scale;
   return curves::BSplineCurve::FromHomogeneous(c.Degree(), std::move(knots),
                                                c.HomogeneousControlPoints(), c.IsRational());
 }
