@@ -1,7 +1,9 @@
 // Spline evaluation speed: Coons against OCCT (Geom_*::D0/D1 and the cached GeomAdaptor_*
 // path) and SISL (s1227/s1421), on the cases of ../shared/peers/splines.md, in one process on
-// one thread. Each (case, implementation) does one warm-up and 5 timed runs; the table shows the
-// median, the rate in millions of points per second and the checksum against the reference.
+// one thread. Coons runs every path it has: batch (Points/PointsD1, EvaluateGrid/GridD1) and
+// one call per point (PointAt, CurveEvaluator, Point/PointD1). Each (case, implementation) does one
+// warm-up and 5 timed runs; the table shows the median, the rate in millions of points per second
+// and the checksum against the reference.
 //
 // Usage: bench_splines [--runs N] [--only SUBSTRING]
 
@@ -390,6 +392,13 @@ void PatchCases(const Inputs& in) {
     return s;
   });
   const double ref1 = -804853.321982158;
+  std::vector<coons::surfaces::SurfacePoint> out1(kGrid * kGrid);
+  Measure("bezier_patch D1", "Coons grid (EvaluateGridD1)", ref1, [&] {
+    if (!patch.EvaluateGridD1(in.grid, in.grid, out1).ok()) return std::nan("");
+    double s = 0;
+    for (const auto& p : out1) s += Sum(p.du) + Sum(p.dv);
+    return s;
+  });
   Measure("bezier_patch D1", "Coons pointwise (PointD1)", ref1, [&] {
     double s = 0;
     for (int a = 0; a < kGrid; ++a)

@@ -221,4 +221,9 @@ Status BezierSurface::EvaluateGrid(std::span<const double> us, std::span<const d
   return {};
 }
 
+Status BezierSurface::EvaluateGridD1(std::span<const double> us, std::span<const double> vs,
+                                     std::span<SurfacePoint> out, DomainPolicy policy) const {
+  return ToBSpline().EvaluateGridD1(us, vs, out, policy);
+}
+
 }  // namespace coons::surfaces

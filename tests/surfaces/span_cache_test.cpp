@@ -85,6 +85,24 @@ TEST(SpanCache, BezierPointMatchesDeCasteljau) {
     }
 }
 
+TEST(BezierSurface, GridD1MatchesTheBasisFunctionPath) {
+  Lcg g;
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 12; ++i) pts.push_back(Vec3(g.Next(), g.Next(), g.Next()));
+  const auto b = BezierSurface::Create(2, 3, pts).value();
+  const std::vector<double> us = {0, 0.2, 0.7, 1}, vs = {0.1, 0.5, 1};
+  std::vector<SurfacePoint> out(12);
+  ASSERT_TRUE(b.EvaluateGridD1(us, vs, out).ok());
+  const auto bs = b.ToBSpline();
+  for (size_t a = 0; a < us.size(); ++a)
+    for (size_t c = 0; c < vs.size(); ++c) {
+      const auto d = bs.Derivatives(us[a], vs[c], 1).value();
+      EXPECT_LT(glm::length(out[a * 3 + c].du - d[2]), 1e-13);
+      EXPECT_LT(glm::length(out[a * 3 + c].dv - d[1]), 1e-13);
+    }
+  EXPECT_FALSE(b.EvaluateGridD1(us, vs, std::span<SurfacePoint>(out).first(5)).ok());
+}
+
 TEST(SpanCache, ConcurrentFirstCallsAgree) {
   Lcg g;
   const BSplineSurface s = RandomSurface(g, 3, 3, 12, 12, true);

@@ -45,6 +45,11 @@ class BezierSurface {
   /// once per parameter. Errors: out size mismatch and the first bad parameter.
   Status EvaluateGrid(std::span<const double> us, std::span<const double> vs, std::span<Vec3> out,
                       DomainPolicy policy = DomainPolicy::kError) const;
+  /// Grid of points and first partials, same layout (through the B-spline form's
+  /// EvaluateGridD1). Errors as EvaluateGrid.
+  Status EvaluateGridD1(std::span<const double> us, std::span<const double> vs,
+                        std::span<SurfacePoint> out,
+                        DomainPolicy policy = DomainPolicy::kError) const;
   /// The same patch as a B-spline surface (knots 0^(p+1) 1^(p+1) in each direction).
   BSplineSurface ToBSpline() const;
 
