@@ -44,6 +44,11 @@ Result<BSplineSurface> Loft(std::span<const curves::BSplineCurve> sections,
                             const LoftOptions& options) {
   const int K = static_cast<int>(sections.size());
   if (K < 2) return Invalid("loft needs at least 2 sections (" + std::to_string(K) + ")");
+  // The interpolation system is dense: K^2 doubles.
+  if (K > kMaxLoftSections)
+    return Error(ErrorCode::kLimitExceeded, "loft of " + std::to_string(K) +
+                                                " sections exceeds the limit of " +
+                                                std::to_string(kMaxLoftSections));
   if (options.degree < 1 || options.degree > curves::kMaxDegree)
     return Invalid("loft degree (" + std::to_string(options.degree) + ") outside [1, " +
                    std::to_string(curves::kMaxDegree) + "]");

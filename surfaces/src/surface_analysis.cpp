@@ -155,7 +155,10 @@ struct HPatch {
   int depth = 0;
 };
 
-std::vector<HPatch> BezierPatches(const BSplineSurface& s) {
+// Calls `strip` with the Bezier patches of each u-piece in turn (one strip at a time, so that
+// a large surface never holds all of its patches at once).
+template <typename Strip>
+void ForEachBezierStrip(const BSplineSurface& s, const Strip& strip) {
   const int p = s.DegreeU(), q = s.DegreeV(), nu = s.NumU(), nv = s.NumV();
   const std::vector<Vec4> H = HomogeneousControlPoints(s);
   // cols[j][a]: the u-piece a of column j, p + 1 homogeneous points.
@@ -171,7 +174,6 @@ std::vector<HPatch> BezierPatches(const BSplineSurface& s) {
       cols[j].push_back(std::move(h));
     }
   }
-  std::vector<HPatch> out;
   const size_t A = cols[0].size();
   std::vector<Vec4> row(nv);
   for (size_t a = 0; a < A; ++a) {
@@ -187,6 +189,7 @@ std::vector<HPatch> BezierPatches(const BSplineSurface& s) {
         rows[i].push_back(std::move(h));
       }
     }
+    std::vector<HPatch> out;
     for (size_t b = 0; b < rows[0].size(); ++b) {
       HPatch patch;
       patch.h.resize((p + 1) * (q + 1));
@@ -194,8 +197,8 @@ std::vector<HPatch> BezierPatches(const BSplineSurface& s) {
         for (int l = 0; l <= q; ++l) patch.h[i * (q + 1) + l] = rows[i][b][l];
       out.push_back(std::move(patch));
     }
+    strip(std::move(out));
   }
-  return out;
 }
 
 // de Casteljau halving of n + 1 points with stride `stride`, into lo and hi (same stride).
@@ -250,28 +253,33 @@ Result<kernel::AABB> TightBoundingBox(const BSplineSurface& s, double relativeTo
     return Invalid("bounding box tolerance (" + FormatNumber(relativeTolerance) + ") is not > 0");
   const int p = s.DegreeU(), q = s.DegreeV();
   const double tol = relativeTolerance * s.ControlBox().Diagonal();
-  std::vector<HPatch> stack = BezierPatches(s);
+  // The box of known surface points starts from the corners of every patch (one pass), so that
+  // the refinement below rarely subdivides a patch whose extremes lie elsewhere.
   kernel::AABB inner, outer;
-  for (const auto& P : stack) ExtendCorners(P, p, q, inner);
+  ForEachBezierStrip(s, [&](std::vector<HPatch> strip) {
+    for (const auto& P : strip) ExtendCorners(P, p, q, inner);
+  });
   // Bounded work: past the budget or the depth, a patch contributes its whole control box
   // (still a box that contains the surface).
   constexpr int kMaxDepth = 40;
   long budget = 1 << 18;
-  while (!stack.empty()) {
-    HPatch P = std::move(stack.back());
-    stack.pop_back();
-    const kernel::AABB cb = ControlBox(P);
-    if (Within(cb, inner, tol) || P.depth >= kMaxDepth || --budget < 0) {
-      outer.Extend(cb);
-      continue;
+  ForEachBezierStrip(s, [&](std::vector<HPatch> stack) {
+    while (!stack.empty()) {
+      HPatch P = std::move(stack.back());
+      stack.pop_back();
+      const kernel::AABB cb = ControlBox(P);
+      if (Within(cb, inner, tol) || P.depth >= kMaxDepth || --budget < 0) {
+        outer.Extend(cb);
+        continue;
+      }
+      HPatch kids[4];
+      Subdivide(P, p, q, kids);
+      for (auto& k : kids) {
+        ExtendCorners(k, p, q, inner);
+        stack.push_back(std::move(k));
+      }
     }
-    HPatch kids[4];
-    Subdivide(P, p, q, kids);
-    for (auto& k : kids) {
-      ExtendCorners(k, p, q, inner);
-      stack.push_back(std::move(k));
-    }
-  }
+  });
   // The leaves' control boxes contain the surface; they can only be tighter than `outer`.
   return outer;
 }

@@ -16,7 +16,7 @@ namespace {
 using kernel::FormatNumber;
 Error Invalid(std::string m) { return Error(ErrorCode::kInvalidArgument, std::move(m)); }
 
-constexpr int kMaxSections = 4096;
+constexpr int kMaxSections = kMaxLoftSections;
 constexpr int kErrorSamplesU = 16;
 
 // A rigid motion x -> o + R x (R's columns the images of the local axes).

@@ -149,6 +149,12 @@ TEST(Loft, ErrorsNameTheRule) {
   o.parameters = {0};
   EXPECT_NE(Loft(two, o).error().message().find("count (1)"), std::string::npos);
   EXPECT_FALSE(Extrude(l, Vec3(0)).ok());
+  const std::vector<BSplineCurve> many(kMaxLoftSections + 1, l);
+  auto big = Loft(many);
+  ASSERT_FALSE(big.ok());
+  EXPECT_EQ(big.error().code(), ErrorCode::kLimitExceeded);
+  EXPECT_NE(big.error().message().find("2049 sections exceeds the limit of 2048"),
+            std::string::npos);
 }
 
 TEST(Extrude, IsTheCurvePlusVTimesTheVector) {

@@ -11,6 +11,9 @@
 
 namespace coons::surfaces {
 
+/// Most sections a loft takes (its interpolation system is a dense K x K matrix).
+inline constexpr int kMaxLoftSections = 2048;
+
 /// Options of Loft.
 struct LoftOptions {
   /// Degree across the sections; lowered to sections - 1 when there are fewer sections.
@@ -23,7 +26,8 @@ struct LoftOptions {
 /// The surface that passes through every section: S(u, v_k) = section_k(u) after
 /// MakeCompatible, exactly (rational sections too: the columns of homogeneous control points
 /// are interpolated). v knots by averaging (eq. 9.8), v domain [v_0, v_last].
-/// Errors: interpolated weights that are not > 0 (from Create), fewer than 2 sections ("loft needs
+/// Errors: more than kMaxLoftSections sections (kLimitExceeded), interpolated weights that are
+/// not > 0 (from Create), fewer than 2 sections ("loft needs
 /// at least 2 sections (1)"), degree < 1, parameters of the wrong count or not strictly increasing
 /// (quoted), coincident sections with automatic parameters, a singular system.
 Result<BSplineSurface> Loft(std::span<const curves::BSplineCurve> sections,

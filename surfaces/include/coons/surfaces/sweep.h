@@ -36,8 +36,8 @@ struct SweepOptions {
 /// path(t) + x N(t) + y B(t) + z T(t), with (T, N, B) the rotation-minimizing frames
 /// (curves::RotationMinimizingFrames, double reflection) at the section parameters, so a
 /// planar profile in z = 0 stays perpendicular to the path. u runs along the profile (on
-/// [0, 1]), v along the path (its domain). Errors: sections < 2 or > 4096, and those of
-/// RotationMinimizingFrames (a zero tangent, a normal parallel to the tangent) and Loft.
+/// [0, 1]), v along the path (its domain). Errors: sections < 2 or > kMaxLoftSections (2048), and
+/// those of RotationMinimizingFrames (a zero tangent, a normal parallel to the tangent) and Loft.
 Result<ApproximateSurface> Sweep(const curves::BSplineCurve& profile,
                                  const curves::BSplineCurve& path,
                                  const SweepOptions& options = {});
@@ -45,7 +45,7 @@ Result<ApproximateSurface> Sweep(const curves::BSplineCurve& profile,
 /// The curve extruded by `direction` while it turns by `twist` radians about the line through
 /// `axisPoint` along `direction`: S(u, v) = Rot(v twist) (c(u) - axisPoint) + axisPoint +
 /// v direction, v in [0, 1]. twist = 0 gives the exact Extrude. Errors: a zero or non-finite
-/// direction, non-finite twist, sections < 2 or > 4096.
+/// direction, non-finite twist, sections < 2 or > kMaxLoftSections (2048).
 Result<ApproximateSurface> TwistedExtrude(const curves::BSplineCurve& c, const Vec3& axisPoint,
                                           const Vec3& direction, double twist, int sections = 16);
 
