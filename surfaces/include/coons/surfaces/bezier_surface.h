@@ -38,7 +38,7 @@ class BezierSurface {
   /// and order outside [0, 8].
   Result<std::vector<Vec3>> Derivatives(double u, double v, int order,
                                         DomainPolicy policy = DomainPolicy::kError) const;
-  /// S, S_u, S_v. Errors as Point.
+  /// S, S_u, S_v (the span table for degrees <= 7, as Point). Errors as Point.
   Result<SurfacePoint> PointD1(double u, double v,
                                DomainPolicy policy = DomainPolicy::kError) const;
   /// Grid evaluation, out[a * vs.size() + b] = S(us[a], vs[b]), with Bernstein values computed

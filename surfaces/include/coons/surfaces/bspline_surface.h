@@ -64,9 +64,11 @@ class BSplineSurface {
   /// Box of the control points (contains the surface).
   kernel::AABB ControlBox() const;
 
-  /// S(u, v). For degrees <= 7 the first pointwise call builds a power-basis table of every span
-  /// (shared by copies, built once, safe to call concurrently); later calls cost a span lookup
-  /// and one Horner evaluation (agrees with the basis-function path to ~1e-15 relative).
+  /// S(u, v). For degrees <= 7 and at most 2^20 table coefficients ((p+1)(q+1) per span), the
+  /// first pointwise call builds a power-basis table of every span (shared by copies, built
+  /// once, safe to call concurrently); later calls cost a span lookup and one Horner evaluation
+  /// without allocation (agrees with the basis-function path to ~1e-15 relative). Other
+  /// surfaces use FindSpan/BasisFuns on every call.
   /// Errors: a parameter not finite, or outside its domain with kError ("u 1.5 outside
   /// the domain [0, 1]").
   Result<Vec3> Point(double u, double v, DomainPolicy policy = DomainPolicy::kError) const;
@@ -75,7 +77,7 @@ class BSplineSurface {
   /// order are zero). Errors as Point, and order outside [0, 8].
   Result<std::vector<Vec3>> Derivatives(double u, double v, int order,
                                         DomainPolicy policy = DomainPolicy::kError) const;
-  /// S, S_u, S_v. Errors as Point.
+  /// S, S_u, S_v, through the same span table as Point (else Derivatives). Errors as Point.
   Result<SurfacePoint> PointD1(double u, double v,
                                DomainPolicy policy = DomainPolicy::kError) const;
   /// Unit normal S_u x S_v / |S_u x S_v|. Errors as Point; kGeometry where S_u x S_v = 0.
