@@ -52,6 +52,14 @@ TEST(Sweep, SectionsArePerpendicularToThePathAndErrorFallsAsH4) {
       EXPECT_NEAR(glm::length(p - der[0]), 0.25, 1e-9);
       EXPECT_NEAR(glm::dot(p - der[0], tangent), 0, 1e-9);
     }
+    // The profile's local x and y axes (circle parameters 0 and 1/4) map to an orthonormal
+    // pair (N, B) scaled by the radius, both perpendicular to T.
+    const Vec3 n = (s.Point(0, t, DomainPolicy::kClamp).value() - der[0]) / 0.25;
+    const Vec3 b = (s.Point(0.25, t, DomainPolicy::kClamp).value() - der[0]) / 0.25;
+    EXPECT_NEAR(glm::length(n), 1, 1e-9);
+    EXPECT_NEAR(glm::length(b), 1, 1e-9);
+    EXPECT_NEAR(glm::dot(n, b), 0, 1e-9);
+    EXPECT_NEAR(glm::dot(glm::cross(tangent, n), b), 1, 1e-9);  // right-handed (T, N, B)
   }
   // Everywhere else the surface stays within the measured error of the exact tube (distance
   // 0.25 from the path, measured with the path's closest point).
