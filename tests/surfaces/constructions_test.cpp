@@ -190,8 +190,9 @@ TEST(Revolution, CircleGivesTheTorusWithItsRadiiAndCurvatures) {
     // The meridian direction (of the larger |k|) has no component along the parallel.
     const Vec3 dirMeridian = std::abs(c.k1) > std::abs(c.k2) ? c.dir1 : c.dir2;
     const Vec3 parallel = glm::normalize(Vec3(-p.y, p.x, 0));
-    if (std::abs(std::abs(kParallel) - kMeridian) > 1e-3)
+    if (std::abs(std::abs(kParallel) - kMeridian) > 1e-3) {
       EXPECT_NEAR(glm::dot(dirMeridian, parallel), 0, 1e-9);
+    }
     EXPECT_NEAR(glm::dot(c.dir1, c.dir2), 0, 1e-12);
   }
 }
