@@ -24,10 +24,6 @@ std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b) {
   if (a > b) std::swap(a, b);
   return (std::uint64_t{a} << 32) | b;
 }
-std::uint64_t DirectedKey(std::uint32_t from, std::uint32_t to) {
-  return (std::uint64_t{from} << 32) | to;
-}
-
 std::string EdgeName(std::uint32_t a, std::uint32_t b) {
   return "(" + std::to_string(std::min(a, b)) + ", " + std::to_string(std::max(a, b)) + ")";
 }
@@ -94,39 +90,30 @@ Status CheckFaces(const SubdivisionCage& cage, SubdivisionScheme scheme) {
 
 // Fans around each vertex: two corners at a vertex are in one fan when their faces share an
 // edge at that vertex. More than one fan is a pinched (non-manifold) vertex, which OpenSubdiv
-// would treat as a sharp non-manifold feature rather than a surface.
+// would treat as a sharp non-manifold feature rather than a surface. `edgeCorners` holds the
+// corners that start each edge in its faces (kNoCorner for none).
+constexpr std::uint32_t kNoCorner = UINT32_MAX;
+
 Status CheckFans(const SubdivisionCage& cage, const detail::CageTopology& topo,
-                 const std::unordered_map<std::uint64_t, std::uint32_t>& cornerOfDirected) {
+                 const std::vector<std::array<std::uint32_t, 2>>& edgeCorners) {
   const std::size_t corners = cage.faceVertices.size();
+  // The corner after `c` in its face.
+  auto next = [&](std::uint32_t c, std::int32_t face) {
+    const std::size_t begin = topo.faceOffsets[face], n = cage.faceSizes[face];
+    return static_cast<std::uint32_t>(begin + (c - begin + 1) % n);
+  };
   kernel::DisjointSets fans(corners);
-  for (std::size_t f = 0; f < cage.FaceCount(); ++f) {
-    const std::size_t begin = topo.faceOffsets[f], n = cage.faceSizes[f];
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t v = cage.faceVertices[begin + i];
-      const std::uint32_t w = cage.faceVertices[begin + (i + 1) % n];
-      // The face on the other side of v -> w runs w -> v; its corner at v follows its corner
-      // at w.
-      auto it = cornerOfDirected.find(DirectedKey(w, v));
-      if (it == cornerOfDirected.end()) continue;
-      const std::uint32_t atW = it->second;
-      std::size_t g = std::upper_bound(topo.faceOffsets.begin(), topo.faceOffsets.end(), atW) -
-                      topo.faceOffsets.begin() - 1;
-      const std::size_t gBegin = topo.faceOffsets[g], gn = cage.faceSizes[g];
-      const std::uint32_t atV = static_cast<std::uint32_t>(gBegin + (atW - gBegin + 1) % gn);
-      fans.Join(static_cast<std::uint32_t>(begin + i), atV);
-    }
+  for (std::size_t e = 0; e < edgeCorners.size(); ++e) {
+    const auto [c0, c1] = edgeCorners[e];
+    if (c1 == kNoCorner) continue;
+    // c0 runs a -> b in its face, c1 runs b -> a in the other: at a, c0 joins the corner after
+    // c1; at b, c1 joins the corner after c0.
+    fans.Join(c0, next(c1, topo.edgeFaces[e][1]));
+    fans.Join(c1, next(c0, topo.edgeFaces[e][0]));
   }
-  // Count distinct fan roots per vertex.
-  std::vector<std::uint32_t> firstRoot(cage.VertexCount(), UINT32_MAX);
   std::vector<std::uint32_t> fanCount(cage.VertexCount(), 0);
-  std::vector<std::uint32_t> roots = fans.Roots();
-  std::vector<std::uint8_t> rootSeen(corners, 0);
-  for (std::size_t c = 0; c < corners; ++c) {
-    const std::uint32_t v = cage.faceVertices[c];
-    if (!rootSeen[roots[c]]) {
-      rootSeen[roots[c]] = 1;
-      ++fanCount[v];
-    }
+  for (std::uint32_t c = 0; c < corners; ++c) {
+    if (fans.Find(c) == c) ++fanCount[cage.faceVertices[c]];  // one root per fan
   }
   for (std::size_t v = 0; v < cage.VertexCount(); ++v) {
     if (fanCount[v] > 1) {
@@ -203,9 +190,8 @@ Result<CageTopology> BuildCageTopology(const SubdivisionCage& cage, SubdivisionS
   topo.faceOffsets = cage.FaceOffsets();
   topo.cornerEdges.resize(cage.faceVertices.size());
   std::unordered_map<std::uint64_t, std::uint32_t> edgeIds;
-  std::unordered_map<std::uint64_t, std::uint32_t> cornerOfDirected;
+  std::vector<std::array<std::uint32_t, 2>> edgeCorners;
   edgeIds.reserve(cage.faceVertices.size());
-  cornerOfDirected.reserve(cage.faceVertices.size());
   for (std::size_t f = 0; f < cage.FaceCount(); ++f) {
     const std::size_t begin = topo.faceOffsets[f], n = cage.faceSizes[f];
     for (std::size_t i = 0; i < n; ++i) {
@@ -216,6 +202,7 @@ Result<CageTopology> BuildCageTopology(const SubdivisionCage& cage, SubdivisionS
       if (added) {
         topo.edges.push_back({std::min(a, b), std::max(a, b)});
         topo.edgeFaces.push_back({static_cast<std::int32_t>(f), -1});
+        edgeCorners.push_back({static_cast<std::uint32_t>(begin + i), kNoCorner});
       } else {
         std::array<std::int32_t, 2>& faces = topo.edgeFaces[it->second];
         if (faces[1] >= 0) {
@@ -235,23 +222,20 @@ Result<CageTopology> BuildCageTopology(const SubdivisionCage& cage, SubdivisionS
           return GeometryError("edge " + EdgeName(a, b) + " is in " + std::to_string(on.size()) +
                                " faces (" + FaceList(on) + "): the cage is not 2-manifold");
         }
+        const std::uint32_t first = edgeCorners[it->second][0];
+        if (cage.faceVertices[first] == a) {
+          return GeometryError("edge " + EdgeName(a, b) + " runs the same way (" +
+                               std::to_string(a) + " -> " + std::to_string(b) + ") in faces " +
+                               std::to_string(faces[0]) + " and " + std::to_string(f) +
+                               ": the faces are not consistently oriented");
+        }
         faces[1] = static_cast<std::int32_t>(f);
+        edgeCorners[it->second][1] = static_cast<std::uint32_t>(begin + i);
       }
       topo.cornerEdges[begin + i] = it->second;
-      auto [dit, dirAdded] =
-          cornerOfDirected.try_emplace(DirectedKey(a, b), static_cast<std::uint32_t>(begin + i));
-      if (!dirAdded) {
-        const std::size_t other =
-            std::upper_bound(topo.faceOffsets.begin(), topo.faceOffsets.end(), dit->second) -
-            topo.faceOffsets.begin() - 1;
-        return GeometryError("edge " + EdgeName(a, b) + " runs the same way (" + std::to_string(a) +
-                             " -> " + std::to_string(b) + ") in faces " + std::to_string(other) +
-                             " and " + std::to_string(f) +
-                             ": the faces are not consistently oriented");
-      }
     }
   }
-  COONS_RETURN_IF_ERROR(CheckFans(cage, topo, cornerOfDirected));
+  COONS_RETURN_IF_ERROR(CheckFans(cage, topo, edgeCorners));
   COONS_RETURN_IF_ERROR(CheckSharpness(cage, edgeIds, topo.edges.size()));
   return topo;
 }

@@ -99,19 +99,23 @@ std::size_t RefinedFaceCount(const SubdivisionCage& cage, SubdivisionScheme sche
 
 // The level's faces, positions and remaining sharpness as a cage.
 SubdivisionCage LevelToCage(const Far::TopologyLevel& level, const RefinedPoint* points,
-                            const SubdivisionOptions& options) {
+                            const SubdivisionOptions& options, bool withSharpness) {
   SubdivisionCage out;
   out.positions.resize(static_cast<std::size_t>(level.GetNumVertices()));
   for (std::size_t v = 0; v < out.positions.size(); ++v) {
     out.positions[v] = Vec3(points[v].x, points[v].y, points[v].z);
   }
   out.faceSizes.reserve(static_cast<std::size_t>(level.GetNumFaces()));
+  // Refined faces are all quads (Catmull-Clark) or all triangles (Loop).
+  out.faceVertices.reserve(static_cast<std::size_t>(level.GetNumFaces()) *
+                           (options.scheme == SubdivisionScheme::kLoop ? 3 : 4));
   for (int f = 0; f < level.GetNumFaces(); ++f) {
     Far::ConstIndexArray fv = level.GetFaceVertices(f);
     out.faceSizes.push_back(static_cast<std::uint32_t>(fv.size()));
     for (int i = 0; i < fv.size(); ++i)
       out.faceVertices.push_back(static_cast<std::uint32_t>(fv[i]));
   }
+  if (!withSharpness) return out;
   for (int e = 0; e < level.GetNumEdges(); ++e) {
     const float s = level.GetEdgeSharpness(e);
     // Boundary edges are sharp by the boundary rule, not by the caller.
@@ -261,8 +265,16 @@ Result<SubdivisionCage> SubdivisionSurface::Refine(int levels) const {
   // A refiner of its own sharing the base level, so that concurrent calls do not interfere.
   std::unique_ptr<Far::TopologyRefiner> refiner(RefinerFactory::Create(*impl_->base));
   if (!refiner) return Error(ErrorCode::kInternal, "OpenSubdiv could not copy the topology");
+  // Sharpness left at the last level is read from its edges, which need the last level's full
+  // topology; without any sharpness in the cage there is none to read, and skipping that
+  // topology (the largest level's edge and vertex relations) saves about a third of the time.
+  const bool carrySharpness =
+      std::any_of(impl_->cage.sharpEdges.begin(), impl_->cage.sharpEdges.end(),
+                  [](const EdgeSharpness& e) { return e.sharpness > 0.0; }) ||
+      std::any_of(impl_->cage.sharpVertices.begin(), impl_->cage.sharpVertices.end(),
+                  [](const VertexSharpness& v) { return v.sharpness > 0.0; });
   Far::TopologyRefiner::UniformOptions uniform(levels);
-  uniform.fullTopologyInLastLevel = true;  // edges of the last level carry its sharpness
+  uniform.fullTopologyInLastLevel = carrySharpness;
   refiner->RefineUniform(uniform);
 
   std::vector<RefinedPoint> points(static_cast<std::size_t>(refiner->GetNumVerticesTotal()));
@@ -277,7 +289,7 @@ Result<SubdivisionCage> SubdivisionSurface::Refine(int levels) const {
     primvars.Interpolate(level, src, dst);
     src = dst;
   }
-  return LevelToCage(refiner->GetLevel(levels), src, impl_->options);
+  return LevelToCage(refiner->GetLevel(levels), src, impl_->options, carrySharpness);
 }
 
 Result<kernel::Mesh> SubdivisionSurface::RefineToMesh(int levels) const {
