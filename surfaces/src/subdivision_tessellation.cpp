@@ -43,38 +43,47 @@ Status CheckOptions(const LimitTessellationOptions& o) {
 }
 
 // The rate whose chords stay within `tolerance` of the curve through P(uv(t)), t in [0, 1]:
-// a chord over dt deviates by about |P''| dt^2 / 8, and |P''| is estimated from second
-// differences. Linear interpolation over a triangle can deviate up to 4/3 of its edges' chord
+// a chord over dt deviates by about |P''| dt^2 / 8. |P''| is the larger of second differences
+// of the samples and, on a straight line in (u, v) (`direction` non-zero), the second partials
+// at the samples: the differences smooth away peaks at extraordinary corners, the partials
+// catch them. Linear interpolation over a triangle can deviate up to 4/3 of its edges' chord
 // deviation (at the centroid, when all three bend the same way), so chords aim at 3/4 of the
 // tolerance.
 template <typename UVOf>
 int LineRate(const LimitSurface& surface, const std::vector<double>& patchPoints, UVOf uvOf,
-             double tolerance, int maxRate) {
+             Vec2 direction, double tolerance, int maxRate) {
   Vec3 p[kSamples + 1];
+  double second = 0.0;  // |P''| per unit t
   for (int k = 0; k <= kSamples; ++k) {
     const Vec2 uv = uvOf(static_cast<double>(k) / kSamples);
-    p[k] = EvaluatePosition(surface, patchPoints, uv.x, uv.y);
+    if (direction == Vec2(0.0)) {
+      p[k] = EvaluatePosition(surface, patchPoints, uv.x, uv.y);
+      continue;
+    }
+    const LimitPoint lp = EvaluateSurface(surface, patchPoints, uv.x, uv.y);
+    p[k] = lp.position;
+    const double du = direction.x, dv = direction.y;
+    second =
+        std::max(second, glm::length(du * du * lp.duu + 2.0 * du * dv * lp.duv + dv * dv * lp.dvv));
   }
-  double second = 0.0;
   for (int k = 1; k < kSamples; ++k) {
-    second = std::max(second, glm::length(p[k - 1] - 2.0 * p[k] + p[k + 1]));
+    second = std::max(second, glm::length(p[k - 1] - 2.0 * p[k] + p[k + 1]) * kSamples * kSamples);
   }
-  const double curvature = second * kSamples * kSamples;  // |P''| per unit t
-  const double rate = std::ceil(std::sqrt(curvature / (8.0 * 0.75 * tolerance)));
+  const double rate = std::ceil(std::sqrt(second / (8.0 * 0.75 * tolerance)));
   if (!(rate >= 1.0)) return 1;
   return rate >= maxRate ? maxRate : static_cast<int>(rate);
 }
 
 int EdgeLineRate(const LimitSurface& surface, const std::vector<double>& patchPoints,
                  const Bfr::Parameterization& param, int edge, double tolerance, int maxRate) {
-  return LineRate(
-      surface, patchPoints,
-      [&](double t) {
-        double uv[2];
-        param.GetEdgeCoord(edge, t, uv);
-        return Vec2(uv[0], uv[1]);
-      },
-      tolerance, maxRate);
+  auto uvOf = [&](double t) {
+    double uv[2];
+    param.GetEdgeCoord(edge, t, uv);
+    return Vec2(uv[0], uv[1]);
+  };
+  // An edge of a face with sub-faces crosses from one sub-face to the next: not one line.
+  const Vec2 direction = param.HasSubFaces() ? Vec2(0.0) : uvOf(1.0) - uvOf(0.0);
+  return LineRate(surface, patchPoints, uvOf, direction, tolerance, maxRate);
 }
 
 // What the face's interior needs: lines across a quad at u, v = 1/4, 1/2, 3/4 and its two
@@ -83,30 +92,23 @@ int EdgeLineRate(const LimitSurface& surface, const std::vector<double>& patchPo
 int InteriorRate(const LimitSurface& surface, const std::vector<double>& patchPoints,
                  const Bfr::Parameterization& param, double tolerance, int maxRate) {
   int rate = 1;
+  auto line = [&](Vec2 from, Vec2 to) {
+    rate =
+        std::max(rate, LineRate(
+                           surface, patchPoints, [&](double t) { return from + t * (to - from); },
+                           to - from, tolerance, maxRate));
+  };
   if (param.GetType() == Bfr::Parameterization::QUAD) {
     for (double c : {0.25, 0.5, 0.75}) {
-      rate = std::max(rate, LineRate(
-                                surface, patchPoints, [c](double t) { return Vec2(c, t); },
-                                tolerance, maxRate));
-      rate = std::max(rate, LineRate(
-                                surface, patchPoints, [c](double t) { return Vec2(t, c); },
-                                tolerance, maxRate));
+      line(Vec2(c, 0.0), Vec2(c, 1.0));
+      line(Vec2(0.0, c), Vec2(1.0, c));
     }
-    rate = std::max(
-        rate, LineRate(
-                  surface, patchPoints, [](double t) { return Vec2(t, t); }, tolerance, maxRate));
-    rate = std::max(rate, LineRate(
-                              surface, patchPoints, [](double t) { return Vec2(t, 1.0 - t); },
-                              tolerance, maxRate));
+    line(Vec2(0.0, 0.0), Vec2(1.0, 1.0));
+    line(Vec2(0.0, 1.0), Vec2(1.0, 0.0));
   } else if (param.GetType() == Bfr::Parameterization::TRI) {
     const Vec2 corners[3] = {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}};
     for (int i = 0; i < 3; ++i) {
-      const Vec2 from = corners[i];
-      const Vec2 to = 0.5 * (corners[(i + 1) % 3] + corners[(i + 2) % 3]);
-      rate =
-          std::max(rate, LineRate(
-                             surface, patchPoints, [&](double t) { return from + t * (to - from); },
-                             tolerance, maxRate));
+      line(corners[i], 0.5 * (corners[(i + 1) % 3] + corners[(i + 2) % 3]));
     }
   }
   return rate;

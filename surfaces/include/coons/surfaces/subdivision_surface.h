@@ -62,12 +62,12 @@ struct LimitTessellationOptions {
   int rate = 4;
   /// When > 0, a chordal tolerance: each cage edge gets the smallest rate whose chords stay
   /// within 3/4 of it from the edge's limit curve (a triangle may deviate 4/3 of its edges'
-  /// chord error), |P''| estimated from second differences of 33 samples along the edge, from
-  /// both faces; each face's inner rate is at least its largest edge rate and what lines across
-  /// it need (a quad's lines at u, v = 1/4, 1/2, 3/4 and its diagonals, a triangle's medians;
-  /// faces with sub-faces take their largest edge rate). An estimate, not a bound: on the
-  /// Catmull-Clark cube the measured surface-to-mesh deviation is 0.6 to 0.97 of the tolerance
-  /// (docs/surfaces.md). Finite and >= 0.
+  /// chord error), |P''| estimated at 33 samples along the edge (second differences and, on
+  /// straight parameter lines, the second partials), from both faces; each face's inner rate
+  /// is at least its largest edge rate and what lines across it need (a quad's lines at u, v =
+  /// 1/4, 1/2, 3/4 and its diagonals, a triangle's medians; faces with sub-faces take their
+  /// largest edge rate). An estimate, not a bound: the measured surface-to-mesh deviation on
+  /// the cube and Spot is below the tolerance (docs/surfaces.md). Finite and >= 0.
   double tolerance = 0.0;
   /// Upper bound of every rate. In [1, kMaxTessellationRate].
   int maxRate = 64;
