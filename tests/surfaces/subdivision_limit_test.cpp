@@ -9,6 +9,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <thread>
 
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
@@ -295,6 +296,50 @@ TEST(SubdivisionLimit, ASharpCubeStaysACube) {
     EXPECT_NEAR(m, 1.0, 1e-12) << p.x << " " << p.y << " " << p.z;
   }
   EXPECT_NEAR(kernel::SignedVolume(t->mesh), 8.0, 1e-9);
+}
+
+TEST(SubdivisionLimit, CreasesCornersAndUnusedVerticesTessellateWatertight) {
+  SubdivisionCage c = Cube();
+  c.positions.push_back({7, 7, 7});  // in no face
+  c.sharpEdges = {{0, 1, kInfiniteSharpness}, {1, 3, 1.5}, {3, 2, kInfiniteSharpness}};
+  c.sharpVertices = {{6, kInfiniteSharpness}};
+  const SubdivisionSurface s = Make(c);
+  auto t = s.TessellateLimit({.tolerance = 1e-3});
+  ASSERT_TRUE(t.ok()) << t.error().ToString();
+  ExpectWatertightOnTheLimit(s, *t);
+  // The sharp corner is interpolated; the unused vertex takes no part.
+  auto corner = s.EvaluateLimit(1, 0.0, 1.0);  // face 1's corner 3 is vertex 6
+  ASSERT_TRUE(corner.ok());
+  EXPECT_LE(glm::distance(corner->position, c.positions[6]), 1e-12);
+  for (const Vec3& p : t->mesh.positions) EXPECT_LT(glm::length(p), 2.0);
+}
+
+TEST(SubdivisionLimit, LoopToleranceRatesMeetTheirTolerance) {
+  const SubdivisionSurface s = Make(Octahedron(), {.scheme = SubdivisionScheme::kLoop});
+  auto t = s.TessellateLimit({.tolerance = 1e-3});
+  ASSERT_TRUE(t.ok()) << t.error().ToString();
+  ExpectWatertightOnTheLimit(s, *t);
+  // Triangle faces: (u, v) is affine over each triangle too.
+  EXPECT_LE(MeasuredDeviation(s, *t), 1e-3);
+}
+
+TEST(SubdivisionLimit, ConcurrentCallsAgree) {
+  const SubdivisionSurface s = Make(Prism());
+  auto serial = s.TessellateLimit({.rate = 5});
+  ASSERT_TRUE(serial.ok());
+  std::vector<LimitTessellation> results(2);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 2; ++k) {
+    threads.emplace_back([&, k] {
+      const SubdivisionSurface copy = s;  // copies share the OpenSubdiv state
+      results[k] = *copy.TessellateLimit({.rate = 5});
+    });
+  }
+  for (std::thread& th : threads) th.join();
+  for (const LimitTessellation& r : results) {
+    EXPECT_EQ(r.mesh.positions, serial->mesh.positions);
+    EXPECT_EQ(r.mesh.triangles, serial->mesh.triangles);
+  }
 }
 
 TEST(SubdivisionLimit, BoundaryRuleNoneLeavesBoundaryFacesOut) {
