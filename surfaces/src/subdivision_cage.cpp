@@ -67,6 +67,11 @@ Status CheckFaces(const SubdivisionCage& cage, SubdivisionScheme scheme) {
     const std::uint32_t n = cage.faceSizes[f];
     const std::string face = "face " + std::to_string(f);
     if (n < 3) return Invalid(face + " has " + std::to_string(n) + " corners: a face needs 3");
+    if (n > kMaxFaceCorners) {
+      return Error(ErrorCode::kLimitExceeded, face + " has " + std::to_string(n) +
+                                                  " corners, over the limit " +
+                                                  std::to_string(kMaxFaceCorners));
+    }
     if (scheme == SubdivisionScheme::kLoop && n != 3) {
       return Invalid(face + " has " + std::to_string(n) +
                      " corners: the Loop scheme takes triangles only");
@@ -84,6 +89,13 @@ Status CheckFaces(const SubdivisionCage& cage, SubdivisionScheme scheme) {
       seen[v] = {f, i};
     }
     offset += n;
+  }
+  std::vector<std::uint32_t> facesAt(cage.VertexCount(), 0);
+  for (std::uint32_t v : cage.faceVertices) {
+    if (++facesAt[v] > kMaxVertexFaces) {
+      return Error(ErrorCode::kLimitExceeded, "vertex " + std::to_string(v) + " is in over " +
+                                                  std::to_string(kMaxVertexFaces) + " faces");
+    }
   }
   return {};
 }

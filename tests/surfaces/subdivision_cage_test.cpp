@@ -133,6 +133,24 @@ TEST(SubdivisionCage, BadSharpness) {
               "sharp vertex 1 (vertex 3): the vertex is already sharp vertex 0");
 }
 
+TEST(SubdivisionCage, OverOpenSubdivsLimits) {
+  // One polygon of 70000 corners.
+  SubdivisionCage big;
+  std::vector<std::uint32_t> ring;
+  for (std::uint32_t i = 0; i < 70000; ++i) {
+    big.positions.push_back({std::cos(i * 1e-4), std::sin(i * 1e-4), 0.0});
+    ring.push_back(i);
+  }
+  big.AddFace(ring);
+  ExpectError(big, ErrorCode::kLimitExceeded, "face 0 has 70000 corners, over the limit 65535");
+  // A fan of 65535 triangles around vertex 0.
+  SubdivisionCage fan;
+  fan.positions.push_back({0, 0, 0});
+  for (std::uint32_t i = 0; i <= 65535; ++i) fan.positions.push_back({1.0, i * 1e-3, 0.0});
+  for (std::uint32_t i = 1; i <= 65535; ++i) fan.AddFace({0, i, i + 1});
+  ExpectError(fan, ErrorCode::kLimitExceeded, "vertex 0 is in over 65534 faces");
+}
+
 TEST(SubdivisionCage, UnusedVerticesAreAllowed) {
   SubdivisionCage c = Cube();
   c.positions.push_back({5, 5, 5});

@@ -66,13 +66,18 @@ struct SubdivisionCage {
   std::vector<std::size_t> FaceOffsets() const;
 };
 
-/// Size limits of a cage (kLimitExceeded above them).
-inline constexpr std::size_t kMaxCageVertices = std::size_t{1} << 26;
-inline constexpr std::size_t kMaxCageFaceCorners = std::size_t{1} << 27;
+/// Size limits of a cage (kLimitExceeded above them). OpenSubdiv takes faces of at most
+/// kMaxFaceCorners corners and vertices in at most kMaxVertexFaces faces.
+inline constexpr std::size_t kMaxCageVertices = std::size_t{1} << 24;
+inline constexpr std::size_t kMaxCageFaceCorners = std::size_t{1} << 24;
+inline constexpr std::uint32_t kMaxFaceCorners = 65535;
+inline constexpr std::uint32_t kMaxVertexFaces = 65534;
 
 /// Checks that `cage` is a 2-manifold control mesh `scheme` can subdivide. The first violation
-/// found is returned, in this order:
-///  - kLimitExceeded: more than kMaxCageVertices positions or kMaxCageFaceCorners corners;
+/// found is returned (totals, then face by face, then vertex valences, edges, fans and
+/// sharpness):
+///  - kLimitExceeded: more than kMaxCageVertices positions or kMaxCageFaceCorners corners, a
+///    face of more than kMaxFaceCorners corners, a vertex in more than kMaxVertexFaces faces;
 ///  - kInvalidArgument: no faces; face sizes that do not add up to faceVertices.size(); a
 ///    position that is not finite ("vertex 5: position (nan, 0, 1) is not finite"); a face with
 ///    fewer than 3 corners; a corner index out of range ("face 2 corner 1: vertex 12 is out of

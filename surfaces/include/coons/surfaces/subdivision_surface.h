@@ -55,7 +55,7 @@ struct LimitPoint {
 
 /// Uniform refinement is limited to this many levels and to kMaxRefinedFaces faces.
 inline constexpr int kMaxRefinementLevel = 10;
-inline constexpr std::size_t kMaxRefinedFaces = std::size_t{1} << 25;
+inline constexpr std::size_t kMaxRefinedFaces = std::size_t{1} << 23;
 
 struct LimitTessellationOptions {
   /// Segments per cage edge when `tolerance` is 0. In [1, maxRate].
@@ -75,7 +75,7 @@ struct LimitTessellationOptions {
 
 inline constexpr int kMaxTessellationRate = 1024;
 /// A tessellation over this many vertices is refused (kLimitExceeded) before it is built.
-inline constexpr std::size_t kMaxTessellationVertices = std::size_t{1} << 25;
+inline constexpr std::size_t kMaxTessellationVertices = std::size_t{1} << 23;
 
 /// Where a tessellation vertex was evaluated: a cage face and its (u, v).
 struct LimitSite {
