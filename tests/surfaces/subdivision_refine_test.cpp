@@ -384,6 +384,27 @@ TEST(SubdivisionRefine, LevelZeroIsTheCageAndTwoSinglesMakeADouble) {
   ExpectSameMesh(asMesh, *twice, 1e-12);
 }
 
+TEST(SubdivisionRefine, VertexPointsComeFirstThenFacesThenEdges) {
+  const RefMesh cube = Cube();
+  auto s = SubdivisionSurface::Create(ToCage(cube));
+  ASSERT_TRUE(s.ok());
+  auto one = s->Refine(1);
+  ASSERT_TRUE(one.ok());
+  ASSERT_EQ(one->VertexCount(), 8u + 6u + 12u);
+  // A cube corner's point is 5/9 of it (the smooth mask with n = 3), a face's point its centre,
+  // an edge's point 3/4 of its midpoint.
+  for (int v = 0; v < 8; ++v) {
+    EXPECT_LE(glm::distance(one->positions[v], 5.0 / 9.0 * cube.p[v]), 1e-15) << v;
+  }
+  for (int f = 0; f < 6; ++f) {
+    EXPECT_LE(glm::distance(one->positions[8 + f], Centroid(cube, f)), 1e-15) << f;
+  }
+  for (std::size_t e = 14; e < 26; ++e) {
+    const Vec3& p = one->positions[e];
+    EXPECT_NEAR(glm::length(p), 0.75 * std::sqrt(2.0), 1e-15) << e;
+  }
+}
+
 TEST(SubdivisionRefine, RefinedMeshesAreClosedAndOutward) {
   for (auto [cage, scheme] : {std::pair{Cube(), SubdivisionScheme::kCatmullClark},
                               std::pair{Octahedron(), SubdivisionScheme::kLoop}}) {

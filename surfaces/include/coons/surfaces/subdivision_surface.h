@@ -116,11 +116,11 @@ class SubdivisionSurface {
 
   /// The cage after `levels` rounds of uniform subdivision (0: the cage itself). Faces are quads
   /// (Catmull-Clark) or triangles (Loop); positions are the refined control points (not limit
-  /// points), in OpenSubdiv's order: child points of the faces, then of the edges, then of the
-  /// vertices, so the first refined positions of level 1 are the face points; edge and vertex
-  /// sharpness that remains at that level is carried as sharpEdges/sharpVertices (boundary
-  /// edges are left out: they are sharp by the boundary rule). Errors: kInvalidArgument for
-  /// `levels` outside [0, kMaxRefinementLevel]; kLimitExceeded when the result would have more
+  /// points), in OpenSubdiv's order: each round puts the points of the vertices first (vertex
+  /// i's point is point i), then those of the faces (Catmull-Clark), then those of the edges;
+  /// edge and vertex sharpness that remains at that level is carried as sharpEdges/sharpVertices
+  /// (boundary edges are left out: they are sharp by the boundary rule). Errors: kInvalidArgument
+  /// for `levels` outside [0, kMaxRefinementLevel]; kLimitExceeded when the result would have more
   /// than kMaxRefinedFaces faces.
   Result<SubdivisionCage> Refine(int levels) const;
   /// Refine(levels) triangulated with TriangulateCage (the kernel's triangle mesh). Errors as
