@@ -1,6 +1,7 @@
 // Subdivision benchmark: uniform Catmull-Clark and Loop refinement with Coons
 // (SubdivisionSurface, OpenSubdiv Far in double precision) against CGAL's
-// Subdivision_method_3 on Surface_mesh, same input arrays, same session; then Coons' limit
+// Subdivision_method_3 on Surface_mesh and OpenMesh's uniform subdividers (CatmullClarkT,
+// LoopT), same input arrays, same session; then Coons' limit
 // tessellation at chordal tolerances with its triangle count, time and measured deviation.
 //
 //   bench_subdivision [RUNS]   (default 5; each figure is the best of RUNS)
@@ -12,6 +13,10 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/subdivision_method_3.h>
 
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,6 +41,13 @@ using coons::surfaces::SubdivisionSurface;
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+struct OmTraits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using OmPoly = OpenMesh::PolyMesh_ArrayKernelT<OmTraits>;
+using OmTri = OpenMesh::TriMesh_ArrayKernelT<OmTraits>;
 
 bool ReadObj(const std::string& path, SubdivisionCage* cage) {
   std::ifstream in(path);
@@ -99,6 +111,38 @@ CgalMesh ToCgal(const SubdivisionCage& cage) {
   return m;
 }
 
+template <typename OmMesh>
+OmMesh ToOpenMesh(const SubdivisionCage& cage) {
+  OmMesh m;
+  std::vector<typename OmMesh::VertexHandle> v;
+  for (const Vec3& p : cage.positions)
+    v.push_back(m.add_vertex(typename OmMesh::Point(p.x, p.y, p.z)));
+  std::size_t offset = 0;
+  std::vector<typename OmMesh::VertexHandle> face;
+  for (std::uint32_t n : cage.faceSizes) {
+    face.clear();
+    for (std::uint32_t i = 0; i < n; ++i) face.push_back(v[cage.faceVertices[offset + i]]);
+    m.add_face(face);
+    offset += n;
+  }
+  return m;
+}
+
+template <typename OmMesh, typename Subdivider>
+std::size_t OpenMeshRefine(const SubdivisionCage& cage, int levels, std::vector<Vec3>* points) {
+  OmMesh m = ToOpenMesh<OmMesh>(cage);
+  Subdivider subdivider;
+  subdivider.attach(m);
+  subdivider(static_cast<std::size_t>(levels));
+  subdivider.detach();
+  points->clear();
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    points->push_back(Vec3(p[0], p[1], p[2]));
+  }
+  return m.n_faces();
+}
+
 // Order-free summary of a point set: the mean and the mean squared norm.
 struct Moments {
   Vec3 mean{0.0};
@@ -146,12 +190,25 @@ void RefinementRow(const char* name, const SubdivisionCage& cage, SubdivisionSch
       theirPoints.push_back(Vec3(p.x(), p.y(), p.z()));
     }
   });
-  const Moments a = Summarize(ourPoints), b = Summarize(theirPoints);
+  std::size_t om = 0;
+  std::vector<Vec3> omPoints;
+  const double tOpenMesh = BestSeconds(runs, [&] {
+    namespace U = OpenMesh::Subdivider::Uniform;
+    om = scheme == SubdivisionScheme::kLoop
+             ? OpenMeshRefine<OmTri, U::LoopT<OmTri>>(cage, levels, &omPoints)
+             : OpenMeshRefine<OmPoly, U::CatmullClarkT<OmPoly>>(cage, levels, &omPoints);
+  });
+  const Moments a = Summarize(ourPoints), b = Summarize(theirPoints), c = Summarize(omPoints);
+  auto diff = [](const Moments& x, const Moments& y) {
+    return std::max(glm::distance(x.mean, y.mean), std::abs(x.meanSquare - y.meanSquare));
+  };
   const double tCoons = tCreate + tRefine;
-  std::printf("| %s | %s | %d | %zu | %zu | %.3f | %.3f | %.3f | %.2f | %.2f | %.1e |\n", name,
-              coons::surfaces::ToString(scheme), levels, ours, theirs, 1e3 * tCreate, 1e3 * tRefine,
-              1e3 * tCgal, tCgal / tCoons, tCgal / tRefine,
-              std::max(glm::distance(a.mean, b.mean), std::abs(a.meanSquare - b.meanSquare)));
+  std::printf(
+      "| %s | %s | %d | %zu / %zu / %zu | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %.2f | "
+      "%.1e / %.1e |\n",
+      name, coons::surfaces::ToString(scheme), levels, ours, theirs, om, 1e3 * tCreate,
+      1e3 * tRefine, 1e3 * tCgal, 1e3 * tOpenMesh, tCgal / tCoons, tCgal / tRefine,
+      tOpenMesh / tCoons, tOpenMesh / tRefine, diff(a, b), diff(a, c));
 }
 
 // Surface to mesh over the triangles of quad faces (whose (u, v) is affine over each
@@ -207,9 +264,10 @@ int main(int argc, char** argv) {
   const SubdivisionCage cube = Cube();
   std::printf("Uniform refinement, best of %d (ratios > 1: Coons faster)\n\n", runs);
   std::printf(
-      "| cage | scheme | levels | faces (Coons) | faces (CGAL) | Coons Create ms | Coons Refine "
-      "ms | CGAL ms | CGAL / (Create + Refine) | CGAL / Refine | moments diff |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "| cage | scheme | levels | faces Coons / CGAL / OpenMesh | Coons Create ms | Coons Refine "
+      "ms | CGAL ms | OpenMesh ms | CGAL / (Create + Refine) | CGAL / Refine | OpenMesh / "
+      "(Create + Refine) | OpenMesh / Refine | moments diff CGAL / OpenMesh |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int levels : {2, 4})
     RefinementRow("spot_control_mesh", spot, SubdivisionScheme::kCatmullClark, levels, runs);
   RefinementRow("cube", cube, SubdivisionScheme::kCatmullClark, 7, runs);
