@@ -1,7 +1,10 @@
 #pragma once
 // SubdivisionSurface: a Catmull-Clark or Loop subdivision surface over a validated cage, with
-// uniform refinement, exact limit evaluation and watertight limit tessellation. Computed with
-// OpenSubdiv (Far refinement, Bfr limit surfaces), in double precision.
+// uniform refinement, limit evaluation and watertight limit tessellation. Computed with
+// OpenSubdiv (Far refinement, Bfr limit surfaces), in double precision. Limit points are exact
+// on regular patches; around extraordinary vertices and sharp features Bfr refines adaptively
+// and closes with Gregory patches (its default approximation levels), which interpolate the
+// exact limit at the cage's corners.
 //
 // Limit parameterization of a face (Bfr's): a quad of Catmull-Clark and a triangle of Loop are
 // one patch, (u, v) in [0, 1]^2 for the quad, u, v >= 0 with u + v <= 1 for the triangle, with
