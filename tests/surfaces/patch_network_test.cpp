@@ -50,7 +50,8 @@ TEST(PatchNetwork, ReversedAndFlippedNeighbours) {
   for (double t : {0.0, 0.3, 1.0}) {
     kernel::Vec2 ua = EdgeUV(p[0], e.a.side, t),
                  ub = EdgeUV(p[1], e.b.side, OtherEdgeParameter(e, t));
-    EXPECT_EQ(*p[0].Point(ua.x, ua.y), *p[1].Point(ub.x, ub.y));
+    // 1 - t is rounded (1 - 0.3 != 0.7 exactly), so the points agree to an ulp, not bitwise.
+    EXPECT_LE(glm::distance(*p[0].Point(ua.x, ua.y), *p[1].Point(ub.x, ub.y)), 1e-15) << t;
   }
 }
 
