@@ -93,5 +93,7 @@ void AddInfoCommand(CLI::App& app, int& exitCode);
 void AddVoxelizeCommand(CLI::App& app, int& exitCode);
 void AddDumpCommand(CLI::App& app, int& exitCode);
 void AddEchoCommand(CLI::App& app, int& exitCode);
+/// network_commands.cpp: `coons stitch` for patch networks (.bpt).
+void AddStitchCommand(CLI::App& app, int& exitCode);
 
 }  // namespace coons::app

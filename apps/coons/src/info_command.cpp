@@ -6,6 +6,7 @@
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "model_loader.h"
+#include "network_commands.h"
 
 namespace coons::app {
 
@@ -13,6 +14,7 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
   struct Opts {
     ModelInput model;
     bool noSelfIntersections = false;
+    NetworkInfoOptions network;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = AddSubcommand(
@@ -21,11 +23,23 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
       "Evaluate a scene or read a mesh and print its measures and validity: vertex and\n"
       "triangle counts, volume, surface area, bounding box, components, Euler characteristic,\n"
       "genus, and whether it is closed, manifold, oriented, outward and free of degenerate\n"
-      "and self-intersecting triangles.");
+      "and self-intersecting triangles.\n"
+      "A patch network (.bpt) prints its topology instead (patches, shared, free and collapsed\n"
+      "edges, orientation) and the continuity report of every shared edge: the largest gap\n"
+      "(C0), kink angle between the tangent planes (G1), cross-boundary derivative mismatch\n"
+      "|da + db|, absolute and relative, with the ratio |da|/|db| (C1), and relative normal-\n"
+      "curvature difference (G2), each with the edge parameter t of the first patch's edge\n"
+      "where it occurs, then the verdict (the highest of C0, G1, C1 that holds, and G2) and a\n"
+      "summary per verdict.");
   AddModelInputOptions(cmd, o->model);
   cmd->add_flag("--no-self-intersections", o->noSelfIntersections,
                 "Skip the self-intersection test (it is the slowest check)");
+  AddNetworkInfoOptions(cmd, o->network);
   cmd->callback([o, &exitCode]() {
+    if (IsPatchNetworkFile(o->model.path)) {
+      exitCode = RunNetworkInfo(o->model.path, o->network);
+      return;
+    }
     auto model = LoadOrReport(o->model, exitCode);
     if (!model) return;
     const kernel::Mesh& mesh = model->mesh;

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   AddVoxelizeCommand(app, exitCode);
   AddDumpCommand(app, exitCode);
   AddEchoCommand(app, exitCode);
+  AddStitchCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

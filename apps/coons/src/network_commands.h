@@ -1,0 +1,28 @@
+#pragma once
+// Patch networks (.bpt) in the CLI: `coons info x.bpt` (network summary and continuity report)
+// and `coons stitch` (stitch repair).
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "coons/surfaces/continuity_report.h"
+
+namespace coons::app {
+
+/// What `coons info` needs for a patch network.
+struct NetworkInfoOptions {
+  /// Control points of two boundary edges within this distance are one edge (0: exact).
+  double matchTolerance = 0.0;
+  surfaces::ContinuityOptions continuity;
+};
+
+/// True for inputs read as a patch network (.bpt).
+bool IsPatchNetworkFile(const std::string& path);
+
+/// Adds the network options of `coons info` (match and continuity tolerances, samples).
+void AddNetworkInfoOptions(CLI::App* cmd, NetworkInfoOptions& options);
+
+/// Prints the network summary and continuity report of `path`; returns the exit code.
+int RunNetworkInfo(const std::string& path, const NetworkInfoOptions& options);
+
+}  // namespace coons::app

@@ -1,0 +1,227 @@
+#include "coons/surfaces/stitch_repair.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace coons::surfaces {
+
+namespace {
+
+// One linear condition sum w_i x[idx_i] = 0 on the network's stacked control points.
+struct Row {
+  std::array<int, 4> idx{};
+  std::array<double, 4> w{};
+  int n = 0;
+};
+
+Row MakeRow(std::initializer_list<std::pair<int, double>> terms) {
+  Row r;
+  double norm = 0.0;
+  for (auto [i, w] : terms) r.idx[r.n] = i, r.w[r.n] = w, norm += w * w, ++r.n;
+  norm = std::sqrt(norm);
+  for (int k = 0; k < r.n; ++k) r.w[k] /= norm;  // unit rows: residuals read as distances
+  return r;
+}
+
+// Local indices of the control row at `depth` from `side`'s boundary, in edge-parameter order.
+std::vector<int> RowIndices(const BSplineSurface& s, PatchSide side, int depth) {
+  std::vector<int> out;
+  const int nu = s.NumU(), nv = s.NumV();
+  switch (side) {
+    case PatchSide::kU0:
+    case PatchSide::kU1: {
+      const int i = side == PatchSide::kU0 ? depth : nu - 1 - depth;
+      for (int j = 0; j < nv; ++j) out.push_back(i * nv + j);
+      break;
+    }
+    case PatchSide::kV0:
+    case PatchSide::kV1: {
+      const int j = side == PatchSide::kV0 ? depth : nv - 1 - depth;
+      for (int i = 0; i < nu; ++i) out.push_back(i * nv + j);
+      break;
+    }
+  }
+  return out;
+}
+
+// The inward cross derivative at the boundary is c (row1 - row0) in normalized parameters.
+double CrossFactor(const BSplineSurface& s, PatchSide side) {
+  const bool u = side == PatchSide::kU0 || side == PatchSide::kU1;
+  const std::vector<double>& k = u ? s.KnotsU() : s.KnotsV();
+  const int p = u ? s.DegreeU() : s.DegreeV(), n = u ? s.NumU() : s.NumV();
+  const Interval d = u ? s.DomainU() : s.DomainV();
+  const double step = side == PatchSide::kU0 || side == PatchSide::kV0 ? k[p + 1] - k[1]
+                                                                        : k[n + p - 1] - k[n - 1];
+  return p * (d.t1 - d.t0) / step;
+}
+
+bool Clamped(const std::vector<double>& k, int p, int n) {
+  for (int i = 1; i <= p; ++i)
+    if (k[i] != k[0] || k[n + p - i] != k[n + p]) return false;
+  return true;
+}
+
+Status CheckPatch(const BSplineSurface& s, const EdgeRef& r) {
+  if (s.IsRational())
+    return Error(ErrorCode::kUnsupported, r.ToString() + ": rational patches are not repaired");
+  if (!Clamped(s.KnotsU(), s.DegreeU(), s.NumU()) || !Clamped(s.KnotsV(), s.DegreeV(), s.NumV()))
+    return Error(ErrorCode::kUnsupported,
+                 r.ToString() + ": only patches with clamped knots are repaired");
+  return {};
+}
+
+// The edge-alone total-least-squares ratio: minimizes sum |a_j + k b_j|^2 / (1 + k^2) over
+// k > 0, the root of B k^2 + (A - C) k - B = 0. When the rows do not face each other (B >= 0,
+// a fold) there is no interior minimum; the lengths are equalized instead.
+double EdgeRatio(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double A = 0, B = 0, C = 0;
+  for (size_t j = 0; j < a.size(); ++j)
+    A += glm::dot(a[j], a[j]), B += glm::dot(a[j], b[j]), C += glm::dot(b[j], b[j]);
+  if (!(C > 0) || !(A > 0)) return 1.0;
+  if (B < 0) {
+    const double k = (-(A - C) - std::sqrt((A - C) * (A - C) + 4 * B * B)) / (2 * B);
+    if (k > 0 && std::isfinite(k)) return k;
+  }
+  return std::sqrt(A / C);
+}
+
+struct System {
+  std::vector<Row> rows;
+  int size = 0;
+  void Apply(const std::vector<double>& x, std::vector<double>& y) const {  // y = C x
+    y.assign(rows.size(), 0.0);
+    for (size_t r = 0; r < rows.size(); ++r)
+      for (int k = 0; k < rows[r].n; ++k) y[r] += rows[r].w[k] * x[rows[r].idx[k]];
+  }
+  void ApplyT(const std::vector<double>& y, std::vector<double>& x) const {  // x = C^T y
+    x.assign(size, 0.0);
+    for (size_t r = 0; r < rows.size(); ++r)
+      for (int k = 0; k < rows[r].n; ++k) x[rows[r].idx[k]] += rows[r].w[k] * y[r];
+  }
+};
+
+// Projects x onto C x = 0: x -= C^T y with (C C^T) y = C x, by conjugate gradients (C C^T is
+// positive semi-definite and the right side lies in its range, so CG converges there).
+int Project(const System& sys, std::vector<double>& x, double tol, int maxIterations) {
+  std::vector<double> b, y(sys.rows.size(), 0.0), r, p, ctp, q;
+  sys.Apply(x, b);
+  r = b, p = b;
+  double rr = 0.0;
+  for (double v : r) rr += v * v;
+  // Relative to the right side too: a large gap cannot be met closer than its rounding.
+  tol = std::max(tol, 1e-14 * std::sqrt(rr));
+  int it = 0;
+  for (; it < maxIterations && std::sqrt(rr) > tol; ++it) {
+    sys.ApplyT(p, ctp);
+    sys.Apply(ctp, q);
+    double pq = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) pq += p[i] * q[i];
+    if (!(pq > 0)) break;
+    const double alpha = rr / pq;
+    double rrNew = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      y[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+      rrNew += r[i] * r[i];
+    }
+    for (size_t i = 0; i < p.size(); ++i) p[i] = r[i] + (rrNew / rr) * p[i];
+    rr = rrNew;
+  }
+  std::vector<double> dx;
+  sys.ApplyT(y, dx);
+  for (size_t i = 0; i < x.size(); ++i) x[i] -= dx[i];
+  return it;
+}
+
+}  // namespace
+
+Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& options) {
+  if (options.target == Continuity::kNone)
+    return Error(ErrorCode::kInvalidArgument, "stitch target must be C0, G1 or C1");
+  if (options.maxIterations < 1 || options.maxIterations > 1000000)
+    return Error(ErrorCode::kInvalidArgument, "stitch iterations must be in [1, 1000000] (got " +
+                                                  std::to_string(options.maxIterations) + ")");
+  const std::vector<BSplineSurface>& patches = network.Patches();
+  std::vector<int> offset(patches.size() + 1, 0);
+  for (size_t p = 0; p < patches.size(); ++p)
+    offset[p + 1] = offset[p] + static_cast<int>(patches[p].ControlPoints().size());
+  System sys;
+  sys.size = offset.back();
+  StitchResult result;
+
+  for (const SharedEdge& e : network.SharedEdges()) {
+    const BSplineSurface& a = patches[e.a.patch];
+    const BSplineSurface& b = patches[e.b.patch];
+    COONS_RETURN_IF_ERROR(CheckPatch(a, e.a));
+    COONS_RETURN_IF_ERROR(CheckPatch(b, e.b));
+    std::vector<int> a0 = RowIndices(a, e.a.side, 0), b0 = RowIndices(b, e.b.side, 0);
+    std::vector<int> a1 = RowIndices(a, e.a.side, 1), b1 = RowIndices(b, e.b.side, 1);
+    if (e.reversed) std::reverse(b0.begin(), b0.end()), std::reverse(b1.begin(), b1.end());
+    const int oa = offset[e.a.patch], ob = offset[e.b.patch];
+    for (size_t j = 0; j < a0.size(); ++j) sys.rows.push_back(MakeRow({{oa + a0[j], 1.0}, {ob + b0[j], -1.0}}));
+    if (options.target == Continuity::kC0) {
+      result.ratios.push_back(0.0);
+      continue;
+    }
+    const double ca = CrossFactor(a, e.a.side), cb = CrossFactor(b, e.b.side);
+    double k = 1.0;
+    if (options.target == Continuity::kG1) {
+      std::vector<Vec3> da, db;
+      for (size_t j = 0; j < a0.size(); ++j) {
+        da.push_back(ca * (a.ControlPoints()[a1[j]] - a.ControlPoints()[a0[j]]));
+        db.push_back(cb * (b.ControlPoints()[b1[j]] - b.ControlPoints()[b0[j]]));
+      }
+      k = EdgeRatio(da, db);
+    }
+    result.ratios.push_back(k);
+    for (size_t j = 0; j < a0.size(); ++j)
+      sys.rows.push_back(MakeRow({{oa + a1[j], ca},
+                                  {oa + a0[j], -ca},
+                                  {ob + b1[j], k * cb},
+                                  {ob + b0[j], -k * cb}}));
+  }
+  for (const EdgeRef& c : network.CollapsedEdges()) {
+    const std::vector<int> row = RowIndices(patches[c.patch], c.side, 0);
+    for (size_t j = 1; j < row.size(); ++j)
+      sys.rows.push_back(
+          MakeRow({{offset[c.patch] + row[j], 1.0}, {offset[c.patch] + row[0], -1.0}}));
+  }
+
+  const double tol = 1e-15 * std::max(network.ControlBox().Diagonal(), 1e-300);
+  std::vector<std::vector<double>> coords(3, std::vector<double>(sys.size));
+  for (size_t p = 0; p < patches.size(); ++p)
+    for (size_t i = 0; i < patches[p].ControlPoints().size(); ++i)
+      for (int c = 0; c < 3; ++c) coords[c][offset[p] + i] = patches[p].ControlPoints()[i][c];
+  for (int c = 0; c < 3; ++c)
+    result.iterations = std::max(result.iterations, Project(sys, coords[c], tol, options.maxIterations));
+
+  std::vector<double> residual[3];
+  for (int c = 0; c < 3; ++c) sys.Apply(coords[c], residual[c]);
+  for (size_t r = 0; r < sys.rows.size(); ++r)
+    result.residual = std::max(result.residual, glm::length(Vec3(residual[0][r], residual[1][r],
+                                                                 residual[2][r])));
+  for (size_t p = 0; p < patches.size(); ++p) {
+    const BSplineSurface& s = patches[p];
+    std::vector<Vec3> points = s.ControlPoints();
+    for (size_t i = 0; i < points.size(); ++i) {
+      const int g = offset[p] + static_cast<int>(i);
+      const Vec3 to(coords[0][g], coords[1][g], coords[2][g]);
+      const double d = glm::distance(points[i], to);
+      if (d > 0) {
+        result.moves.push_back({static_cast<int>(p), static_cast<int>(i), points[i], to, d});
+        result.maxMove = std::max(result.maxMove, d);
+        result.sumSquaredMoves += d * d;
+      }
+      points[i] = to;
+    }
+    COONS_ASSIGN_OR_RETURN(BSplineSurface repaired,
+                           BSplineSurface::Create(s.DegreeU(), s.DegreeV(), s.KnotsU(),
+                                                  s.KnotsV(), s.NumU(), s.NumV(),
+                                                  std::move(points), s.Weights()));
+    result.patches.push_back(std::move(repaired));
+  }
+  return result;
+}
+
+}  // namespace coons::surfaces
