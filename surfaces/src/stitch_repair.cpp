@@ -74,10 +74,14 @@ Status CheckPatch(const BSplineSurface& s, const EdgeRef& r) {
 // The edge-alone total-least-squares ratio: minimizes sum |a_j + k b_j|^2 / (1 + k^2) over
 // k > 0, the root of B k^2 + (A - C) k - B = 0. When the rows do not face each other (B >= 0,
 // a fold) there is no interior minimum; the lengths are equalized instead.
-double EdgeRatio(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double A = 0, B = 0, C = 0;
-  for (size_t j = 0; j < a.size(); ++j)
-    A += glm::dot(a[j], a[j]), B += glm::dot(a[j], b[j]), C += glm::dot(b[j], b[j]);
+struct RatioSums {
+  double A = 0, B = 0, C = 0;  // sum |a|^2, sum a.b, sum |b|^2
+  void Add(const Vec3& a, const Vec3& b) {
+    A += glm::dot(a, a), B += glm::dot(a, b), C += glm::dot(b, b);
+  }
+};
+double EdgeRatio(const RatioSums& s) {
+  const double A = s.A, B = s.B, C = s.C;
   if (!(C > 0) || !(A > 0)) return 1.0;
   if (B < 0) {
     const double k = (-(A - C) - std::sqrt((A - C) * (A - C) + 4 * B * B)) / (2 * B);
@@ -85,6 +89,100 @@ double EdgeRatio(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   }
   return std::sqrt(A / C);
 }
+
+
+// Corners of a patch, named by which end of each direction they are at.
+struct Corner {
+  bool uEnd = false, vEnd = false;
+};
+
+// The corner where `side`'s edge parameter is t (0 or 1).
+Corner CornerOf(PatchSide side, bool tEnd) {
+  switch (side) {
+    case PatchSide::kU0: return {false, tEnd};
+    case PatchSide::kU1: return {true, tEnd};
+    case PatchSide::kV0: return {tEnd, false};
+    case PatchSide::kV1: return {tEnd, true};
+  }
+  return {};
+}
+// The other side through corner c (not `side`), and its edge parameter there.
+std::pair<PatchSide, bool> OtherSide(PatchSide side, Corner c) {
+  const bool alongV = side == PatchSide::kU0 || side == PatchSide::kU1;
+  if (alongV) return {c.vEnd ? PatchSide::kV1 : PatchSide::kV0, c.uEnd};
+  return {c.uEnd ? PatchSide::kU1 : PatchSide::kU0, c.vEnd};
+}
+
+// Ratios of G1 along seam lines. At a vertex where four patches meet, the constant-ratio
+// conditions of two edges that continue each other through the vertex both tie the same two
+// corner vectors (e4 + k1 e2 = 0 and e2 + k3 e4 = 0), so unless their ratios agree (k3 = 1/k1 in
+// the edges' own orders) only e2 = e4 = 0, a collapsed corner, meets both. So the edges that
+// continue each other through four-patch vertices form chains, and each chain gets one ratio,
+// the total-least-squares ratio of all its rows together. Elsewhere (a vertex of three or five
+// patches, or on a border) chains end; at an odd vertex the conditions still conflict, and the
+// projection then collapses the corner vectors there (the moves show it).
+class SeamChains {
+ public:
+  explicit SeamChains(const PatchNetwork& net) : net_(net) {
+    const auto& shared = net.SharedEdges();
+    slot_.assign(4 * net.Patches().size(), -1);
+    for (size_t e = 0; e < shared.size(); ++e) {
+      slot_[Slot(shared[e].a)] = static_cast<int>(e);
+      slot_[Slot(shared[e].b)] = static_cast<int>(e);
+    }
+    parent_.resize(shared.size());
+    parity_.assign(shared.size(), false);
+    for (size_t e = 0; e < shared.size(); ++e) parent_[e] = static_cast<int>(e);
+    for (size_t e = 0; e < shared.size(); ++e)
+      for (bool tEnd : {false, true}) Link(static_cast<int>(e), tEnd);
+  }
+  // The chain of edge e and whether e runs against the chain's orientation (its ratio is the
+  // inverse of the chain's).
+  std::pair<int, bool> Find(int e) {
+    bool flip = false;
+    while (parent_[e] != e) flip ^= parity_[e], e = parent_[e];
+    return {e, flip};
+  }
+
+ private:
+  size_t Slot(const EdgeRef& r) const { return 4 * static_cast<size_t>(r.patch) + static_cast<size_t>(r.side); }
+
+  // From `patch`'s corner at the end `tEnd` of `side`, across the neighbouring edge, to the
+  // neighbour's far edge at that vertex: {edge, the patch it was reached in}, or {-1, -1}.
+  std::pair<int, int> Step(int patch, PatchSide side, bool tEnd) const {
+    const Corner c = CornerOf(side, tEnd);
+    auto [side1, t1] = OtherSide(side, c);
+    const int f = slot_[4 * static_cast<size_t>(patch) + static_cast<size_t>(side1)];
+    if (f < 0) return {-1, -1};
+    const SharedEdge& F = net_.SharedEdges()[f];
+    const bool inA = F.a.patch == patch && F.a.side == side1;
+    const EdgeRef q = inA ? F.b : F.a;
+    const bool tq = F.reversed ? !t1 : t1;
+    auto [side2, t2] = OtherSide(q.side, CornerOf(q.side, tq));
+    (void)t2;
+    return {slot_[4 * static_cast<size_t>(q.patch) + static_cast<size_t>(side2)], q.patch};
+  }
+
+  void Link(int e, bool tEnd) {
+    const SharedEdge& E = net_.SharedEdges()[e];
+    auto [ga, qa] = Step(E.a.patch, E.a.side, tEnd);
+    auto [gb, qb] = Step(E.b.patch, E.b.side, E.reversed ? !tEnd : tEnd);
+    if (ga < 0 || ga != gb || ga == e) return;  // not a four-patch vertex
+    // The patch reached from E's a side lies on the same side of the seam as E.a: when it is
+    // G's b patch, G runs the other way.
+    const SharedEdge& G = net_.SharedEdges()[ga];
+    const bool flip = G.a.patch != qa || G.b.patch != qb;
+    auto [re, pe] = Find(e);
+    auto [rg, pg] = Find(ga);
+    if (re == rg) return;  // a ring closed (a conflict of orientation is left to the edge)
+    parent_[rg] = re;
+    parity_[rg] = pe ^ pg ^ flip;
+  }
+
+  const PatchNetwork& net_;
+  std::vector<int> slot_, parent_;
+  std::vector<bool> parity_;
+};
 
 struct System {
   std::vector<Row> rows;
@@ -134,6 +232,48 @@ int Project(const System& sys, std::vector<double>& x, double tol, int maxIterat
   return it;
 }
 
+// The edge's boundary and inner rows on both sides, in a's edge order (b's reversed if need be).
+struct EdgeRows {
+  std::vector<int> a0, a1, b0, b1;
+};
+EdgeRows RowsOf(const std::vector<BSplineSurface>& patches, const SharedEdge& e) {
+  EdgeRows r{RowIndices(patches[e.a.patch], e.a.side, 0), RowIndices(patches[e.a.patch], e.a.side, 1),
+             RowIndices(patches[e.b.patch], e.b.side, 0), RowIndices(patches[e.b.patch], e.b.side, 1)};
+  if (e.reversed) std::reverse(r.b0.begin(), r.b0.end()), std::reverse(r.b1.begin(), r.b1.end());
+  return r;
+}
+
+// The ratio k of each shared edge: 0 for C0 (unused), 1 for C1, the seam chain's for G1.
+Result<std::vector<double>> Ratios(const PatchNetwork& network, Continuity target) {
+  const auto& shared = network.SharedEdges();
+  const auto& patches = network.Patches();
+  std::vector<double> out(shared.size(), target == Continuity::kC0 ? 0.0 : 1.0);
+  if (target != Continuity::kG1) return out;
+  SeamChains chains(network);
+  std::vector<RatioSums> sums(shared.size());
+  for (size_t i = 0; i < shared.size(); ++i) {
+    const SharedEdge& e = shared[i];
+    const BSplineSurface& a = patches[e.a.patch];
+    const BSplineSurface& b = patches[e.b.patch];
+    COONS_RETURN_IF_ERROR(CheckPatch(a, e.a));
+    COONS_RETURN_IF_ERROR(CheckPatch(b, e.b));
+    const EdgeRows r = RowsOf(patches, e);
+    const double ca = CrossFactor(a, e.a.side), cb = CrossFactor(b, e.b.side);
+    auto [root, flip] = chains.Find(static_cast<int>(i));
+    for (size_t j = 0; j < r.a0.size(); ++j) {
+      const Vec3 da = ca * (a.ControlPoints()[r.a1[j]] - a.ControlPoints()[r.a0[j]]);
+      const Vec3 db = cb * (b.ControlPoints()[r.b1[j]] - b.ControlPoints()[r.b0[j]]);
+      flip ? sums[root].Add(db, da) : sums[root].Add(da, db);
+    }
+  }
+  for (size_t i = 0; i < shared.size(); ++i) {
+    auto [root, flip] = chains.Find(static_cast<int>(i));
+    const double k = EdgeRatio(sums[root]);
+    out[i] = flip ? 1.0 / k : k;
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& options) {
@@ -150,6 +290,7 @@ Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& op
   sys.size = offset.back();
   StitchResult result;
 
+  COONS_ASSIGN_OR_RETURN(const std::vector<double> ratios, Ratios(network, options.target));
   for (const SharedEdge& e : network.SharedEdges()) {
     const BSplineSurface& a = patches[e.a.patch];
     const BSplineSurface& b = patches[e.b.patch];
@@ -165,15 +306,7 @@ Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& op
       continue;
     }
     const double ca = CrossFactor(a, e.a.side), cb = CrossFactor(b, e.b.side);
-    double k = 1.0;
-    if (options.target == Continuity::kG1) {
-      std::vector<Vec3> da, db;
-      for (size_t j = 0; j < a0.size(); ++j) {
-        da.push_back(ca * (a.ControlPoints()[a1[j]] - a.ControlPoints()[a0[j]]));
-        db.push_back(cb * (b.ControlPoints()[b1[j]] - b.ControlPoints()[b0[j]]));
-      }
-      k = EdgeRatio(da, db);
-    }
+    const double k = ratios[&e - network.SharedEdges().data()];
     result.ratios.push_back(k);
     for (size_t j = 0; j < a0.size(); ++j)
       sys.rows.push_back(MakeRow({{oa + a1[j], ca},
