@@ -37,6 +37,13 @@ class TokenReader {
         .At(FileLoc{name_, tokLine_, tokColumn_});
   }
   FileLoc Loc() const { return FileLoc{name_, tokLine_, tokColumn_}; }
+  int Line() const { return tokLine_; }
+  // Whether another token follows on the line of the last token.
+  bool MoreOnLine() const {
+    for (size_t p = pos_; p < text_.size() && text_[p] != '\n'; ++p)
+      if (!std::isspace(static_cast<unsigned char>(text_[p]))) return true;
+    return false;
+  }
 
  private:
   std::string_view text_;
@@ -60,6 +67,11 @@ Result<std::vector<surfaces::BezierSurface>> ParseBpt(const std::string& text,
   std::string_view tok = in.Next();
   std::uint64_t count = 0;
   if (!Parse(tok, count)) return in.ErrorHere(tok, "the patch count");
+  if (in.MoreOnLine()) {
+    in.Next();
+    return MakeError(ErrorCode::kParse, "the first line must hold only the patch count")
+        .At(in.Loc());
+  }
   if (options.maxPatches > 0 && count > options.maxPatches)
     return MakeError(ErrorCode::kLimitExceeded, "BPT declares " + std::to_string(count) +
                                                     " patches, over the limit of " +
@@ -69,29 +81,55 @@ Result<std::vector<surfaces::BezierSurface>> ParseBpt(const std::string& text,
   for (std::uint64_t p = 0; p < count; ++p) {
     const std::string which = "patch " + std::to_string(p);
     int degree[2];
+    int recordLine = 0;
     for (int d = 0; d < 2; ++d) {
       tok = in.Next();
-      if (!Parse(tok, degree[d])) return in.ErrorHere(tok, "the degrees of " + which);
+      if (d == 0) recordLine = in.Line();
+      if (!Parse(tok, degree[d]) || in.Line() != recordLine)
+        return in.ErrorHere(tok, "the degrees of " + which + " (two integers on one line)");
       if (degree[d] < 1 || degree[d] > curves::kMaxDegree)
         return MakeError(ErrorCode::kParse, which + ": degree " + std::to_string(degree[d]) +
                                                 " outside [1, " +
                                                 std::to_string(curves::kMaxDegree) + "]")
             .At(in.Loc());
     }
+    if (in.MoreOnLine()) {
+      in.Next();
+      return MakeError(ErrorCode::kParse, which + ": more than two degrees on the line")
+          .At(in.Loc());
+    }
     const int n = (degree[0] + 1) * (degree[1] + 1);
+    // "patch 2 (degrees 3 3: 16 points, one per line)", for the errors of a wrong point count.
+    const std::string counted = which + " (degrees " + std::to_string(degree[0]) + " " +
+                                std::to_string(degree[1]) + ": " + std::to_string(n) +
+                                " points, one per line)";
     std::vector<kernel::Vec3> points(n);
     for (int k = 0; k < n; ++k) {
+      int pointLine = 0;
       for (int c = 0; c < 3; ++c) {
         tok = in.Next();
+        if (c == 0) pointLine = in.Line();
         double v = 0;
         if (!Parse(tok, v))
           return in.ErrorHere(tok, "coordinate " + std::string(1, "xyz"[c]) + " of point " +
-                                       std::to_string(k) + " of " + which);
+                                       std::to_string(k) + " of " + counted);
+        if (in.Line() != pointLine)
+          return MakeError(ErrorCode::kParse,
+                           which + " point " + std::to_string(k) + ": line " +
+                               std::to_string(pointLine) + " has " + std::to_string(c) +
+                               " coordinates, not 3; is the point count right? " + counted)
+              .At(FileLoc{name, pointLine, 1});
         if (!std::isfinite(v))
           return MakeError(ErrorCode::kParse, which + " point " + std::to_string(k) +
                                                   ": coordinate is " + kernel::FormatNumber(v))
               .At(in.Loc());
         points[k][c] = v;
+      }
+      if (in.MoreOnLine()) {
+        in.Next();  // locate the error at the extra token
+        return MakeError(ErrorCode::kParse, which + " point " + std::to_string(k) +
+                                                ": more than 3 coordinates on the line")
+            .At(in.Loc());
       }
     }
     Result<surfaces::BezierSurface> patch =

@@ -72,7 +72,8 @@ Result<SideSample> EvaluateSide(const BSplineSurface& s, PatchSide side, double 
   if (le > zero && lw > kParallelSine * glm::length(n) * le && glm::length(n) > 0) {
     out.w = w / lw;
     out.wDefined = true;
-    if (!out.limit) out.curvature = NormalCurvature(ders, out.w, glm::normalize(glm::cross(e, out.w)));
+    if (!out.limit)
+      out.curvature = NormalCurvature(ders, out.w, glm::normalize(glm::cross(e, out.w)));
   }
   return out;
 }
@@ -117,8 +118,7 @@ class EdgeSampler {
         // both curvatures are signed against the same side.
         const double sigma = e_.reversed ? -1.0 : 1.0;
         const double kb = -sigma * *sb.curvature, ka = *sa.curvature;
-        s.curvature =
-            std::abs(ka - kb) / std::max({std::abs(ka), std::abs(kb), kappaFloor_});
+        s.curvature = std::abs(ka - kb) / std::max({std::abs(ka), std::abs(kb), kappaFloor_});
       }
     }
     return s;
@@ -319,9 +319,9 @@ Result<ContinuityReport> MeasureContinuity(const PatchNetwork& network,
   report.gapTolerance = options.gapRelative * diagonal;
   const double kappaFloor = diagonal > 0 ? 1.0 / diagonal : 1.0;
   for (const SharedEdge& e : network.SharedEdges()) {
-    COONS_ASSIGN_OR_RETURN(EdgeContinuity m,
-                           MeasureEdge(network.Patches()[e.a.patch], network.Patches()[e.b.patch],
-                                       e, options, report.gapTolerance, kappaFloor));
+    COONS_ASSIGN_OR_RETURN(
+        EdgeContinuity m, MeasureEdge(network.Patches()[e.a.patch], network.Patches()[e.b.patch], e,
+                                      options, report.gapTolerance, kappaFloor));
     report.edges.push_back(std::move(m));
   }
   return report;

@@ -51,8 +51,8 @@ double CrossFactor(const BSplineSurface& s, PatchSide side) {
   const std::vector<double>& k = u ? s.KnotsU() : s.KnotsV();
   const int p = u ? s.DegreeU() : s.DegreeV(), n = u ? s.NumU() : s.NumV();
   const Interval d = u ? s.DomainU() : s.DomainV();
-  const double step = side == PatchSide::kU0 || side == PatchSide::kV0 ? k[p + 1] - k[1]
-                                                                        : k[n + p - 1] - k[n - 1];
+  const double step =
+      side == PatchSide::kU0 || side == PatchSide::kV0 ? k[p + 1] - k[1] : k[n + p - 1] - k[n - 1];
   return p * (d.t1 - d.t0) / step;
 }
 
@@ -90,7 +90,6 @@ double EdgeRatio(const RatioSums& s) {
   return std::sqrt(A / C);
 }
 
-
 // Corners of a patch, named by which end of each direction they are at.
 struct Corner {
   bool uEnd = false, vEnd = false;
@@ -99,10 +98,14 @@ struct Corner {
 // The corner where `side`'s edge parameter is t (0 or 1).
 Corner CornerOf(PatchSide side, bool tEnd) {
   switch (side) {
-    case PatchSide::kU0: return {false, tEnd};
-    case PatchSide::kU1: return {true, tEnd};
-    case PatchSide::kV0: return {tEnd, false};
-    case PatchSide::kV1: return {tEnd, true};
+    case PatchSide::kU0:
+      return {false, tEnd};
+    case PatchSide::kU1:
+      return {true, tEnd};
+    case PatchSide::kV0:
+      return {tEnd, false};
+    case PatchSide::kV1:
+      return {tEnd, true};
   }
   return {};
 }
@@ -145,7 +148,9 @@ class SeamChains {
   }
 
  private:
-  size_t Slot(const EdgeRef& r) const { return 4 * static_cast<size_t>(r.patch) + static_cast<size_t>(r.side); }
+  size_t Slot(const EdgeRef& r) const {
+    return 4 * static_cast<size_t>(r.patch) + static_cast<size_t>(r.side);
+  }
 
   // From `patch`'s corner at the end `tEnd` of `side`, across the neighbouring edge, to the
   // neighbour's far edge at that vertex: {edge, the patch it was reached in}, or {-1, -1}.
@@ -237,8 +242,9 @@ struct EdgeRows {
   std::vector<int> a0, a1, b0, b1;
 };
 EdgeRows RowsOf(const std::vector<BSplineSurface>& patches, const SharedEdge& e) {
-  EdgeRows r{RowIndices(patches[e.a.patch], e.a.side, 0), RowIndices(patches[e.a.patch], e.a.side, 1),
-             RowIndices(patches[e.b.patch], e.b.side, 0), RowIndices(patches[e.b.patch], e.b.side, 1)};
+  EdgeRows r{
+      RowIndices(patches[e.a.patch], e.a.side, 0), RowIndices(patches[e.a.patch], e.a.side, 1),
+      RowIndices(patches[e.b.patch], e.b.side, 0), RowIndices(patches[e.b.patch], e.b.side, 1)};
   if (e.reversed) std::reverse(r.b0.begin(), r.b0.end()), std::reverse(r.b1.begin(), r.b1.end());
   return r;
 }
@@ -274,6 +280,32 @@ Result<std::vector<double>> Ratios(const PatchNetwork& network, Continuity targe
   return out;
 }
 
+// The projection meets C0 to rounding (1e-25 apart, say), but shared rows must be bit-equal
+// to be found again as shared: each group of tied points gets its mean, exactly.
+void SnapTies(const std::vector<std::pair<int, int>>& ties, int size,
+              std::vector<std::vector<double>>& coords) {
+  std::vector<int> parent(size);
+  for (int i = 0; i < size; ++i) parent[i] = i;
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (auto [i, j] : ties) parent[find(i)] = find(j);
+  std::vector<Vec3> sum(size, Vec3(0.0));
+  std::vector<int> count(size, 0);
+  for (int i = 0; i < size; ++i) {
+    const int r = find(i);
+    sum[r] += Vec3(coords[0][i], coords[1][i], coords[2][i]);
+    ++count[r];
+  }
+  for (int i = 0; i < size; ++i) {
+    const int r = find(i);
+    if (count[r] < 2) continue;
+    const Vec3 m = sum[r] / static_cast<double>(count[r]);
+    for (int c = 0; c < 3; ++c) coords[c][i] = m[c];
+  }
+}
+
 }  // namespace
 
 Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& options) {
@@ -291,6 +323,7 @@ Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& op
   StitchResult result;
 
   COONS_ASSIGN_OR_RETURN(const std::vector<double> ratios, Ratios(network, options.target));
+  std::vector<std::pair<int, int>> ties;  // points that C0 or a collapsed row makes one
   for (const SharedEdge& e : network.SharedEdges()) {
     const BSplineSurface& a = patches[e.a.patch];
     const BSplineSurface& b = patches[e.b.patch];
@@ -300,7 +333,10 @@ Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& op
     std::vector<int> a1 = RowIndices(a, e.a.side, 1), b1 = RowIndices(b, e.b.side, 1);
     if (e.reversed) std::reverse(b0.begin(), b0.end()), std::reverse(b1.begin(), b1.end());
     const int oa = offset[e.a.patch], ob = offset[e.b.patch];
-    for (size_t j = 0; j < a0.size(); ++j) sys.rows.push_back(MakeRow({{oa + a0[j], 1.0}, {ob + b0[j], -1.0}}));
+    for (size_t j = 0; j < a0.size(); ++j) {
+      sys.rows.push_back(MakeRow({{oa + a0[j], 1.0}, {ob + b0[j], -1.0}}));
+      ties.push_back({oa + a0[j], ob + b0[j]});
+    }
     if (options.target == Continuity::kC0) {
       result.ratios.push_back(0.0);
       continue;
@@ -309,16 +345,16 @@ Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& op
     const double k = ratios[&e - network.SharedEdges().data()];
     result.ratios.push_back(k);
     for (size_t j = 0; j < a0.size(); ++j)
-      sys.rows.push_back(MakeRow({{oa + a1[j], ca},
-                                  {oa + a0[j], -ca},
-                                  {ob + b1[j], k * cb},
-                                  {ob + b0[j], -k * cb}}));
+      sys.rows.push_back(MakeRow(
+          {{oa + a1[j], ca}, {oa + a0[j], -ca}, {ob + b1[j], k * cb}, {ob + b0[j], -k * cb}}));
   }
   for (const EdgeRef& c : network.CollapsedEdges()) {
     const std::vector<int> row = RowIndices(patches[c.patch], c.side, 0);
-    for (size_t j = 1; j < row.size(); ++j)
+    for (size_t j = 1; j < row.size(); ++j) {
       sys.rows.push_back(
           MakeRow({{offset[c.patch] + row[j], 1.0}, {offset[c.patch] + row[0], -1.0}}));
+      ties.push_back({offset[c.patch] + row[j], offset[c.patch] + row[0]});
+    }
   }
 
   const double tol = 1e-15 * std::max(network.ControlBox().Diagonal(), 1e-300);
@@ -327,13 +363,16 @@ Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& op
     for (size_t i = 0; i < patches[p].ControlPoints().size(); ++i)
       for (int c = 0; c < 3; ++c) coords[c][offset[p] + i] = patches[p].ControlPoints()[i][c];
   for (int c = 0; c < 3; ++c)
-    result.iterations = std::max(result.iterations, Project(sys, coords[c], tol, options.maxIterations));
+    result.iterations =
+        std::max(result.iterations, Project(sys, coords[c], tol, options.maxIterations));
+
+  SnapTies(ties, sys.size, coords);
 
   std::vector<double> residual[3];
   for (int c = 0; c < 3; ++c) sys.Apply(coords[c], residual[c]);
   for (size_t r = 0; r < sys.rows.size(); ++r)
-    result.residual = std::max(result.residual, glm::length(Vec3(residual[0][r], residual[1][r],
-                                                                 residual[2][r])));
+    result.residual = std::max(result.residual,
+                               glm::length(Vec3(residual[0][r], residual[1][r], residual[2][r])));
   for (size_t p = 0; p < patches.size(); ++p) {
     const BSplineSurface& s = patches[p];
     std::vector<Vec3> points = s.ControlPoints();
@@ -348,10 +387,10 @@ Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& op
       }
       points[i] = to;
     }
-    COONS_ASSIGN_OR_RETURN(BSplineSurface repaired,
-                           BSplineSurface::Create(s.DegreeU(), s.DegreeV(), s.KnotsU(),
-                                                  s.KnotsV(), s.NumU(), s.NumV(),
-                                                  std::move(points), s.Weights()));
+    COONS_ASSIGN_OR_RETURN(
+        BSplineSurface repaired,
+        BSplineSurface::Create(s.DegreeU(), s.DegreeV(), s.KnotsU(), s.KnotsV(), s.NumU(), s.NumV(),
+                               std::move(points), s.Weights()));
     result.patches.push_back(std::move(repaired));
   }
   return result;

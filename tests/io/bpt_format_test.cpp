@@ -103,11 +103,19 @@ TEST(Bpt, RejectsMalformedInputWithALocation) {
   ExpectParseError("1\n3 x\n", "bad.bpt:2:3", "the degrees of patch 0");
   ExpectParseError("1\n0 3\n", "bad.bpt:2:1", "degree 0 outside [1, ");
   ExpectParseError("1\n1 1\n0 0 0\n1 0 0\n0 1 0\n", "bad.bpt:6:1",
-                   "coordinate x of point 3 of patch 0, found end of file");
+                   "coordinate x of point 3 of patch 0 (degrees 1 1: 4 points, one per line), "
+                   "found end of file");
   ExpectParseError("1\n1 1\n0 0 0\n1 0 nan\n0 1 0\n1 1 1\n", "bad.bpt:4:5",
                    "patch 0 point 1: coordinate is nan");
   ExpectParseError("1\n1 1\n0 0 0\n1 0 0\n0 1 0\n1 1 1\n7\n", "bad.bpt:7:1",
                    "expected the end of the file after 1 patches, found '7'");
+  // A patch one point short: the next patch's degree line is read as its last point.
+  ExpectParseError("2\n1 1\n0 0 0\n1 0 0\n0 1 0\n1 1\n0 0 0\n1 0 0\n0 1 0\n1 1 1\n", "bad.bpt:6:1",
+                   "patch 0 point 3: line 6 has 2 coordinates, not 3; is the point count right? "
+                   "patch 0 (degrees 1 1: 4 points, one per line)");
+  ExpectParseError("1\n1 1\n0 0 0 0\n", "bad.bpt:3:7", "patch 0 point 0: more than 3 coordinates");
+  ExpectParseError("1\n1\n1\n", "bad.bpt:3:1", "the degrees of patch 0 (two integers on one line)");
+  ExpectParseError("1 1 1\n", "bad.bpt:1:3", "the first line must hold only the patch count");
   auto huge = ParseBpt("99999999999\n", "huge.bpt");
   ASSERT_FALSE(huge.ok());
   EXPECT_EQ(huge.error().code(), ErrorCode::kLimitExceeded);

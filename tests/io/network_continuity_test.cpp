@@ -39,16 +39,21 @@ Vec3 BezierNormal(const std::vector<Vec3>& p, double u, double v) {
   b(v, bv, dv);
   Vec3 su(0.0), sv(0.0);
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) su += du[i] * bv[j] * p[i * 4 + j], sv += bu[i] * dv[j] * p[i * 4 + j];
+    for (int j = 0; j < 4; ++j)
+      su += du[i] * bv[j] * p[i * 4 + j], sv += bu[i] * dv[j] * p[i * 4 + j];
   return glm::cross(su, sv);
 }
 
 Vec3 EdgeParamToUV(PatchSide side, double t) {
   switch (side) {
-    case PatchSide::kU0: return {0, t, 0};
-    case PatchSide::kU1: return {1, t, 0};
-    case PatchSide::kV0: return {t, 0, 0};
-    case PatchSide::kV1: return {t, 1, 0};
+    case PatchSide::kU0:
+      return {0, t, 0};
+    case PatchSide::kU1:
+      return {1, t, 0};
+    case PatchSide::kV0:
+      return {t, 0, 0};
+    case PatchSide::kV1:
+      return {t, 1, 0};
   }
   return {};
 }
@@ -236,7 +241,8 @@ TEST(TeapotStitch, PerturbedTeapotsAreRepairedToTheRequestedContinuity) {
       ASSERT_TRUE(r.ok()) << r.error().ToString();
       EXPECT_LT(r->residual, 1e-12 * diag) << file;
       // C1 rescales the cross rows to ratio 1, and the teacup's crease needs a large move.
-      if (target == Continuity::kC0 || (target == Continuity::kG1 && l.report->Count(Continuity::kC0) == 0)) {
+      if (target == Continuity::kC0 ||
+          (target == Continuity::kG1 && l.report->Count(Continuity::kC0) == 0)) {
         EXPECT_LT(r->maxMove, 10 * size) << file;
       }
       auto again = PatchNetwork::CreateWithEdges(r->patches, net->SharedEdges());

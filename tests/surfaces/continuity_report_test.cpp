@@ -62,10 +62,10 @@ EdgeContinuity MeasureOne(const PatchNetwork& net, const ContinuityOptions& o = 
 }
 
 void ExpectNoNaN(const EdgeContinuity& e) {
-  for (double v : {e.gap.value, e.gap.t, e.angleDegrees.value, e.angleDegrees.t,
-                   e.crossMismatch.value, e.crossMismatchRelative.value, e.ratioMin, e.ratioMax,
-                   e.bestRatio, e.scaledMismatchRelative.value, e.curvatureRelative.value,
-                   e.curvatureRelative.t})
+  for (double v :
+       {e.gap.value, e.gap.t, e.angleDegrees.value, e.angleDegrees.t, e.crossMismatch.value,
+        e.crossMismatchRelative.value, e.ratioMin, e.ratioMax, e.bestRatio,
+        e.scaledMismatchRelative.value, e.curvatureRelative.value, e.curvatureRelative.t})
     EXPECT_TRUE(std::isfinite(v));
 }
 

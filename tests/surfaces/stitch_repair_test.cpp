@@ -34,7 +34,8 @@ std::vector<BSplineSurface> Pair(double reach, double lift, double gap) {
 }
 
 PatchNetwork Given(std::vector<BSplineSurface> p) {
-  auto net = PatchNetwork::CreateWithEdges(std::move(p), {{{0, PatchSide::kU1}, {1, PatchSide::kU0}}});
+  auto net =
+      PatchNetwork::CreateWithEdges(std::move(p), {{{0, PatchSide::kU1}, {1, PatchSide::kU0}}});
   EXPECT_TRUE(net.ok());
   return *net;
 }
@@ -118,14 +119,15 @@ TEST(Stitch, CollapsedEdgesStayCollapsedAndBadRequestsAreRefused) {
   auto r = Stitch(*net, {.target = Continuity::kG1});
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   for (const BSplineSurface& p : r->patches)
-    for (int j = 1; j < 4; ++j) EXPECT_LT(glm::distance(p.ControlPoints()[j], p.ControlPoints()[0]), 1e-15);
+    for (int j = 1; j < 4; ++j)
+      EXPECT_LT(glm::distance(p.ControlPoints()[j], p.ControlPoints()[0]), 1e-15);
   ContinuityReport rep = Remeasure(*net, *r);
   EXPECT_LT(rep.edges[0].angleDegrees.value, 1e-9);
   EXPECT_FALSE(Stitch(*net, {.target = Continuity::kNone}).ok());
   auto rational = BSplineSurface::CreateClampedUniform(
       1, 1, 2, 2, {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {1, 2, 1, 1});
-  auto plain = BSplineSurface::CreateClampedUniform(
-      1, 1, 2, 2, {{1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 1, 0}});
+  auto plain = BSplineSurface::CreateClampedUniform(1, 1, 2, 2,
+                                                    {{1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 1, 0}});
   auto mixed = PatchNetwork::CreateWithEdges({*rational, *plain},
                                              {{{0, PatchSide::kU1}, {1, PatchSide::kU0}}});
   ASSERT_TRUE(mixed.ok());

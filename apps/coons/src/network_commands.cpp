@@ -49,8 +49,7 @@ void PrintTopology(const std::string& path, const PatchNetwork& net) {
   std::printf("control box:    [%.10g, %.10g, %.10g] .. [%.10g, %.10g, %.10g]\n", box.min.x,
               box.min.y, box.min.z, box.max.x, box.max.y, box.max.z);
   std::printf("shared edges:   %zu (%zu same order, %d reversed; %d consistently oriented)\n",
-              net.SharedEdges().size(), net.SharedEdges().size() - reversed, reversed,
-              consistent);
+              net.SharedEdges().size(), net.SharedEdges().size() - reversed, reversed, consistent);
   std::printf("free edges:     %zu%s%s\n", net.FreeEdges().size(),
               net.FreeEdges().empty() ? "" : ": ", EdgeList(net.FreeEdges()).c_str());
   std::printf("collapsed:      %zu%s%s\n", net.CollapsedEdges().size(),
@@ -59,32 +58,34 @@ void PrintTopology(const std::string& path, const PatchNetwork& net) {
 }
 
 void PrintSummary(const char* label, const surfaces::ContinuityReport& r) {
-  std::printf("%s C1 %d, G1 %d (of which C1 with a constant ratio k != 1: %d), C0 %d, none %d; "
-              "G2 %d\n",
-              label, r.Count(Continuity::kC1), r.Count(Continuity::kG1), r.CountScaledC1(),
-              r.Count(Continuity::kC0), r.Count(Continuity::kNone), r.CountG2());
+  std::printf(
+      "%s C1 %d, G1 %d (of which C1 with a constant ratio k != 1: %d), C0 %d, none %d; "
+      "G2 %d\n",
+      label, r.Count(Continuity::kC1), r.Count(Continuity::kG1), r.CountScaledC1(),
+      r.Count(Continuity::kC0), r.Count(Continuity::kNone), r.CountG2());
 }
 
 void PrintReport(const surfaces::ContinuityReport& r) {
   const surfaces::ContinuityOptions& o = r.options;
-  std::printf("continuity:     %d samples per span and golden-section refinement; tolerances "
-              "gap %.3g, angle %.3g deg, cross %.3g, curvature %.3g (relative)\n",
-              o.samplesPerSpan, r.gapTolerance, o.angleDegrees, o.crossRelative,
-              o.curvatureRelative);
-  std::printf("  edge (a / b)      verdict            gap @t          angle deg @t    "
-              "|da+db| @t      rel @t          ratio |da|/|db|      curvature rel @t\n");
+  std::printf(
+      "continuity:     %d samples per span and golden-section refinement; tolerances "
+      "gap %.3g, angle %.3g deg, cross %.3g, curvature %.3g (relative)\n",
+      o.samplesPerSpan, r.gapTolerance, o.angleDegrees, o.crossRelative, o.curvatureRelative);
+  std::printf(
+      "  edge (a / b)      verdict            gap @t          angle deg @t    "
+      "|da+db| @t      rel @t          ratio |da|/|db|      curvature rel @t\n");
   for (const surfaces::EdgeContinuity& e : r.edges) {
     char edge[64];
     std::snprintf(edge, sizeof edge, "%d %s / %d %s%s", e.edge.a.patch,
                   surfaces::ToString(e.edge.a.side), e.edge.b.patch,
                   surfaces::ToString(e.edge.b.side), e.edge.reversed ? " r" : "");
-    std::printf("  %-17s %-18s %-9.3g@%-5.3f %-9.3g@%-5.3f %-9.3g@%-5.3f %-9.3g@%-5.3f "
-                "%-9.4g..%-9.4g %-9.3g@%-5.3f%s\n",
-                edge, e.Verdict().c_str(), e.gap.value, e.gap.t, e.angleDegrees.value,
-                e.angleDegrees.t, e.crossMismatch.value, e.crossMismatch.t,
-                e.crossMismatchRelative.value, e.crossMismatchRelative.t, e.ratioMin, e.ratioMax,
-                e.curvatureRelative.value, e.curvatureRelative.t,
-                e.limitNormalSamples > 0 ? " (limit normal at a pole)" : "");
+    std::printf(
+        "  %-17s %-18s %-9.3g@%-5.3f %-9.3g@%-5.3f %-9.3g@%-5.3f %-9.3g@%-5.3f "
+        "%-9.4g..%-9.4g %-9.3g@%-5.3f%s\n",
+        edge, e.Verdict().c_str(), e.gap.value, e.gap.t, e.angleDegrees.value, e.angleDegrees.t,
+        e.crossMismatch.value, e.crossMismatch.t, e.crossMismatchRelative.value,
+        e.crossMismatchRelative.t, e.ratioMin, e.ratioMax, e.curvatureRelative.value,
+        e.curvatureRelative.t, e.limitNormalSamples > 0 ? " (limit normal at a pole)" : "");
   }
   PrintSummary("summary:       ", r);
 }
@@ -194,21 +195,21 @@ void AddStitchCommand(CLI::App& app, int& exitCode) {
                                                       : Continuity::kG1;
     Result<surfaces::StitchResult> stitched = surfaces::Stitch(net, {.target = target});
     if (!stitched.ok()) {
-      exitCode = ReportError(Error(stitched.error().code(),
-                                   o->input + ": " + stitched.error().message()));
+      exitCode =
+          ReportError(Error(stitched.error().code(), o->input + ": " + stitched.error().message()));
       return;
     }
     const surfaces::StitchResult& s = *stitched;
     std::printf("file:           %s (%zu patches, %zu shared edges within %.3g)\n",
                 o->input.c_str(), net.Patches().size(), net.SharedEdges().size(), tol);
     std::printf("target:         %s\n", o->continuity.c_str());
-    std::printf("moved:          %zu points, largest %.6g, sum of squares %.6g\n",
-                s.moves.size(), s.maxMove, s.sumSquaredMoves);
+    std::printf("moved:          %zu points, largest %.6g, sum of squares %.6g\n", s.moves.size(),
+                s.maxMove, s.sumSquaredMoves);
     std::printf("residual:       %.3g (after %d solver iterations)\n", s.residual, s.iterations);
     for (const surfaces::PointMove& m : s.moves) {
       const int nv = net.Patches()[m.patch].NumV();
-      std::printf("  patch %d point %d (i %d, j %d): moved %.6g\n", m.patch, m.index,
-                  m.index / nv, m.index % nv, m.distance);
+      std::printf("  patch %d point %d (i %d, j %d): moved %.6g\n", m.patch, m.index, m.index / nv,
+                  m.index % nv, m.distance);
     }
     std::vector<surfaces::BezierSurface> out;
     for (const surfaces::BSplineSurface& p : s.patches) {

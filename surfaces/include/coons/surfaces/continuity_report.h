@@ -67,8 +67,8 @@ struct EdgeContinuity {
   SharedEdge edge;
   EdgeMaximum gap;
   EdgeMaximum angleDegrees;
-  EdgeMaximum crossMismatch;          ///< |d_a + d_b|
-  EdgeMaximum crossMismatchRelative;  ///< |d_a + d_b| / max(|d_a|, |d_b|)
+  EdgeMaximum crossMismatch;              ///< |d_a + d_b|
+  EdgeMaximum crossMismatchRelative;      ///< |d_a + d_b| / max(|d_a|, |d_b|)
   double ratioMin = 0.0, ratioMax = 0.0;  ///< |d_a| / |d_b| over the samples (0 when none)
   double bestRatio = 0.0;                 ///< least-squares k of d_a = -k d_b
   EdgeMaximum scaledMismatchRelative;     ///< |d_a + k d_b| / max(|d_a|, k |d_b|)
