@@ -293,14 +293,17 @@ void SnapTies(const std::vector<std::pair<int, int>>& ties, int size,
   for (auto [i, j] : ties) parent[find(i)] = find(j);
   std::vector<Vec3> sum(size, Vec3(0.0));
   std::vector<int> count(size, 0);
+  std::vector<bool> equal(size, true);  // a group already bit-equal keeps its value
   for (int i = 0; i < size; ++i) {
     const int r = find(i);
-    sum[r] += Vec3(coords[0][i], coords[1][i], coords[2][i]);
+    const Vec3 p(coords[0][i], coords[1][i], coords[2][i]);
+    equal[r] = equal[r] && p == Vec3(coords[0][r], coords[1][r], coords[2][r]);
+    sum[r] += p;
     ++count[r];
   }
   for (int i = 0; i < size; ++i) {
     const int r = find(i);
-    if (count[r] < 2) continue;
+    if (count[r] < 2 || equal[r]) continue;
     const Vec3 m = sum[r] / static_cast<double>(count[r]);
     for (int c = 0; c < 3; ++c) coords[c][i] = m[c];
   }

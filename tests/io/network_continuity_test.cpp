@@ -210,6 +210,23 @@ TEST(TeapotContinuity, TheTeacupCreaseRingIsExactlyTheWallToSaucerEdges) {
   }
 }
 
+TEST(TeapotStitch, G1RepairLeavesExactDataAndFixesRounding) {
+  SKIP_WITHOUT("teapot32.bpt");
+  SKIP_WITHOUT("teapot28.bpt");
+  // teapot32 already meets the constant-ratio conditions with one ratio per seam line, so
+  // nothing moves; teapot28's kinks are its 6-digit rounding (half a unit in the 6th digit,
+  // <= 5e-7 here), so the repair moves points by about that much.
+  Loaded exact = Load("teapot32.bpt");
+  auto r32 = surfaces::Stitch(*exact.net, {.target = Continuity::kG1});
+  ASSERT_TRUE(r32.ok());
+  EXPECT_EQ(r32->maxMove, 0.0);
+  Loaded rounded = Load("teapot28.bpt");
+  auto r28 = surfaces::Stitch(*rounded.net, {.target = Continuity::kG1});
+  ASSERT_TRUE(r28.ok());
+  EXPECT_GT(r28->maxMove, 0.0);
+  EXPECT_LT(r28->maxMove, 2e-6);
+}
+
 // Moves every control point by a deterministic pseudo-random offset of up to `size`.
 std::vector<surfaces::BSplineSurface> Perturbed(const std::vector<surfaces::BezierSurface>& in,
                                                 double size) {
