@@ -1,8 +1,10 @@
 #include "coons/surfaces/patch_network.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <numeric>
+#include <cstdint>
+#include <map>
 #include <optional>
 
 #include "coons/kernel/format.h"
@@ -89,31 +91,45 @@ struct Candidate {
   double gap = 0.0;
 };
 
-// Pairs of edges whose rows lie within `tol` of each other, found by sorting the edges on the
-// x of their end-point midpoints: two rows within tol have midpoints within tol.
+// Pairs of edges whose rows lie within `tol` of each other. Two such rows have end-point
+// midpoints within tol, so the midpoints are hashed into a grid of cells at least tol wide and
+// only keys in neighbouring cells are compared: linear in the edges unless very many keys
+// crowd into one cell (closer than 1e-9 of the network's size, or than tol).
 std::vector<Candidate> NearPairs(const std::vector<EdgeData>& edges, double tol) {
-  std::vector<int> order(edges.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int i, int j) {
-    return edges[i].key.x != edges[j].key.x ? edges[i].key.x < edges[j].key.x : i < j;
-  });
+  kernel::AABB box;
+  for (const EdgeData& e : edges) box.Extend(e.key);
+  const double cell = std::max({tol, 1e-9 * box.Diagonal(), 1e-300});
+  using CellKey = std::array<std::int64_t, 3>;
+  auto cellOf = [&](const Vec3& p) {
+    CellKey c;
+    for (int k = 0; k < 3; ++k)
+      c[k] = static_cast<std::int64_t>(std::floor((p[k] - box.min[k]) / cell));
+    return c;
+  };
+  std::map<CellKey, std::vector<int>> grid;
+  for (int i = 0; i < static_cast<int>(edges.size()); ++i) grid[cellOf(edges[i].key)].push_back(i);
   std::vector<Candidate> out;
-  for (size_t x = 0; x < order.size(); ++x) {
-    const EdgeData& a = edges[order[x]];
-    for (size_t y = x + 1; y < order.size(); ++y) {
-      const EdgeData& b = edges[order[y]];
-      if (b.key.x - a.key.x > tol) break;
-      if (glm::distance(a.key, b.key) > tol) continue;
-      std::optional<double> best;
-      bool reversed = false;
-      for (bool rev : {false, true}) {
-        std::optional<double> g = RowGap(a, b, rev);
-        if (g && *g <= tol && (!best || *g < *best)) best = g, reversed = rev;
-      }
-      if (!best) continue;
-      const int i = std::min(order[x], order[y]), j = std::max(order[x], order[y]);
-      out.push_back({i, j, reversed, *best});
-    }
+  for (int i = 0; i < static_cast<int>(edges.size()); ++i) {
+    const EdgeData& a = edges[i];
+    const CellKey c = cellOf(a.key);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
+          auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (int j : it->second) {
+            if (j <= i) continue;
+            const EdgeData& b = edges[j];
+            if (glm::distance(a.key, b.key) > tol) continue;
+            std::optional<double> best;
+            bool reversed = false;
+            for (bool rev : {false, true}) {
+              std::optional<double> g = RowGap(a, b, rev);
+              if (g && *g <= tol && (!best || *g < *best)) best = g, reversed = rev;
+            }
+            if (best) out.push_back({i, j, reversed, *best});
+          }
+        }
   }
   std::sort(out.begin(), out.end(), [](const Candidate& l, const Candidate& r) {
     return std::pair(l.a, l.b) < std::pair(r.a, r.b);

@@ -150,6 +150,22 @@ TEST(PatchNetwork, GivenEdgesAreMeasuredAndChecked) {
   EXPECT_EQ(bad.error().message(), "shared edge 0: patch index 7 outside [0, 1]");
 }
 
+TEST(PatchNetwork, AGridInOnePlaneHasTheGridsCounts) {
+  // n x n unit quads in the plane x = 0 (every edge midpoint has the same x): 2 n (n - 1)
+  // interior edges shared, 4 n on the border free.
+  const int n = 60;
+  std::vector<BSplineSurface> p;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      p.push_back(Quad({0, double(i), double(j)}, {0, double(i), j + 1.0}, {0, i + 1.0, double(j)},
+                       {0, i + 1.0, j + 1.0}));
+  auto net = PatchNetwork::Create(p);
+  ASSERT_TRUE(net.ok()) << net.error().ToString();
+  EXPECT_EQ(net->SharedEdges().size(), size_t(2 * n * (n - 1)));
+  EXPECT_EQ(net->FreeEdges().size(), size_t(4 * n));
+  EXPECT_TRUE(net->IsConsistentlyOriented());
+}
+
 TEST(PatchNetwork, EdgeControlPointsRunAlongTheEdgeParameter) {
   BSplineSurface s = Quad({0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0});
   EXPECT_EQ(EdgeControlPoints(s, PatchSide::kU0), (std::vector<Vec3>{{0, 0, 0}, {0, 1, 0}}));

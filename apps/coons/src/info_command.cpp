@@ -19,7 +19,8 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = AddSubcommand(
       app, "info",
-      "Print measures and validity (volume, area, genus, closed, ...) or a patch network's continuity",
+      "Print measures and validity (volume, area, genus, closed, ...) or a patch network's "
+      "continuity",
       "Evaluate a scene or read a mesh and print its measures and validity: vertex and\n"
       "triangle counts, volume, surface area, bounding box, components, Euler characteristic,\n"
       "genus, and whether it is closed, manifold, oriented, outward and free of degenerate\n"
