@@ -102,6 +102,41 @@ TEST(NetworkCli, StitchClosesANearMissThatInfoReports) {
   EXPECT_TRUE(Has(after.output, "summary:        C1 1,")) << after.output;
 }
 
+// Six flat bicubic faces of the unit cube, each S_u x S_v outward.
+std::string Cube() {
+  const double f[6][9] = {{0, 0, 0, 0, 1, 0, 1, 0, 0}, {0, 0, 1, 1, 0, 0, 0, 1, 0},
+                          {0, 0, 0, 1, 0, 0, 0, 0, 1}, {0, 1, 0, 0, 0, 1, 1, 0, 0},
+                          {0, 0, 0, 0, 0, 1, 0, 1, 0}, {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  std::string s = "6\n";
+  for (const auto& q : f) {
+    s += "3 3\n";
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 3; ++k)
+          s +=
+              std::to_string(q[k] + q[3 + k] * i / 3.0 + q[6 + k] * j / 3.0) + (k < 2 ? " " : "\n");
+  }
+  return s;
+}
+
+TEST(NetworkCli, ACubeCannotBeMadeG1AndSaysWhy) {
+  // Every corner of a cube joins three patches: the constant-ratio conditions there force the
+  // corner vectors to be collinear, so the projection collapses the rows and the repair fails.
+  const std::string in = Write("cube.bpt", Cube());
+  CliRun info = Coons({"info", in});
+  ASSERT_EQ(info.code, 0) << info.output;
+  EXPECT_TRUE(Has(info.output, "closed:         yes")) << info.output;
+  EXPECT_TRUE(
+      Has(info.output,
+          "summary:        C1 0, G1 0 (of which C1 with a constant ratio k != 1: 0), C0 12,"))
+      << info.output;
+  CliRun r = Coons({"stitch", in, "-o", (Scratch() / "cube_g1.bpt").string()});
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(Has(r.output, "patch 0 edge u0 / patch 2 edge v0 is C0 after the repair, not G1"))
+      << r.output;
+  EXPECT_TRUE(Has(r.output, "collapsed the cross-boundary rows")) << r.output;
+}
+
 TEST(NetworkCli, BadInputAndUsage) {
   const std::string nan = Write("nan.bpt", "1\n1 1\n0 0 0\n1 0 nan\n0 1 0\n1 1 1\n");
   CliRun r = Coons({"info", nan});

@@ -242,12 +242,18 @@ void AddStitchCommand(CLI::App& app, int& exitCode) {
     exitCode = kExitOk;
     for (const surfaces::EdgeContinuity& e : report->edges) {
       if (static_cast<int>(e.level) >= static_cast<int>(target)) continue;
+      // Zero cross derivatives all along: the conditions collapsed the rows, which is what
+      // the constant-ratio conditions force around a vertex of three or five patches.
+      const char* why = e.ratioMax == 0.0
+                            ? "; the conditions collapsed the cross-boundary rows (no ratio "
+                              "meets them around a vertex of three or five patches)"
+                            : "";
       std::fprintf(stderr,
                    "%s: %s / %s is %s after the repair, not %s (gap %.3g, angle %.3g deg, "
-                   "cross %.3g)\n",
+                   "cross %.3g)%s\n",
                    o->output.c_str(), e.edge.a.ToString().c_str(), e.edge.b.ToString().c_str(),
                    surfaces::ToString(e.level), o->continuity.c_str(), e.gap.value,
-                   e.angleDegrees.value, e.crossMismatchRelative.value);
+                   e.angleDegrees.value, e.crossMismatchRelative.value, why);
       exitCode = kExitBadInput;
     }
   });
