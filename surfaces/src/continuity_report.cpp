@@ -28,15 +28,38 @@ struct SideSample {
   std::optional<double> curvature;  // normal curvature along w, normal e x w
 };
 
-// Normal curvature of the patch along the unit tangent w, with unit normal n.
+// |v| and v / |v| scaled by the largest component first: no overflow for points near 1e308.
+double Len(const Vec3& v) {
+  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!(m > 0) || !std::isfinite(m)) return std::isfinite(m) ? 0.0 : m;
+  return m * glm::length(v / m);
+}
+Vec3 Unit(const Vec3& v) {
+  const double l = Len(v);
+  return l > 0 && std::isfinite(l) ? v / l : Vec3(0.0);
+}
+// A quotient that is a number, or nothing (0/0, inf/inf).
+std::optional<double> Finite(double v) {
+  if (std::isnan(v)) return std::nullopt;
+  return v;
+}
+
+// Normal curvature of the patch along the unit tangent w, with unit normal n. The derivatives
+// are divided by the size of the first ones so that the fundamental forms cannot overflow.
 std::optional<double> NormalCurvature(const std::vector<Vec3>& ders, Vec3 w, Vec3 n) {
-  const Vec3 su = ders[3], sv = ders[1], suu = ders[6], suv = ders[4], svv = ders[2];
+  const double scale = std::max(Len(ders[3]), Len(ders[1]));
+  if (!(scale > 0) || !std::isfinite(scale)) return std::nullopt;
+  const Vec3 su = ders[3] / scale, sv = ders[1] / scale, suu = ders[6] / scale,
+             suv = ders[4] / scale, svv = ders[2] / scale;
   const double e = glm::dot(su, su), f = glm::dot(su, sv), g = glm::dot(sv, sv);
   const double det = e * g - f * f;
   if (!(det > kParallelSine * kParallelSine * e * g) || det <= 0) return std::nullopt;
   const double bu = glm::dot(w, su), bv = glm::dot(w, sv);
   const double alpha = (g * bu - f * bv) / det, beta = (e * bv - f * bu) / det;
-  return glm::dot(alpha * alpha * suu + 2 * alpha * beta * suv + beta * beta * svv, n);
+  const double k =
+      glm::dot(alpha * alpha * suu + 2 * alpha * beta * suv + beta * beta * svv, n) / scale;
+  if (!std::isfinite(k)) return std::nullopt;
+  return k;
 }
 
 Result<SideSample> EvaluateSide(const BSplineSurface& s, PatchSide side, double t, double scale) {
@@ -58,22 +81,26 @@ Result<SideSample> EvaluateSide(const BSplineSurface& s, PatchSide side, double 
   const double zero = kZeroRelative * scale;
   // Towards the inside of the edge from the end it is nearest to: the sign of the limit.
   const double inward = t < 0.5 ? 1.0 : -1.0;
-  const Vec3 e = glm::length(out.e) > zero ? out.e : inward * e1;
-  Vec3 n = glm::cross(e, out.d);
-  const double le = glm::length(e), ld = glm::length(out.d);
-  if (!(glm::length(n) > kParallelSine * le * ld) || ld <= zero) {
-    n = inward * (glm::cross(e1, out.d) + glm::cross(out.e, d1));
+  const double le = Len(out.e), ld = Len(out.d);
+  // Unit vectors throughout: |n| is the sine between the edge and the cross derivative.
+  const Vec3 e = le > zero ? Unit(out.e) : Unit(inward * e1);
+  Vec3 n = ld > zero ? glm::cross(e, Unit(out.d)) : Vec3(0.0);
+  if (!(Len(n) > kParallelSine)) {
+    // The limit normal n' = e' x d + e x d', each factor divided by its pair's size.
+    const double es = std::max(le, Len(e1)), ds = std::max(ld, Len(d1));
+    n = Vec3(0.0);
+    if (es > 0 && ds > 0 && std::isfinite(es) && std::isfinite(ds))
+      n = inward * (glm::cross(e1 / es, out.d / ds) + glm::cross(out.e / es, d1 / ds));
     out.limit = true;
     // An interior degenerate point has opposite one-sided limits: no direction there.
-    if (t > 0.0 && t < 1.0) n = Vec3(0.0);
+    if ((t > 0.0 && t < 1.0) || !(Len(n) > kParallelSine)) n = Vec3(0.0);
   }
-  const Vec3 w = glm::cross(n, e);
-  const double lw = glm::length(w);
-  if (le > zero && lw > kParallelSine * glm::length(n) * le && glm::length(n) > 0) {
+  const Vec3 w = glm::cross(Unit(n), e);
+  const double lw = Len(w);
+  if (Len(e) > 0.5 && lw > kParallelSine) {
     out.w = w / lw;
     out.wDefined = true;
-    if (!out.limit)
-      out.curvature = NormalCurvature(ders, out.w, glm::normalize(glm::cross(e, out.w)));
+    if (!out.limit) out.curvature = NormalCurvature(ders, out.w, Unit(glm::cross(e, out.w)));
   }
   return out;
 }
@@ -91,8 +118,8 @@ class EdgeSampler {
   EdgeSampler(const BSplineSurface& a, const BSplineSurface& b, const SharedEdge& e,
               double kappaFloor)
       : a_(a), b_(b), e_(e), kappaFloor_(kappaFloor) {
-    scaleA_ = a.ControlBox().Diagonal();
-    scaleB_ = b.ControlBox().Diagonal();
+    scaleA_ = Len(a.ControlBox().Size());
+    scaleB_ = Len(b.ControlBox().Size());
   }
 
   Result<Sample> At(double t) const {
@@ -103,16 +130,16 @@ class EdgeSampler {
     const SideSample& sa = *ra;
     const SideSample& sb = *rb;
     Sample s;
-    s.gap = glm::distance(sa.p, sb.p);
+    s.gap = Len(sa.p - sb.p);
     s.da = sa.d, s.db = sb.d;
-    s.cross = glm::length(sa.d + sb.d);
-    const double la = glm::length(sa.d), lb = glm::length(sb.d);
+    s.cross = Len(sa.d + sb.d);
+    const double la = Len(sa.d), lb = Len(sb.d);
     const double zero = kZeroRelative * std::max(scaleA_, scaleB_);
-    if (std::max(la, lb) > zero) s.crossRelative = s.cross / std::max(la, lb);
-    if (la > zero && lb > zero) s.ratio = la / lb;
+    if (std::max(la, lb) > zero) s.crossRelative = Finite(s.cross / std::max(la, lb));
+    if (la > zero && lb > zero) s.ratio = Finite(la / lb);
     s.limit = sa.limit || sb.limit;
     if (sa.wDefined && sb.wDefined) {
-      s.angle = std::atan2(glm::length(glm::cross(sa.w, sb.w)), -glm::dot(sa.w, sb.w)) * kDegrees;
+      s.angle = std::atan2(Len(glm::cross(sa.w, sb.w)), -glm::dot(sa.w, sb.w)) * kDegrees;
       if (sa.curvature && sb.curvature) {
         // b's normal e_b x w_b is -sigma times a's (w_b ~ -w_a, e_b = sigma e_a): flip it so
         // both curvatures are signed against the same side.
@@ -201,14 +228,20 @@ Result<EdgeContinuity> MeasureEdge(const BSplineSurface& a, const BSplineSurface
   r.edge = edge;
   r.samples = static_cast<int>(samples.size());
   // The best constant k of d_a = -k d_b: minimizes sum |d_a + k d_b|^2.
-  double num = 0.0, den = 0.0;
-  for (const Sample& s : samples) num -= glm::dot(s.da, s.db), den += glm::dot(s.db, s.db);
-  r.bestRatio = den > 0 ? std::max(0.0, num / den) : 0.0;
+  double num = 0.0, den = 0.0, size = 0.0;
+  for (const Sample& s : samples) size = std::max({size, Len(s.da), Len(s.db)});
+  if (size > 0 && std::isfinite(size)) {
+    for (const Sample& s : samples) {
+      num -= glm::dot(s.da / size, s.db / size);
+      den += glm::dot(s.db / size, s.db / size);
+    }
+  }
+  r.bestRatio = den > 0 && std::isfinite(num / den) ? std::max(0.0, num / den) : 0.0;
   const double k = r.bestRatio;
   auto scaled = [k](const Sample& s) -> std::optional<double> {
-    const double m = std::max(glm::length(s.da), k * glm::length(s.db));
+    const double m = std::max(Len(s.da), k * Len(s.db));
     if (!(m > 0)) return std::nullopt;
-    return glm::length(s.da + k * s.db) / m;
+    return Finite(Len(s.da + k * s.db) / m);
   };
 
   using Getter = std::function<std::optional<double>(const Sample&)>;
@@ -315,7 +348,7 @@ Result<ContinuityReport> MeasureContinuity(const PatchNetwork& network,
   COONS_RETURN_IF_ERROR(CheckOptions(options));
   ContinuityReport report;
   report.options = options;
-  const double diagonal = network.ControlBox().Diagonal();
+  const double diagonal = network.ControlDiagonal();
   report.gapTolerance = options.gapRelative * diagonal;
   const double kappaFloor = diagonal > 0 ? 1.0 / diagonal : 1.0;
   for (const SharedEdge& e : network.SharedEdges()) {

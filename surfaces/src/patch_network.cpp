@@ -58,6 +58,14 @@ EdgeData MakeEdgeData(const BSplineSurface& s, EdgeRef ref) {
   return e;
 }
 
+// |size| scaled by its largest component first, so boxes past 1e154 do not overflow.
+double SafeDiagonal(const kernel::AABB& box) {
+  const Vec3 size = box.Size();
+  const double m = std::max({std::abs(size.x), std::abs(size.y), std::abs(size.z)});
+  if (!(m > 0) || !std::isfinite(m)) return std::isfinite(m) ? 0.0 : m;
+  return m * glm::length(size / m);
+}
+
 bool IsCollapsed(const EdgeData& e, double tol) {
   for (const Vec3& p : e.points)
     if (glm::distance(p, e.points.front()) > tol) return false;
@@ -98,7 +106,7 @@ struct Candidate {
 std::vector<Candidate> NearPairs(const std::vector<EdgeData>& edges, double tol) {
   kernel::AABB box;
   for (const EdgeData& e : edges) box.Extend(e.key);
-  const double cell = std::max({tol, 1e-9 * box.Diagonal(), 1e-300});
+  const double cell = std::max({tol, 1e-9 * SafeDiagonal(box), 1e-300});
   using CellKey = std::array<std::int64_t, 3>;
   auto cellOf = [&](const Vec3& p) {
     CellKey c;
@@ -231,7 +239,7 @@ Result<PatchNetwork> PatchNetwork::Create(std::vector<BSplineSurface> patches,
     net.free_.push_back(edges[i].ref);
     freeEdges.push_back(edges[i]);
   }
-  const double nearTol = options.nearMissRelative * net.ControlBox().Diagonal();
+  const double nearTol = options.nearMissRelative * net.ControlDiagonal();
   if (nearTol > tol && freeEdges.size() > 1) {
     std::vector<Candidate> near = NearPairs(freeEdges, nearTol);
     if (!near.empty()) {
@@ -298,6 +306,8 @@ bool PatchNetwork::IsConsistentlyOriented() const {
   return std::all_of(shared_.begin(), shared_.end(),
                      [](const SharedEdge& e) { return e.consistentOrientation; });
 }
+
+double PatchNetwork::ControlDiagonal() const { return SafeDiagonal(ControlBox()); }
 
 kernel::AABB PatchNetwork::ControlBox() const {
   kernel::AABB box;

@@ -360,7 +360,7 @@ Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& op
     }
   }
 
-  const double tol = 1e-15 * std::max(network.ControlBox().Diagonal(), 1e-300);
+  const double tol = 1e-15 * std::max(network.ControlDiagonal(), 1e-300);
   std::vector<std::vector<double>> coords(3, std::vector<double>(sys.size));
   for (size_t p = 0; p < patches.size(); ++p)
     for (size_t i = 0; i < patches[p].ControlPoints().size(); ++i)

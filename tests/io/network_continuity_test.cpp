@@ -8,7 +8,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "coons/io/bpt_format.h"
 #include "coons/surfaces/continuity_report.h"
@@ -276,6 +278,66 @@ TEST(TeapotStitch, PerturbedTeapotsAreRepairedToTheRequestedContinuity) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace coons::io
+
+namespace coons::io {
+namespace {
+
+// Mutated teacup files: every reader, network, report and repair result is a value or an error,
+// and no reported number is NaN.
+TEST(TeapotFuzz, MutatedFilesGiveAValueOrAnError) {
+  SKIP_WITHOUT("teacup.bpt");
+  std::ifstream in(TeapotPath("teacup.bpt"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string original = ss.str();
+  std::uint64_t state = 99;
+  auto next = [&](std::uint64_t n) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return (state >> 33) % n;
+  };
+  const char* extremes[] = {
+      "1e308", "-1e308",   "1e-320", "0", "1e154", "nan", "inf", "-0", "99999999999999999999",
+      "3",     "0.0454545"};
+  int parsed = 0;
+  for (int round = 0; round < 150; ++round) {
+    std::string text = original;
+    for (int m = 0; m < 3; ++m) {
+      const size_t at = next(text.size());
+      const size_t end = text.find_first_of(" \n", at);
+      const size_t start = text.find_last_of(" \n", at);
+      if (end == std::string::npos || start == std::string::npos || start >= end) continue;
+      switch (next(8)) {
+        default:  // a number replaced by an extreme
+          text.replace(start + 1, end - start - 1, extremes[next(std::size(extremes))]);
+          break;
+        case 0:  // a token deleted
+          text.erase(start + 1, end - start - 1);
+          break;
+        case 1:  // a line duplicated
+          text.insert(text.find('\n', at) + 1, text.substr(start + 1, text.find('\n', at) - start));
+      }
+    }
+    auto patches = ParseBpt(text, "fuzz.bpt");
+    if (!patches.ok()) continue;
+    ++parsed;
+    auto net = PatchNetwork::FromBezier(*patches, {.matchTolerance = 1e-6});
+    if (!net.ok()) continue;
+    auto report = surfaces::MeasureContinuity(*net);
+    if (report.ok()) {
+      for (const auto& e : report->edges)
+        for (double v : {e.gap.value, e.angleDegrees.value, e.crossMismatch.value,
+                         e.crossMismatchRelative.value, e.ratioMin, e.ratioMax, e.bestRatio,
+                         e.scaledMismatchRelative.value, e.curvatureRelative.value})
+          EXPECT_FALSE(std::isnan(v)) << "round " << round << " " << e.edge.a.ToString();
+    }
+    auto stitched = surfaces::Stitch(*net);
+    if (stitched.ok()) EXPECT_FALSE(std::isnan(stitched->residual)) << "round " << round;
+  }
+  EXPECT_GT(parsed, 30);
 }
 
 }  // namespace

@@ -47,8 +47,8 @@ void SplitU(const std::vector<Vec3>& p, double s, std::vector<Vec3>& left,
   }
 }
 
-PatchNetwork Pair(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  auto net = PatchNetwork::Create({Bicubic(a), Bicubic(b)}, {.matchTolerance = 1e-12});
+PatchNetwork Pair(const std::vector<Vec3>& a, const std::vector<Vec3>& b, double tol = 1e-12) {
+  auto net = PatchNetwork::Create({Bicubic(a), Bicubic(b)}, {.matchTolerance = tol});
   EXPECT_TRUE(net.ok()) << net.error().ToString();
   EXPECT_EQ(net->SharedEdges().size(), 1u);
   return *net;
@@ -205,6 +205,20 @@ TEST(Continuity, APoleUsesTheLimitNormal) {
     ExpectNoNaN(e);
     // Unfolded, the two are mirror images in the shared edge's line: d_a = -d_b, C1.
     EXPECT_EQ(e.level, degrees == 0 ? Continuity::kC1 : Continuity::kC0) << e.Verdict();
+  }
+}
+
+TEST(Continuity, HugeAndTinyCoordinatesGiveNoNaN) {
+  // Squared lengths, cross products and the fundamental forms overflow or underflow at these
+  // scales; those quantities are then skipped, never NaN.
+  for (double scale : {1e-160, 1e-100, 1e100, 1e150, 1e200, 1e300}) {
+    std::vector<Vec3> l, r;
+    SplitU(CurvedNet(), 0.5, l, r);
+    for (Vec3& q : l) q *= scale;
+    for (Vec3& q : r) q *= scale;
+    EdgeContinuity e = MeasureOne(Pair(l, r, 0.0));  // the split rows are bit-equal
+    ExpectNoNaN(e);
+    if (scale == 1e100) EXPECT_EQ(e.level, Continuity::kC1) << scale;
   }
 }
 

@@ -183,7 +183,9 @@ void AddStitchCommand(CLI::App& app, int& exitCode) {
     if (tol < 0) {
       kernel::AABB box;
       for (const auto& p : *patches) box.Extend(p.ControlBox());
-      tol = 1e-6 * box.Diagonal();
+      const kernel::Vec3 size = box.Size();
+      const double m = std::max({size.x, size.y, size.z});
+      tol = m > 0 ? 1e-6 * m * glm::length(size / m) : 0.0;  // the diagonal, without overflow
     }
     Result<LoadedNetwork> loaded = LoadNetwork(o->input, {.matchTolerance = tol});
     if (!loaded.ok()) {

@@ -97,6 +97,8 @@ class PatchNetwork {
   bool IsConsistentlyOriented() const;
   /// Box of all control points.
   kernel::AABB ControlBox() const;
+  /// The diagonal of ControlBox(), computed without overflow (finite for any finite points).
+  double ControlDiagonal() const;
 
  private:
   PatchNetwork() = default;
