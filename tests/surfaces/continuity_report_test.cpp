@@ -208,6 +208,24 @@ TEST(Continuity, APoleUsesTheLimitNormal) {
   }
 }
 
+TEST(Continuity, DifferentCurvaturesAreC1NotG2ByTheirRelativeDifference) {
+  // z = c1 (x - 1)^2 on x in [0, 1] and z = c2 (x - 1)^2 on [1, 2], extruded along y: tangent
+  // at x = 1 with equal unit-speed cross derivatives (C1), normal curvatures 2 c1 and 2 c2 there.
+  // In the cubic Bernstein basis (1 - u)^2 = B0 + B1 / 3 and u^2 = B2 / 3 + B3.
+  const double c1 = 0.2, c2 = 0.5, za[4] = {1, 1.0 / 3, 0, 0}, zb[4] = {0, 0, 1.0 / 3, 1};
+  std::vector<Vec3> a, b;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      a.push_back({i / 3.0, j / 3.0, c1 * za[i]});
+      b.push_back({1 + i / 3.0, j / 3.0, c2 * zb[i]});
+    }
+  EdgeContinuity e = MeasureOne(Pair(a, b));
+  EXPECT_EQ(e.level, Continuity::kC1);
+  EXPECT_FALSE(e.g2);
+  EXPECT_NEAR(e.curvatureRelative.value, (c2 - c1) / c2, 1e-12);
+  EXPECT_EQ(e.Verdict(), "C1");
+}
+
 TEST(Continuity, HugeAndTinyCoordinatesGiveNoNaN) {
   // Squared lengths, cross products and the fundamental forms overflow or underflow at these
   // scales; those quantities are then skipped, never NaN.
