@@ -309,73 +309,53 @@ void SnapTies(const std::vector<std::pair<int, int>>& ties, int size,
   }
 }
 
-}  // namespace
-
-Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& options) {
-  if (options.target == Continuity::kNone)
-    return Error(ErrorCode::kInvalidArgument, "stitch target must be C0, G1 or C1");
-  if (options.maxIterations < 1 || options.maxIterations > 1000000)
-    return Error(ErrorCode::kInvalidArgument, "stitch iterations must be in [1, 1000000] (got " +
-                                                  std::to_string(options.maxIterations) + ")");
-  const std::vector<BSplineSurface>& patches = network.Patches();
-  std::vector<int> offset(patches.size() + 1, 0);
-  for (size_t p = 0; p < patches.size(); ++p)
-    offset[p + 1] = offset[p] + static_cast<int>(patches[p].ControlPoints().size());
+// The conditions of every shared edge and collapsed edge on the stacked control points
+// (patch p's point i is offset[p] + i), and the pairs of points they make one.
+struct Conditions {
   System sys;
-  sys.size = offset.back();
-  StitchResult result;
+  std::vector<std::pair<int, int>> ties;
+};
 
-  COONS_ASSIGN_OR_RETURN(const std::vector<double> ratios, Ratios(network, options.target));
-  std::vector<std::pair<int, int>> ties;  // points that C0 or a collapsed row makes one
-  for (const SharedEdge& e : network.SharedEdges()) {
+Result<Conditions> BuildConditions(const PatchNetwork& network, Continuity target,
+                                   const std::vector<double>& ratios,
+                                   const std::vector<int>& offset) {
+  const std::vector<BSplineSurface>& patches = network.Patches();
+  Conditions out;
+  out.sys.size = offset.back();
+  for (size_t i = 0; i < network.SharedEdges().size(); ++i) {
+    const SharedEdge& e = network.SharedEdges()[i];
     const BSplineSurface& a = patches[e.a.patch];
     const BSplineSurface& b = patches[e.b.patch];
     COONS_RETURN_IF_ERROR(CheckPatch(a, e.a));
     COONS_RETURN_IF_ERROR(CheckPatch(b, e.b));
-    std::vector<int> a0 = RowIndices(a, e.a.side, 0), b0 = RowIndices(b, e.b.side, 0);
-    std::vector<int> a1 = RowIndices(a, e.a.side, 1), b1 = RowIndices(b, e.b.side, 1);
-    if (e.reversed) std::reverse(b0.begin(), b0.end()), std::reverse(b1.begin(), b1.end());
+    const EdgeRows r = RowsOf(patches, e);
     const int oa = offset[e.a.patch], ob = offset[e.b.patch];
-    for (size_t j = 0; j < a0.size(); ++j) {
-      sys.rows.push_back(MakeRow({{oa + a0[j], 1.0}, {ob + b0[j], -1.0}}));
-      ties.push_back({oa + a0[j], ob + b0[j]});
+    for (size_t j = 0; j < r.a0.size(); ++j) {
+      out.sys.rows.push_back(MakeRow({{oa + r.a0[j], 1.0}, {ob + r.b0[j], -1.0}}));
+      out.ties.push_back({oa + r.a0[j], ob + r.b0[j]});
     }
-    if (options.target == Continuity::kC0) {
-      result.ratios.push_back(0.0);
-      continue;
-    }
-    const double ca = CrossFactor(a, e.a.side), cb = CrossFactor(b, e.b.side);
-    const double k = ratios[&e - network.SharedEdges().data()];
-    result.ratios.push_back(k);
-    for (size_t j = 0; j < a0.size(); ++j)
-      sys.rows.push_back(MakeRow(
-          {{oa + a1[j], ca}, {oa + a0[j], -ca}, {ob + b1[j], k * cb}, {ob + b0[j], -k * cb}}));
+    if (target == Continuity::kC0) continue;
+    const double ca = CrossFactor(a, e.a.side), cb = CrossFactor(b, e.b.side), k = ratios[i];
+    for (size_t j = 0; j < r.a0.size(); ++j)
+      out.sys.rows.push_back(MakeRow({{oa + r.a1[j], ca},
+                                      {oa + r.a0[j], -ca},
+                                      {ob + r.b1[j], k * cb},
+                                      {ob + r.b0[j], -k * cb}}));
   }
   for (const EdgeRef& c : network.CollapsedEdges()) {
     const std::vector<int> row = RowIndices(patches[c.patch], c.side, 0);
+    const int o = offset[c.patch];
     for (size_t j = 1; j < row.size(); ++j) {
-      sys.rows.push_back(
-          MakeRow({{offset[c.patch] + row[j], 1.0}, {offset[c.patch] + row[0], -1.0}}));
-      ties.push_back({offset[c.patch] + row[j], offset[c.patch] + row[0]});
+      out.sys.rows.push_back(MakeRow({{o + row[j], 1.0}, {o + row[0], -1.0}}));
+      out.ties.push_back({o + row[j], o + row[0]});
     }
   }
+  return out;
+}
 
-  const double tol = 1e-15 * std::max(network.ControlDiagonal(), 1e-300);
-  std::vector<std::vector<double>> coords(3, std::vector<double>(sys.size));
-  for (size_t p = 0; p < patches.size(); ++p)
-    for (size_t i = 0; i < patches[p].ControlPoints().size(); ++i)
-      for (int c = 0; c < 3; ++c) coords[c][offset[p] + i] = patches[p].ControlPoints()[i][c];
-  for (int c = 0; c < 3; ++c)
-    result.iterations =
-        std::max(result.iterations, Project(sys, coords[c], tol, options.maxIterations));
-
-  SnapTies(ties, sys.size, coords);
-
-  std::vector<double> residual[3];
-  for (int c = 0; c < 3; ++c) sys.Apply(coords[c], residual[c]);
-  for (size_t r = 0; r < sys.rows.size(); ++r)
-    result.residual = std::max(result.residual,
-                               glm::length(Vec3(residual[0][r], residual[1][r], residual[2][r])));
+// The repaired patches from the solved coordinates, and what moved.
+Status Collect(const std::vector<BSplineSurface>& patches, const std::vector<int>& offset,
+               const std::vector<std::vector<double>>& coords, StitchResult& result) {
   for (size_t p = 0; p < patches.size(); ++p) {
     const BSplineSurface& s = patches[p];
     std::vector<Vec3> points = s.ControlPoints();
@@ -396,6 +376,42 @@ Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& op
                                std::move(points), s.Weights()));
     result.patches.push_back(std::move(repaired));
   }
+  return {};
+}
+
+}  // namespace
+
+Result<StitchResult> Stitch(const PatchNetwork& network, const StitchOptions& options) {
+  if (options.target == Continuity::kNone)
+    return Error(ErrorCode::kInvalidArgument, "stitch target must be C0, G1 or C1");
+  if (options.maxIterations < 1 || options.maxIterations > 1000000)
+    return Error(ErrorCode::kInvalidArgument, "stitch iterations must be in [1, 1000000] (got " +
+                                                  std::to_string(options.maxIterations) + ")");
+  const std::vector<BSplineSurface>& patches = network.Patches();
+  std::vector<int> offset(patches.size() + 1, 0);
+  for (size_t p = 0; p < patches.size(); ++p)
+    offset[p + 1] = offset[p] + static_cast<int>(patches[p].ControlPoints().size());
+  StitchResult result;
+  COONS_ASSIGN_OR_RETURN(result.ratios, Ratios(network, options.target));
+  COONS_ASSIGN_OR_RETURN(Conditions cond,
+                         BuildConditions(network, options.target, result.ratios, offset));
+
+  const double tol = 1e-15 * std::max(network.ControlDiagonal(), 1e-300);
+  std::vector<std::vector<double>> coords(3, std::vector<double>(offset.back()));
+  for (size_t p = 0; p < patches.size(); ++p)
+    for (size_t i = 0; i < patches[p].ControlPoints().size(); ++i)
+      for (int c = 0; c < 3; ++c) coords[c][offset[p] + i] = patches[p].ControlPoints()[i][c];
+  for (int c = 0; c < 3; ++c)
+    result.iterations =
+        std::max(result.iterations, Project(cond.sys, coords[c], tol, options.maxIterations));
+  SnapTies(cond.ties, cond.sys.size, coords);
+
+  std::vector<double> residual[3];
+  for (int c = 0; c < 3; ++c) cond.sys.Apply(coords[c], residual[c]);
+  for (size_t r = 0; r < cond.sys.rows.size(); ++r)
+    result.residual = std::max(result.residual,
+                               glm::length(Vec3(residual[0][r], residual[1][r], residual[2][r])));
+  COONS_RETURN_IF_ERROR(Collect(patches, offset, coords, result));
   return result;
 }
 
