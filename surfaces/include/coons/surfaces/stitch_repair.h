@@ -12,7 +12,10 @@
 //   G1: c_a (A1_j - A0_j) = -k c_b (B1_j - B0_j) with one ratio k > 0 per edge (collinear with
 //       a constant ratio: C1 after a linear reparametrization, hence G1). The seed's weaker
 //       form, collinear with a ratio per control row, is not G1 between the rows, so it is not
-//       used. k is the total-least-squares ratio of the edge alone, from the input points.
+//       used. Edges that continue each other through a vertex of four patches (a seam line)
+//       share one k, the total-least-squares ratio of all their rows in the input: two
+//       ratios chosen independently there could only be met together by collapsing the
+//       corner.
 // Collapsed edges stay collapsed (their row is constrained to one point). The rows are the same
 // for every coordinate, so the constraints are C x = 0 per coordinate, and the repair is the
 // orthogonal projection of the input onto them: x = x0 - C^T (C C^T)^+ C x0, which minimizes the
@@ -20,9 +23,11 @@
 // constrain the same points (a corner shared by four patches, the first and last points of an
 // inner row, which lie on the neighbouring edges' boundaries) are therefore solved jointly, not
 // edge by edge; when the conditions of several edges can only be met together by collapsing
-// rows at a vertex (C1 at a vertex of odd valence), that is what the projection does, and the
-// moves say so. (C C^T) y = C x0 is solved by conjugate gradients; `residual` reports how well
-// the result meets the conditions.
+// rows at a vertex (G1 or C1 where three or five patches meet, e.g. a cube's corner), that is
+// what the projection does, and the moves say so. (C C^T) y = C x0 is solved by conjugate
+// gradients; `residual` reports how well the result meets the conditions. Points that C0 or a
+// collapsed edge makes one are then set to their mean, bit for bit, so that the result's shared
+// rows match exactly.
 
 #include <vector>
 
@@ -59,7 +64,8 @@ struct StitchResult {
   /// coefficient norm (a distance); about 1e-16 of the network size when it converged.
   double residual = 0.0;
   int iterations = 0;
-  /// The ratio k each shared edge was given (SharedEdges() order): 1 for C1, 0 for C0.
+  /// The ratio k each shared edge was given (SharedEdges() order): its seam line's for G1, 1
+  /// for C1, 0 for C0.
   std::vector<double> ratios;
 };
 
