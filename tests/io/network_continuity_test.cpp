@@ -335,7 +335,9 @@ TEST(TeapotFuzz, MutatedFilesGiveAValueOrAnError) {
           EXPECT_FALSE(std::isnan(v)) << "round " << round << " " << e.edge.a.ToString();
     }
     auto stitched = surfaces::Stitch(*net);
-    if (stitched.ok()) EXPECT_FALSE(std::isnan(stitched->residual)) << "round " << round;
+    if (stitched.ok()) {
+      EXPECT_FALSE(std::isnan(stitched->residual)) << "round " << round;
+    }
   }
   EXPECT_GT(parsed, 30);
 }

@@ -236,7 +236,9 @@ TEST(Continuity, HugeAndTinyCoordinatesGiveNoNaN) {
     for (Vec3& q : r) q *= scale;
     EdgeContinuity e = MeasureOne(Pair(l, r, 0.0));  // the split rows are bit-equal
     ExpectNoNaN(e);
-    if (scale == 1e100) EXPECT_EQ(e.level, Continuity::kC1) << scale;
+    if (scale == 1e100) {
+      EXPECT_EQ(e.level, Continuity::kC1) << scale;
+    }
   }
 }
 
