@@ -25,6 +25,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 find_package(PNG REQUIRED)
+# 3MF import/export (coons_io's .cpp files only).
+pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
 find_package(CLI11 REQUIRED)
 
 # Flags shared by every Coons target.

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "coons/io/atomic_file.h"
+#include "coons/io/gltf.h"
+#include "coons/io/threemf.h"
 #include "coons/tessellate/polygon_triangulation.h"
 
 namespace coons::io {
@@ -304,8 +306,13 @@ Result<kernel::Mesh> ReadMesh(const std::string& path, const MeshReadOptions& op
   if (ext == ".obj") return ReadObj(path, options);
   if (ext == ".stl") return ReadStl(path, options);
   if (ext == ".off") return ReadOff(path, options);
+  if (ext == ".gltf" || ext == ".glb" || ext == ".3mf") {
+    auto read = ext == ".3mf" ? ReadThreeMf(path, options) : ReadGltf(path, options);
+    if (!read.ok()) return std::move(read).error();
+    return std::move(read).value().mesh;
+  }
   return MakeError(ErrorCode::kInvalidArgument, "cannot read '" + path + "': unknown extension '" +
-                                                    ext + "' (supported: .obj, .stl, .off)");
+                                                    ext + "' (supported: .obj, .stl, .off, .gltf, .glb, .3mf)");
 }
 
 }  // namespace coons::io

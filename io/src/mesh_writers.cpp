@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "coons/io/atomic_file.h"
+#include "coons/io/gltf.h"
 #include "coons/io/mesh_readers.h"
+#include "coons/io/threemf.h"
 
 namespace coons::io {
 namespace {
@@ -109,8 +111,20 @@ Status WriteMesh(const std::string& path, const kernel::Mesh& mesh, const ObjOpt
   const std::string ext = LowerExtension(path);
   if (ext == ".obj") return WriteObj(path, mesh, options);
   if (ext == ".stl") return WriteStl(path, mesh);
+  if (ext == ".gltf" || ext == ".glb" || ext == ".3mf") {
+    SceneExport scene;
+    scene.sourceColors = options.sourceColors;
+    if (ext == ".3mf") {
+      ThreeMfOptions threeMf;
+      threeMf.scene = scene;
+      return WriteThreeMf(path, mesh, threeMf);
+    }
+    GltfOptions gltf;
+    gltf.scene = scene;
+    return WriteGltf(path, mesh, gltf);
+  }
   return MakeError(ErrorCode::kInvalidArgument, "cannot write '" + path + "': unknown extension '" +
-                                                    ext + "' (supported: .obj, .stl)");
+                                                    ext + "' (supported: .obj, .stl, .gltf, .glb, .3mf)");
 }
 
 }  // namespace coons::io

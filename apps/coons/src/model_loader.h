@@ -1,5 +1,6 @@
 #pragma once
-// Loading any input the CLI accepts (.scad/.csg scene, .obj/.stl/.off mesh) into one mesh.
+// Loading any input the CLI accepts (.scad/.csg scene, .obj/.stl/.off/.gltf/.glb/.3mf mesh)
+// into one mesh.
 
 #include <cstdint>
 #include <optional>
@@ -39,6 +40,13 @@ struct LoadedModel {
   kernel::Mesh mesh;
   std::vector<std::optional<kernel::Vec4>> sourceColors;
   std::vector<std::optional<std::uint32_t>> sourceMaterials;
+  /// Per source id, the scene's top-level object it belongs to (an index into objectNames);
+  /// empty for meshes. The first object that uses a leaf (structurally equal leaves are one
+  /// source) owns it.
+  std::vector<std::uint32_t> sourceObjects;
+  /// A name per top-level object: its material's name, else its first operation or
+  /// primitive and line ("difference_12").
+  std::vector<std::string> objectNames;
   /// What a scene said about how to render it (empty for meshes).
   io::SceneSettings settings;
 };
