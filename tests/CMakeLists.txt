@@ -33,7 +33,7 @@ coons_test_suite(surfaces)
 coons_test_suite(tessellate)
 coons_test_suite(csg)
 coons_test_suite(render DEPS coons_io)
-coons_test_suite(io DEPS coons_render)
+coons_test_suite(io DEPS coons_render PkgConfig::LIB3MF)
 if(TARGET coons_io_tests)
   # The scene language's parts (values, parser, evaluator) are private to io and tested
   # directly.

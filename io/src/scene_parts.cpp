@@ -83,8 +83,9 @@ SceneParts SplitScene(const kernel::Mesh& mesh, const SceneExport& scene) {
     m.name = "default";
     const std::optional<std::uint32_t> mat =
         source < scene.sourceMaterials.size() ? scene.sourceMaterials[source] : std::nullopt;
-    const std::optional<kernel::Vec4> color =
-        source < scene.sourceColors.size() ? scene.sourceColors[source] : std::nullopt;
+    const kernel::Vec4* color = source < scene.sourceColors.size() && scene.sourceColors[source]
+                                    ? &*scene.sourceColors[source]
+                                    : nullptr;
     if (mat && *mat < scene.materials.size()) {
       const SceneMaterial& sm = scene.materials[*mat];
       key = {0, *mat, 0, 0, 0, 0};

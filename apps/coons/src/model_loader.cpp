@@ -41,8 +41,8 @@ std::string Describe(const csg::Progress& p) {
 }
 
 // The name of a top-level object: the material of the first colour node down the chain of
-// single children, else the first operation or primitive below the transforms and colours
-// with its line.
+// single children, else the first operation or primitive below the transforms, colours and
+// one-operand unions, with its line.
 std::string ObjectName(const csg::NodePtr& node, const io::SceneSettings& settings) {
   csg::NodePtr n = node;
   while (n) {
@@ -50,8 +50,10 @@ std::string ObjectName(const csg::NodePtr& node, const io::SceneSettings& settin
         c && c->material && *c->material < settings.materials.size() &&
         !settings.materials[*c->material].name.empty())
       return settings.materials[*c->material].name;
+    const auto* boolean = std::get_if<csg::BooleanNode>(&n->kind());
     const bool passThrough = std::holds_alternative<csg::TransformNode>(n->kind()) ||
-                             std::holds_alternative<csg::ColorNode>(n->kind());
+                             std::holds_alternative<csg::ColorNode>(n->kind()) ||
+                             (boolean && boolean->op == csg::BooleanOp::kUnion);
     if (!passThrough || n->children().size() != 1) break;
     n = n->children()[0];
   }
