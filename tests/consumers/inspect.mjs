@@ -1,28 +1,27 @@
 #!/usr/bin/env node
-// What real consumers see in a file Coons exported, as one JSON object on stdout:
-//   node inspect.mjs validate FILE.(gltf|glb)   Khronos glTF-Validator's issue counts and codes
-//   node inspect.mjs three FILE.(gltf|glb|3mf)  three.js's loader (GLTFLoader, 3MFLoader):
+// What real consumers see in files Coons exported, one JSON object per file and line on stdout:
+//   node inspect.mjs validate FILE.(gltf|glb)...   Khronos glTF-Validator's issue counts/codes
+//   node inspect.mjs three FILE.(gltf|glb|3mf)...  three.js's loader (GLTFLoader, 3MFLoader):
 //       triangles, world bounding box, node names, and per material its name, colour (linear,
 //       as three.js stores it), opacity and triangle count
-// Exit 0 when the tool ran (whatever it found), 2 when it could not run.
+// A file the tool fails on gives {"error": "..."}. Exit 0 when the tools ran, 2 on bad usage.
 import {readFileSync} from 'node:fs';
 import {readFile} from 'node:fs/promises';
 import {createRequire} from 'node:module';
 import {basename, dirname, resolve} from 'node:path';
 import {pathToFileURL, fileURLToPath} from 'node:url';
 
-const [mode, file] = process.argv.slice(2);
-if (!mode || !file) {
-  console.error('usage: node inspect.mjs (validate|three) FILE');
+const [mode, ...files] = process.argv.slice(2);
+if (!['validate', 'three'].includes(mode) || files.length === 0) {
+  console.error('usage: node inspect.mjs (validate|three) FILE...');
   process.exit(2);
 }
 
 function fail(message) {
-  console.error(`${file}: ${message}`);
-  process.exit(2);
+  throw new Error(message);
 }
 
-async function validate() {
+async function validate(file) {
   const validator = createRequire(import.meta.url)('gltf-validator');
   const report = await validator.validateBytes(new Uint8Array(readFileSync(file)), {
     uri: basename(file),
@@ -104,10 +103,7 @@ function summarize(root) {
   };
 }
 
-async function three() {
-  await installShims();
-  const THREE = await import('three');
-  globalThis.THREE_MODULE = THREE;
+async function three(file) {
   const bytes = readFileSync(file);
   const data = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
   const lower = file.toLowerCase();
@@ -131,10 +127,14 @@ async function three() {
   fail('unknown extension');
 }
 
-try {
-  const result = mode === 'validate' ? await validate() : mode === 'three' ? await three() : null;
-  if (!result) fail(`unknown mode ${mode}`);
-  console.log(JSON.stringify(result));
-} catch (e) {
-  fail(`${mode} failed: ${e?.stack ?? e}`);
+if (mode === 'three') {
+  await installShims();
+  globalThis.THREE_MODULE = await import('three');
+}
+for (const file of files) {
+  try {
+    console.log(JSON.stringify(mode === 'validate' ? await validate(file) : await three(file)));
+  } catch (e) {
+    console.log(JSON.stringify({error: `${file}: ${mode} failed: ${e?.stack ?? e}`}));
+  }
 }

@@ -1,8 +1,13 @@
 // glTF 2.0 export and import: structure, crease splitting, materials, round trips, malformed
-// input. The consumers (Khronos validator, three.js, assimp) are in gltf_consumers_test.cpp.
+// input. Every glTF file these tests write is given to the Khronos glTF-Validator when the
+// process ends (0 errors, warnings and infos); three.js and assimp over the example scenes are
+// in gltf_consumers_test.cpp.
+#include "coons/io/gltf.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -10,12 +15,12 @@
 #include <nlohmann/json.hpp>
 
 #include "coons/io/atomic_file.h"
-#include "coons/io/gltf.h"
 #include "coons/io/mesh_readers.h"
 #include "coons/io/mesh_writers.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/tessellate/primitives.h"
+#include "gltf_consumer_tools.h"
 
 namespace coons::io {
 namespace {
@@ -23,11 +28,40 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-std::string TempPath(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("coons_gltf_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return (dir / name).string();
+fs::path TempDir() {
+  return fs::temp_directory_path() / ("coons_gltf_test_" + std::to_string(::getpid()));
 }
+
+std::string TempPath(const std::string& name) {
+  fs::create_directories(TempDir());
+  return (TempDir() / name).string();
+}
+
+// Validates the .gltf and .glb files the tests of this process wrote, then removes them (ctest
+// runs each test in its own process).
+class ValidateWrittenFiles : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (!fs::exists(TempDir())) return;
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(TempDir()))
+      if (e.path().extension() == ".gltf" || e.path().extension() == ".glb")
+        files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    if (!files.empty() && test::HaveNode()) {
+      const std::string missing = test::MissingNodePackages();
+      if (missing.empty()) {
+        test::ExpectValidGltf(files);
+      } else {
+        ADD_FAILURE() << missing;
+      }
+    }
+    std::error_code ec;
+    fs::remove_all(TempDir(), ec);
+  }
+};
+
+const auto* const kValidate = ::testing::AddGlobalTestEnvironment(new ValidateWrittenFiles);
 
 kernel::Mesh Cube(double size = 2.0) {
   return *tessellate::CubeMesh(tessellate::CubeSpec{{size, size, size}, false});
@@ -89,8 +123,8 @@ TEST(Gltf, PositionMinMaxAreTheBoxInYUp) {
   const std::string path = TempPath("box.glb");
   ASSERT_TRUE(WriteGltf(path, m).ok());
   const Json doc = GlbJson(path);
-  const Json& acc = doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"]
-                                         .get<int>()];
+  const Json& acc =
+      doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<int>()];
   // glTF (x, y, z) = Coons (x, z, -y).
   EXPECT_EQ(acc["min"], Json({1.0, 3.0, -4.0}));
   EXPECT_EQ(acc["max"], Json({3.0, 5.0, -2.0}));
@@ -117,16 +151,16 @@ TEST(Gltf, CreaseAngleSplitsTheCubesEdgesButSmoothsASphere) {
 TEST(Gltf, IndicesAreUint16UpTo65535VerticesAndUint32Past) {
   ASSERT_TRUE(WriteGltf(TempPath("small.glb"), Cube()).ok());
   Json doc = GlbJson(TempPath("small.glb"));
-  EXPECT_EQ(doc["accessors"][doc["meshes"][0]["primitives"][0]["indices"].get<int>()]
-                ["componentType"],
-            5123);
+  EXPECT_EQ(
+      doc["accessors"][doc["meshes"][0]["primitives"][0]["indices"].get<int>()]["componentType"],
+      5123);
   const kernel::Mesh big = Sphere(400);  // 400 x 200 = 80,000 vertices
   ASSERT_GT(big.VertexCount(), 65535u);
   ASSERT_TRUE(WriteGltf(TempPath("big.glb"), big).ok());
   doc = GlbJson(TempPath("big.glb"));
-  EXPECT_EQ(doc["accessors"][doc["meshes"][0]["primitives"][0]["indices"].get<int>()]
-                ["componentType"],
-            5125);
+  EXPECT_EQ(
+      doc["accessors"][doc["meshes"][0]["primitives"][0]["indices"].get<int>()]["componentType"],
+      5125);
 }
 
 TEST(Gltf, ColoursBecomeLinearBaseColoursOnePrimitiveEach) {
@@ -294,17 +328,19 @@ std::string TriangleGltf(const std::string& nodeExtra, const std::string& access
   static const char* kB64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string b64;
   for (std::size_t i = 0; i < raw.size(); i += 3) {
-    const std::uint32_t n = (std::uint8_t(raw[i]) << 16) | (std::uint8_t(raw[i + 1]) << 8) |
-                            std::uint8_t(raw[i + 2]);
+    const std::uint32_t n =
+        (std::uint8_t(raw[i]) << 16) | (std::uint8_t(raw[i + 1]) << 8) | std::uint8_t(raw[i + 2]);
     for (int s = 18; s >= 0; s -= 6) b64 += kB64[(n >> s) & 63];
   }
   return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
-    "nodes":[{"mesh":0)" + nodeExtra + R"(}],
+    "nodes":[{"mesh":0)" +
+         nodeExtra + R"(}],
     "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
-    "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" + b64 + R"("}],
+    "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" +
+         b64 + R"("}],
     "bufferViews":[{"buffer":0,"byteLength":36}],
-    "accessors":[{"bufferView":0,"componentType":5126,"count":)" + std::to_string(count) +
-         R"(,"type":"VEC3")" + accessorExtra + "}]}";
+    "accessors":[{"bufferView":0,"componentType":5126,"count":)" +
+         std::to_string(count) + R"(,"type":"VEC3")" + accessorExtra + "}]}";
 }
 
 TEST(Gltf, NodeTransformsAreAppliedAndYUpTurnedToZUp) {
@@ -335,8 +371,8 @@ TEST(Gltf, MalformedJsonIsRejectedWithALocation) {
   ExpectParseError(R"({"asset":{"version":"1.0"}})", "asset.version");
   ExpectParseError(TriangleGltf("", "", 4), "accessors[0]: 4 elements from byte 0 do not fit");
   // A count of 2^40 is checked against the buffer's real size before anything is reserved.
-  ExpectParseError(TriangleGltf("", "", 0).replace(TriangleGltf("", "", 0).find("\"count\":0"),
-                                                  9, "\"count\":1099511627776"),
+  ExpectParseError(TriangleGltf("", "", 0).replace(TriangleGltf("", "", 0).find("\"count\":0"), 9,
+                                                   "\"count\":1099511627776"),
                    "1099511627776 elements");
   ExpectParseError(TriangleGltf(R"(,"rotation":[0,0,1])"), "nodes[0].rotation");
   ExpectParseError(TriangleGltf(R"(,"children":[0])"), "nodes[0]: is reached twice");
@@ -359,12 +395,14 @@ TEST(Gltf, AnIndexPastTheVerticesIsRejectedWithItsPath) {
   std::uint32_t jsonLength = 0;
   std::memcpy(&jsonLength, bytes.data() + 12, 4);
   const std::size_t at =
-      20 + jsonLength + 8 + doc["bufferViews"][acc["bufferView"].get<int>()]["byteOffset"].get<std::size_t>();
+      20 + jsonLength + 8 +
+      doc["bufferViews"][acc["bufferView"].get<int>()]["byteOffset"].get<std::size_t>();
   const std::uint16_t big = 60000;
   std::memcpy(bytes.data() + at, &big, 2);
   auto r = ParseGltf(bytes, "index.glb", "");
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message().find("meshes[0].primitives[0].indices: index 0 is 60000, past the 24 vertices"),
+  EXPECT_NE(r.error().message().find(
+                "meshes[0].primitives[0].indices: index 0 is 60000, past the 24 vertices"),
             std::string::npos)
       << r.error().ToString();
 }
@@ -372,8 +410,8 @@ TEST(Gltf, AnIndexPastTheVerticesIsRejectedWithItsPath) {
 TEST(Gltf, MalformedGlbIsRejectedWithAByteOffset) {
   ASSERT_TRUE(WriteGltf(TempPath("good.glb"), Cube()).ok());
   const std::string good = *ReadFile(TempPath("good.glb"));
-  for (std::size_t cut : {std::size_t{3}, std::size_t{12}, std::size_t{19}, good.size() / 2,
-                          good.size() - 1}) {
+  for (std::size_t cut :
+       {std::size_t{3}, std::size_t{12}, std::size_t{19}, good.size() / 2, good.size() - 1}) {
     auto r = ParseGltf(good.substr(0, cut), "cut.glb", "");
     ASSERT_FALSE(r.ok()) << "cut at " << cut;
     EXPECT_EQ(r.error().code(), ErrorCode::kParse) << r.error().ToString();
@@ -418,8 +456,7 @@ TEST(Gltf, FailedWritesLeaveBothOldFilesInPlace) {
   EXPECT_EQ(*ReadFile(TempPath("keep.bin")), oldBin);
   EXPECT_EQ(WriteGltf(TempPath("no/such/dir/x.glb"), Cube()).error().code(), ErrorCode::kIo);
   for (const auto& entry : fs::directory_iterator(fs::path(path).parent_path()))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
-        << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // 3MF export and import, checked with lib3mf's own reader: the colours must be referenced
 // from the triangles (so that a slicer shows them), not only declared.
+#include "coons/io/threemf.h"
+
 #include <Model/COM/NMR_DLLInterfaces.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -10,7 +12,6 @@
 
 #include "coons/io/atomic_file.h"
 #include "coons/io/mesh_readers.h"
-#include "coons/io/threemf.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/tessellate/primitives.h"
@@ -91,9 +92,8 @@ Lib3mfView ReadWithLib3mf(const std::string& path) {
     NMR::PLib3MFPropertyHandler* props = nullptr;
     NMR::lib3mf_meshobject_createpropertyhandler(obj, &props);
     std::vector<DWORD> groups(count), indices(count);
-    EXPECT_EQ(NMR::lib3mf_propertyhandler_getbasematerialarray(props, groups.data(),
-                                                               indices.data()),
-              0);
+    EXPECT_EQ(
+        NMR::lib3mf_propertyhandler_getbasematerialarray(props, groups.data(), indices.data()), 0);
     for (DWORD t = 0; t < count; ++t) {
       if (groups[t] == 0) {
         ++view.trianglesByColour["none"];
@@ -143,11 +143,9 @@ TEST(ThreeMf, UnitsAreDeclared) {
   EXPECT_EQ(ReadWithLib3mf(TempPath("inch.3mf")).unit, static_cast<DWORD>(NMR::MODELUNIT_INCH));
   o.units = "cm";
   ASSERT_TRUE(WriteThreeMf(TempPath("cm.3mf"), Cube(), o).ok());
-  EXPECT_EQ(ReadWithLib3mf(TempPath("cm.3mf")).unit,
-            static_cast<DWORD>(NMR::MODELUNIT_CENTIMETER));
+  EXPECT_EQ(ReadWithLib3mf(TempPath("cm.3mf")).unit, static_cast<DWORD>(NMR::MODELUNIT_CENTIMETER));
   o.units = "furlong";
-  EXPECT_EQ(WriteThreeMf(TempPath("f.3mf"), Cube(), o).error().code(),
-            ErrorCode::kInvalidArgument);
+  EXPECT_EQ(WriteThreeMf(TempPath("f.3mf"), Cube(), o).error().code(), ErrorCode::kInvalidArgument);
   EXPECT_FALSE(fs::exists(TempPath("f.3mf")));
 }
 

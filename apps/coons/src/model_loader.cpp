@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -11,6 +10,7 @@
 #include "coons/csg/evaluate.h"
 #include "coons/io/gltf.h"
 #include "coons/io/mesh_readers.h"
+#include "coons/io/scene_export.h"
 #include "coons/io/scene_reader.h"
 #include "coons/io/threemf.h"
 #include "coons/kernel/format.h"
@@ -38,52 +38,6 @@ std::string Describe(const csg::Progress& p) {
   text += (text.empty() ? "(" : " (") + std::to_string(p.step) + "/" + std::to_string(p.steps) +
           " nodes)";
   return text;
-}
-
-// The name of a top-level object: the material of the first colour node down the chain of
-// single children, else the first operation or primitive below the transforms, colours and
-// one-operand unions, with its line.
-std::string ObjectName(const csg::NodePtr& node, const io::SceneSettings& settings) {
-  csg::NodePtr n = node;
-  while (n) {
-    if (const auto* c = std::get_if<csg::ColorNode>(&n->kind());
-        c && c->material && *c->material < settings.materials.size() &&
-        !settings.materials[*c->material].name.empty())
-      return settings.materials[*c->material].name;
-    const auto* boolean = std::get_if<csg::BooleanNode>(&n->kind());
-    const bool passThrough = std::holds_alternative<csg::TransformNode>(n->kind()) ||
-                             std::holds_alternative<csg::ColorNode>(n->kind()) ||
-                             (boolean && boolean->op == csg::BooleanOp::kUnion);
-    if (!passThrough || n->children().size() != 1) break;
-    n = n->children()[0];
-  }
-  if (!n) return "object";
-  std::string name = n->Name();
-  if (n->loc().line > 0) name += "_" + std::to_string(n->loc().line);
-  return name;
-}
-
-// Which top-level object each source belongs to: the root's operand its node path passes
-// through when the root is a union of several statements, else the root itself.
-void AssignObjects(const csg::NodePtr& root, const std::vector<csg::SourceInfo>& sources,
-                   LoadedModel& model) {
-  const auto* top = root ? std::get_if<csg::BooleanNode>(&root->kind()) : nullptr;
-  if (!top || top->op != csg::BooleanOp::kUnion || top->children.size() < 2) {
-    model.objectNames = {ObjectName(root, model.settings)};
-    model.sourceObjects.assign(sources.size(), 0);
-    return;
-  }
-  for (const csg::NodePtr& child : top->children)
-    model.objectNames.push_back(ObjectName(child, model.settings));
-  for (const csg::SourceInfo& s : sources) {
-    std::uint32_t object = 0;
-    if (s.nodePath.size() > 1 && s.nodePath[1].size() > 1 && s.nodePath[1][0] == '[') {
-      const std::uint32_t i =
-          static_cast<std::uint32_t>(std::strtoul(s.nodePath[1].c_str() + 1, nullptr, 10));
-      if (i < top->children.size()) object = i;
-    }
-    model.sourceObjects.push_back(object);
-  }
 }
 
 }  // namespace
@@ -148,7 +102,9 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
     model.sourceColors.push_back(s.color);
     model.sourceMaterials.push_back(s.material);
   }
-  AssignObjects(scene.root, evaluated.sources, model);
+  io::SceneObjects objects = io::FindSceneObjects(scene.root, evaluated.sources, model.settings);
+  model.sourceObjects = std::move(objects.sourceObjects);
+  model.objectNames = std::move(objects.names);
   return model;
 }
 

@@ -11,32 +11,12 @@
 #include <vector>
 
 #include "coons/io/mesh_readers.h"
-#include "coons/io/scene_settings.h"
+#include "coons/io/scene_export.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
 
 namespace coons::io {
-
-/// What the glTF and 3MF writers know about a mesh's parts beyond its triangles. Every vector
-/// is indexed by the mesh's source ids and may be empty (then nothing is known for any id).
-struct SceneExport {
-  /// Colour (sRGB RGBA in 0..1) of each source id, if the scene gave it one.
-  std::vector<std::optional<kernel::Vec4>> sourceColors;
-  /// Scene material (an index into `materials`) of each source id, if any. A material wins
-  /// over a colour.
-  std::vector<std::optional<std::uint32_t>> sourceMaterials;
-  std::vector<SceneMaterial> materials;
-  /// Top-level object (an index into `objectNames`) of each source id. Source ids without an
-  /// entry belong to one object named "model".
-  std::vector<std::uint32_t> sourceObjects;
-  std::vector<std::string> objectNames;
-  /// The scene's camera and lights (glTF only).
-  std::optional<SceneCamera> camera;
-  std::vector<SceneLight> lights;
-  /// One object holding every triangle instead of one per top-level object.
-  bool flatten = false;
-};
 
 struct GltfOptions {
   SceneExport scene;

@@ -1,0 +1,274 @@
+// Real consumers of the glTF and 3MF files Coons writes, over every example scene:
+//  - the Khronos glTF-Validator: 0 errors, 0 warnings, 0 infos (unused data is an info);
+//  - three.js's GLTFLoader and 3MFLoader in Node: triangle counts, bounding boxes, node names
+//    and per-material colours and triangle counts equal what the scene says;
+//  - assimp (`assimp info`): the same triangle counts;
+//  - Coons' own readers: the same triangles (bit-exact in float32 for GLB) and volume.
+// The Node tools live in tests/consumers (package.json + lock; `make node-deps` installs
+// them). The tests skip when node is absent, and fail when it is present without them.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "coons/csg/evaluate.h"
+#include "coons/io/atomic_file.h"
+#include "coons/io/gltf.h"
+#include "coons/io/scene_export.h"
+#include "coons/io/scene_reader.h"
+#include "coons/io/threemf.h"
+#include "coons/kernel/mesh_measures.h"
+#include "gltf_consumer_tools.h"
+
+namespace coons::io {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+using test::AssimpFaces;
+using test::Inspect;
+
+double SrgbToLinearRef(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+// The float32 a double rounds to, as a double (a call, so that no optimizer folds the round
+// trip).
+[[gnu::noinline]] double Float32(double v) {
+  volatile float f = static_cast<float>(v);
+  return f;
+}
+
+struct Exported {
+  std::string name;
+  kernel::Mesh mesh;
+  SceneExport scene;
+};
+
+Exported Evaluate(const fs::path& scad) {
+  Exported e;
+  e.name = scad.stem().string();
+  auto scene = ReadScene(scad.string());
+  EXPECT_TRUE(scene.ok()) << scene.error().ToString();
+  if (!scene.ok()) return e;
+  auto model = csg::Evaluate(scene->root);
+  EXPECT_TRUE(model.ok()) << model.error().ToString();
+  if (!model.ok()) return e;
+  e.mesh = model->mesh;
+  for (const csg::SourceInfo& s : model->sources) {
+    e.scene.sourceColors.push_back(s.color);
+    e.scene.sourceMaterials.push_back(s.material);
+  }
+  SceneObjects objects = FindSceneObjects(scene->root, model->sources, scene->settings);
+  e.scene.sourceObjects = objects.sourceObjects;
+  e.scene.objectNames = objects.names;
+  e.scene.materials = scene->settings.materials;
+  e.scene.camera = scene->settings.camera;
+  e.scene.lights = scene->settings.lights;
+  return e;
+}
+
+// What a consumer should see per material: the display colour (sRGB, alpha) of each
+// triangle as the scene gives it, counted. Derived from the scene, not from the writer.
+std::map<std::array<double, 4>, int> ExpectedColours(const Exported& e, bool quantize) {
+  std::map<std::array<double, 4>, int> out;
+  for (std::size_t t = 0; t < e.mesh.TriangleCount(); ++t) {
+    const std::uint32_t s = e.mesh.SourceId(t);
+    std::array<double, 4> c{0.8, 0.8, 0.8, 1.0};
+    if (s < e.scene.sourceMaterials.size() && e.scene.sourceMaterials[s]) {
+      const SceneMaterial& m = e.scene.materials[*e.scene.sourceMaterials[s]];
+      c = {m.diffuse.r, m.diffuse.g, m.diffuse.b, m.opacity};
+    } else if (s < e.scene.sourceColors.size() && e.scene.sourceColors[s]) {
+      const kernel::Vec4& v = *e.scene.sourceColors[s];
+      c = {v.r, v.g, v.b, v.a};
+    }
+    for (double& v : c) {
+      v = std::clamp(v, 0.0, 1.0);
+      if (quantize) v = std::round(v * 255.0) / 255.0;  // 3MF's #RRGGBBAA
+    }
+    ++out[c];
+  }
+  return out;
+}
+
+// three.js's materials, as (sRGB colour, opacity) -> triangles, matched to the expected
+// colours within `tolerance` (three.js stores linear colours).
+void ExpectColoursMatch(const Json& materials, std::map<std::array<double, 4>, int> expected,
+                        double tolerance, bool checkTransparent) {
+  for (const Json& m : materials) {
+    const double r = m["color"][0], g = m["color"][1], b = m["color"][2];
+    const double opacity = m["opacity"];
+    bool found = false;
+    for (auto it = expected.begin(); it != expected.end(); ++it) {
+      const auto& c = it->first;
+      if (std::abs(SrgbToLinearRef(c[0]) - r) <= tolerance &&
+          std::abs(SrgbToLinearRef(c[1]) - g) <= tolerance &&
+          std::abs(SrgbToLinearRef(c[2]) - b) <= tolerance && std::abs(c[3] - opacity) <= 1e-9) {
+        EXPECT_EQ(m["triangles"].get<int>(), it->second) << m.dump();
+        if (checkTransparent) {
+          EXPECT_EQ(m["transparent"].get<bool>(), c[3] < 1.0) << m.dump();
+        }
+        expected.erase(it);
+        found = true;
+        break;
+      }
+    }
+    EXPECT_TRUE(found) << "three.js material not in the scene: " << m.dump();
+  }
+  for (const auto& [c, n] : expected)
+    ADD_FAILURE() << "scene colour " << c[0] << " " << c[1] << " " << c[2] << " " << c[3] << " ("
+                  << n << " triangles) not seen by three.js";
+}
+
+// The mesh's box in float32, in glTF's frame (x, z, -y) or as is.
+std::pair<kernel::Vec3, kernel::Vec3> FloatBox(const kernel::Mesh& m, bool yUp) {
+  kernel::Vec3 lo(INFINITY), hi(-INFINITY);
+  for (const kernel::Vec3& p : m.positions) {
+    const kernel::Vec3 q = yUp ? kernel::Vec3(p.x, p.z, -p.y) : p;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], Float32(q[k]));
+      hi[k] = std::max(hi[k], Float32(q[k]));
+    }
+  }
+  return {lo, hi};
+}
+
+class Consumers : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (!test::HaveNode()) GTEST_SKIP() << "node is not installed: the consumer tests skip";
+    const std::string missing = test::MissingNodePackages();
+    ASSERT_TRUE(missing.empty()) << missing;
+    dir_ = fs::temp_directory_path() /
+           ("coons_consumers_" + std::to_string(::getpid()) + "_" + GetParam());
+    fs::create_directories(dir_);
+    model_ = Evaluate(fs::path(COONS_SOURCE_DIR) / "examples" / (GetParam() + ".scad"));
+    ASSERT_GT(model_.mesh.TriangleCount(), 0u);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!dir_.empty()) fs::remove_all(dir_, ec);
+  }
+
+  std::string Path(const std::string& suffix) const {
+    return (dir_ / (model_.name + suffix)).string();
+  }
+
+  fs::path dir_;
+  Exported model_;
+};
+
+TEST_P(Consumers, GltfIsValidAndThreeJsAndAssimpSeeWhatTheSceneSays) {
+  GltfOptions options;
+  options.scene = model_.scene;
+  GltfOptions embedded = options;
+  embedded.embedBuffer = true;
+  const std::vector<std::pair<std::string, GltfOptions>> files = {
+      {Path(".glb"), options}, {Path(".gltf"), options}, {Path("_embedded.gltf"), embedded}};
+  const auto [lo, hi] = FloatBox(model_.mesh, true);
+  std::vector<std::string> paths;
+  for (const auto& [file, opts] : files) {
+    ASSERT_TRUE(WriteGltf(file, model_.mesh, opts).ok());
+    paths.push_back(file);
+  }
+  test::ExpectValidGltf(paths);
+  const std::vector<Json> seen = Inspect("three", paths);
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    SCOPED_TRACE(paths[i]);
+    const Json& three = seen[i];
+    ASSERT_FALSE(three.contains("error")) << three.dump(1);
+    EXPECT_EQ(three["triangles"], model_.mesh.TriangleCount());
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_DOUBLE_EQ(three["min"][k].get<double>(), lo[k]) << k;
+      EXPECT_DOUBLE_EQ(three["max"][k].get<double>(), hi[k]) << k;
+    }
+    ExpectColoursMatch(three["materials"], ExpectedColours(model_, false), 1e-9, true);
+    EXPECT_EQ(three["cameras"], model_.scene.camera ? 1 : 0);
+    EXPECT_EQ(three["lights"], model_.scene.lights.size());
+    EXPECT_EQ(AssimpFaces(paths[i]), static_cast<long>(model_.mesh.TriangleCount()))
+        << "assimp info " << paths[i];
+  }
+  // Node names: each name Coons wrote reaches three.js unchanged.
+  const Json& three = seen[0];
+  std::string bytes = *ReadFile(Path(".glb"));
+  std::uint32_t jsonLength = 0;
+  std::memcpy(&jsonLength, bytes.data() + 12, 4);
+  const Json doc = Json::parse(bytes.substr(20, jsonLength));
+  for (const Json& node : doc["nodes"]) {
+    const std::string name = node["name"];
+    EXPECT_NE(std::find(three["names"].begin(), three["names"].end(), name), three["names"].end())
+        << "three.js renamed node " << name;
+  }
+}
+
+TEST_P(Consumers, ThreeMfReachesThreeJsAndAssimpWithItsColours) {
+  ThreeMfOptions options;
+  options.scene = model_.scene;
+  const std::string file = Path(".3mf");
+  ASSERT_TRUE(WriteThreeMf(file, model_.mesh, options).ok());
+  const Json three = Inspect("three", {file})[0];
+  ASSERT_FALSE(three.contains("error")) << three.dump(1);
+  EXPECT_EQ(three["triangles"], model_.mesh.TriangleCount());
+  const auto [lo, hi] = FloatBox(model_.mesh, false);
+  for (int k = 0; k < 3; ++k) {  // six decimals, truncated (lib3mf 1.8)
+    EXPECT_NEAR(three["min"][k].get<double>(), lo[k], 1.0e-6 + 1e-6 * std::abs(lo[k])) << k;
+    EXPECT_NEAR(three["max"][k].get<double>(), hi[k], 1.0e-6 + 1e-6 * std::abs(hi[k])) << k;
+  }
+  // three.js converts #RRGGBB to linear with its own sRGB curve (float32 constants).
+  ExpectColoursMatch(three["materials"], ExpectedColours(model_, true), 1e-6, false);
+  EXPECT_EQ(AssimpFaces(file), static_cast<long>(model_.mesh.TriangleCount()));
+}
+
+TEST_P(Consumers, RoundTripsKeepTrianglesAndVolume) {
+  GltfOptions gltf;
+  gltf.scene = model_.scene;
+  ASSERT_TRUE(WriteGltf(Path(".glb"), model_.mesh, gltf).ok());
+  auto back = ReadGltf(Path(".glb"));
+  ASSERT_TRUE(back.ok()) << back.error().ToString();
+  ASSERT_EQ(back->mesh.TriangleCount(), model_.mesh.TriangleCount());
+  // Same triangles, each corner the float32 of the original: compared as sets of corner
+  // triples, since primitives group triangles by object and material.
+  auto corners = [](const kernel::Mesh& m, bool toFloat) {
+    std::vector<std::array<double, 9>> tris;
+    for (const kernel::Triangle& t : m.triangles) {
+      std::array<double, 9> c;
+      for (int k = 0; k < 3; ++k)
+        for (int d = 0; d < 3; ++d)
+          c[3 * k + d] = toFloat ? Float32(m.positions[t[k]][d]) : m.positions[t[k]][d];
+      tris.push_back(c);
+    }
+    std::sort(tris.begin(), tris.end());
+    return tris;
+  };
+  EXPECT_TRUE(corners(back->mesh, false) == corners(model_.mesh, true));
+  const double volume = kernel::SignedVolume(model_.mesh);
+  EXPECT_NEAR(kernel::SignedVolume(back->mesh), volume, 1e-6 * std::abs(volume));
+  ThreeMfOptions threeMf;
+  threeMf.scene = model_.scene;
+  ASSERT_TRUE(WriteThreeMf(Path(".3mf"), model_.mesh, threeMf).ok());
+  auto back3 = ReadThreeMf(Path(".3mf"));
+  ASSERT_TRUE(back3.ok()) << back3.error().ToString();
+  EXPECT_EQ(back3->mesh.TriangleCount(), model_.mesh.TriangleCount());
+  EXPECT_NEAR(kernel::SignedVolume(back3->mesh), volume, 1e-5 * std::abs(volume));
+}
+
+std::vector<std::string> Examples() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(fs::path(COONS_SOURCE_DIR) / "examples"))
+    if (e.path().extension() == ".scad") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, Consumers, ::testing::ValuesIn(Examples()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace coons::io
