@@ -36,7 +36,7 @@ PACKAGES := cmake make g++ pkg-config \
   libosmesa6-dev libsisl-dev \
   lib3mf-dev libzip-dev assimp-utils
 
-.PHONY: all deps configure build run test check test-release test-asan asan-build bench clean
+.PHONY: all deps node-deps configure build run test check test-release test-asan asan-build bench clean
 
 all: build
 
@@ -54,6 +54,18 @@ deps:
 	  fi; \
 	fi
 
+# The npm packages of the consumer tests (tests/consumers: glTF-Validator, three.js), from the
+# committed lockfile. Nothing runs (and nothing is fetched) when they are installed and the
+# lockfile has not changed since; without npm the consumer tests skip.
+CONSUMERS := tests/consumers
+node-deps:
+	@if ! command -v npm >/dev/null 2>&1; then \
+	  echo "coons: npm not found: the glTF/3MF consumer tests will skip"; \
+	elif [ ! -f $(CONSUMERS)/node_modules/.package-lock.json ] || \
+	     [ $(CONSUMERS)/package-lock.json -nt $(CONSUMERS)/node_modules/.package-lock.json ]; then \
+	  npm ci --prefix $(CONSUMERS) --no-audit --no-fund; \
+	fi
+
 configure: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DCOONS_TESTS=ON -DCOONS_BENCH=ON -DCOONS_CROSSCHECK=ON $(CMAKE_ARGS)
 
@@ -65,6 +77,8 @@ run: build
 	$(COONS) render examples/demo.scad -o out/demo.png
 	$(COONS) export examples/demo.scad -o out/demo.obj
 	$(COONS) export examples/demo.scad -o out/demo.stl
+	$(COONS) export examples/demo.scad -o out/demo.glb
+	$(COONS) export examples/demo.scad -o out/demo.3mf
 	$(COONS) info examples/demo.scad
 
 # `make test` is what CI runs: the suite in the Release build, then again under the
@@ -73,14 +87,14 @@ test: test-release test-asan
 
 check: test-release
 
-test-release: build
+test-release: build node-deps
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 asan-build: deps
 	cmake -S . -B $(ASAN_BUILD) $(ASAN_CMAKE_ARGS) $(CMAKE_ARGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 
-test-asan: asan-build
+test-asan: asan-build node-deps
 	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) --timeout 3000 \
 	  $(if $(ASAN_EXCLUDE_LABELS),--label-exclude '$(ASAN_EXCLUDE_LABELS)') \
 	  $(if $(ASAN_EXCLUDE_TESTS),--exclude-regex '$(ASAN_EXCLUDE_TESTS)')

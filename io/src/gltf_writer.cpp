@@ -191,8 +191,10 @@ void AddLights(const std::vector<SceneLight>& lights, Json& doc, Json& sceneNode
     def["type"] = l.type == SceneLight::Type::kDirectional ? "directional"
                   : l.type == SceneLight::Type::kPoint     ? "point"
                                                            : "spot";
+    // The scene gives no cone: the renderer's (render::Light) 20 and 30 degrees.
     if (l.type == SceneLight::Type::kSpot)
-      def["spot"] = {{"innerConeAngle", 0.0}, {"outerConeAngle", kernel::kPi / 4.0}};
+      def["spot"] = {{"innerConeAngle", 20.0 * kernel::kPi / 180.0},
+                     {"outerConeAngle", 30.0 * kernel::kPi / 180.0}};
     defs.push_back(std::move(def));
     Json node = {{"name", name}, {"translation", Vec3Json(pos)}};
     if (aimed) node["rotation"] = LookRotation(dir, kernel::Vec3(0, 1, 0));

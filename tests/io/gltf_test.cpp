@@ -268,6 +268,21 @@ TEST(Gltf, CameraAndLightsOnlyDeclareTheExtensionWhenThereAreLights) {
   EXPECT_DOUBLE_EQ(lights[1]["color"][1].get<double>(), SrgbToLinearRef(0.5));
 }
 
+TEST(Gltf, VertexColoursAreWrittenAsColor0) {
+  const kernel::Mesh m = Cube();
+  GltfOptions options;
+  for (const kernel::Vec3& p : m.positions) options.vertexColors.push_back({p / 2.0, 1.0});
+  ASSERT_TRUE(WriteGltf(TempPath("vc.glb"), m, options).ok());
+  const Json doc = GlbJson(TempPath("vc.glb"));
+  const Json& attrs = doc["meshes"][0]["primitives"][0]["attributes"];
+  ASSERT_TRUE(attrs.contains("COLOR_0"));
+  const Json& acc = doc["accessors"][attrs["COLOR_0"].get<int>()];
+  EXPECT_EQ(acc["type"], "VEC4");
+  EXPECT_EQ(acc["count"], doc["accessors"][attrs["POSITION"].get<int>()]["count"]);
+  options.vertexColors.pop_back();
+  EXPECT_EQ(WriteGltf(TempPath("vc2.glb"), m, options).error().code(), ErrorCode::kInvalidArgument);
+}
+
 TEST(Gltf, GlbRoundTripIsBitExactInFloat32) {
   kernel::Mesh m = Sphere();
   // Coordinates that float32 holds exactly (multiples of 2^-20 below 2) come back exactly.

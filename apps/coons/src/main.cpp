@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   TuneMalloc(argv);
   CLI::App app{
       "coons: a solid-modeling kernel. Reads OpenSCAD-style scenes (.scad, .csg) and meshes\n"
-      "(.obj, .stl, .off), evaluates CSG exactly, exports OBJ/STL and renders PNG images.\n"
+      "(.obj, .stl, .off, .gltf, .glb, .3mf), evaluates CSG exactly, exports OBJ/STL/glTF/3MF\n"
+      "and renders PNG images.\n"
       "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal error.",
       "coons"};
   app.require_subcommand(1);
