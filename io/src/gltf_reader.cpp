@@ -1,16 +1,15 @@
 // glTF 2.0 reader: triangles of the default scene, transforms applied, colours kept.
-#include <bit>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <unordered_map>
 
 #include "coons/io/atomic_file.h"
 #include "coons/io/gltf.h"
 #include "coons/kernel/transform.h"
 #include "gltf_primitive.h"
+#include "point_weld.h"
 
 namespace coons::io {
 namespace {
@@ -276,14 +275,6 @@ Result<kernel::Transform> NodeTransform(const Json& node, const std::string& pat
   return xf;
 }
 
-struct VecHash {
-  std::size_t operator()(const kernel::Vec3& v) const {
-    std::uint64_t h = 0;
-    for (double d : {v.x, v.y, v.z}) h = (h ^ std::bit_cast<std::uint64_t>(d)) * 0x9E3779B97F4A7C15;
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
-
 class MeshCollector {
  public:
   MeshCollector(Document& doc, const MeshReadOptions& options) : doc_(doc), options_(options) {}
@@ -337,13 +328,8 @@ class MeshCollector {
     COONS_ASSIGN_OR_RETURN(std::uint32_t source, SourceOf(prim, path));
     std::vector<std::uint32_t> welded(vertexCount);
     for (std::size_t v = 0; v < vertexCount; ++v) {
-      kernel::Vec3 p =
-          detail::FromGltfFrame(xf.ApplyPoint({pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]}));
-      p += kernel::Vec3(0.0);  // -0 -> +0, so that equal points merge
-      auto [it, inserted] =
-          weld_.emplace(p, static_cast<std::uint32_t>(out_.mesh.positions.size()));
-      if (inserted) out_.mesh.positions.push_back(p);
-      welded[v] = it->second;
+      const kernel::Vec3 p = xf.ApplyPoint({pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]});
+      welded[v] = weld_.Add(detail::FromGltfFrame(p), out_.mesh.positions);
     }
     const bool flip = glm::determinant(kernel::Mat3(xf.matrix())) < 0.0;
     for (std::size_t c = 0; c < corners; c += 3) {
@@ -392,7 +378,7 @@ class MeshCollector {
   Document& doc_;
   const MeshReadOptions& options_;
   ImportedMesh out_;
-  std::unordered_map<kernel::Vec3, std::uint32_t, VecHash> weld_;
+  detail::PointWelder weld_;
   std::map<std::int64_t, std::uint32_t> sources_;
 };
 

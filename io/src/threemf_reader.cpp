@@ -1,15 +1,14 @@
 // 3MF import through lib3mf: build items, components, base materials and colours.
 #include <Model/COM/NMR_DLLInterfaces.h>
 
-#include <bit>
 #include <map>
 #include <tuple>
-#include <unordered_map>
 #include <vector>
 
 #include "coons/io/atomic_file.h"
 #include "coons/io/threemf.h"
 #include "coons/kernel/transform.h"
+#include "point_weld.h"
 #include "threemf_handle.h"
 
 namespace coons::io {
@@ -34,14 +33,6 @@ kernel::Transform FromLib3mf(const NMR::MODELTRANSFORM& t) {
     for (int c = 0; c < 4; ++c) m[c][r] = t.m_fFields[r][c];
   return kernel::Transform(m);
 }
-
-struct VecHash {
-  std::size_t operator()(const kernel::Vec3& v) const {
-    std::uint64_t h = 0;
-    for (double d : {v.x, v.y, v.z}) h = (h ^ std::bit_cast<std::uint64_t>(d)) * 0x9E3779B97F4A7C15;
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
 
 class Collector {
  public:
@@ -101,12 +92,7 @@ class Collector {
     std::vector<std::uint32_t> welded(vertexCount);
     for (DWORD v = 0; v < vertexCount; ++v) {
       const float* f = vertices[v].m_fPosition;
-      kernel::Vec3 p = xf.ApplyPoint({f[0], f[1], f[2]});
-      p += kernel::Vec3(0.0);
-      auto [it, inserted] =
-          weld_.emplace(p, static_cast<std::uint32_t>(out_.mesh.positions.size()));
-      if (inserted) out_.mesh.positions.push_back(p);
-      welded[v] = it->second;
+      welded[v] = weld_.Add(xf.ApplyPoint({f[0], f[1], f[2]}), out_.mesh.positions);
     }
     const bool flip = glm::determinant(kernel::Mat3(xf.matrix())) < 0.0;
     for (DWORD t = 0; t < triangleCount; ++t) {
@@ -184,7 +170,7 @@ class Collector {
   Lib3mfObj model_;
   const MeshReadOptions& options_;
   ImportedMesh out_;
-  std::unordered_map<kernel::Vec3, std::uint32_t, VecHash> weld_;
+  detail::PointWelder weld_;
   std::map<Key, std::uint32_t> sources_;
 };
 
