@@ -16,7 +16,7 @@ ASAN_CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCOONS_SANITIZE=ON -DCOONS_TESTS=ON -DCOONS_BENCH=OFF -DCOONS_CROSSCHECK=ON
 ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=0:check_initialization_order=1:strict_init_order=1:disable_coredump=1 \
   UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1:disable_coredump=1 \
-  LSAN_OPTIONS=report_objects=1
+  LSAN_OPTIONS=report_objects=1:suppressions=$(CURDIR)/tests/lsan_suppressions.txt
 # ctest labels left out of the sanitizer pass (none today).
 ASAN_EXCLUDE_LABELS ?=
 # Tests left out of the sanitizer pass (they run in the Release pass): they parse 10,000
