@@ -311,8 +311,9 @@ Result<kernel::Mesh> ReadMesh(const std::string& path, const MeshReadOptions& op
     if (!read.ok()) return std::move(read).error();
     return std::move(read).value().mesh;
   }
-  return MakeError(ErrorCode::kInvalidArgument, "cannot read '" + path + "': unknown extension '" +
-                                                    ext + "' (supported: .obj, .stl, .off, .gltf, .glb, .3mf)");
+  return MakeError(ErrorCode::kInvalidArgument,
+                   "cannot read '" + path + "': unknown extension '" + ext +
+                       "' (supported: .obj, .stl, .off, .gltf, .glb, .3mf)");
 }
 
 }  // namespace coons::io

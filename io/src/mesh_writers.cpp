@@ -124,7 +124,8 @@ Status WriteMesh(const std::string& path, const kernel::Mesh& mesh, const ObjOpt
     return WriteGltf(path, mesh, gltf);
   }
   return MakeError(ErrorCode::kInvalidArgument, "cannot write '" + path + "': unknown extension '" +
-                                                    ext + "' (supported: .obj, .stl, .gltf, .glb, .3mf)");
+                                                    ext +
+                                                    "' (supported: .obj, .stl, .gltf, .glb, .3mf)");
 }
 
 }  // namespace coons::io
