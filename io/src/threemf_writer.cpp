@@ -3,6 +3,7 @@
 #include <zip.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -157,6 +158,9 @@ Result<std::string> Rezip(const std::string& package) {
       zip_discard(out);
       return fail(why);
     }
+    // Deflate level 6: libzip's default 9 takes three times as long for 6% less (1M
+    // triangles: 7.4 MB in 6.8 s against 6.8 MB in 19 s).
+    zip_set_file_compression(out, static_cast<zip_uint64_t>(index), ZIP_CM_DEFLATE, 6);
     // A fixed time (2000-01-01) keeps the package the same from run to run.
     zip_file_set_mtime(out, static_cast<zip_uint64_t>(index), 946728000, 0);
   }
@@ -175,6 +179,26 @@ Result<std::string> Rezip(const std::string& package) {
   if (!ok) return fail("cannot read the new archive back");
   return bytes;
 }
+
+// Where lib3mf writes the package: a growing buffer with a write position (the ZIP writer
+// seeks back to patch headers).
+struct Sink {
+  std::string data;
+  std::size_t position = 0;
+  static std::uint32_t Write(const BYTE* bytes, std::uint32_t size, void* user) {
+    Sink& s = *static_cast<Sink*>(user);
+    if (s.position + size > s.data.size()) s.data.resize(s.position + size);
+    std::memcpy(s.data.data() + s.position, bytes, size);
+    s.position += size;
+    return 0;
+  }
+  static std::uint32_t Seek(std::uint64_t position, void* user) {
+    Sink& s = *static_cast<Sink*>(user);
+    if (position > s.data.size()) return 1;
+    s.position = static_cast<std::size_t>(position);
+    return 0;
+  }
+};
 
 Result<std::string> Package(const kernel::Mesh& mesh, const ThreeMfOptions& options) {
   COONS_ASSIGN_OR_RETURN(DWORD unit, UnitOf(options.units));
@@ -219,13 +243,13 @@ Result<std::string> Package(const kernel::Mesh& mesh, const ThreeMfOptions& opti
   COONS_3MF(model.get(), "creating the writer",
             NMR::lib3mf_model_querywriter(model.get(), "3mf", &writerRaw));
   Lib3mfHandle writer(writerRaw);
-  ULONG64 size = 0;
-  COONS_3MF(writer.get(), "sizing the package",
-            NMR::lib3mf_writer_getstreamsize(writer.get(), &size));
-  std::string bytes(size, '\0');
-  COONS_3MF(
-      writer.get(), "writing the package",
-      NMR::lib3mf_writer_writetobuffer(writer.get(), reinterpret_cast<BYTE*>(bytes.data()), size));
+  // One pass into memory (lib3mf's getstreamsize would write the whole package once more
+  // to measure it). lib3mf 1.x's callbacks return 0 for success.
+  Sink sink;
+  COONS_3MF(writer.get(), "writing the package",
+            NMR::lib3mf_writer_writetocallback(writer.get(), reinterpret_cast<void*>(&Sink::Write),
+                                               reinterpret_cast<void*>(&Sink::Seek), &sink));
+  const std::string& bytes = sink.data;
   return Rezip(bytes);
 }
 
