@@ -1,26 +1,11 @@
 #include "gltf_primitive.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <unordered_map>
+#include <cstring>
 
 namespace coons::io::detail {
 namespace {
-
-struct CornerKey {
-  std::uint32_t vertex;
-  std::array<std::uint32_t, 3> normal;
-  bool operator==(const CornerKey&) const = default;
-};
-
-struct CornerHash {
-  std::size_t operator()(const CornerKey& k) const {
-    std::uint64_t h = k.vertex * 0x9E3779B97F4A7C15ull;
-    for (std::uint32_t n : k.normal) h = (h ^ n) * 0xBF58476D1CE4E5B9ull;
-    return static_cast<std::size_t>(h ^ (h >> 31));
-  }
-};
 
 std::array<float, 3> ToFloat(const kernel::Vec3& v) {
   return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
@@ -56,13 +41,16 @@ GltfPrimitiveData BuildPrimitive(const kernel::Mesh& mesh,
     const double len = glm::length(weighted[i]);
     unit[i] = len > 0.0 && std::isfinite(len) ? weighted[i] / len : kernel::Vec3(0.0);
   }
-  // Triangles around each vertex (compressed rows over the vertices this primitive uses).
-  std::unordered_map<std::uint32_t, std::uint32_t> local;
-  std::vector<std::uint32_t> rowStart;
+  // Triangles around each vertex (compressed rows over the vertices this primitive uses),
+  // indexed through a table over the mesh's vertices: the hash maps this replaced took most
+  // of the time.
+  constexpr std::uint32_t kNone = UINT32_MAX;
+  std::vector<std::uint32_t> local(mesh.positions.size(), kNone);
+  std::uint32_t localCount = 0;
   for (std::uint32_t tri : triangles)
     for (std::uint32_t v : mesh.triangles[tri])
-      if (local.emplace(v, static_cast<std::uint32_t>(local.size())).second) rowStart.push_back(0);
-  rowStart.push_back(0);
+      if (local[v] == kNone) local[v] = localCount++;
+  std::vector<std::uint32_t> rowStart(localCount + 1, 0);
   for (std::uint32_t tri : triangles)
     for (std::uint32_t v : mesh.triangles[tri]) ++rowStart[local[v] + 1];
   for (std::size_t i = 1; i < rowStart.size(); ++i) rowStart[i] += rowStart[i - 1];
@@ -75,13 +63,15 @@ GltfPrimitiveData BuildPrimitive(const kernel::Mesh& mesh,
   const bool flat = creaseDegrees <= 0.0;
   const double cosCrease = std::cos(std::min(creaseDegrees, 180.0) * kernel::kPi / 180.0);
   const kernel::Vec3 up{0.0, 1.0, 0.0};
-  std::unordered_map<CornerKey, std::uint32_t, CornerHash> vertices;
+  // The output vertices of each local vertex, as a chain: first[local], then next[output].
+  std::vector<std::uint32_t> first(localCount, kNone);
+  std::vector<std::uint32_t> next;
   out.indices.reserve(3 * n);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t v : mesh.triangles[triangles[i]]) {
+      const std::uint32_t row = local[v];
       kernel::Vec3 sum = weighted[i];
       if (!flat) {
-        const std::uint32_t row = local[v];
         sum = kernel::Vec3(0.0);
         for (std::uint32_t k = rowStart[row]; k < rowStart[row + 1]; ++k) {
           const std::uint32_t f = around[k];
@@ -93,12 +83,14 @@ GltfPrimitiveData BuildPrimitive(const kernel::Mesh& mesh,
       }
       const kernel::Vec3 fallback = unit[i] != kernel::Vec3(0.0) ? unit[i] : up;
       const std::array<float, 3> normal = UnitFloat(sum, fallback);
-      const CornerKey key{
-          v,
-          {std::bit_cast<std::uint32_t>(normal[0]), std::bit_cast<std::uint32_t>(normal[1]),
-           std::bit_cast<std::uint32_t>(normal[2])}};
-      auto [it, inserted] = vertices.emplace(key, static_cast<std::uint32_t>(out.positions.size()));
-      if (inserted) {
+      // Corners share a vertex when their normals are equal bit for bit.
+      std::uint32_t o = first[row];
+      while (o != kNone && std::memcmp(out.normals[o].data(), normal.data(), sizeof normal) != 0)
+        o = next[o];
+      if (o == kNone) {
+        o = static_cast<std::uint32_t>(out.positions.size());
+        next.push_back(first[row]);
+        first[row] = o;
         out.positions.push_back(ToFloat(ToGltfFrame(mesh.positions[v])));
         out.normals.push_back(normal);
         if (!vertexColors.empty()) {
@@ -109,7 +101,7 @@ GltfPrimitiveData BuildPrimitive(const kernel::Mesh& mesh,
                                 static_cast<float>(std::clamp(c.a, 0.0, 1.0))});
         }
       }
-      out.indices.push_back(it->second);
+      out.indices.push_back(o);
     }
   }
   return out;

@@ -158,7 +158,7 @@ Result<std::string> Rezip(const std::string& package) {
       zip_discard(out);
       return fail(why);
     }
-    // Deflate level 6: libzip's default 9 takes three times as long for 6% less (1M
+    // Deflate level 6: libzip's default 9 takes three times as long for 8% less (1M
     // triangles: 7.4 MB in 6.8 s against 6.8 MB in 19 s).
     zip_set_file_compression(out, static_cast<zip_uint64_t>(index), ZIP_CM_DEFLATE, 6);
     // A fixed time (2000-01-01) keeps the package the same from run to run.
