@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "coons/io/atomic_file.h"
 #include "coons/io/mesh_readers.h"
@@ -472,6 +473,69 @@ TEST(Gltf, FailedWritesLeaveBothOldFilesInPlace) {
   EXPECT_EQ(WriteGltf(TempPath("no/such/dir/x.glb"), Cube()).error().code(), ErrorCode::kIo);
   for (const auto& entry : fs::directory_iterator(fs::path(path).parent_path()))
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+}  // namespace
+}  // namespace coons::io
+
+namespace coons::io {
+namespace {
+
+// Bounded mutation fuzzing: flipped, overwritten, inserted and removed bytes of a valid GLB and
+// of a valid .gltf text must give a result or an error, never a crash or an allocation the
+// input does not pay for (the sanitizer pass runs this too).
+std::string Mutate(std::string s, std::mt19937& rng) {
+  const int edits = 1 + static_cast<int>(rng() % 4);
+  for (int e = 0; e < edits && !s.empty(); ++e) {
+    const std::size_t at = rng() % s.size();
+    switch (rng() % 5) {
+      case 0:
+        s[at] = static_cast<char>(s[at] ^ (1 << (rng() % 8)));
+        break;
+      case 1:
+        s[at] = static_cast<char>(rng());
+        break;
+      case 2:
+        s.insert(at, 1, static_cast<char>(rng()));
+        break;
+      case 3:
+        s.erase(at, 1 + rng() % 8);
+        break;
+      default: {  // a large little-endian number, as a count or length would be
+        const std::uint32_t big = 0xFFFFFF00u | (rng() & 0xFF);
+        if (at + 4 <= s.size()) std::memcpy(s.data() + at, &big, 4);
+      }
+    }
+  }
+  return s;
+}
+
+TEST(GltfFuzz, MutatedFilesNeverCrash) {
+  GltfOptions options;
+  options.scene.sourceColors = {kernel::Vec4(1, 0, 0, 1)};
+  kernel::Mesh m = Cube();
+  m.SetSourceId(0);
+  ASSERT_TRUE(WriteGltf(TempPath("seed.glb"), m, options).ok());
+  options.embedBuffer = true;
+  ASSERT_TRUE(WriteGltf(TempPath("seed.gltf"), m, options).ok());
+  std::mt19937 rng(20261222);
+  int accepted = 0;
+  for (const std::string& seedName : {std::string("seed.glb"), std::string("seed.gltf")}) {
+    const std::string seed = *ReadFile(TempPath(seedName));
+    for (int i = 0; i < 1500; ++i) {
+      auto r = ParseGltf(Mutate(seed, rng), "fuzz", "");
+      if (r.ok()) {
+        ++accepted;
+        EXPECT_TRUE(r->mesh.IndicesValid());
+      } else {
+        EXPECT_TRUE(r.error().code() == ErrorCode::kParse ||
+                    r.error().code() == ErrorCode::kUnsupported ||
+                    r.error().code() == ErrorCode::kLimitExceeded)
+            << r.error().ToString();
+      }
+    }
+  }
+  EXPECT_GT(accepted, 0);  // some mutations (e.g. in padding or names) keep the file valid
 }
 
 }  // namespace

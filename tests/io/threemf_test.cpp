@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <random>
 
 #include "coons/io/atomic_file.h"
 #include "coons/io/mesh_readers.h"
@@ -217,6 +218,38 @@ TEST(ThreeMf, FailedWriteLeavesTheOldFile) {
   broken.triangles[0][0] = 99;
   EXPECT_EQ(WriteThreeMf(path, broken).error().code(), ErrorCode::kInvalidArgument);
   EXPECT_EQ(*ReadFile(path), old);
+}
+
+}  // namespace
+}  // namespace coons::io
+
+namespace coons::io {
+namespace {
+
+// Bounded mutation fuzzing of a 3MF package through lib3mf: errors, never a crash.
+TEST(ThreeMfFuzz, MutatedPackagesNeverCrash) {
+  ThreeMfOptions options;
+  options.scene.sourceColors = {kernel::Vec4(1, 0, 0, 1)};
+  kernel::Mesh m = Cube();
+  m.SetSourceId(0);
+  ASSERT_TRUE(WriteThreeMf(TempPath("seed.3mf"), m, options).ok());
+  const std::string seed = *ReadFile(TempPath("seed.3mf"));
+  std::mt19937 rng(20261222);
+  for (int i = 0; i < 300; ++i) {
+    std::string s = seed;
+    for (int e = 0; e < 1 + static_cast<int>(rng() % 3); ++e) {
+      const std::size_t at = rng() % s.size();
+      s[at] = static_cast<char>(rng());
+    }
+    auto r = ParseThreeMf(s, "fuzz.3mf");
+    if (r.ok()) {
+      EXPECT_TRUE(r->mesh.IndicesValid());
+    } else {
+      EXPECT_TRUE(r.error().code() == ErrorCode::kParse ||
+                  r.error().code() == ErrorCode::kLimitExceeded)
+          << r.error().ToString();
+    }
+  }
 }
 
 }  // namespace
