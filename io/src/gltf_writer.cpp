@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "coons/io/atomic_file.h"
@@ -159,24 +160,26 @@ bool Finite(const kernel::Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-void AddCamera(const SceneCamera& cam, Json& doc, Json& sceneNodes) {
+void AddCamera(const SceneCamera& cam, std::set<std::string>& names, Json& doc, Json& sceneNodes) {
   const kernel::Vec3 eye = ToGltfFrame(cam.eye);
   const kernel::Vec3 forward = ToGltfFrame(cam.center) - eye;
   if (!Finite(eye) || !(glm::length(forward) > 0.0) || !std::isfinite(glm::length(forward)))
     return;  // no direction to look in
   const double fov = std::clamp(cam.fovDegrees, 1e-3, 179.0) * kernel::kPi / 180.0;
+  const std::string name = detail::UniqueName("camera", names);
   doc["cameras"] = Json::array(
-      {{{"name", "camera"},
+      {{{"name", name},
         {"type", "perspective"},
         {"perspective", {{"yfov", fov}, {"znear", std::max(glm::length(forward) * 1e-3, 1e-6)}}}}});
-  doc["nodes"].push_back({{"name", "camera"},
+  doc["nodes"].push_back({{"name", name},
                           {"camera", 0},
                           {"rotation", LookRotation(forward, ToGltfFrame(cam.up))},
                           {"translation", Vec3Json(eye)}});
   sceneNodes.push_back(doc["nodes"].size() - 1);
 }
 
-void AddLights(const std::vector<SceneLight>& lights, Json& doc, Json& sceneNodes) {
+void AddLights(const std::vector<SceneLight>& lights, std::set<std::string>& names, Json& doc,
+               Json& sceneNodes) {
   Json defs = Json::array();
   for (const SceneLight& l : lights) {
     const kernel::Vec3 pos = ToGltfFrame(l.position);
@@ -184,7 +187,7 @@ void AddLights(const std::vector<SceneLight>& lights, Json& doc, Json& sceneNode
     const bool aimed = l.type != SceneLight::Type::kPoint;
     if (!Finite(pos) || (aimed && (!Finite(dir) || !(glm::length(dir) > 0.0)))) continue;
     const std::size_t index = defs.size();
-    const std::string name = "light_" + std::to_string(index);
+    const std::string name = detail::UniqueName("light_" + std::to_string(index), names);
     Json def = {{"name", name},
                 {"color", LinearColor(l.color)},
                 {"intensity", std::isfinite(l.intensity) ? std::max(l.intensity, 0.0) : 1.0}};
@@ -282,8 +285,11 @@ Result<std::pair<Json, std::string>> BuildDocument(const kernel::Mesh& mesh,
   for (std::size_t m = 0; m < parts.materials.size(); ++m)
     materials.push_back(MaterialJson(parts.materials[m]));
   if (!materials.empty()) doc["materials"] = std::move(materials);
-  if (options.scene.camera) AddCamera(*options.scene.camera, doc, sceneNodes);
-  AddLights(options.scene.lights, doc, sceneNodes);
+  // Node names are unique across objects, camera and lights: three.js renames duplicates.
+  std::set<std::string> nodeNames;
+  for (const detail::PartObject& object : parts.objects) nodeNames.insert(object.name);
+  if (options.scene.camera) AddCamera(*options.scene.camera, nodeNames, doc, sceneNodes);
+  AddLights(options.scene.lights, nodeNames, doc, sceneNodes);
   if (!sceneNodes.empty()) doc["scenes"][0]["nodes"] = std::move(sceneNodes);
   if (doc["nodes"].empty()) doc.erase("nodes");
   std::string bin = buffer.Finish();

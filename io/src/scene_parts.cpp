@@ -36,17 +36,6 @@ namespace {
 
 double Clamp01(double v) { return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; }
 
-// Makes `name` unique in `used` by appending _2, _3, ... (within 63 bytes).
-std::string Unique(std::string name, std::set<std::string>& used) {
-  std::string candidate = name;
-  for (int i = 2; used.count(candidate) > 0; ++i) {
-    const std::string suffix = "_" + std::to_string(i);
-    candidate = name.substr(0, 63 - suffix.size()) + suffix;
-  }
-  used.insert(candidate);
-  return candidate;
-}
-
 std::string HexName(const kernel::Vec4& c) {
   auto byte = [](double v) { return static_cast<int>(std::lround(Clamp01(v) * 255.0)); };
   char buf[32];
@@ -60,6 +49,17 @@ std::string HexName(const kernel::Vec4& c) {
 }
 
 }  // namespace
+
+// Makes `name` unique in `used` by appending _2, _3, ... (within 63 bytes).
+std::string UniqueName(const std::string& name, std::set<std::string>& used) {
+  std::string candidate = name;
+  for (int i = 2; used.count(candidate) > 0; ++i) {
+    const std::string suffix = "_" + std::to_string(i);
+    candidate = name.substr(0, 63 - suffix.size()) + suffix;
+  }
+  used.insert(candidate);
+  return candidate;
+}
 
 double RoughnessFromShininess(double shininess) {
   const double n = std::isfinite(shininess) ? std::max(shininess, 0.0) : kDefaultShininess;
@@ -104,7 +104,7 @@ SceneParts SplitScene(const kernel::Mesh& mesh, const SceneExport& scene) {
         materialIndex.emplace(key, static_cast<std::uint32_t>(parts.materials.size()));
     if (inserted) {
       if (std::get<0>(key) != 2) parts.anyColor = true;
-      m.name = Unique(m.name, usedMaterialNames);
+      m.name = UniqueName(m.name, usedMaterialNames);
       parts.materials.push_back(m);
     }
     return it->second;
@@ -128,7 +128,7 @@ SceneParts SplitScene(const kernel::Mesh& mesh, const SceneExport& scene) {
   for (std::size_t i = 0; i < objectOrder.size(); ++i) {
     const std::uint32_t o = objectOrder[i];
     const std::string fallback = "object_" + std::to_string(i);
-    parts.objects[i].name = Unique(
+    parts.objects[i].name = UniqueName(
         o == UINT32_MAX ? "model" : PortableName(scene.objectNames[o], fallback), usedObjectNames);
     parts.objects[i].trianglesByMaterial.resize(parts.materials.size());
   }

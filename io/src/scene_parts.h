@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct SceneParts {
 
 /// Groups `mesh`'s triangles (indices valid) by object and material as `scene` says.
 SceneParts SplitScene(const kernel::Mesh& mesh, const SceneExport& scene);
+
+/// `name` made unique in `used` by appending _2, _3, ... (within 63 bytes); the result is
+/// added to `used`.
+std::string UniqueName(const std::string& name, std::set<std::string>& used);
 
 /// Roughness of the glTF metallic-roughness model matching a Blinn-Phong exponent: the
 /// Beckmann slope alpha = sqrt(2 / (n + 2)) and glTF's alpha = roughness^2.

@@ -284,6 +284,21 @@ TEST(Gltf, VertexColoursAreWrittenAsColor0) {
   EXPECT_EQ(WriteGltf(TempPath("vc2.glb"), m, options).error().code(), ErrorCode::kInvalidArgument);
 }
 
+TEST(Gltf, CameraAndLightNodesDoNotTakeAnObjectsName) {
+  kernel::Mesh m = Cube();
+  m.SetSourceId(0);
+  GltfOptions options;
+  options.scene.sourceObjects = {0};
+  options.scene.objectNames = {"camera"};
+  options.scene.camera = SceneCamera{};
+  options.scene.lights = {SceneLight{}};
+  ASSERT_TRUE(WriteGltf(TempPath("names.glb"), m, options).ok());
+  const Json doc = GlbJson(TempPath("names.glb"));
+  std::vector<std::string> names;
+  for (const Json& n : doc["nodes"]) names.push_back(n["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"camera", "camera_2", "light_0"}));
+}
+
 TEST(Gltf, GlbRoundTripIsBitExactInFloat32) {
   kernel::Mesh m = Sphere();
   // Coordinates that float32 holds exactly (multiples of 2^-20 below 2) come back exactly.
