@@ -8,7 +8,7 @@ namespace {
 
 // The name of a top-level object: the material of the first colour node down the chain of
 // single children, else the first operation or primitive below the transforms, colours and
-// one-operand unions, with its line.
+// one-operand unions, with the statement's line.
 std::string ObjectName(const csg::NodePtr& node, const SceneSettings& settings) {
   csg::NodePtr n = node;
   while (n) {
@@ -24,8 +24,11 @@ std::string ObjectName(const csg::NodePtr& node, const SceneSettings& settings) 
     n = n->children()[0];
   }
   if (!n) return "object";
+  // The statement's own line: equal subtrees are shared (interned), so a node below may carry
+  // the line of its first occurrence.
   std::string name = n->Name();
-  if (n->loc().line > 0) name += "_" + std::to_string(n->loc().line);
+  const int line = node->loc().line > 0 ? node->loc().line : n->loc().line;
+  if (line > 0) name += "_" + std::to_string(line);
   return name;
 }
 

@@ -46,8 +46,8 @@ struct SceneObjects {
 /// path passes through (structurally equal leaves are one source: the first operand that uses
 /// it owns it). An object is named after the material of the first colour node down its chain
 /// of single children (through transforms, colours and one-operand unions), else after the
-/// first other node there and its line, e.g. "difference_12". Names are not yet portable or
-/// unique (the writers make them so).
+/// first other node there and the statement's line, e.g. "difference_12". Names are not yet
+/// portable or unique (the writers make them so).
 SceneObjects FindSceneObjects(const csg::NodePtr& root, const std::vector<csg::SourceInfo>& sources,
                               const SceneSettings& settings);
 
