@@ -117,13 +117,15 @@ SceneParts SplitScene(const kernel::Mesh& mesh, const SceneExport& scene) {
     if (!scene.flatten && source < scene.sourceObjects.size() &&
         scene.sourceObjects[source] < scene.objectNames.size())
       object = scene.sourceObjects[source];
-    auto [it, inserted] = objectIndex.emplace(object, 0u);
-    if (inserted) {
-      it->second = static_cast<std::uint32_t>(objectOrder.size());
-      objectOrder.push_back(object);
-    }
-    triangleParts[t] = {it->second, materialOf(source)};
+    objectIndex.emplace(object, 0u);
+    triangleParts[t] = {object, materialOf(source)};
   }
+  // Objects in the scene's order (the map's), the unnamed rest (UINT32_MAX) last.
+  for (auto& [object, index] : objectIndex) {
+    index = static_cast<std::uint32_t>(objectOrder.size());
+    objectOrder.push_back(object);
+  }
+  for (auto& part : triangleParts) part.first = objectIndex[part.first];
   parts.objects.resize(objectOrder.size());
   for (std::size_t i = 0; i < objectOrder.size(); ++i) {
     const std::uint32_t o = objectOrder[i];

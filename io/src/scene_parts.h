@@ -32,7 +32,7 @@ struct PartObject {
 
 struct SceneParts {
   std::vector<PartMaterial> materials;  ///< only those some triangle uses, first use first
-  std::vector<PartObject> objects;      ///< only those with triangles, by object index
+  std::vector<PartObject> objects;      ///< only those with triangles, in the scene's order
   bool anyColor = false;                ///< some material comes from the scene (not default)
 };
 
