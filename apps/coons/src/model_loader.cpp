@@ -8,8 +8,11 @@
 
 #include "commands.h"
 #include "coons/csg/evaluate.h"
+#include "coons/io/gltf.h"
 #include "coons/io/mesh_readers.h"
+#include "coons/io/scene_export.h"
 #include "coons/io/scene_reader.h"
+#include "coons/io/threemf.h"
 #include "coons/kernel/format.h"
 #include "scene_messages.h"
 
@@ -42,6 +45,15 @@ std::string Describe(const csg::Progress& p) {
 Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& options) {
   const std::string ext = io::LowerExtension(path);
   LoadedModel model;
+  if (ext == ".gltf" || ext == ".glb" || ext == ".3mf") {
+    io::MeshReadOptions read;
+    read.maxTriangles = options.maxTriangles;
+    COONS_ASSIGN_OR_RETURN(io::ImportedMesh imported,
+                           ext == ".3mf" ? io::ReadThreeMf(path, read) : io::ReadGltf(path, read));
+    model.mesh = std::move(imported.mesh);
+    model.sourceColors = std::move(imported.sourceColors);
+    return model;
+  }
   if (ext == ".obj" || ext == ".stl" || ext == ".off") {
     io::MeshReadOptions read;
     read.maxTriangles = options.maxTriangles;
@@ -51,7 +63,7 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   if (ext != ".scad" && ext != ".csg") {
     return MakeError(ErrorCode::kInvalidArgument,
                      "cannot read '" + path + "': unknown extension '" + ext +
-                         "' (supported: .scad, .csg, .obj, .stl, .off)");
+                         "' (supported: .scad, .csg, .obj, .stl, .off, .gltf, .glb, .3mf)");
   }
   io::SceneReadOptions read;
   read.import.maxTriangles = options.maxTriangles;
@@ -90,6 +102,9 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
     model.sourceColors.push_back(s.color);
     model.sourceMaterials.push_back(s.material);
   }
+  io::SceneObjects objects = io::FindSceneObjects(scene.root, evaluated.sources, model.settings);
+  model.sourceObjects = std::move(objects.sourceObjects);
+  model.objectNames = std::move(objects.names);
   return model;
 }
 
