@@ -79,11 +79,11 @@ double Perp(const Vec3& a, const Vec3& d) {
   return glm::length(a - (glm::dot(a, d) / dd) * d);
 }
 
-// Turning rate of a curve with first and second derivative d1, d2 (radians per parameter).
-double Turning(const Vec3& d1, const Vec3& d2) {
-  const double dd = glm::dot(d1, d1);
-  if (!(dd > 1e-300)) return 0.0;
-  return glm::length(glm::cross(d1, d2)) / dd;
+// The angle between two directions (0 when either vanishes).
+double Angle(const Vec3& a, const Vec3& b) {
+  const double la = glm::length(a), lb = glm::length(b);
+  if (!(la > 1e-300) || !(lb > 1e-300)) return 0.0;
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
 void InsertSorted(std::vector<double>& lines, const std::vector<double>& add) {
@@ -105,12 +105,11 @@ double IntervalMid(const std::vector<double>& lines, double x) {
 
 }  // namespace
 
-// The conservative density of IntervalCount at x.
+// The interval density at x.
 static double DensityAt(const std::vector<double>& xs, const std::vector<double>& rho, double x) {
   auto it = std::upper_bound(xs.begin(), xs.end(), x);
   std::size_t i = it == xs.begin() ? 0 : static_cast<std::size_t>(it - xs.begin()) - 1;
-  if (i + 1 >= xs.size()) i = xs.size() - 2;
-  return std::max(rho[i], rho[i + 1]);
+  return rho[std::min(i, rho.size() - 1)];
 }
 
 bool Requests::Empty() const {
@@ -205,26 +204,34 @@ void NetworkTessellator::SampleEdge(NetEdge& e) {
   const std::vector<double> x = alongU ? Probes(s.DegreeU(), s.KnotsU(), s.NumU())
                                        : Probes(s.DegreeV(), s.KnotsV(), s.NumV());
   const double len = alongU ? ev.LengthU() : ev.LengthV();
-  std::vector<double> rho(x.size());
+  std::vector<double> chord(x.size());
+  std::vector<Vec3> tangent(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     const Vec2 st = SideST(side, x[i]);
     const SurfaceD2 d = ev.D2(ev.U(st.x), ev.V(st.y));
     const Vec3 d1 = (alongU ? d.du : d.dv) * len;
     const Vec3 d2 = (alongU ? d.duu : d.dvv) * (len * len);
-    double r = std::sqrt(Perp(d2, d1) / (8.0 * kAim * eps_));
-    if (angular_ > 0.0) r = std::max(r, Turning(d1, d2) / angular_);
+    chord[i] = std::sqrt(Perp(d2, d1) / (8.0 * kAim * eps_));
+    tangent[i] = d1;
+  }
+  std::vector<double> rho = IntervalMax(chord);
+  for (std::size_t i = 0; i < rho.size(); ++i) {
+    const double dx = x[i + 1] - x[i];
+    // The turn measured between the probes, not the peak rate: a near-cusp (a tiny, almost
+    // collapsed edge) turns fast over a short stretch only.
+    if (angular_ > 0.0) rho[i] = std::max(rho[i], Angle(tangent[i], tangent[i + 1]) / angular_ / dx);
     // The patches beside the edge need its samples as dense as their grid lines along it, so
     // that the strips joining the edge to the grids stay as fine as the grids.
+    const double mid = 0.5 * (x[i] + x[i + 1]);
     for (int q : e.patches)
       for (int k = 0; k < 4; ++k) {
         const SideRef ref = sides_[q * 4 + k];
         if (&edges_[ref.edge] != &e) continue;
         const PatchDensity& pd = density_[q];
-        const double tau = ref.mirrored ? 1.0 - x[i] : x[i];
-        r = std::max(r, AlongU(kSides[k]) ? DensityAt(pd.xu, pd.ru, tau)
-                                          : DensityAt(pd.xv, pd.rv, tau));
+        const double tau = ref.mirrored ? 1.0 - mid : mid;
+        rho[i] = std::max(rho[i], AlongU(kSides[k]) ? DensityAt(pd.xu, pd.ru, tau)
+                                                    : DensityAt(pd.xv, pd.rv, tau));
       }
-    rho[i] = r;
   }
   const int count = IntervalCount(x, rho, 1);
   e.t = Equidistribute(x, rho, count);
@@ -243,11 +250,13 @@ void NetworkTessellator::PlanPatch(int p) {
   const std::vector<double> xu = Probes(s.DegreeU(), s.KnotsU(), s.NumU());
   const std::vector<double> xv = Probes(s.DegreeV(), s.KnotsV(), s.NumV());
   const double lu = ev.LengthU(), lv = ev.LengthV();
-  // Per probe line, the largest second-order term and turning rate across the other direction.
-  std::vector<double> ku(xu.size(), 0.0), kv(xv.size(), 0.0), wu(xu.size(), 0.0),
-      wv(xv.size(), 0.0);
-  for (std::size_t i = 0; i < xu.size(); ++i)
-    for (std::size_t j = 0; j < xv.size(); ++j) {
+  // Per probe line, the largest second-order term across the other direction; per interval,
+  // the largest turn of the normal between neighbouring probes.
+  const std::size_t nu = xu.size(), nv = xv.size();
+  std::vector<double> ku(nu, 0.0), kv(nv, 0.0);
+  std::vector<Vec3> normal(nu * nv);
+  for (std::size_t i = 0; i < nu; ++i)
+    for (std::size_t j = 0; j < nv; ++j) {
       const SurfaceD2 d = ev.D2(ev.U(xu[i]), ev.V(xv[j]));
       const Vec3 su = d.du * lu, sv = d.dv * lv;
       const Vec3 suu = d.duu * (lu * lu), svv = d.dvv * (lv * lv);
@@ -256,6 +265,7 @@ void NetworkTessellator::PlanPatch(int p) {
       // pole) the whole off-chord part counts.
       const Vec3 nn = glm::cross(su, sv);
       const double nl = glm::length(nn);
+      normal[i * nv + j] = nn;
       if (nl > 1e-12 * glm::length(su) * glm::length(sv) && nl > 1e-300) {
         ku[i] = std::max(ku[i], std::abs(glm::dot(suu, nn)) / nl);
         kv[j] = std::max(kv[j], std::abs(glm::dot(svv, nn)) / nl);
@@ -263,11 +273,19 @@ void NetworkTessellator::PlanPatch(int p) {
         ku[i] = std::max(ku[i], Perp(suu, su));
         kv[j] = std::max(kv[j], Perp(svv, sv));
       }
-      if (angular_ > 0.0) {
-        wu[i] = std::max(wu[i], Turning(su, suu) / angular_);
-        wv[j] = std::max(wv[j], Turning(sv, svv) / angular_);
-      }
     }
+  std::vector<double> wu(nu - 1, 0.0), wv(nv - 1, 0.0);
+  if (angular_ > 0.0) {
+    for (std::size_t i = 0; i + 1 < nu; ++i)
+      for (std::size_t j = 0; j < nv; ++j)
+        wu[i] = std::max(wu[i], Angle(normal[i * nv + j], normal[(i + 1) * nv + j]) / angular_ /
+                                    (xu[i + 1] - xu[i]));
+    for (std::size_t j = 0; j + 1 < nv; ++j)
+      for (std::size_t i = 0; i < nu; ++i)
+        wv[j] = std::max(wv[j], Angle(normal[i * nv + j], normal[i * nv + j + 1]) / angular_ /
+                                    (xv[j + 1] - xv[j]));
+  }
+  const std::vector<double> kui = IntervalMax(ku), kvi = IntervalMax(kv);
   // Split the tolerance between the two directions where it gives the fewest cells.
   auto density = [&](const std::vector<double>& k, const std::vector<double>& w, double share) {
     std::vector<double> rho(k.size());
@@ -278,14 +296,15 @@ void NetworkTessellator::PlanPatch(int p) {
   double best = -1.0, bestAlpha = 0.5;
   for (int a = 1; a <= 9; ++a) {
     const double alpha = a / 10.0;
-    const double cells = double(IntervalCount(xu, density(ku, wu, alpha), 2)) *
-                         IntervalCount(xv, density(kv, wv, 1.0 - alpha), 2);
+    const double cells = double(IntervalCount(xu, density(kui, wu, alpha), 2)) *
+                         IntervalCount(xv, density(kvi, wv, 1.0 - alpha), 2);
     if (best < 0.0 || cells < best) {
       best = cells;
       bestAlpha = alpha;
     }
   }
-  const std::vector<double> ru = density(ku, wu, bestAlpha), rv = density(kv, wv, 1.0 - bestAlpha);
+  const std::vector<double> ru = density(kui, wu, bestAlpha),
+                            rv = density(kvi, wv, 1.0 - bestAlpha);
   lu_[p] = Equidistribute(xu, ru, IntervalCount(xu, ru, 2));
   lv_[p] = Equidistribute(xv, rv, IntervalCount(xv, rv, 2));
   density_[p] = {xu, ru, xv, rv};

@@ -38,6 +38,13 @@ class PatchEvaluator {
   int p_, q_, nu_, nv_;
   bool rational_;
   std::vector<kernel::Vec4> hw_;  // (w x, w y, w z, w), u outer
+  // A single-span surface (a Bezier patch) in the power basis of the normalized parameters,
+  // coefficient of s^a t^b at [a * (q+1) + b]; empty otherwise.
+  std::vector<kernel::Vec4> power_;
+  void HomogeneousD2(double u, double v, kernel::Vec4 out[6]) const;
+  SurfaceD2 FromHomogeneous(const kernel::Vec4& a00, const kernel::Vec4& a10,
+                            const kernel::Vec4& a01, const kernel::Vec4& a20,
+                            const kernel::Vec4& a11, const kernel::Vec4& a02) const;
 };
 
 }  // namespace coons::tessellate::detail

@@ -6,11 +6,11 @@
 namespace coons::tessellate::detail {
 
 namespace {
-// Cumulative integral of the conservative piecewise-constant density at the probes.
+// Cumulative integral of the piecewise-constant density.
 std::vector<double> Cumulative(const std::vector<double>& x, const std::vector<double>& rho) {
   std::vector<double> f(x.size(), 0.0);
   for (std::size_t i = 0; i + 1 < x.size(); ++i)
-    f[i + 1] = f[i] + std::max(rho[i], rho[i + 1]) * (x[i + 1] - x[i]);
+    f[i + 1] = f[i] + rho[i] * (x[i + 1] - x[i]);
   return f;
 }
 }  // namespace
@@ -46,6 +46,12 @@ std::vector<double> Equidistribute(const std::vector<double>& x, const std::vect
     if (!(s[k] > s[k - 1])) s[k] = std::min(1.0, s[k - 1] + 1e-12);
   s[count] = 1.0;
   return s;
+}
+
+std::vector<double> IntervalMax(const std::vector<double>& v) {
+  std::vector<double> out(v.size() > 0 ? v.size() - 1 : 0);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::max(v[i], v[i + 1]);
+  return out;
 }
 
 }  // namespace coons::tessellate::detail
