@@ -24,14 +24,13 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
-
 #include <algorithm>
-#include <sstream>
-#include <ctime>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -140,8 +139,10 @@ Handle(Geom_BSplineSurface) ToOcct(const surf::BSplineSurface& s) {
   knots(s.KnotsV(), kv, mv);
   TColStd_Array1OfReal aku(1, int(ku.size())), akv(1, int(kv.size()));
   TColStd_Array1OfInteger amu(1, int(mu.size())), amv(1, int(mv.size()));
-  for (std::size_t i = 0; i < ku.size(); ++i) aku.SetValue(int(i) + 1, ku[i]), amu.SetValue(int(i) + 1, mu[i]);
-  for (std::size_t i = 0; i < kv.size(); ++i) akv.SetValue(int(i) + 1, kv[i]), amv.SetValue(int(i) + 1, mv[i]);
+  for (std::size_t i = 0; i < ku.size(); ++i)
+    aku.SetValue(int(i) + 1, ku[i]), amu.SetValue(int(i) + 1, mu[i]);
+  for (std::size_t i = 0; i < kv.size(); ++i)
+    akv.SetValue(int(i) + 1, kv[i]), amv.SetValue(int(i) + 1, mv[i]);
   if (s.IsRational())
     return new Geom_BSplineSurface(poles, weights, aku, akv, amu, amv, s.DegreeU(), s.DegreeV());
   return new Geom_BSplineSurface(poles, aku, akv, amu, amv, s.DegreeU(), s.DegreeV());
@@ -258,7 +259,8 @@ void Row(const Case& c, double rel, double angular) {
   tess::SurfaceMesh ours;
   const double oursMs = MedianMs([&] { ours = *tess::TessellateNetwork(c.net, opt); });
   const double oursDev =
-      tess::MeasureDeviation(c.net.Patches(), ours.mesh, ours.patchIds, ours.cornerUV)->maxDeviation;
+      tess::MeasureDeviation(c.net.Patches(), ours.mesh, ours.patchIds, ours.cornerUV)
+          ->maxDeviation;
   coons::kernel::MeshCheckOptions co;
   co.selfIntersections = false;
   const auto oursReport = coons::kernel::CheckMesh(ours.mesh, co);
@@ -270,11 +272,10 @@ void Row(const Case& c, double rel, double angular) {
   });
   bool mapped = false;
   const tess::SurfaceMesh theirs = Extract(o, &mapped);
-  const double occtDev =
-      mapped ? tess::MeasureDeviation(c.net.Patches(), theirs.mesh, theirs.patchIds,
-                                      theirs.cornerUV)
-                   ->maxDeviation
-             : -1.0;
+  const double occtDev = mapped ? tess::MeasureDeviation(c.net.Patches(), theirs.mesh,
+                                                         theirs.patchIds, theirs.cornerUV)
+                                      ->maxDeviation
+                                : -1.0;
   const auto occtReport = coons::kernel::CheckMesh(theirs.mesh, co);
   std::printf("| %s | %g (%.3g) | %zu | %zu | %.3g | %.3g | %.2f | %.2f | %.1fx | %zu / %zu |\n",
               c.name.c_str(), rel, eps, ours.mesh.TriangleCount(), theirs.mesh.TriangleCount(),
@@ -298,7 +299,8 @@ int main(int argc, char** argv) {
   }
   std::vector<Case> cases;
   for (const char* name : {"teapot28", "teapot32", "teacup", "teaspoon"}) {
-    auto patches = coons::io::ReadBpt(std::string(COONS_SHARED_DIR) + "/data/teapot/" + name + ".bpt");
+    auto patches =
+        coons::io::ReadBpt(std::string(COONS_SHARED_DIR) + "/data/teapot/" + name + ".bpt");
     if (!patches.ok()) {
       std::fprintf(stderr, "%s\n", patches.error().ToString().c_str());
       return 1;
@@ -320,7 +322,9 @@ int main(int argc, char** argv) {
   }
   const double angular = 0.5;
   std::printf("angular deflection %g rad, %d runs, median ms\n\n", angular, runs);
-  std::printf("| case | tolerance (abs) | Coons triangles | OCCT triangles | Coons deviation | OCCT deviation | Coons ms | OCCT ms | speed-up | open edges Coons / OCCT |\n");
+  std::printf(
+      "| case | tolerance (abs) | Coons triangles | OCCT triangles | Coons deviation | OCCT "
+      "deviation | Coons ms | OCCT ms | speed-up | open edges Coons / OCCT |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Case& c : cases) {
     const bool main = c.name == "teapot28";

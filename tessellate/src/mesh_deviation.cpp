@@ -17,8 +17,7 @@ using kernel::Vec3;
 Result<DeviationReport> MeasureDeviation(std::span<const surfaces::BSplineSurface> patches,
                                          const kernel::Mesh& mesh,
                                          std::span<const std::uint32_t> patchIds,
-                                         std::span<const std::array<Vec2, 3>> cornerUV,
-                                         int order) {
+                                         std::span<const std::array<Vec2, 3>> cornerUV, int order) {
   const std::size_t n = mesh.TriangleCount();
   if (patchIds.size() != n || cornerUV.size() != n)
     return MakeError(ErrorCode::kInvalidArgument,
@@ -26,9 +25,9 @@ Result<DeviationReport> MeasureDeviation(std::span<const surfaces::BSplineSurfac
                          std::to_string(cornerUV.size()) + " corner parameter sets for " +
                          std::to_string(n) + " triangles");
   if (order < 1 || order > 64)
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "deviation: lattice order must be in [1, 64] (got " +
-                         std::to_string(order) + ")");
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "deviation: lattice order must be in [1, 64] (got " + std::to_string(order) + ")");
   if (!mesh.IndicesValid())
     return MakeError(ErrorCode::kInvalidArgument, "deviation: mesh indices out of range");
   std::vector<detail::PatchEvaluator> evals;
@@ -55,8 +54,7 @@ Result<DeviationReport> MeasureDeviation(std::span<const surfaces::BSplineSurfac
     if (patchIds[t] >= evals.size())
       return MakeError(ErrorCode::kInvalidArgument,
                        "deviation: triangle " + std::to_string(t) + " names patch " +
-                           std::to_string(patchIds[t]) + " of " +
-                           std::to_string(evals.size()));
+                           std::to_string(patchIds[t]) + " of " + std::to_string(evals.size()));
     const detail::PatchEvaluator& e = evals[patchIds[t]];
     const auto& uv = cornerUV[t];
     for (int i = 0; i <= order; ++i)
@@ -67,9 +65,8 @@ Result<DeviationReport> MeasureDeviation(std::span<const surfaces::BSplineSurfac
         double d = INFINITY;
         for (std::uint32_t o : near) {
           const auto& tri = mesh.triangles[o];
-          const Vec3 q = kernel::ClosestPointOnTriangle(s, mesh.positions[tri[0]],
-                                                        mesh.positions[tri[1]],
-                                                        mesh.positions[tri[2]]);
+          const Vec3 q = kernel::ClosestPointOnTriangle(
+              s, mesh.positions[tri[0]], mesh.positions[tri[1]], mesh.positions[tri[2]]);
           d = std::min(d, glm::length(s - q));
         }
         ++r.samples;

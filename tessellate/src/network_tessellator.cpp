@@ -7,6 +7,7 @@
 
 #include "coons/curves/knots.h"
 #include "coons/kernel/disjoint_sets.h"
+#include "coons/kernel/format.h"
 #include "coons/kernel/octree.h"
 #include "sample_density.h"
 
@@ -35,10 +36,14 @@ int SideIndex(const EdgeRef& e) { return e.patch * 4 + static_cast<int>(e.side);
 // Normalized (s, t) of side parameter tau.
 Vec2 SideST(PatchSide side, double tau) {
   switch (side) {
-    case PatchSide::kU0: return {0.0, tau};
-    case PatchSide::kU1: return {1.0, tau};
-    case PatchSide::kV0: return {tau, 0.0};
-    case PatchSide::kV1: return {tau, 1.0};
+    case PatchSide::kU0:
+      return {0.0, tau};
+    case PatchSide::kU1:
+      return {1.0, tau};
+    case PatchSide::kV0:
+      return {tau, 0.0};
+    case PatchSide::kV1:
+      return {tau, 1.0};
   }
   return {0.0, 0.0};
 }
@@ -46,10 +51,14 @@ Vec2 SideST(PatchSide side, double tau) {
 // Corner numbering: 0 (0,0), 1 (1,0), 2 (0,1), 3 (1,1) in (s, t).
 int CornerOf(PatchSide side, bool end) {
   switch (side) {
-    case PatchSide::kU0: return end ? 2 : 0;
-    case PatchSide::kU1: return end ? 3 : 1;
-    case PatchSide::kV0: return end ? 1 : 0;
-    case PatchSide::kV1: return end ? 3 : 2;
+    case PatchSide::kU0:
+      return end ? 2 : 0;
+    case PatchSide::kU1:
+      return end ? 3 : 1;
+    case PatchSide::kV0:
+      return end ? 1 : 0;
+    case PatchSide::kV1:
+      return end ? 3 : 2;
   }
   return 0;
 }
@@ -131,7 +140,7 @@ std::uint32_t NetworkTessellator::NewVertex(const Vec3& p) {
   return static_cast<std::uint32_t>(positions_.size() - 1);
 }
 
-void NetworkTessellator::SetUpEdges() {
+Status NetworkTessellator::SetUpEdges() {
   const int n = static_cast<int>(net_.Patches().size());
   // Corners that are one point: ends of shared edges, both ends of a collapsed edge.
   kernel::DisjointSets corners(static_cast<std::size_t>(n) * 4);
@@ -185,10 +194,12 @@ void NetworkTessellator::SetUpEdges() {
       sides_[k] = {id, false};
       edges_[id].patches = {ref.patch};
     }
-  for (NetEdge& e : edges_) SampleEdge(e);
+  for (NetEdge& e : edges_)
+    if (!SampleEdge(e)) return TooMany(e.owner.ToString());
+  return {};
 }
 
-void NetworkTessellator::SampleEdge(NetEdge& e) {
+bool NetworkTessellator::SampleEdge(NetEdge& e) {
   const int p = e.owner.patch;
   const PatchSide side = e.owner.side;
   const std::uint32_t v0 = cornerVertex_[p * 4 + CornerOf(side, false)];
@@ -196,7 +207,7 @@ void NetworkTessellator::SampleEdge(NetEdge& e) {
   if (e.collapsed) {
     e.t = {0.0, 1.0};
     e.vertex = {v0, v0};
-    return;
+    return true;
   }
   const PatchEvaluator& ev = evals_[p];
   const auto& s = ev.Surface();
@@ -219,7 +230,8 @@ void NetworkTessellator::SampleEdge(NetEdge& e) {
     const double dx = x[i + 1] - x[i];
     // The turn measured between the probes, not the peak rate: a near-cusp (a tiny, almost
     // collapsed edge) turns fast over a short stretch only.
-    if (angular_ > 0.0) rho[i] = std::max(rho[i], Angle(tangent[i], tangent[i + 1]) / angular_ / dx);
+    if (angular_ > 0.0)
+      rho[i] = std::max(rho[i], Angle(tangent[i], tangent[i + 1]) / angular_ / dx);
     // The patches beside the edge need its samples as dense as their grid lines along it, so
     // that the strips joining the edge to the grids stay as fine as the grids.
     const double mid = 0.5 * (x[i] + x[i + 1]);
@@ -234,6 +246,7 @@ void NetworkTessellator::SampleEdge(NetEdge& e) {
       }
   }
   const int count = IntervalCount(x, rho, 1);
+  if (double(count) > maxTriangles_) return false;
   e.t = Equidistribute(x, rho, count);
   e.vertex.assign(e.t.size(), 0);
   e.vertex.front() = v0;
@@ -242,9 +255,10 @@ void NetworkTessellator::SampleEdge(NetEdge& e) {
     const Vec2 st = SideST(side, e.t[k]);
     e.vertex[k] = NewVertex(ev.Point(ev.U(st.x), ev.V(st.y)));
   }
+  return true;
 }
 
-void NetworkTessellator::PlanPatch(int p) {
+double NetworkTessellator::PlanPatch(int p, double budget) {
   const PatchEvaluator& ev = evals_[p];
   const auto& s = ev.Surface();
   const std::vector<double> xu = Probes(s.DegreeU(), s.KnotsU(), s.NumU());
@@ -305,9 +319,13 @@ void NetworkTessellator::PlanPatch(int p) {
   }
   const std::vector<double> ru = density(kui, wu, bestAlpha),
                             rv = density(kvi, wv, 1.0 - bestAlpha);
-  lu_[p] = Equidistribute(xu, ru, IntervalCount(xu, ru, 2));
-  lv_[p] = Equidistribute(xv, rv, IntervalCount(xv, rv, 2));
+  const int cu = IntervalCount(xu, ru, 2), cv = IntervalCount(xv, rv, 2);
+  const double triangles = 2.0 * (double(cu) + 1.0) * (double(cv) + 1.0);
+  if (triangles > budget) return triangles;
+  lu_[p] = Equidistribute(xu, ru, cu);
+  lv_[p] = Equidistribute(xv, rv, cv);
   density_[p] = {xu, ru, xv, rv};
+  return triangles;
 }
 
 Status NetworkTessellator::Plan(std::uint64_t maxTriangles) {
@@ -317,18 +335,20 @@ Status NetworkTessellator::Plan(std::uint64_t maxTriangles) {
   density_.assign(n, {});
   // Estimate first from the densities alone, so that a tiny tolerance is refused before the
   // edges allocate their samples.
+  maxTriangles_ = double(maxTriangles);
   double estimate = 0.0;
   for (std::size_t p = 0; p < n; ++p) {
-    PlanPatch(static_cast<int>(p));
-    estimate += 2.0 * double(lu_[p].size() + 1) * double(lv_[p].size() + 1);
-    if (estimate > double(maxTriangles))
-      return MakeError(ErrorCode::kLimitExceeded,
-                       "tessellating to the chordal tolerance " + std::to_string(eps_) +
-                           " would make more than " + std::to_string(maxTriangles) +
-                           " triangles (patch " + std::to_string(p) + ")");
+    estimate += PlanPatch(static_cast<int>(p), maxTriangles_ - estimate);
+    if (estimate > maxTriangles_) return TooMany("patch " + std::to_string(p));
   }
-  SetUpEdges();
-  return {};
+  return SetUpEdges();
+}
+
+Error NetworkTessellator::TooMany(const std::string& where) const {
+  return MakeError(ErrorCode::kLimitExceeded,
+                   "tessellating to the chordal tolerance " + kernel::FormatNumber(eps_) +
+                       " would make more than " + std::to_string(std::uint64_t(maxTriangles_)) +
+                       " triangles (" + where + ")");
 }
 
 std::vector<RingPoint> NetworkTessellator::SidePoints(int p, PatchSide side) const {
@@ -364,8 +384,8 @@ void NetworkTessellator::AddTriangle(int p, const std::array<RingPoint, 3>& c, P
   const Vec3 normal = glm::cross(b - a, d - a);
   const double area2 = glm::length(normal);
   for (int k = 0; k < 4; ++k) {
-    const Vec2 st = k < 3 ? 0.5 * (c[k].st + c[(k + 1) % 3].st)
-                          : (c[0].st + c[1].st + c[2].st) / 3.0;
+    const Vec2 st =
+        k < 3 ? 0.5 * (c[k].st + c[(k + 1) % 3].st) : (c[0].st + c[1].st + c[2].st) / 3.0;
     const Vec3 sp = ev.Point(ev.U(st.x), ev.V(st.y));
     // A probe on an edge inside the patch may drift sideways across it, onto the neighbouring
     // triangle; only its distance off the plane counts there. Probes on the patch boundary
@@ -463,7 +483,8 @@ void NetworkTessellator::BuildPatch(int p, Requests& req) {
   Piece piece;
   piece.inner.resize(nu * nv);
   for (std::size_t a = 0; a < nu; ++a)
-    for (std::size_t b = 0; b < nv; ++b) piece.inner[a * nv + b] = ev.Point(ev.U(iu[a]), ev.V(iv[b]));
+    for (std::size_t b = 0; b < nv; ++b)
+      piece.inner[a * nv + b] = ev.Point(ev.U(iu[a]), ev.V(iv[b]));
   auto grid = [&](std::size_t a, std::size_t b) {
     return RingPoint{static_cast<std::uint32_t>(a * nv + b) | kLocalVertex, Vec2(iu[a], iv[b])};
   };
@@ -541,7 +562,7 @@ void NetworkTessellator::Apply(Requests& req, std::vector<char>& dirty) {
   }
 }
 
-void NetworkTessellator::Refine() {
+Status NetworkTessellator::Refine() {
   const std::size_t n = net_.Patches().size();
   pieces_.assign(n, {});
   Requests req;
@@ -554,7 +575,13 @@ void NetworkTessellator::Refine() {
       if (dirty[p]) BuildPatch(static_cast<int>(p), req);
     if (req.Empty() || rounds_ == kMaxRounds) break;
     Apply(req, dirty);
+    // Refinement adds lines and edge samples; stop before the grids outgrow the limit.
+    double estimate = 0.0;
+    for (std::size_t p = 0; p < n; ++p)
+      estimate += 2.0 * double(lu_[p].size()) * double(lv_[p].size());
+    if (estimate > maxTriangles_) return TooMany("while refining");
   }
+  return {};
 }
 
 SurfaceMesh NetworkTessellator::Assemble(MeshOrientation orientation) const {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "coons/kernel/math.h"
@@ -65,14 +66,19 @@ class NetworkTessellator {
   /// Sets up corners, edges and grid lines from the densities. Errors: kLimitExceeded when
   /// the estimated triangle count is over `maxTriangles`.
   Status Plan(std::uint64_t maxTriangles);
-  /// Builds every patch and refines until all triangles pass (or the round limit).
-  void Refine();
+  /// Builds every patch and refines until all triangles pass (or the round limit). Errors:
+  /// kLimitExceeded when refinement would pass the triangle limit.
+  Status Refine();
   SurfaceMesh Assemble(MeshOrientation orientation) const;
 
  private:
-  void SetUpEdges();
-  void SampleEdge(NetEdge& e);
-  void PlanPatch(int p);
+  Status SetUpEdges();
+  // False when the edge would need more samples than the triangle limit.
+  bool SampleEdge(NetEdge& e);
+  // Places the patch's grid lines unless they would make more than `budget` triangles;
+  // returns the estimated triangle count either way.
+  double PlanPatch(int p, double budget);
+  Error TooMany(const std::string& where) const;
   std::vector<RingPoint> SidePoints(int p, surfaces::PatchSide side) const;
   void BuildPatch(int p, Requests& req);
   void Zip(int p, surfaces::PatchSide side, const std::vector<RingPoint>& outer,
@@ -94,6 +100,7 @@ class NetworkTessellator {
   std::vector<PatchDensity> density_;
   std::vector<Piece> pieces_;
   int rounds_ = 0;
+  double maxTriangles_ = 0.0;
 };
 
 }  // namespace coons::tessellate::detail

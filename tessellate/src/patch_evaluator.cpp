@@ -19,8 +19,8 @@ std::vector<double> BernsteinToPower(int n) {
   for (int a = 0; a <= n; ++a) {
     binom[a * (n + 1)] = 1.0;
     for (int b = 1; b <= a; ++b)
-      binom[a * (n + 1) + b] = binom[(a - 1) * (n + 1) + b - 1] +
-                               (b <= a - 1 ? binom[(a - 1) * (n + 1) + b] : 0.0);
+      binom[a * (n + 1) + b] =
+          binom[(a - 1) * (n + 1) + b - 1] + (b <= a - 1 ? binom[(a - 1) * (n + 1) + b] : 0.0);
   }
   std::vector<double> m((n + 1) * (n + 1), 0.0);
   for (int i = 0; i <= n; ++i)
@@ -67,7 +67,8 @@ PatchEvaluator::PatchEvaluator(const surfaces::BSplineSurface& surface)
     std::vector<Vec4> tmp((p_ + 1) * (q_ + 1), Vec4(0.0));
     for (int a = 0; a <= p_; ++a)  // power in u, Bernstein in v
       for (int i = 0; i <= p_; ++i)
-        for (int j = 0; j <= q_; ++j) tmp[a * (q_ + 1) + j] += mu[i * (p_ + 1) + a] * hw_[i * nv_ + j];
+        for (int j = 0; j <= q_; ++j)
+          tmp[a * (q_ + 1) + j] += mu[i * (p_ + 1) + a] * hw_[i * nv_ + j];
     power_.assign((p_ + 1) * (q_ + 1), Vec4(0.0));
     for (int a = 0; a <= p_; ++a)
       for (int b = 0; b <= q_; ++b)
@@ -172,8 +173,7 @@ SurfaceD2 PatchEvaluator::D2(double u, double v) const {
 }
 
 SurfaceD2 PatchEvaluator::FromHomogeneous(const Vec4& a00, const Vec4& a10, const Vec4& a01,
-                                          const Vec4& a20, const Vec4& a11,
-                                          const Vec4& a02) const {
+                                          const Vec4& a20, const Vec4& a11, const Vec4& a02) const {
   SurfaceD2 d;
   if (!rational_) {
     d.p = Vec3(a00);

@@ -9,8 +9,7 @@ namespace {
 // Cumulative integral of the piecewise-constant density.
 std::vector<double> Cumulative(const std::vector<double>& x, const std::vector<double>& rho) {
   std::vector<double> f(x.size(), 0.0);
-  for (std::size_t i = 0; i + 1 < x.size(); ++i)
-    f[i + 1] = f[i] + rho[i] * (x[i + 1] - x[i]);
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) f[i + 1] = f[i] + rho[i] * (x[i + 1] - x[i]);
   return f;
 }
 }  // namespace

@@ -22,9 +22,8 @@ Result<SurfaceMesh> TessellateNetwork(const PatchNetwork& network,
                                       const SurfaceTessellationOptions& options) {
   const SurfaceTolerance& tol = options.tolerance;
   if (!std::isfinite(tol.chordal) || !(tol.chordal > 0.0))
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "chordal tolerance must be finite and > 0 (got " +
-                         kernel::FormatNumber(tol.chordal) + ")");
+    return MakeError(ErrorCode::kInvalidArgument, "chordal tolerance must be finite and > 0 (got " +
+                                                      kernel::FormatNumber(tol.chordal) + ")");
   if (!std::isfinite(tol.angular) || tol.angular < 0.0 || tol.angular > M_PI)
     return MakeError(ErrorCode::kInvalidArgument,
                      "angular tolerance must be in (0, pi] radians, or 0 for none (got " +
@@ -36,7 +35,7 @@ Result<SurfaceMesh> TessellateNetwork(const PatchNetwork& network,
                          " of a network with a zero-size control box is zero");
   detail::NetworkTessellator t(network, eps, tol.angular);
   if (Status s = t.Plan(options.maxTriangles); !s.ok()) return std::move(s).error();
-  t.Refine();
+  if (Status s = t.Refine(); !s.ok()) return std::move(s).error();
   SurfaceMesh out = t.Assemble(options.orientation);
   out.chordal = eps;
   return out;
