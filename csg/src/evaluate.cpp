@@ -368,6 +368,9 @@ class Evaluator {
             [&](const tessellate::TorusSpec& s) {
               return Leaf(node, tessellate::TorusMesh(s), xf, paint, path);
             },
+            [&](const tessellate::PatchNetworkSpec& s) {
+              return Leaf(node, tessellate::PatchNetworkMesh(s), xf, paint, path);
+            },
             [&](const MeshLeaf& m) -> Result<Value> {
               if (!m.mesh) return MakeError(ErrorCode::kInvalidArgument, "mesh leaf has no mesh");
               return Leaf(node, *m.mesh, xf, paint, path);

@@ -43,6 +43,9 @@ std::string Node::Name() const {
                  [](const tessellate::PolyhedronSpec&) -> std::string { return "polyhedron"; },
                  [](const tessellate::TorusSpec&) -> std::string { return "torus"; },
                  [](const MeshLeaf&) -> std::string { return "mesh"; },
+                 [](const tessellate::PatchNetworkSpec&) -> std::string {
+                   return "patch_network";
+                 },
                  [](const TransformNode&) -> std::string { return "multmatrix"; },
                  [](const BooleanNode& b) -> std::string { return ToString(b.op); },
                  [](const ColorNode& c) -> std::string {
@@ -92,6 +95,12 @@ NodePtr Torus(double majorRadius, double minorRadius, tessellate::Fragments frag
 
 NodePtr FromMesh(std::shared_ptr<const kernel::Mesh> mesh, std::string name, FileLoc loc) {
   return MakeNode(MeshLeaf{std::move(mesh), std::move(name)}, std::move(loc));
+}
+
+NodePtr PatchSolid(std::shared_ptr<const surfaces::PatchNetwork> network,
+                   tessellate::SurfaceTolerance tolerance, std::string name, FileLoc loc) {
+  return MakeNode(tessellate::PatchNetworkSpec{std::move(network), tolerance, std::move(name)},
+                  std::move(loc));
 }
 
 NodePtr Transformed(const kernel::Transform& xf, std::vector<NodePtr> children, FileLoc loc) {
@@ -176,6 +185,13 @@ void DumpOne(const NodePtr& node, std::size_t depth, std::ostringstream& out) {
                  [&](const MeshLeaf& m) {
                    out << "(" << m.name << ", triangles=" << (m.mesh ? m.mesh->TriangleCount() : 0)
                        << ")";
+                 },
+                 [&](const tessellate::PatchNetworkSpec& s) {
+                   out << "(" << s.name
+                       << ", patches=" << (s.network ? s.network->Patches().size() : 0)
+                       << ", $tol=" << s.tolerance.chordal
+                       << (s.tolerance.relative ? " (relative)" : "")
+                       << ", $ang=" << s.tolerance.angular << ")";
                  },
                  [&](const TransformNode& t) {
                    out << "([";

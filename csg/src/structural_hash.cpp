@@ -74,6 +74,14 @@ std::uint64_t HashOne(const Node& node,
                           h.Num(s.minorRadius);
                           h.Frag(s.fragments);
                         },
+                        [&](const tessellate::PatchNetworkSpec& s) {
+                          h.Num(s.tolerance.chordal);
+                          h.U64(s.tolerance.relative);
+                          h.Num(s.tolerance.angular);
+                          if (!s.network) return;
+                          for (const auto& p : s.network->Patches())
+                            for (const auto& c : p.ControlPoints()) h.Vec(c);
+                        },
                         [&](const MeshLeaf& m) {
                           if (!m.mesh) return;
                           for (const auto& p : m.mesh->positions) h.Vec(p);

@@ -344,6 +344,16 @@ Status NetworkTessellator::Plan(std::uint64_t maxTriangles) {
   return SetUpEdges();
 }
 
+double NetworkTessellator::Estimate() {
+  const std::size_t n = net_.Patches().size();
+  lu_.assign(n, {});
+  lv_.assign(n, {});
+  density_.assign(n, {});
+  double estimate = 0.0;
+  for (std::size_t p = 0; p < n; ++p) estimate += PlanPatch(static_cast<int>(p), 0.0);
+  return estimate;
+}
+
 Error NetworkTessellator::TooMany(const std::string& where) const {
   return MakeError(ErrorCode::kLimitExceeded,
                    "tessellating to the chordal tolerance " + kernel::FormatNumber(eps_) +

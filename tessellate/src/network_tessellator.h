@@ -66,6 +66,8 @@ class NetworkTessellator {
   /// Sets up corners, edges and grid lines from the densities. Errors: kLimitExceeded when
   /// the estimated triangle count is over `maxTriangles`.
   Status Plan(std::uint64_t maxTriangles);
+  /// The triangles the densities ask for (no lines placed).
+  double Estimate();
   /// Builds every patch and refines until all triangles pass (or the round limit). Errors:
   /// kLimitExceeded when refinement would pass the triangle limit.
   Status Refine();

@@ -18,6 +18,13 @@ double AbsoluteChordal(const PatchNetwork& network, const SurfaceTolerance& tole
   return tolerance.chordal * glm::length(box.max - box.min);
 }
 
+double EstimateTriangles(const PatchNetwork& network, const SurfaceTolerance& tolerance) {
+  const double eps = AbsoluteChordal(network, tolerance);
+  if (!(eps > 0.0) || !std::isfinite(eps)) return 0.0;
+  detail::NetworkTessellator t(network, eps, tolerance.angular);
+  return t.Estimate();
+}
+
 Result<SurfaceMesh> TessellateNetwork(const PatchNetwork& network,
                                       const SurfaceTessellationOptions& options) {
   const SurfaceTolerance& tol = options.tolerance;

@@ -14,6 +14,7 @@
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/transform.h"
+#include "coons/tessellate/patch_network_spec.h"
 #include "coons/tessellate/primitives.h"
 
 namespace coons::csg {
@@ -53,7 +54,7 @@ struct ColorNode {
 using NodeKind =
     std::variant<tessellate::CubeSpec, tessellate::SphereSpec, tessellate::CylinderSpec,
                  tessellate::PolyhedronSpec, tessellate::TorusSpec, MeshLeaf, TransformNode,
-                 BooleanNode, ColorNode>;
+                 BooleanNode, ColorNode, tessellate::PatchNetworkSpec>;
 
 /// A CSG node: what it is, and where in a source file it was written.
 class Node {
@@ -69,7 +70,7 @@ class Node {
   const FileLoc& loc() const { return loc_; }
   /// The OpenSCAD-style name: "cube", "sphere", "cylinder", "polyhedron", "torus", "mesh",
   /// "multmatrix", "union", "difference", "intersection", "color" ("material" for a colour
-  /// node with a material id).
+  /// node with a material id), "patch_network".
   std::string Name() const;
   /// Children of an inner node; empty for leaves.
   const std::vector<NodePtr>& children() const;
@@ -93,6 +94,11 @@ NodePtr Polyhedron(std::vector<kernel::Vec3> points, std::vector<std::vector<std
 NodePtr Torus(double majorRadius, double minorRadius, tessellate::Fragments fragments = {},
               FileLoc loc = {});
 NodePtr FromMesh(std::shared_ptr<const kernel::Mesh> mesh, std::string name, FileLoc loc = {});
+/// A spline patch network, tessellated to `tolerance` (outward) when the tree is evaluated; a
+/// closed network is a solid like any primitive.
+NodePtr PatchSolid(std::shared_ptr<const surfaces::PatchNetwork> network,
+                   tessellate::SurfaceTolerance tolerance = {}, std::string name = "",
+                   FileLoc loc = {});
 NodePtr Transformed(const kernel::Transform& xf, std::vector<NodePtr> children, FileLoc loc = {});
 NodePtr Translate(const kernel::Vec3& t, std::vector<NodePtr> children, FileLoc loc = {});
 NodePtr Rotate(const kernel::Vec3& degrees, std::vector<NodePtr> children, FileLoc loc = {});

@@ -78,6 +78,10 @@ Result<SurfaceMesh> TessellateNetwork(const surfaces::PatchNetwork& network,
 Result<SurfaceMesh> TessellatePatch(const surfaces::BSplineSurface& patch,
                                     const SurfaceTessellationOptions& options = {});
 
+/// The triangles `tolerance` asks for on `network`, from the line densities alone (before any
+/// refinement), without building anything. Precondition: a valid tolerance.
+double EstimateTriangles(const surfaces::PatchNetwork& network, const SurfaceTolerance& tolerance);
+
 /// The absolute chordal tolerance `tolerance` means for `network`.
 double AbsoluteChordal(const surfaces::PatchNetwork& network, const SurfaceTolerance& tolerance);
 
