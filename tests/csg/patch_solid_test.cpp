@@ -118,8 +118,8 @@ TEST(PatchSolid, BulgedCubeMinusAnOctantCube) {
 TEST(PatchSolid, AnOpenNetworkIsRefusedAsABooleanOperand) {
   auto faces = BulgedCube(0.4);
   faces.pop_back();  // a hole where the -z face was
-  auto model = Evaluate(Difference({PatchSolid(Network(faces), {1e-2, false, 0.5}, "open box"),
-                                    Cube(Vec3(5.0))}));
+  auto model = Evaluate(
+      Difference({PatchSolid(Network(faces), {1e-2, false, 0.5}, "open box"), Cube(Vec3(5.0))}));
   ASSERT_FALSE(model.ok());
   EXPECT_NE(model.error().message().find("not closed"), std::string::npos)
       << model.error().ToString();

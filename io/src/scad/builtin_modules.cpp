@@ -9,7 +9,7 @@ std::span<const BuiltinModule> BuiltinModules() {
   static const std::vector<BuiltinModule> all = [] {
     std::vector<BuiltinModule> v;
     for (auto part : {PrimitiveModules(), TransformModules(), CombiningModules(),
-                      PendingGeometryModules(), SceneExtensionModules()})
+                      PendingGeometryModules(), SceneExtensionModules(), SurfaceModules()})
       v.insert(v.end(), part.begin(), part.end());
     return v;
   }();
