@@ -225,6 +225,44 @@ TEST(SurfaceTessellation, BadTolerancesAreRefused) {
   EXPECT_EQ(huge.error().code(), ErrorCode::kLimitExceeded);
 }
 
+TEST(SurfaceTessellation, DegeneratePatchesGiveFiniteMeshes) {
+  // A patch that is a single point, one that is a line (zero area everywhere), and a
+  // triangle-like patch with one side collapsed: no crash, no hang, finite positions, and no
+  // zero-area triangle where the patch has area.
+  std::vector<std::vector<Vec3>> nets = {
+      std::vector<Vec3>(16, Vec3(1, 2, 3)),
+      {},
+      {},
+  };
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      nets[1].push_back(Vec3(i + j, 0, 0));
+      nets[2].push_back(i == 0 ? Vec3(0, 0, 1)
+                               : Vec3(i * std::cos(j * 0.5), i * std::sin(j * 0.5), 0));
+    }
+  for (std::size_t k = 0; k < nets.size(); ++k) {
+    auto s = surfaces::BSplineSurface::CreateClampedUniform(3, 3, 4, 4, nets[k]);
+    ASSERT_TRUE(s.ok());
+    SurfaceTessellationOptions o;
+    o.tolerance = {1e-3, false, 0.5};
+    auto m = TessellatePatch(*s, o);
+    if (!m.ok()) {
+      EXPECT_NE(m.error().code(), ErrorCode::kInternal) << m.error().ToString();
+      continue;
+    }
+    for (const Vec3& p : m->mesh.positions) EXPECT_TRUE(std::isfinite(p.x + p.y + p.z));
+    EXPECT_TRUE(m->mesh.IndicesValid());
+    if (k == 2) {
+      kernel::MeshCheckOptions co;
+      co.selfIntersections = false;
+      EXPECT_EQ(kernel::CheckMesh(m->mesh, co).degenerateCount, 0u);
+      auto dev = MeasureDeviation(std::span(&*s, 1), m->mesh, m->patchIds, m->cornerUV);
+      ASSERT_TRUE(dev.ok());
+      EXPECT_LE(dev->maxDeviation, 1e-3);
+    }
+  }
+}
+
 TEST(MeshDeviation, MismatchedArraysAreRefused) {
   const surfaces::BSplineSurface sphere = NurbsSphere(1.0);
   auto m = TessellatePatch(sphere);
