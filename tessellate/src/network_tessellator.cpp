@@ -440,6 +440,20 @@ void NetworkTessellator::AddTriangle(int p, const std::array<RingPoint, 3>& c, P
   // A diagonal or the centroid: split both directions around the probe.
   req.u[p].push_back(IntervalMid(lu, failedST.x));
   req.v[p].push_back(IntervalMid(lv, failedST.y));
+  // A strip triangle standing on one long edge segment (a fan towards the grid) also splits
+  // that segment: grid lines alone would only thin the strip.
+  if (ringSide >= 0) {
+    const PatchSide side = kSides[ringSide];
+    auto onSide = [&](const Vec2& q) {
+      return AlongU(side) ? (q.y == 0.0 || q.y == 1.0) : (q.x == 0.0 || q.x == 1.0);
+    };
+    if (onSide(c[0].st) && onSide(c[1].st) && c[0].vertex != c[1].vertex) {
+      const SideRef ref = sides_[p * 4 + ringSide];
+      const Vec2 mid = 0.5 * (c[0].st + c[1].st);
+      const double tau = AlongU(side) ? mid.x : mid.y;
+      req.edge[ref.edge].push_back(ref.mirrored ? 1.0 - tau : tau);
+    }
+  }
 }
 
 void NetworkTessellator::Zip(int p, PatchSide side, const std::vector<RingPoint>& outer,

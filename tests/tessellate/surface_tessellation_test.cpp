@@ -205,6 +205,27 @@ TEST(SurfaceTessellation, AFlatPatchNeedsFewTrianglesAndIsExact) {
   EXPECT_NEAR(a, 1.0, 1e-15);
 }
 
+TEST(SurfaceTessellation, ATwistedPatchIsRefinedToTheTolerance) {
+  // z = u v: no curvature along either parameter line, so the line densities alone give the
+  // coarsest grid; the triangle checks find the twist and refine until it is within eps.
+  auto s = surfaces::BSplineSurface::CreateClampedUniform(
+      1, 1, 2, 2, {Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(1, 0, 0), Vec3(1, 1, 1)});
+  ASSERT_TRUE(s.ok());
+  for (double eps : {1e-2, 1e-3}) {
+    SurfaceTessellationOptions o;
+    o.tolerance = {eps, false, kNoAngular};
+    auto m = TessellatePatch(*s, o);
+    ASSERT_TRUE(m.ok());
+    EXPECT_GT(m->refinementRounds, 0);
+    auto dev = MeasureDeviation(std::span(&*s, 1), m->mesh, m->patchIds, m->cornerUV);
+    ASSERT_TRUE(dev.ok());
+    EXPECT_LE(dev->maxDeviation, eps);
+    // A uniform n x n grid of the hyperbolic paraboloid deviates by 1 / (4 n^2) at cell
+    // centres, so no mesh within eps needs fewer than about 1 / (4 eps) cells.
+    EXPECT_LE(m->mesh.TriangleCount(), 2.0 * 4.0 / (4.0 * eps) + 64);
+  }
+}
+
 TEST(SurfaceTessellation, BadTolerancesAreRefused) {
   const surfaces::BSplineSurface sphere = NurbsSphere(1.0);
   SurfaceTessellationOptions o;
