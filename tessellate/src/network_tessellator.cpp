@@ -597,7 +597,11 @@ Status NetworkTessellator::Refine() {
   for (rounds_ = 0;; ++rounds_) {
     for (std::size_t p = 0; p < n; ++p)
       if (dirty[p]) BuildPatch(static_cast<int>(p), req);
-    if (req.Empty() || rounds_ == kMaxRounds) break;
+    if (req.Empty()) break;
+    if (rounds_ == kMaxRounds) {
+      converged_ = false;
+      break;
+    }
     Apply(req, dirty);
     // Refinement adds lines and edge samples; stop before the grids outgrow the limit.
     double estimate = 0.0;
@@ -693,6 +697,7 @@ SurfaceMesh NetworkTessellator::Assemble(MeshOrientation orientation) const {
       }
   }
   out.refinementRounds = rounds_;
+  out.converged = converged_;
   return out;
 }
 

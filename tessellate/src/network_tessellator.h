@@ -102,6 +102,7 @@ class NetworkTessellator {
   std::vector<PatchDensity> density_;
   std::vector<Piece> pieces_;
   int rounds_ = 0;
+  bool converged_ = true;
   double maxTriangles_ = 0.0;
 };
 

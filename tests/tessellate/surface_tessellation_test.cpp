@@ -217,6 +217,7 @@ TEST(SurfaceTessellation, ATwistedPatchIsRefinedToTheTolerance) {
     auto m = TessellatePatch(*s, o);
     ASSERT_TRUE(m.ok());
     EXPECT_GT(m->refinementRounds, 0);
+    EXPECT_TRUE(m->converged);
     auto dev = MeasureDeviation(std::span(&*s, 1), m->mesh, m->patchIds, m->cornerUV);
     ASSERT_TRUE(dev.ok());
     EXPECT_LE(dev->maxDeviation, eps);

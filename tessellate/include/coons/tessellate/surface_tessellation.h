@@ -65,6 +65,9 @@ struct SurfaceMesh {
   double chordal = 0.0;  ///< the absolute chordal tolerance that was used
   /// Refinement rounds after the first build (0 when every triangle passed at once).
   int refinementRounds = 0;
+  /// Every triangle passed its check (edge midpoints and centroid within the tolerance);
+  /// false only when refinement stopped at its round limit with triangles still failing.
+  bool converged = true;
 };
 
 /// Tessellates a network. Errors: kInvalidArgument for a bad tolerance ("chordal tolerance
