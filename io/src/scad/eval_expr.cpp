@@ -16,8 +16,6 @@ std::string Closure::ToString() const { return ExprToString(*literal, *symbols);
 
 std::string ToString(const Closure& f) { return f.ToString(); }
 
-Value Evaluator::Eval(const Expr& e, const FramePtr& f) { return EvalTail(e, f, nullptr); }
-
 const Value* Evaluator::FindSpecial(Sym s, const Frame& f) const {
   for (const Frame* fr = &f; fr; fr = fr->dynParent) {
     if (const Value* v = fr->FindLocal(s)) return v;
@@ -143,7 +141,8 @@ Value Evaluator::EvalBinary(const Expr& e, const FramePtr& f) {
   const Value b = Eval(*e.kids[1], f);
   const BinaryOp op = static_cast<BinaryOp>(e.op);
   if (a.IsNumber() && b.IsNumber()) {
-    if (std::optional<Value> v = ApplyNumbers(op, a.AsNumber(), b.AsNumber())) return *v;
+    Value v;
+    if (ApplyNumbers(op, a.AsNumber(), b.AsNumber(), v)) return v;
   }
   OpResult r = ApplyBinary(op, a, b);
   if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);

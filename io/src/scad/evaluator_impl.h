@@ -198,7 +198,7 @@ class Evaluator {
   Result<EvalOutput> Run();
 
   // ---- expressions (eval_expr.cpp) ----
-  Value Eval(const Expr& e, const FramePtr& f);
+  Value Eval(const Expr& e, const FramePtr& f) { return EvalTail(e, f, nullptr); }
   Value EvalTail(const Expr& e, const FramePtr& f, TailCall* tail);
   // The cases of EvalTail with large frames, kept out of it so that the frames of deep
   // recursion stay small.

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <optional>
 
 #include "value.h"
 
@@ -24,36 +23,48 @@ inline double ModNumbers(double x, double y) {
   return std::fmod(x, y);
 }
 
-/// a op b for two numbers, or nullopt for the operators this path leaves to ApplyBinary
-/// (bitwise operators and shifts).
-inline std::optional<Value> ApplyNumbers(BinaryOp op, double a, double b) {
+/// a op b for two numbers into `out`, or false for the operators this path leaves to
+/// ApplyBinary (bitwise operators and shifts).
+[[gnu::always_inline]] inline bool ApplyNumbers(BinaryOp op, double a, double b, Value& out) {
   switch (op) {
     case BinaryOp::kAdd:
-      return Value::Number(a + b);
+      out = Value::Number(a + b);
+      return true;
     case BinaryOp::kSub:
-      return Value::Number(a - b);
+      out = Value::Number(a - b);
+      return true;
     case BinaryOp::kMul:
-      return Value::Number(a * b);
+      out = Value::Number(a * b);
+      return true;
     case BinaryOp::kDiv:
-      return Value::Number(a / b);
+      out = Value::Number(a / b);
+      return true;
     case BinaryOp::kMod:
-      return Value::Number(ModNumbers(a, b));
+      out = Value::Number(ModNumbers(a, b));
+      return true;
     case BinaryOp::kPow:
-      return Value::Number(std::pow(a, b));
+      out = Value::Number(std::pow(a, b));
+      return true;
     case BinaryOp::kLess:
-      return Value::Bool(a < b);
+      out = Value::Bool(a < b);
+      return true;
     case BinaryOp::kLessEqual:
-      return Value::Bool(a <= b);
+      out = Value::Bool(a <= b);
+      return true;
     case BinaryOp::kGreater:
-      return Value::Bool(a > b);
+      out = Value::Bool(a > b);
+      return true;
     case BinaryOp::kGreaterEqual:
-      return Value::Bool(a >= b);
+      out = Value::Bool(a >= b);
+      return true;
     case BinaryOp::kEqual:
-      return Value::Bool(a == b);
+      out = Value::Bool(a == b);
+      return true;
     case BinaryOp::kNotEqual:
-      return Value::Bool(!(a == b));
+      out = Value::Bool(!(a == b));
+      return true;
     default:
-      return std::nullopt;
+      return false;
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <new>
 #include <optional>
@@ -199,8 +200,20 @@ class Value {
     }
     if constexpr (!std::is_lvalue_reference_v<V>) o.Release();
   }
-  void CopyFrom(const Value& o) { Take(o); }
-  void MoveFrom(Value& o) noexcept { Take(std::move(o)); }
+  void CopyFrom(const Value& o) {
+    if (o.type_ <= Type::kNumber) {
+      std::memcpy(u_.raw, o.u_.raw, sizeof u_.raw);
+    } else {
+      Take(o);
+    }
+  }
+  // A move relocates the payload's bytes: libstdc++'s shared_ptr is two plain pointers with
+  // no pointer into itself, so the bytes moved and the source forgotten are a valid move, and
+  // a move costs no switch over the types.
+  void MoveFrom(Value& o) noexcept {
+    std::memcpy(u_.raw, o.u_.raw, sizeof u_.raw);
+    o.type_ = Type::kUndef;
+  }
   // Destroys the payload; leaves undef.
   void Release() noexcept {
     const Type t = type_;
