@@ -6,14 +6,13 @@
 #include <string>
 
 #include "ast.h"
+#include "frame.h"
 
 namespace coons::io::scad {
 
-struct Frame;
-
 struct Closure {
   const Expr* literal = nullptr;  ///< a kFunctionLit: parameters in bindings, body kids[0]
-  std::shared_ptr<Frame> env;     ///< the scope the literal was evaluated in
+  FrameRef env;                   ///< the scope the literal was evaluated in
   const SymbolTable* symbols = nullptr;
   /// As OpenSCAD prints a function value: "function(x) (x + 1)".
   std::string ToString() const;

@@ -162,7 +162,10 @@ Value Evaluator::EvalFunctionLiteral(const Expr& e, const FramePtr& f) {
   c->literal = &e;
   c->env = f;
   c->symbols = &prog_.symbols;
-  if (closureEnvs_.empty() || closureEnvs_.back().lock() != f) closureEnvs_.push_back(f);
+  if (!f->captured) {
+    f->captured = true;
+    closureEnvs_.push_back(f.get());
+  }
   return Value::Function(std::move(c));
 }
 
@@ -509,7 +512,7 @@ Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
     if (!fr->block) continue;
     lastBlock = fr;
     if ((out.def = FindLastNamed(fr->block->functions, name))) {
-      out.env = const_cast<Frame*>(fr)->shared_from_this();
+      out.env = FramePtr(const_cast<Frame*>(fr));
       return out;
     }
   }

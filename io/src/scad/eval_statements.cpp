@@ -101,7 +101,7 @@ Evaluator::FoundModule Evaluator::FindModule(Sym name, const FramePtr& f) {
     if (!fr->block) continue;
     lastBlock = fr;
     if ((out.def = FindLastNamed(fr->block->modules, name))) {
-      out.env = const_cast<Frame*>(fr)->shared_from_this();
+      out.env = FramePtr(const_cast<Frame*>(fr));
       return out;
     }
   }

@@ -17,132 +17,7 @@ namespace coons::io::scad {
 /// The children of a user module's instantiation, for children() in its body.
 struct ChildrenInfo {
   const Block* block = nullptr;
-  std::shared_ptr<Frame> scope;  ///< where the instantiation was written
-};
-
-/// A scope's variables: a few inline (most scopes have one to four), more on the heap.
-class SmallVars {
- public:
-  using Entry = std::pair<Sym, Value>;
-  Entry* begin() { return heap_.empty() ? inline_ : heap_.data(); }
-  Entry* end() { return begin() + size_; }
-  const Entry* begin() const { return heap_.empty() ? inline_ : heap_.data(); }
-  const Entry* end() const { return begin() + size_; }
-  std::size_t size() const { return size_; }
-  Entry& operator[](std::size_t i) { return begin()[i]; }
-  void reserve(std::size_t) {}
-  void emplace_back(Sym s, Value v) {
-    if (heap_.empty() && size_ < kInline) {
-      inline_[size_].first = s;
-      inline_[size_].second = std::move(v);
-    } else {
-      if (heap_.empty()) {
-        heap_.reserve(kInline * 2);
-        for (std::size_t i = 0; i < size_; ++i) heap_.push_back(std::move(inline_[i]));
-      }
-      heap_.emplace_back(s, std::move(v));
-    }
-    ++size_;
-  }
-
- private:
-  static constexpr std::size_t kInline = 4;
-  Entry inline_[kInline];
-  std::vector<Entry> heap_;
-  std::size_t size_ = 0;
-};
-
-struct Frame : std::enable_shared_from_this<Frame> {
-  std::shared_ptr<Frame> lexParent;
-  Frame* dynParent = nullptr;
-  const Block* block = nullptr;  ///< definitions visible here
-  const ChildrenInfo* children = nullptr;
-  SmallVars vars;
-
-  const Value* FindLocal(Sym s) const {
-    for (const auto& [k, v] : vars) {
-      if (k == s) return &v;
-    }
-    return nullptr;
-  }
-  void Set(Sym s, Value v) {
-    for (auto& [k, old] : vars) {
-      if (k == s) {
-        old = std::move(v);
-        return;
-      }
-    }
-    vars.emplace_back(s, std::move(v));
-  }
-};
-using FramePtr = std::shared_ptr<Frame>;
-
-/// Recycles the memory of frames (one size: a Frame with its shared_ptr control block), so
-/// that a call costs no trip to malloc. One per evaluation; outlives every frame it gave.
-class FramePool {
- public:
-  FramePool() = default;
-  FramePool(const FramePool&) = delete;
-  FramePool& operator=(const FramePool&) = delete;
-  ~FramePool() {
-    for (void* p : blocks_) ::operator delete(p);
-  }
-  void* Get(std::size_t bytes) {
-    if (bytes == size_ && free_) {
-      Node* n = free_;
-      free_ = n->next;
-      return n;
-    }
-    if (size_ == 0) size_ = bytes;
-    if (bytes != size_) return ::operator new(bytes);
-    if (!free_) Refill();
-    Node* n = free_;
-    free_ = n->next;
-    return n;
-  }
-  void Put(void* p, std::size_t bytes) {
-    if (bytes != size_) {
-      ::operator delete(p);
-      return;
-    }
-    Node* n = static_cast<Node*>(p);
-    n->next = free_;
-    free_ = n;
-  }
-
- private:
-  struct Node {
-    Node* next;
-  };
-  void Refill() {
-    constexpr std::size_t kPerBlock = 256;
-    const std::size_t stride = (std::max(size_, sizeof(Node)) + 15) / 16 * 16;
-    char* block = static_cast<char*>(::operator new(stride* kPerBlock));
-    blocks_.push_back(block);
-    for (std::size_t i = 0; i < kPerBlock; ++i) {
-      Node* n = reinterpret_cast<Node*>(block + i * stride);
-      n->next = free_;
-      free_ = n;
-    }
-  }
-  std::size_t size_ = 0;
-  Node* free_ = nullptr;
-  std::vector<void*> blocks_;
-};
-
-template <typename T>
-struct PoolAllocator {
-  using value_type = T;
-  FramePool* pool;
-  explicit PoolAllocator(FramePool* p) : pool(p) {}
-  template <typename U>
-  PoolAllocator(const PoolAllocator<U>& o) : pool(o.pool) {}  // NOLINT: rebinding
-  T* allocate(std::size_t n) { return static_cast<T*>(pool->Get(sizeof(T) * n)); }
-  void deallocate(T* p, std::size_t n) { pool->Put(p, sizeof(T) * n); }
-  template <typename U>
-  bool operator==(const PoolAllocator<U>& o) const {
-    return pool == o.pool;
-  }
+  FrameRef scope;  ///< where the instantiation was written
 };
 
 /// An evaluation error on its way up: the error and the TRACE lines added as it leaves
@@ -190,8 +65,10 @@ class Evaluator {
   // returns a closure); the scopes closures captured, and their lexical parents, are emptied
   // here, when no value of the evaluation is used any more, so that the cycles are freed.
   ~Evaluator() {
-    for (const std::weak_ptr<Frame>& w : closureEnvs_)
-      for (FramePtr f = w.lock(); f; f = f->lexParent) f->vars = SmallVars();
+    for (Frame* captured : closureEnvs_) {
+      if (captured->released) continue;
+      for (FramePtr f(captured); f; f = f->lexParent) f->vars = SmallVars();
+    }
   }
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
@@ -331,7 +208,7 @@ class Evaluator {
   FoundFunction FindFunction(Sym name, const FramePtr& f);
   FramePtr UsedFileFrame(std::uint32_t file);
   FramePtr NewFrame(FramePtr lex, Frame* dyn, const Block* block = nullptr) {
-    auto fr = std::allocate_shared<Frame>(PoolAllocator<Frame>(&pool_));
+    FramePtr fr = MakeFrame(pool_);
     fr->lexParent = std::move(lex);
     fr->dynParent = dyn;
     fr->block = block;
@@ -350,7 +227,9 @@ class Evaluator {
   Value ParentModule(const std::vector<Argument>& args, const Loc& loc);
 
   FramePool pool_;  // first: destroyed after every frame the members hold
-  std::vector<std::weak_ptr<Frame>> closureEnvs_;  ///< scopes captured by closures
+  // Scopes captured by closures (marked `captured`: their memory stays valid until pool_
+  // goes, even once released).
+  std::vector<Frame*> closureEnvs_;
   const Program& prog_;
   const EvalOptions& options_;
   Diagnostics& diag_;
