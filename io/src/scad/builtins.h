@@ -63,6 +63,14 @@ struct BuiltinFunction {
 };
 /// All built-in functions (math, strings, lists, is_*, version, rands, ...).
 std::span<const BuiltinFunction> BuiltinFunctions();
+/// The built-in functions of one number that return a number (sin, sqrt, floor, ...): `fn`
+/// gives what the handler of the same name returns for a call with one argument that is a
+/// number, so that the evaluator can call it without building a FunctionCall.
+struct NumberFunction {
+  std::string_view name;
+  double (*fn)(double);
+};
+std::span<const NumberFunction> NumberFunctions();
 
 /// The dynamic ($-)variables visible at a call, as the evaluator resolves them.
 class SpecialVariables {

@@ -24,7 +24,7 @@ const Value* Evaluator::FindSpecial(Sym s, const Frame& f) const {
 }
 
 const Value* Evaluator::LookupQuiet(Sym s, const Frame& f) const {
-  if (prog_.symbols.IsSpecial(s)) return FindSpecial(s, f);
+  if (Special(s)) return FindSpecial(s, f);
   for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
     if (const Value* v = fr->FindLocal(s)) return v;
   }
@@ -32,7 +32,7 @@ const Value* Evaluator::LookupQuiet(Sym s, const Frame& f) const {
 }
 
 Value Evaluator::Lookup(Sym s, const Frame& f, const Loc& loc) {
-  if (prog_.symbols.IsSpecial(s)) {
+  if (Special(s)) {
     if (s == symDollarChildren_) {
       // $children belongs to the module whose body the expression is written in.
       for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
@@ -385,7 +385,7 @@ void Evaluator::BindParams(const std::vector<Binding>& params,
     std::size_t p = 0;
     while (p < params.size() && params[p].name != n) ++p;
     if (p == params.size()) {
-      if (prog_.symbols.IsSpecial(n)) {
+      if (Special(n)) {
         if (frame->FindLocal(n)) {
           Warn("argument \"" + Name(n) + "\" supplied more than once", loc);
         }
@@ -477,7 +477,7 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
     FramePtr nextCarry;
     for (const Frame* fr = tc.site.get(); fr && fr != &caller; fr = fr->dynParent) {
       for (const auto& [k, v] : fr->vars) {
-        if (!prog_.symbols.IsSpecial(k)) continue;
+        if (!Special(k)) continue;
         if (!nextCarry) nextCarry = NewFrame(nullptr, &caller);
         if (!nextCarry->FindLocal(k)) nextCarry->vars.emplace_back(k, v);
       }
@@ -495,7 +495,7 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
 
 Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
   FoundFunction out;
-  if (prog_.symbols.IsSpecial(name)) {
+  if (Special(name)) {
     if (const Value* v = FindSpecial(name, *f); v && v->IsFunction()) {
       out.closure = v->AsFunction();
       out.env = out.closure->env;
@@ -552,6 +552,32 @@ Value Evaluator::CallBuiltinFunction(FunctionHandler handler, const Expr& e, con
   CheckStack("function", name, e.loc);
   std::vector<Argument> args = TakeArgs();
   FillBuiltinArgs(e.bindings, f, args);
+  return FinishBuiltinCall(handler, e, std::move(args));
+}
+
+Value Evaluator::CallNumberFunction(FunctionHandler handler, double (*fn)(double), const Expr& e,
+                                    const FramePtr& f) {
+  const Sym name = e.kids[0]->sym;
+  CheckStack("function", name, e.loc);
+  const Binding& b = e.bindings[0];
+  Value v = Eval(*b.expr, f);
+  if (v.IsNumber()) return Value::Number(fn(v.AsNumber()));
+  std::vector<Argument> args = TakeArgs();
+  args.resize(1);
+  Argument& a = args[0];
+  if (b.name != kNoSym) {
+    a.name.assign(Name(b.name));
+  } else {
+    a.name.clear();
+  }
+  a.value = std::move(v);
+  SetLoc(a.loc, b.loc);
+  return FinishBuiltinCall(handler, e, std::move(args));
+}
+
+Value Evaluator::FinishBuiltinCall(FunctionHandler handler, const Expr& e,
+                                   std::vector<Argument> args) {
+  const Sym name = e.kids[0]->sym;
   FunctionCall call{Name(name), TakeLoc(e.loc), std::move(args), *sink_, randomState_};
   Result<Value> r = handler(call);
   ReturnArgs(std::move(call.args));
@@ -589,6 +615,8 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
                          LookupQuiet(e.bindings[0].expr->sym, *f)->IsUndef());
     }
     if (name < builtinFunctions_.size() && builtinFunctions_[name]) {
+      if (numberFunctions_[name] && e.bindings.size() == 1)
+        return CallNumberFunction(builtinFunctions_[name], numberFunctions_[name], e, f);
       return CallBuiltinFunction(builtinFunctions_[name], e, f);
     }
     Warn("Ignoring unknown function '" + Name(name) + "'", e.loc);

@@ -68,10 +68,17 @@ Evaluator::Evaluator(const Program& program, const EvalOptions& options, Diagnos
   symVpf_ = st.Find("$vpf");
   symIsUndef_ = st.Find("is_undef");
   builtinFunctions_.assign(st.size(), nullptr);
+  numberFunctions_.assign(st.size(), nullptr);
+  special_.resize(st.size());
+  for (Sym s = 0; s < st.size(); ++s) special_[s] = st.IsSpecial(s) ? 1 : 0;
   builtinModules_.assign(st.size(), nullptr);
   for (const BuiltinFunction& b : BuiltinFunctions()) {
     const Sym s = st.Find(b.name);
     if (s != kNoSym && !builtinFunctions_[s]) builtinFunctions_[s] = b.handler;
+  }
+  for (const NumberFunction& n : NumberFunctions()) {
+    const Sym s = st.Find(n.name);
+    if (s != kNoSym) numberFunctions_[s] = n.fn;
   }
   for (const BuiltinModule& b : BuiltinModules()) {
     const Sym s = st.Find(b.name);
@@ -267,7 +274,7 @@ InstancePtr Evaluator::CallBuiltinModule(ModuleHandler handler, const Statement&
   std::vector<Argument> args = EvalBuiltinArgs(s.args, f);
   FramePtr cf = NewFrame(f, f.get());
   for (std::size_t i = 0; i < s.args.size(); ++i) {
-    if (s.args[i].name != kNoSym && prog_.symbols.IsSpecial(s.args[i].name)) {
+    if (s.args[i].name != kNoSym && Special(s.args[i].name)) {
       cf->Set(s.args[i].name, args[i].value);
     }
   }

@@ -67,7 +67,7 @@ class Evaluator {
   ~Evaluator() {
     for (Frame* captured : closureEnvs_) {
       if (captured->released) continue;
-      for (FramePtr f(captured); f; f = f->lexParent) f->vars = SmallVars();
+      for (FramePtr f(captured); f; f = f->lexParent) f->vars.Clear();
     }
   }
   Evaluator(const Evaluator&) = delete;
@@ -87,6 +87,11 @@ class Evaluator {
   [[gnu::noinline]] FramePtr EvalLetFrame(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value CallBuiltinFunction(FunctionHandler handler, const Expr& e,
                                               const FramePtr& f);
+  // A built-in of NumberFunctions() called with one argument: fn itself when the argument is
+  // a number, else the handler.
+  [[gnu::noinline]] Value CallNumberFunction(FunctionHandler handler, double (*fn)(double),
+                                             const Expr& e, const FramePtr& f);
+  Value FinishBuiltinCall(FunctionHandler handler, const Expr& e, std::vector<Argument> args);
   void AppendElement(const Expr& e, const FramePtr& f, Value::Vector& out);
   Value Lookup(Sym s, const Frame& f, const Loc& loc);
   const Value* LookupQuiet(Sym s, const Frame& f) const;
@@ -241,6 +246,11 @@ class Evaluator {
   FramePtr topFrame_;
   std::vector<FramePtr> usedFrames_;  ///< per file index, the top frame of a use<>d file
   std::vector<FunctionHandler> builtinFunctions_;  ///< by symbol
+  std::vector<double (*)(double)> numberFunctions_;  ///< by symbol (see NumberFunctions())
+  std::vector<char> special_;                      ///< by symbol: a $-variable's name
+  bool Special(Sym s) const {
+    return s < special_.size() ? special_[s] != 0 : prog_.symbols.IsSpecial(s);
+  }
   std::vector<ModuleHandler> builtinModules_;      ///< by symbol
   std::vector<Sym> moduleStack_;
   std::vector<std::vector<Argument>> argScratch_;

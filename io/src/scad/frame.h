@@ -57,34 +57,59 @@ class FrameRef {
 };
 using FramePtr = FrameRef;
 
-/// A scope's variables: a few inline (most scopes have one to four), more on the heap.
+/// A scope's variables: a few inline (most scopes have one to four), more on the heap. Only
+/// the entries in use are constructed, so that an empty frame costs no work. Not movable
+/// (begin() may point into the object).
 class SmallVars {
  public:
   using Entry = std::pair<Sym, Value>;
-  Entry* begin() { return heap_.empty() ? inline_ : heap_.data(); }
-  Entry* end() { return begin() + size_; }
-  const Entry* begin() const { return heap_.empty() ? inline_ : heap_.data(); }
-  const Entry* end() const { return begin() + size_; }
+  SmallVars() noexcept {}
+  SmallVars(const SmallVars&) = delete;
+  SmallVars& operator=(const SmallVars&) = delete;
+  ~SmallVars() { Clear(); }
+  Entry* begin() { return data_; }
+  Entry* end() { return data_ + size_; }
+  const Entry* begin() const { return data_; }
+  const Entry* end() const { return data_ + size_; }
   std::size_t size() const { return size_; }
-  Entry& operator[](std::size_t i) { return begin()[i]; }
+  Entry& operator[](std::size_t i) { return data_[i]; }
   void reserve(std::size_t) {}
   void emplace_back(Sym s, Value v) {
-    if (heap_.empty() && size_ < kInline) {
-      inline_[size_].first = s;
-      inline_[size_].second = std::move(v);
-    } else {
-      if (heap_.empty()) {
-        heap_.reserve(kInline * 2);
-        for (std::size_t i = 0; i < size_; ++i) heap_.push_back(std::move(inline_[i]));
+    if (data_ == Inline()) {
+      if (size_ < kInline) {
+        new (data_ + size_) Entry(s, std::move(v));
+        ++size_;
+        return;
       }
-      heap_.emplace_back(s, std::move(v));
+      heap_.reserve(kInline * 2);
+      for (std::size_t i = 0; i < size_; ++i) {
+        heap_.push_back(std::move(data_[i]));
+        data_[i].~Entry();
+      }
     }
+    heap_.emplace_back(s, std::move(v));
+    data_ = heap_.data();
     ++size_;
+  }
+  /// Destroys the variables (their values may release other frames).
+  void Clear() noexcept {
+    if (data_ == Inline()) {
+      const std::size_t n = size_;
+      size_ = 0;
+      for (std::size_t i = 0; i < n; ++i) data_[i].~Entry();
+      return;
+    }
+    std::vector<Entry> dying;
+    dying.swap(heap_);
+    data_ = Inline();
+    size_ = 0;
   }
 
  private:
   static constexpr std::size_t kInline = 4;
-  Entry inline_[kInline];
+  Entry* Inline() { return reinterpret_cast<Entry*>(storage_); }
+  alignas(Entry) unsigned char storage_[sizeof(Entry) * kInline];
+  Entry* data_ = reinterpret_cast<Entry*>(storage_);
   std::vector<Entry> heap_;
   std::size_t size_ = 0;
 };
@@ -150,9 +175,9 @@ struct Frame {
     vars.emplace_back(s, std::move(v));
   }
   /// Called when the last reference goes.
-  void Drop() noexcept {
+  [[gnu::noinline]] void Drop() noexcept {
     if (captured) {
-      vars = SmallVars();
+      vars.Clear();
       lexParent.reset();
       released = true;
       return;
@@ -177,7 +202,7 @@ inline void FramePool::Refill() {
 
 /// A new empty frame from `pool`, with one reference.
 inline FrameRef MakeFrame(FramePool& pool) {
-  Frame* f = new (pool.Get()) Frame();
+  Frame* f = new (pool.Get()) Frame;  // not Frame(): no zeroing of the inline storage
   f->pool = &pool;
   return FrameRef(f);
 }

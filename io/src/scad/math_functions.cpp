@@ -202,6 +202,17 @@ Result<Value> BuiltinExp(FunctionCall& call) { return Unary<Exp>(call); }
 Result<Value> BuiltinSqrt(FunctionCall& call) { return Unary<Sqrt>(call); }
 Result<Value> BuiltinPow(FunctionCall& call) { return Binary<Pow>(call); }
 
+std::span<const NumberFunction> NumberFunctions() {
+  // The functions the handlers above apply through Unary<F>.
+  static constexpr NumberFunction kTable[] = {
+      {"abs", Abs},     {"sign", Sign},         {"sin", Sin},           {"cos", Cos},
+      {"tan", TanDegrees}, {"asin", AsinDegrees}, {"acos", AcosDegrees}, {"atan", AtanDegrees},
+      {"floor", Floor}, {"round", Round},       {"ceil", Ceil},         {"ln", Ln},
+      {"exp", Exp},     {"sqrt", Sqrt},
+  };
+  return kTable;
+}
+
 Result<Value> BuiltinLog(FunctionCall& call) {
   // log(x) is base 10; log(b, x) base b.
   if (call.args.size() == 1) {
