@@ -350,6 +350,21 @@ std::vector<Argument> Evaluator::EvalBuiltinArgs(const std::vector<Binding>& arg
 void Evaluator::BindParams(const std::vector<Binding>& params,
                            std::vector<std::pair<Sym, Value>>& args, const FramePtr& frame,
                            const Loc& loc, bool warnUnknown) {
+  // The common call: positional arguments only, no more than the parameters.
+  if (args.size() <= params.size() &&
+      std::all_of(args.begin(), args.end(), [](const auto& a) { return a.first == kNoSym; })) {
+    for (std::size_t p = 0; p < params.size(); ++p) {
+      if (p < args.size()) {
+        frame->vars.emplace_back(params[p].name, std::move(args[p].second));
+      } else if (params[p].expr) {
+        Value v = Eval(*params[p].expr, frame);
+        frame->vars.emplace_back(params[p].name, std::move(v));
+      } else {
+        frame->vars.emplace_back(params[p].name, Value());
+      }
+    }
+    return;
+  }
   // Which argument sets each parameter: -1 none, else the argument index; positional ones
   // are remembered to tell "overrides positional" from "supplied more than once".
   constexpr std::size_t kSmall = 16;
@@ -590,7 +605,8 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
   const Expr& callee = *e.kids[0];
   if (callee.kind == ExprKind::kVariable) {
     const Sym name = callee.sym;
-    FoundFunction ff = FindFunction(name, f);
+    FoundFunction ff;
+    if (name >= maybeFunction_.size() || maybeFunction_[name]) ff = FindFunction(name, f);
     if (ff.def || ff.closure) {
       auto args = EvalArgs(e.bindings, f);
       if (tail) {

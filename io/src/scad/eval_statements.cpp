@@ -69,6 +69,7 @@ Evaluator::Evaluator(const Program& program, const EvalOptions& options, Diagnos
   symIsUndef_ = st.Find("is_undef");
   builtinFunctions_.assign(st.size(), nullptr);
   numberFunctions_.assign(st.size(), nullptr);
+  maybeFunction_ = MaybeFunctionNames(prog_);
   special_.resize(st.size());
   for (Sym s = 0; s < st.size(); ++s) special_[s] = st.IsSpecial(s) ? 1 : 0;
   builtinModules_.assign(st.size(), nullptr);

@@ -47,6 +47,12 @@ struct TailCall {
   FramePtr site;  ///< the frame the call was evaluated in
 };
 
+/// By symbol: whether a scope may hold a function of that name: a $-name, or the name of a
+/// function definition or of a variable (assignment, parameter, let or for binding, named
+/// argument: a call's named arguments become variables of the callee's scope) anywhere in the
+/// program's files. A call of any other name can only be of a built-in function.
+std::vector<char> MaybeFunctionNames(const Program& program);
+
 /// The last definition called `name` in `defs` (a scope's modules or functions: the last one
 /// is the one OpenSCAD uses), or nullptr.
 template <typename Defs>
@@ -245,13 +251,14 @@ class Evaluator {
   FramePtr builtinFrame_;
   FramePtr topFrame_;
   std::vector<FramePtr> usedFrames_;  ///< per file index, the top frame of a use<>d file
-  std::vector<FunctionHandler> builtinFunctions_;  ///< by symbol
+  std::vector<FunctionHandler> builtinFunctions_;    ///< by symbol
   std::vector<double (*)(double)> numberFunctions_;  ///< by symbol (see NumberFunctions())
-  std::vector<char> special_;                      ///< by symbol: a $-variable's name
+  std::vector<char> special_;                        ///< by symbol: a $-variable's name
+  std::vector<char> maybeFunction_;                  ///< by symbol: see MaybeFunctionNames
   bool Special(Sym s) const {
     return s < special_.size() ? special_[s] != 0 : prog_.symbols.IsSpecial(s);
   }
-  std::vector<ModuleHandler> builtinModules_;      ///< by symbol
+  std::vector<ModuleHandler> builtinModules_;  ///< by symbol
   std::vector<Sym> moduleStack_;
   std::vector<std::vector<Argument>> argScratch_;
   std::vector<FileLoc> locScratch_;

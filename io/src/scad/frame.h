@@ -96,7 +96,9 @@ class SmallVars {
     if (data_ == Inline()) {
       const std::size_t n = size_;
       size_ = 0;
-      for (std::size_t i = 0; i < n; ++i) data_[i].~Entry();
+      // Last first, as an array dies: a scope's later values (often smaller, derived from
+      // earlier ones) go before the earlier ones, which keeps the peak of the teardown low.
+      for (std::size_t i = n; i-- > 0;) data_[i].~Entry();
       return;
     }
     std::vector<Entry> dying;
@@ -191,7 +193,7 @@ struct Frame {
 inline void FramePool::Refill() {
   constexpr std::size_t kPerBlock = 256;
   constexpr std::size_t kStride = (std::max(sizeof(Frame), sizeof(Node)) + 15) / 16 * 16;
-  char* block = static_cast<char*>(::operator new(kStride * kPerBlock));
+  char* block = static_cast<char*>(::operator new(kStride* kPerBlock));
   blocks_.push_back(block);
   for (std::size_t i = 0; i < kPerBlock; ++i) {
     Node* n = reinterpret_cast<Node*>(block + i * kStride);

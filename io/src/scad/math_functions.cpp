@@ -205,10 +205,10 @@ Result<Value> BuiltinPow(FunctionCall& call) { return Binary<Pow>(call); }
 std::span<const NumberFunction> NumberFunctions() {
   // The functions the handlers above apply through Unary<F>.
   static constexpr NumberFunction kTable[] = {
-      {"abs", Abs},     {"sign", Sign},         {"sin", Sin},           {"cos", Cos},
+      {"abs", Abs},        {"sign", Sign},        {"sin", Sin},          {"cos", Cos},
       {"tan", TanDegrees}, {"asin", AsinDegrees}, {"acos", AcosDegrees}, {"atan", AtanDegrees},
-      {"floor", Floor}, {"round", Round},       {"ceil", Ceil},         {"ln", Ln},
-      {"exp", Exp},     {"sqrt", Sqrt},
+      {"floor", Floor},    {"round", Round},      {"ceil", Ceil},        {"ln", Ln},
+      {"exp", Exp},        {"sqrt", Sqrt},
   };
   return kTable;
 }
