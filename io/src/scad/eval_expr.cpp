@@ -23,6 +23,13 @@ const Value* Evaluator::FindSpecial(Sym s, const Frame& f) const {
   return builtinFrame_->FindLocal(s);
 }
 
+const Value* Evaluator::FindVariable(Sym s, const Frame& f) const {
+  for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
+    if (const Value* v = fr->FindLocal(s)) return v;
+  }
+  return nullptr;
+}
+
 const Value* Evaluator::LookupQuiet(Sym s, const Frame& f) const {
   if (Special(s)) return FindSpecial(s, f);
   for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
@@ -198,6 +205,14 @@ Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
     case ExprKind::kCall:
       return EvalCall(e, f, tail);
     case ExprKind::kIndex: {
+      // v[i] of a variable indexes the variable's value in place: no copy of the vector's
+      // pointer (two atomic counts). Evaluating i cannot change a variable that exists.
+      if (const Expr& base = *e.kids[0]; base.kind == ExprKind::kVariable && !Special(base.sym)) {
+        if (const Value* v = FindVariable(base.sym, *f)) {
+          const Value i = Eval(*e.kids[1], f);
+          return Index(*v, i);
+        }
+      }
       const Value a = Eval(*e.kids[0], f);
       const Value i = Eval(*e.kids[1], f);
       return Index(a, i);

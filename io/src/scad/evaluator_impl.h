@@ -101,6 +101,8 @@ class Evaluator {
   void AppendElement(const Expr& e, const FramePtr& f, Value::Vector& out);
   Value Lookup(Sym s, const Frame& f, const Loc& loc);
   const Value* LookupQuiet(Sym s, const Frame& f) const;
+  /// The plain (not $) variable `s` as the scopes of `f` hold it, or nullptr.
+  const Value* FindVariable(Sym s, const Frame& f) const;
   const Value* FindSpecial(Sym s, const Frame& f) const;
   Value EvalCall(const Expr& e, const FramePtr& f, TailCall* tail);
   Value CallUser(const FunctionDef* def, std::shared_ptr<const Closure> closure, FramePtr env,
@@ -133,7 +135,9 @@ class Evaluator {
     return out;
   }
   void SetLoc(FileLoc& out, const Loc& l) const {
-    out.file.assign(prog_.files[l.file]->display);
+    // Recycled locations mostly hold the file already: comparing costs less than copying.
+    const std::string& display = prog_.files[l.file]->display;
+    if (out.file != display) out.file.assign(display);
     out.line = l.line;
     out.column = l.column;
   }
