@@ -16,8 +16,6 @@ std::string Closure::ToString() const { return ExprToString(*literal, *symbols);
 
 std::string ToString(const Closure& f) { return f.ToString(); }
 
-Value Evaluator::Eval(const Expr& e, const FramePtr& f) { return EvalTail(e, f, nullptr); }
-
 const Value* Evaluator::FindSpecial(Sym s, const Frame& f) const {
   for (const Frame* fr = &f; fr; fr = fr->dynParent) {
     if (const Value* v = fr->FindLocal(s)) return v;
@@ -25,8 +23,15 @@ const Value* Evaluator::FindSpecial(Sym s, const Frame& f) const {
   return builtinFrame_->FindLocal(s);
 }
 
+const Value* Evaluator::FindVariable(Sym s, const Frame& f) const {
+  for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
+    if (const Value* v = fr->FindLocal(s)) return v;
+  }
+  return nullptr;
+}
+
 const Value* Evaluator::LookupQuiet(Sym s, const Frame& f) const {
-  if (prog_.symbols.IsSpecial(s)) return FindSpecial(s, f);
+  if (Special(s)) return FindSpecial(s, f);
   for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
     if (const Value* v = fr->FindLocal(s)) return v;
   }
@@ -34,7 +39,7 @@ const Value* Evaluator::LookupQuiet(Sym s, const Frame& f) const {
 }
 
 Value Evaluator::Lookup(Sym s, const Frame& f, const Loc& loc) {
-  if (prog_.symbols.IsSpecial(s)) {
+  if (Special(s)) {
     if (s == symDollarChildren_) {
       // $children belongs to the module whose body the expression is written in.
       for (const Frame* fr = &f; fr; fr = fr->lexParent.get()) {
@@ -143,7 +148,8 @@ Value Evaluator::EvalBinary(const Expr& e, const FramePtr& f) {
   const Value b = Eval(*e.kids[1], f);
   const BinaryOp op = static_cast<BinaryOp>(e.op);
   if (a.IsNumber() && b.IsNumber()) {
-    if (std::optional<Value> v = ApplyNumbers(op, a.AsNumber(), b.AsNumber())) return *v;
+    Value v;
+    if (ApplyNumbers(op, a.AsNumber(), b.AsNumber(), v)) return v;
   }
   OpResult r = ApplyBinary(op, a, b);
   if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
@@ -163,7 +169,10 @@ Value Evaluator::EvalFunctionLiteral(const Expr& e, const FramePtr& f) {
   c->literal = &e;
   c->env = f;
   c->symbols = &prog_.symbols;
-  if (closureEnvs_.empty() || closureEnvs_.back().lock() != f) closureEnvs_.push_back(f);
+  if (!f->captured) {
+    f->captured = true;
+    closureEnvs_.push_back(f.get());
+  }
   return Value::Function(std::move(c));
 }
 
@@ -196,6 +205,14 @@ Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
     case ExprKind::kCall:
       return EvalCall(e, f, tail);
     case ExprKind::kIndex: {
+      // v[i] of a variable indexes the variable's value in place: no copy of the vector's
+      // pointer (two atomic counts). Evaluating i cannot change a variable that exists.
+      if (const Expr& base = *e.kids[0]; base.kind == ExprKind::kVariable && !Special(base.sym)) {
+        if (const Value* v = FindVariable(base.sym, *f)) {
+          const Value i = Eval(*e.kids[1], f);
+          return Index(*v, i);
+        }
+      }
       const Value a = Eval(*e.kids[0], f);
       const Value i = Eval(*e.kids[1], f);
       return Index(a, i);
@@ -348,6 +365,21 @@ std::vector<Argument> Evaluator::EvalBuiltinArgs(const std::vector<Binding>& arg
 void Evaluator::BindParams(const std::vector<Binding>& params,
                            std::vector<std::pair<Sym, Value>>& args, const FramePtr& frame,
                            const Loc& loc, bool warnUnknown) {
+  // The common call: positional arguments only, no more than the parameters.
+  if (args.size() <= params.size() &&
+      std::all_of(args.begin(), args.end(), [](const auto& a) { return a.first == kNoSym; })) {
+    for (std::size_t p = 0; p < params.size(); ++p) {
+      if (p < args.size()) {
+        frame->vars.emplace_back(params[p].name, std::move(args[p].second));
+      } else if (params[p].expr) {
+        Value v = Eval(*params[p].expr, frame);
+        frame->vars.emplace_back(params[p].name, std::move(v));
+      } else {
+        frame->vars.emplace_back(params[p].name, Value());
+      }
+    }
+    return;
+  }
   // Which argument sets each parameter: -1 none, else the argument index; positional ones
   // are remembered to tell "overrides positional" from "supplied more than once".
   constexpr std::size_t kSmall = 16;
@@ -383,7 +415,7 @@ void Evaluator::BindParams(const std::vector<Binding>& params,
     std::size_t p = 0;
     while (p < params.size() && params[p].name != n) ++p;
     if (p == params.size()) {
-      if (prog_.symbols.IsSpecial(n)) {
+      if (Special(n)) {
         if (frame->FindLocal(n)) {
           Warn("argument \"" + Name(n) + "\" supplied more than once", loc);
         }
@@ -475,7 +507,7 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
     FramePtr nextCarry;
     for (const Frame* fr = tc.site.get(); fr && fr != &caller; fr = fr->dynParent) {
       for (const auto& [k, v] : fr->vars) {
-        if (!prog_.symbols.IsSpecial(k)) continue;
+        if (!Special(k)) continue;
         if (!nextCarry) nextCarry = NewFrame(nullptr, &caller);
         if (!nextCarry->FindLocal(k)) nextCarry->vars.emplace_back(k, v);
       }
@@ -493,7 +525,7 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
 
 Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
   FoundFunction out;
-  if (prog_.symbols.IsSpecial(name)) {
+  if (Special(name)) {
     if (const Value* v = FindSpecial(name, *f); v && v->IsFunction()) {
       out.closure = v->AsFunction();
       out.env = out.closure->env;
@@ -510,7 +542,7 @@ Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
     if (!fr->block) continue;
     lastBlock = fr;
     if ((out.def = FindLastNamed(fr->block->functions, name))) {
-      out.env = const_cast<Frame*>(fr)->shared_from_this();
+      out.env = FramePtr(const_cast<Frame*>(fr));
       return out;
     }
   }
@@ -550,6 +582,32 @@ Value Evaluator::CallBuiltinFunction(FunctionHandler handler, const Expr& e, con
   CheckStack("function", name, e.loc);
   std::vector<Argument> args = TakeArgs();
   FillBuiltinArgs(e.bindings, f, args);
+  return FinishBuiltinCall(handler, e, std::move(args));
+}
+
+Value Evaluator::CallNumberFunction(FunctionHandler handler, double (*fn)(double), const Expr& e,
+                                    const FramePtr& f) {
+  const Sym name = e.kids[0]->sym;
+  CheckStack("function", name, e.loc);
+  const Binding& b = e.bindings[0];
+  Value v = Eval(*b.expr, f);
+  if (v.IsNumber()) return Value::Number(fn(v.AsNumber()));
+  std::vector<Argument> args = TakeArgs();
+  args.resize(1);
+  Argument& a = args[0];
+  if (b.name != kNoSym) {
+    a.name.assign(Name(b.name));
+  } else {
+    a.name.clear();
+  }
+  a.value = std::move(v);
+  SetLoc(a.loc, b.loc);
+  return FinishBuiltinCall(handler, e, std::move(args));
+}
+
+Value Evaluator::FinishBuiltinCall(FunctionHandler handler, const Expr& e,
+                                   std::vector<Argument> args) {
+  const Sym name = e.kids[0]->sym;
   FunctionCall call{Name(name), TakeLoc(e.loc), std::move(args), *sink_, randomState_};
   Result<Value> r = handler(call);
   ReturnArgs(std::move(call.args));
@@ -562,7 +620,8 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
   const Expr& callee = *e.kids[0];
   if (callee.kind == ExprKind::kVariable) {
     const Sym name = callee.sym;
-    FoundFunction ff = FindFunction(name, f);
+    FoundFunction ff;
+    if (name >= maybeFunction_.size() || maybeFunction_[name]) ff = FindFunction(name, f);
     if (ff.def || ff.closure) {
       auto args = EvalArgs(e.bindings, f);
       if (tail) {
@@ -587,6 +646,8 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
                          LookupQuiet(e.bindings[0].expr->sym, *f)->IsUndef());
     }
     if (name < builtinFunctions_.size() && builtinFunctions_[name]) {
+      if (numberFunctions_[name] && e.bindings.size() == 1)
+        return CallNumberFunction(builtinFunctions_[name], numberFunctions_[name], e, f);
       return CallBuiltinFunction(builtinFunctions_[name], e, f);
     }
     Warn("Ignoring unknown function '" + Name(name) + "'", e.loc);
