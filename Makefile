@@ -33,7 +33,8 @@ PACKAGES := cmake make g++ pkg-config \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libpng-dev nlohmann-json3-dev libcli11-dev \
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev \
-  libosmesa6-dev libsisl-dev
+  libosmesa6-dev libsisl-dev \
+  libtinyobjloader-dev libassimp-dev
 
 .PHONY: all deps configure build run test check test-release test-asan asan-build bench clean
 

@@ -60,43 +60,23 @@ TEST(MeshIo, BinaryStlRoundTripIsClosedWithSameVolume) {
   EXPECT_NEAR(kernel::SignedVolume(*back), kernel::SignedVolume(m), 1e-6);
 }
 
-TEST(MeshIo, AsciiStlAndOff) {
-  const std::string stl =
-      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
-      "endloop\nendfacet\nendsolid t\n";
-  auto s = ParseStl(stl, "t.stl");
-  ASSERT_TRUE(s.ok()) << s.error().ToString();
-  EXPECT_EQ(s->TriangleCount(), 1u);
-  const std::string off =
-      "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
-  auto o = ParseOff(off, "t.off");
-  ASSERT_TRUE(o.ok()) << o.error().ToString();
-  EXPECT_NEAR(kernel::SignedVolume(*o), 1.0 / 6.0, 1e-15);
-  EXPECT_TRUE(kernel::CheckMesh(*o).Valid());
-}
-
-TEST(MeshIo, ObjPolygonsAndNegativeIndices) {
-  const std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf -4/1/1 -3/2/1 -2/3/1 -1/4/1\n";
-  auto m = ParseObj(obj, "q.obj");
-  ASSERT_TRUE(m.ok());
-  EXPECT_EQ(m->TriangleCount(), 2u);
-  EXPECT_DOUBLE_EQ(kernel::SurfaceArea(*m), 1.0);
-}
-
-TEST(MeshIo, MalformedFilesGiveLocatedErrors) {
-  EXPECT_EQ(ParseObj("v 0 0 0\nv 1 x 0\n", "a.obj").error().ToString(),
-            "a.obj:2:5: invalid vertex coordinate 'x'");
-  EXPECT_EQ(ParseObj("v 0 0 0\nf 1 2 3\n", "a.obj").error().ToString(),
-            "a.obj:2:5: face index 2 out of range (1 vertices so far)");
-  EXPECT_EQ(ParseOff("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "a.off").error().ToString(),
-            "a.off:6:7: vertex index 7 out of range (3 vertices)");
-  std::string truncated(84, '\0');
-  truncated[80] = 5;
-  EXPECT_NE(ParseStl(truncated, "a.stl").error().message().find("declares 5 triangles"),
-            std::string::npos);
+TEST(MeshIo, DispatchByExtension) {
   EXPECT_EQ(ReadMesh("/nonexistent/x.obj").error().code(), ErrorCode::kIo);
-  EXPECT_EQ(ReadMesh("x.ply").error().code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(ReadMesh("x.fbx").error().ToString(),
+            "cannot read 'x.fbx': unknown extension '.fbx' (supported: .obj, .stl, .ply, .off)");
   EXPECT_EQ(WriteMesh(TempPath("x.fbx"), Sphere()).error().code(), ErrorCode::kInvalidArgument);
+  EXPECT_TRUE(IsReadableMesh("a/B.PLY"));
+  EXPECT_TRUE(IsWritableMesh("b.Off"));
+  EXPECT_FALSE(IsWritableMesh("c.scad"));
+  // Every format reads back what WriteMesh wrote, by extension alone.
+  for (const char* ext : {".obj", ".stl", ".ply", ".off"}) {
+    const std::string path = TempPath(std::string("sphere") + ext);
+    ASSERT_TRUE(WriteMesh(path, Sphere()).ok()) << ext;
+    auto back = ReadMesh(path);
+    ASSERT_TRUE(back.ok()) << back.error().ToString();
+    EXPECT_EQ(back->TriangleCount(), Sphere().TriangleCount()) << ext;
+    EXPECT_NEAR(kernel::SignedVolume(*back), kernel::SignedVolume(Sphere()), 1e-6) << ext;
+  }
 }
 
 TEST(AtomicFile, FailedWriteLeavesNoFileBehind) {

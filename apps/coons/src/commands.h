@@ -88,6 +88,7 @@ inline void AddModelInputOptions(CLI::App* cmd, ModelInput& input) {
 }
 
 void AddExportCommand(CLI::App& app, int& exitCode);
+void AddConvertCommand(CLI::App& app, int& exitCode);
 void AddRenderCommand(CLI::App& app, int& exitCode);
 void AddInfoCommand(CLI::App& app, int& exitCode);
 void AddVoxelizeCommand(CLI::App& app, int& exitCode);

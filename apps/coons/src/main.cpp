@@ -11,13 +11,15 @@ int main(int argc, char** argv) {
   TuneMalloc(argv);
   CLI::App app{
       "coons: a solid-modeling kernel. Reads OpenSCAD-style scenes (.scad, .csg) and meshes\n"
-      "(.obj, .stl, .off), evaluates CSG exactly, exports OBJ/STL and renders PNG images.\n"
+      "(.obj, .stl, .ply, .off), evaluates CSG exactly, exports OBJ/STL/PLY/OFF and renders PNG\n"
+      "images.\n"
       "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal error.",
       "coons"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "coons 0.1.0");
   int exitCode = kExitOk;
   AddExportCommand(app, exitCode);
+  AddConvertCommand(app, exitCode);
   AddRenderCommand(app, exitCode);
   AddInfoCommand(app, exitCode);
   AddVoxelizeCommand(app, exitCode);

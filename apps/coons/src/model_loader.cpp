@@ -42,16 +42,20 @@ std::string Describe(const csg::Progress& p) {
 Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& options) {
   const std::string ext = io::LowerExtension(path);
   LoadedModel model;
-  if (ext == ".obj" || ext == ".stl" || ext == ".off") {
+  if (io::IsReadableMesh(path)) {
     io::MeshReadOptions read;
     read.maxTriangles = options.maxTriangles;
-    COONS_ASSIGN_OR_RETURN(model.mesh, io::ReadMesh(path, read));
+    COONS_ASSIGN_OR_RETURN(io::MeshFile file, io::ReadMeshFile(path, read));
+    model.mesh = std::move(file.mesh);
+    // A mesh's materials (OBJ usemtl) are its sources' colours.
+    for (const io::MeshMaterial& m : file.materials) model.sourceColors.push_back(m.rgba);
+    model.sourceMaterials.resize(model.sourceColors.size());
     return model;
   }
   if (ext != ".scad" && ext != ".csg") {
     return MakeError(ErrorCode::kInvalidArgument,
                      "cannot read '" + path + "': unknown extension '" + ext +
-                         "' (supported: .scad, .csg, .obj, .stl, .off)");
+                         "' (supported: .scad, .csg, " + io::ReadableMeshExtensions() + ")");
   }
   io::SceneReadOptions read;
   read.import.maxTriangles = options.maxTriangles;

@@ -1,5 +1,5 @@
 #pragma once
-// Loading any input the CLI accepts (.scad/.csg scene, .obj/.stl/.off mesh) into one mesh.
+// Loading any input the CLI accepts (.scad/.csg scene, .obj/.stl/.ply/.off mesh) into one mesh.
 
 #include <cstdint>
 #include <optional>

@@ -1,0 +1,231 @@
+// STL reading, binary and ASCII. STL repeats every corner per facet; exactly coincident corners
+// are merged (first occurrence gives the vertex order) so that the mesh is connected.
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+#include "coons/io/mesh_readers.h"
+#include "mesh_io_util.h"
+
+namespace coons::io {
+namespace {
+
+using mesh::IsBlank;
+
+template <typename T>
+std::uint32_t HashCorner(const T* c) {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (int k = 0; k < 3; ++k) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, c + k, sizeof(T));
+    h = (h ^ b) * 0xff51afd7ed558ccdull;
+    h ^= h >> 32;
+  }
+  return static_cast<std::uint32_t>(h);
+}
+
+// Merges exactly equal corners into shared vertices numbered in order of first occurrence.
+// `corner(i, xyz)` gives corner i (of 3 per triangle) with -0 made +0. The open-addressing
+// table holds the keys themselves (one cache line per probe, prefetched a few corners ahead);
+// it is the cost of reading STL.
+template <typename T, typename Corner>
+void Weld(std::size_t n, const Corner& corner, kernel::Mesh& mesh) {
+  struct Slot {
+    T xyz[3];
+    std::uint32_t index;  // kEmpty when free
+  };
+  constexpr std::uint32_t kEmpty = 0xffffffffu;
+  // Closed meshes have about n/6 distinct corners; the table doubles when half full.
+  std::size_t capacity = std::bit_ceil(std::max<std::size_t>(64, n / 3));
+  std::vector<Slot> slots;
+  mesh::ReserveLarge(slots, capacity);
+  slots.assign(capacity, Slot{{0, 0, 0}, kEmpty});
+  std::vector<T> unique;
+  mesh::ReserveLarge(unique, 3 * std::min<std::size_t>(n, capacity));  // grows when needed
+  mesh::ResizeLarge(mesh.triangles, n / 3);
+  std::uint32_t* index = mesh.triangles.empty() ? nullptr : mesh.triangles[0].data();
+  std::size_t used = 0;
+  auto insert = [&](const T* c, std::uint32_t h, std::uint32_t v) {
+    std::size_t s = h & (capacity - 1);
+    while (slots[s].index != kEmpty) s = (s + 1) & (capacity - 1);
+    slots[s] = Slot{{c[0], c[1], c[2]}, v};
+  };
+  auto grow = [&]() {
+    capacity *= 2;
+    std::vector<Slot>().swap(slots);
+    mesh::ReserveLarge(slots, capacity);
+    slots.assign(capacity, Slot{{0, 0, 0}, kEmpty});
+    for (std::uint32_t v = 0; v < used; ++v)
+      insert(unique.data() + 3 * v, HashCorner(unique.data() + 3 * v), v);
+  };
+  constexpr std::size_t kAhead = 8;
+  T ring[kAhead][3];
+  std::uint32_t ringHash[kAhead];
+  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) {
+    corner(i, ring[i]);
+    ringHash[i] = HashCorner(ring[i]);
+    __builtin_prefetch(&slots[ringHash[i] & (capacity - 1)]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = i % kAhead;
+    const T c[3] = {ring[r][0], ring[r][1], ring[r][2]};
+    const std::uint32_t h = ringHash[r];
+    if (i + kAhead < n) {
+      corner(i + kAhead, ring[r]);
+      ringHash[r] = HashCorner(ring[r]);
+      __builtin_prefetch(&slots[ringHash[r] & (capacity - 1)]);
+    }
+    std::size_t s = h & (capacity - 1);
+    while (true) {
+      const Slot& slot = slots[s];
+      if (slot.index == kEmpty) {
+        const auto v = static_cast<std::uint32_t>(used++);
+        slots[s] = Slot{{c[0], c[1], c[2]}, v};
+        unique.insert(unique.end(), c, c + 3);
+        index[i] = v;
+        if (2 * used > capacity) grow();
+        break;
+      }
+      if (slot.xyz[0] == c[0] && slot.xyz[1] == c[1] && slot.xyz[2] == c[2]) {
+        index[i] = slot.index;
+        break;
+      }
+      s = (s + 1) & (capacity - 1);
+    }
+  }
+  mesh::ResizeLarge(mesh.positions, used);
+  for (std::size_t v = 0; v < used; ++v)
+    mesh.positions[v] = kernel::Vec3(unique[3 * v], unique[3 * v + 1], unique[3 * v + 2]);
+}
+
+Result<MeshFile> ParseBinary(std::string_view bytes, const std::string& name,
+                             const MeshReadOptions& options) {
+  if (bytes.size() < 84)
+    return mesh::ByteError(name, bytes.size(),
+                           "binary STL is truncated (" + std::to_string(bytes.size()) +
+                               " bytes, the header needs 84)");
+  std::uint32_t n;
+  std::memcpy(&n, bytes.data() + 80, 4);
+  if (bytes.size() < 84 + 50ull * n)
+    return mesh::ByteError(name, 80,
+                           "binary STL declares " + std::to_string(n) +
+                               " triangles but holds only " +
+                               std::to_string((bytes.size() - 84) / 50));
+  COONS_RETURN_IF_ERROR(
+      mesh::CheckTriangles(n, options, "binary STL declares", FileLoc{name, 0, 0}));
+  const char* facets = bytes.data() + 84;
+  // Non-finite coordinates, checked in parallel before anything is built.
+  constexpr std::size_t kBlock = 1 << 16;
+  std::vector<std::uint8_t> bad((n + kBlock - 1) / kBlock, 0);
+  tbb::parallel_for(std::size_t{0}, bad.size(), [&](std::size_t b) {
+    for (std::size_t t = b * kBlock, e = std::min<std::size_t>(n, t + kBlock); t < e; ++t) {
+      float f[9];
+      std::memcpy(f, facets + 50 * t + 12, 36);
+      bool ok = true;
+      for (float v : f) ok &= std::isfinite(v);
+      if (!ok) {
+        bad[b] = 1;
+        return;
+      }
+    }
+  });
+  for (std::size_t b = 0; b < bad.size(); ++b) {
+    if (!bad[b]) continue;
+    for (std::size_t t = b * kBlock; t < n; ++t)
+      for (int k = 0; k < 9; ++k) {
+        float f;
+        std::memcpy(&f, facets + 50 * t + 12 + 4 * k, 4);
+        if (!std::isfinite(f))
+          return mesh::ByteError(
+              name, 84 + 50 * t + 12 + 4 * k,
+              "binary STL triangle " + std::to_string(t) + " has a non-finite coordinate");
+      }
+  }
+  MeshFile file;
+  Weld<float>(
+      3 * std::size_t{n},
+      [&](std::size_t i, float* xyz) {
+        std::memcpy(xyz, facets + 50 * (i / 3) + 12 + 12 * (i % 3), 12);
+        for (int k = 0; k < 3; ++k) xyz[k] += 0.0f;  // -0 and +0 are one vertex
+      },
+      file.mesh);
+  return file;
+}
+
+Result<MeshFile> ParseAscii(std::string_view text, const std::string& name,
+                            const MeshReadOptions& options) {
+  std::vector<double> corners;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  int line = 0;
+  int inFacet = 0;  // vertices of the current facet
+  auto err = [&](const char* at, const char* lineStart, const std::string& msg) {
+    return mesh::ParseError(name, line, static_cast<int>(at - lineStart) + 1, msg);
+  };
+  while (p < end) {
+    ++line;
+    const char* eol =
+        static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    if (!eol) eol = end;
+    const char* lineStart = p;
+    while (p < eol && IsBlank(*p)) ++p;
+    const char* word = p;
+    while (p < eol && !IsBlank(*p)) ++p;
+    const std::string_view key(word, static_cast<std::size_t>(p - word));
+    if (key == "vertex") {
+      if (inFacet >= 3) return err(word, lineStart, "facet has more than 3 vertices");
+      for (int k = 0; k < 3; ++k) {
+        while (p < eol && IsBlank(*p)) ++p;
+        const char* at = p;
+        double v;
+        if (p == eol) return err(word, lineStart, "vertex needs 3 coordinates");
+        if (!mesh::ParseDouble(p, eol, v) || (p < eol && !IsBlank(*p)))
+          return err(
+              at, lineStart,
+              "invalid coordinate '" + std::string(at, std::find_if(at, eol, IsBlank)) + "'");
+        corners.push_back(v + 0.0);
+      }
+      ++inFacet;
+    } else if (key == "endloop") {
+      if (inFacet != 3)
+        return err(word, lineStart,
+                   "facet has " + std::to_string(inFacet) + " vertices, expected 3");
+      inFacet = 0;
+      COONS_RETURN_IF_ERROR(
+          mesh::CheckTriangles(corners.size() / 9, options, "the mesh has at least",
+                               FileLoc{name, line, static_cast<int>(word - lineStart) + 1}));
+    }
+    p = eol + 1;
+  }
+  if (inFacet != 0)
+    return mesh::ParseError(name, line, 1, "the file ends inside a facet (truncated)");
+  MeshFile file;
+  Weld<double>(
+      corners.size() / 3,
+      [&](std::size_t i, double* xyz) { std::memcpy(xyz, corners.data() + 3 * i, 24); }, file.mesh);
+  return file;
+}
+
+}  // namespace
+
+Result<MeshFile> ParseStl(std::string_view bytes, const std::string& name,
+                          const MeshReadOptions& options) {
+  bool ascii = bytes.size() >= 5 && bytes.substr(0, 5) == "solid" &&
+               bytes.find("facet", 5) != std::string_view::npos;
+  if (bytes.size() >= 84) {
+    std::uint32_t n;
+    std::memcpy(&n, bytes.data() + 80, 4);
+    if (84 + 50ull * n == bytes.size()) ascii = false;  // the exact binary size wins
+  }
+  return ascii ? ParseAscii(bytes, name, options) : ParseBinary(bytes, name, options);
+}
+
+Result<kernel::Mesh> ReadStl(const std::string& path, const MeshReadOptions& options) {
+  COONS_ASSIGN_OR_RETURN(mesh::MappedFile f, mesh::MappedFile::Open(path));
+  COONS_ASSIGN_OR_RETURN(MeshFile file, ParseStl(f.bytes(), path, options));
+  return std::move(file.mesh);
+}
+
+}  // namespace coons::io
