@@ -385,12 +385,13 @@ Result<MeshFile> ParseObj(std::string_view text, const std::string& name,
       std::size_t k = 0;
       while (c.corners[k] < n) ++k;
       std::size_t face = 0, first = 0;
-      for (; first + c.sizes[face] <= k; first += c.sizes[face]) ++face;
+      while (first + c.sizes[face] <= k) first += c.sizes[face++];
       // The corner's token on the face's line: skip "f" and the corners before it.
       const char* p = text.data() + FaceOffset(text, c, face);
       const char* end = text.data() + c.end;
-      p = SkipBlanks(p, end) + 1;
-      for (std::size_t j = 0; j <= k - first; ++j) {
+      p = SkipBlanks(p, end);
+      if (p < end) ++p;  // the "f"
+      for (std::size_t j = 0; j <= k - first && p < end && *p != '\n'; ++j) {
         p = SkipBlanks(p, end);
         if (j < k - first)
           while (!EndsToken(p, end)) ++p;
