@@ -1,11 +1,28 @@
 #include "coons/io/mesh_writers.h"
 
+#include "coons/io/gltf.h"
 #include "coons/io/mesh_readers.h"
+#include "coons/io/threemf.h"
 
 namespace coons::io {
 namespace {
 
 using Writer = Status (*)(const std::string&, const kernel::Mesh&, const MeshWriteOptions&);
+
+// glTF and 3MF take the scene's colours (coons export passes their own options).
+Status WriteGltfColours(const std::string& path, const kernel::Mesh& mesh,
+                        const MeshWriteOptions& options) {
+  GltfOptions gltf;
+  gltf.scene.sourceColors = options.sourceColors;
+  return WriteGltf(path, mesh, gltf);
+}
+
+Status WriteThreeMfColours(const std::string& path, const kernel::Mesh& mesh,
+                           const MeshWriteOptions& options) {
+  ThreeMfOptions threeMf;
+  threeMf.scene.sourceColors = options.sourceColors;
+  return WriteThreeMf(path, mesh, threeMf);
+}
 
 struct Format {
   const char* extension;
@@ -18,6 +35,9 @@ constexpr Format kWriters[] = {
     {".stl", WriteStl},
     {".ply", WritePly},
     {".off", WriteOff},
+    {".gltf", WriteGltfColours},
+    {".glb", WriteGltfColours},
+    {".3mf", WriteThreeMfColours},
 };
 
 const Format* FindWriter(const std::string& path) {

@@ -63,7 +63,8 @@ TEST(MeshIo, BinaryStlRoundTripIsClosedWithSameVolume) {
 TEST(MeshIo, DispatchByExtension) {
   EXPECT_EQ(ReadMesh("/nonexistent/x.obj").error().code(), ErrorCode::kIo);
   EXPECT_EQ(ReadMesh("x.fbx").error().ToString(),
-            "cannot read 'x.fbx': unknown extension '.fbx' (supported: .obj, .stl, .ply, .off)");
+            "cannot read 'x.fbx': unknown extension '.fbx' (supported: .obj, .stl, .ply, .off, "
+            ".gltf, .glb, .3mf)");
   EXPECT_EQ(WriteMesh(TempPath("x.fbx"), Sphere()).error().code(), ErrorCode::kInvalidArgument);
   EXPECT_TRUE(IsReadableMesh("a/B.PLY"));
   EXPECT_TRUE(IsWritableMesh("b.Off"));

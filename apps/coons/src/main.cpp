@@ -11,8 +11,8 @@ int main(int argc, char** argv) {
   TuneMalloc(argv);
   CLI::App app{
       "coons: a solid-modeling kernel. Reads OpenSCAD-style scenes (.scad, .csg) and meshes\n"
-      "(.obj, .stl, .ply, .off), evaluates CSG exactly, exports OBJ/STL/PLY/OFF and renders PNG\n"
-      "images.\n"
+      "(.obj, .stl, .ply, .off, .gltf, .glb, .3mf), evaluates CSG exactly, exports\n"
+      "OBJ/STL/PLY/OFF/glTF/3MF and renders PNG images.\n"
       "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal error.",
       "coons"};
   app.require_subcommand(1);
@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   AddVoxelizeCommand(app, exitCode);
   AddDumpCommand(app, exitCode);
   AddEchoCommand(app, exitCode);
+  AddStitchCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

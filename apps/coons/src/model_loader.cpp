@@ -8,8 +8,11 @@
 
 #include "commands.h"
 #include "coons/csg/evaluate.h"
+#include "coons/io/gltf.h"
 #include "coons/io/mesh_readers.h"
+#include "coons/io/scene_export.h"
 #include "coons/io/scene_reader.h"
+#include "coons/io/threemf.h"
 #include "coons/kernel/format.h"
 #include "scene_messages.h"
 
@@ -42,6 +45,15 @@ std::string Describe(const csg::Progress& p) {
 Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& options) {
   const std::string ext = io::LowerExtension(path);
   LoadedModel model;
+  if (ext == ".gltf" || ext == ".glb" || ext == ".3mf") {
+    io::MeshReadOptions read;
+    read.maxTriangles = options.maxTriangles;
+    COONS_ASSIGN_OR_RETURN(io::ImportedMesh imported,
+                           ext == ".3mf" ? io::ReadThreeMf(path, read) : io::ReadGltf(path, read));
+    model.mesh = std::move(imported.mesh);
+    model.sourceColors = std::move(imported.sourceColors);
+    return model;
+  }
   if (io::IsReadableMesh(path)) {
     io::MeshReadOptions read;
     read.maxTriangles = options.maxTriangles;
@@ -62,7 +74,7 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   read.defines = options.defines;
   read.libraryPaths = options.libraryPaths;
   io::SceneReport report = io::EvaluateSceneFile(path, read);
-  PrintSceneWarnings(report);
+  PrintSceneLog(report);
   if (report.error) return WithSourceContext(report, *report.error);
   io::Scene scene = std::move(*report.scene);
   model.settings = scene.settings;
@@ -94,6 +106,9 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
     model.sourceColors.push_back(s.color);
     model.sourceMaterials.push_back(s.material);
   }
+  io::SceneObjects objects = io::FindSceneObjects(scene.root, evaluated.sources, model.settings);
+  model.sourceObjects = std::move(objects.sourceObjects);
+  model.objectNames = std::move(objects.names);
   return model;
 }
 
