@@ -28,6 +28,8 @@ class Tokens {
     while (at_ < text_.size() && text_[at_] != '\n') ++at_;
   }
   int line() const { return line_; }
+  // Where the last token starts.
+  FileLoc Here() const { return FileLoc{name_, line_, static_cast<int>(start_ - lineStart_) + 1}; }
   Error Fail(const std::string& msg) const {
     if (start_ >= text_.size())
       return mesh::ParseError(name_, line_, 1, msg + " (unexpected end of file)");
@@ -75,12 +77,21 @@ Result<MeshFile> ParseOff(std::string_view text, const std::string& name,
   const bool header = t.size() >= 3 && t.substr(t.size() - 3) == "OFF";
   if (header) t = tok.Next();
   std::int64_t counts[3];
+  FileLoc facesAt;
   for (int i = 0; i < 3; ++i) {
     if (!ToInt(t, counts[i]) || counts[i] < 0)
       return tok.Fail("expected vertex, face and edge counts");
+    if (i == 1) facesAt = tok.Here();
     if (i < 2) t = tok.Next();
   }
   const int countLine = tok.line();
+  // Every face gives at least one triangle.
+  if (options.maxTriangles > 0 && static_cast<std::uint64_t>(counts[1]) > options.maxTriangles)
+    return MakeError(ErrorCode::kLimitExceeded, "OFF header declares " + std::to_string(counts[1]) +
+                                                    " faces, over the limit of " +
+                                                    std::to_string(options.maxTriangles) +
+                                                    " triangles")
+        .At(facesAt);
   // Each vertex takes at least 6 bytes ("0 0 0\n"), each face 8 ("3 0 1 2\n").
   if (static_cast<std::uint64_t>(counts[0]) > text.size() / 6 + 1 ||
       static_cast<std::uint64_t>(counts[1]) > text.size() / 8 + 1)
@@ -88,12 +99,6 @@ Result<MeshFile> ParseOff(std::string_view text, const std::string& name,
                             "OFF header declares " + std::to_string(counts[0]) + " vertices and " +
                                 std::to_string(counts[1]) + " faces, more than the file's " +
                                 std::to_string(text.size()) + " bytes can hold");
-  if (options.maxTriangles > 0 && static_cast<std::uint64_t>(counts[1]) > options.maxTriangles)
-    return MakeError(ErrorCode::kLimitExceeded, "OFF header declares " + std::to_string(counts[1]) +
-                                                    " faces, over the limit of " +
-                                                    std::to_string(options.maxTriangles) +
-                                                    " triangles")
-        .At(FileLoc{name, countLine, 1});
   tok.SkipLine();
   MeshFile file;
   mesh::ReserveLarge(file.mesh.positions, static_cast<std::size_t>(counts[0]));
