@@ -18,6 +18,7 @@ struct ExportOpts {
   double creaseAngle = 30.0;
   std::string units = "millimeter";
   bool embed = false;
+  bool ascii = false, binary = false;
 };
 
 io::SceneExport SceneOf(const LoadedModel& model, const ExportOpts& o) {
@@ -48,7 +49,8 @@ Status Export(const LoadedModel& model, const ExportOpts& o) {
     threeMf.units = o.units;
     return io::WriteThreeMf(o.output, model.mesh, threeMf);
   }
-  io::ObjOptions obj;
+  io::MeshWriteOptions obj;
+  obj.ascii = o.ascii;
   bool anyColor = false;
   for (const auto& c : model.sourceColors) anyColor |= c.has_value();
   if (anyColor) obj.sourceColors = model.sourceColors;
@@ -61,21 +63,27 @@ void AddExportCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ExportOpts>();
   CLI::App* cmd = AddSubcommand(
       app, "export",
-      "Evaluate a scene or read a mesh and write it as .obj, .stl, .gltf, .glb or .3mf",
-      "Evaluate a scene (.scad/.csg) or read a mesh (.obj/.stl/.off/.gltf/.glb/.3mf) and write\n"
-      "it as a mesh. The output format comes from the extension of -o:\n"
+      "Evaluate a scene or read a mesh and write it as .obj, .stl, .ply, .off, .gltf, .glb or .3mf",
+      "Evaluate a scene (.scad/.csg) or read a mesh (.obj/.stl/.ply/.off/.gltf/.glb/.3mf) and\n"
+      "write it as a mesh. The output format comes from the extension of -o:\n"
       "  .obj   Wavefront OBJ, with an .mtl beside it when the scene has colours\n"
-      "  .stl   binary STL\n"
+      "  .stl   STL, binary (or text with --ascii)\n"
+      "  .ply   PLY, binary little-endian with double coordinates (or text with --ascii)\n"
+      "  .off   OFF, with face colours when the scene has colours\n"
       "  .gltf  glTF 2.0 JSON with a .bin beside it (or embedded with --embed)\n"
       "  .glb   glTF 2.0 binary\n"
       "  .3mf   3MF package, colours as base materials on the triangles (--units)\n"
       "glTF and 3MF get one object per top-level statement of the scene (one with --flatten),\n"
       "named after its material or its first operation and line; glTF also gets the scene's\n"
       "camera and lights (KHR_lights_punctual) and is Y-up (Coons' Z-up turned). The files\n"
-      "are written atomically: on any error no partial output is left behind.");
+      "are written atomically: on any error no partial output is left behind. Text numbers are\n"
+      "the shortest that read back exactly.");
   AddModelInputOptions(cmd, o->model);
-  cmd->add_option("-o,--output", o->output, "Output mesh file (.obj, .stl, .gltf, .glb or .3mf)")
+  cmd->add_option("-o,--output", o->output,
+                  "Output mesh file (.obj, .stl, .ply, .off, .gltf, .glb or .3mf)")
       ->required();
+  auto* ascii = cmd->add_flag("--ascii", o->ascii, "STL and PLY: write text");
+  cmd->add_flag("--binary", o->binary, "STL and PLY: write binary (the default)")->excludes(ascii);
   cmd->add_flag("--flatten", o->flatten,
                 "glTF/3MF: one object holding every triangle instead of one per top-level object");
   cmd->add_option("--crease-angle", o->creaseAngle,

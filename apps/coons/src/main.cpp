@@ -11,14 +11,15 @@ int main(int argc, char** argv) {
   TuneMalloc(argv);
   CLI::App app{
       "coons: a solid-modeling kernel. Reads OpenSCAD-style scenes (.scad, .csg) and meshes\n"
-      "(.obj, .stl, .off, .gltf, .glb, .3mf), evaluates CSG exactly, exports OBJ/STL/glTF/3MF\n"
-      "and renders PNG images.\n"
+      "(.obj, .stl, .ply, .off, .gltf, .glb, .3mf), evaluates CSG exactly, exports\n"
+      "OBJ/STL/PLY/OFF/glTF/3MF and renders PNG images.\n"
       "Exit codes: 0 ok, 1 bad input, 2 usage, 3 internal error.",
       "coons"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "coons 0.1.0");
   int exitCode = kExitOk;
   AddExportCommand(app, exitCode);
+  AddConvertCommand(app, exitCode);
   AddRenderCommand(app, exitCode);
   AddInfoCommand(app, exitCode);
   AddVoxelizeCommand(app, exitCode);

@@ -1,6 +1,6 @@
 #pragma once
-// Loading any input the CLI accepts (.scad/.csg scene, .obj/.stl/.off/.gltf/.glb/.3mf mesh)
-// into one mesh.
+// Loading any input the CLI accepts (.scad/.csg scene, .obj/.stl/.ply/.off/.gltf/.glb/.3mf
+// mesh) into one mesh.
 
 #include <cstdint>
 #include <optional>
