@@ -47,8 +47,7 @@ TEST(ScadLanguage, LastAssignmentWinsAndTakesTheFirstOnesPlace) {
                    "line 4",
                    "ECHO: 3, 30"}));
   // A block's assignments are its own; the outer value is unchanged.
-  EXPECT_EQ(Log("x = 1;\nunion() { x = 2; echo(x); }\necho(x);"),
-            Lines({"ECHO: 2", "ECHO: 1"}));
+  EXPECT_EQ(Log("x = 1;\nunion() { x = 2; echo(x); }\necho(x);"), Lines({"ECHO: 2", "ECHO: 1"}));
 }
 
 TEST(ScadLanguage, SpecialVariablesAreDynamicallyScoped) {
@@ -78,8 +77,7 @@ TEST(ScadLanguage, RecursionAndTailCalls) {
   // Endless recursion is a located error, never a crash.
   Lines crash = Log("function crash(n) = 1 + crash(n + 1);\necho(crash(0));");
   ASSERT_GE(crash.size(), 1u);
-  EXPECT_EQ(crash[0],
-            "ERROR: Recursion detected calling function 'crash' in file t.scad, line 1");
+  EXPECT_EQ(crash[0], "ERROR: Recursion detected calling function 'crash' in file t.scad, line 1");
   Lines tail = Log("function crash() = crash();\necho(crash());");
   ASSERT_GE(tail.size(), 2u);
   EXPECT_EQ(tail[0], "ERROR: Recursion detected calling function 'crash' in file t.scad, line 1");
@@ -88,6 +86,26 @@ TEST(ScadLanguage, RecursionAndTailCalls) {
   ASSERT_GE(mod.size(), 1u);
   // Located at the innermost call, the one in m's body.
   EXPECT_EQ(mod[0], "ERROR: Recursion detected calling module 'm' in file t.scad, line 1");
+}
+
+TEST(ScadLanguage, TracesOfDeepRecursionStayBounded) {
+  // A module recursing on a growing vector (OpenSCAD's issue 1407): every frame's "call of"
+  // line would print a vector as deep as the frame, quadratic in the depth. Only the first 12
+  // and the last 12 lines of frames are printed, and only those are formatted.
+  SceneReadOptions o = EchoOnly();
+  o.traceUserModuleParameters = true;
+  Lines log = Log("rec();\nmodule rec(a = 1) {\n  rec([a, 10, 10]);\n}\n", o);
+  ASSERT_EQ(log.size(), 1u + 12 + 1 + 12);
+  EXPECT_EQ(log[0], "ERROR: Recursion detected calling module 'rec' in file t.scad, line 2");
+  // Each frame gives two lines: the call in the body and the call of the module.
+  EXPECT_EQ(log[1], "TRACE: called by 'rec' in file t.scad, line 3");
+  EXPECT_EQ(log[2].substr(0, 24), "TRACE: call of 'rec(a = ");
+  EXPECT_EQ(log[13].substr(0, 23), "TRACE:   *** Excluding ");
+  // The outermost frames, innermost first: the last is the top-level call.
+  EXPECT_EQ(log[22], "TRACE: call of 'rec(a = [1, 10, 10])' in file t.scad, line 2");
+  EXPECT_EQ(log[23], "TRACE: called by 'rec' in file t.scad, line 3");
+  EXPECT_EQ(log[24], "TRACE: call of 'rec(a = 1)' in file t.scad, line 2");
+  EXPECT_EQ(log[25], "TRACE: called by 'rec' in file t.scad, line 1");
 }
 
 TEST(ScadLanguage, ListComprehensions) {
@@ -120,8 +138,7 @@ TEST(ScadLanguage, AssertMessagesPrintTheExpression) {
 TEST(ScadLanguage, DefinesOverrideTheFile) {
   SceneReadOptions o = EchoOnly();
   o.defines = {"size=[1, 2] * 2", "name=\"x\""};
-  EXPECT_EQ(Log("size = 1;\nname = \"a\";\necho(size, name);", o),
-            Lines({"ECHO: [2, 4], \"x\""}));
+  EXPECT_EQ(Log("size = 1;\nname = \"a\";\necho(size, name);", o), Lines({"ECHO: [2, 4], \"x\""}));
 }
 
 TEST(ScadLanguage, LimitsAreLocatedErrors) {
@@ -153,16 +170,16 @@ TEST(ScadLanguage, IncludeAndUseFollowTheSearchPath) {
   o.libraryPaths = {(dir / "lib").string()};
   // include brings everything; use only modules and functions (which still see their own
   // file's variables); the library folder is searched after the file's own folder.
-  Lines log = Log("include <inc.scad>\nuse <used.scad>\necho(inc_var, inc_f(), used_f());\n"
-                  "used_m();\necho(used_var);\ninclude <missing.scad>",
-                  o, (dir / "main.scad").string());
+  Lines log =
+      Log("include <inc.scad>\nuse <used.scad>\necho(inc_var, inc_f(), used_f());\n"
+          "used_m();\necho(used_var);\ninclude <missing.scad>",
+          o, (dir / "main.scad").string());
   const std::string main = (dir / "main.scad").string();
-  EXPECT_EQ(log, Lines({"WARNING: Can't find include file 'missing.scad'. in file " + main +
-                            ", line 6",
-                        "ECHO: 4, 1, 10", "ECHO: \"m\"",
-                        "WARNING: Ignoring unknown variable \"used_var\" in file " + main +
-                            ", line 5",
-                        "ECHO: undef"}));
+  EXPECT_EQ(log,
+            Lines({"WARNING: Can't find include file 'missing.scad'. in file " + main + ", line 6",
+                   "ECHO: 4, 1, 10", "ECHO: \"m\"",
+                   "WARNING: Ignoring unknown variable \"used_var\" in file " + main + ", line 5",
+                   "ECHO: undef"}));
   fs::remove_all(dir);
 }
 

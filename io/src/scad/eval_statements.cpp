@@ -258,13 +258,15 @@ InstancePtr Evaluator::CallUserModule(const ModuleDef* def, const FramePtr& env,
     for (const StatementPtr& st : def->body->statements) Instantiate(*st, frame, kids);
   } catch (EvalAbort& a) {
     if (!options_.traceUserModuleParameters) throw;
-    std::string call = Name(def->name) + "(";
-    for (std::size_t i = 0; i < def->params.size(); ++i) {
-      if (i) call += ", ";
-      const Value* v = frame->FindLocal(def->params[i].name);
-      call += Name(def->params[i].name) + " = " + (v ? v->ToEchoString() : "undef");
+    TraceLine line;
+    line.message = Name(def->name);
+    line.loc = def->loc;
+    line.moduleCall = true;
+    for (const Binding& p : def->params) {
+      const Value* v = frame->FindLocal(p.name);
+      line.callParams.emplace_back(Name(p.name), v ? *v : Value());
     }
-    a.traces.emplace_back("call of '" + call + ")'", def->loc);
+    a.traces.Add(std::move(line));
     throw;
   }
   return GroupOf(std::move(kids), s.loc);
@@ -440,25 +442,38 @@ Result<EvalOutput> Evaluate(const Program& program, const EvalOptions& options, 
 // prints "*** Excluding N frames ***" (N counted as OpenSCAD counts it: frames past the first
 // kTraceDepth, less the kept lines) and then the ring. Deep recursion thus gives a trace of
 // bounded length whose shape the corpus's recursion tests check.
-void Evaluator::ReportTraces(const std::vector<TraceLine>& traces) {
-  constexpr long kTraceDepth = 12;  // OpenSCAD's default traceDepth
-  long depth = kTraceDepth;
-  std::deque<const TraceLine*> ring;
-  for (std::size_t i = 0; i < traces.size(); ++i) {
-    const TraceLine& t = traces[i];
-    if (depth > 0) {
-      diag_.Trace(t.message, prog_.ToFileLoc(t.loc));
-    } else {
-      if (ring.size() == static_cast<std::size_t>(kTraceDepth)) ring.pop_front();
-      ring.push_back(&t);
-    }
-    const bool frameEnds = i + 1 == traces.size() || !traces[i + 1].sameFrame;
-    if (frameEnds) --depth;
+void Evaluator::ReportTraces(const TraceLog& traces) {
+  for (const TraceLine& t : traces.Head()) diag_.Trace(t.Text(), prog_.ToFileLoc(t.loc));
+  if (traces.Excluded() > 0)
+    diag_.Trace("  *** Excluding " + std::to_string(traces.Excluded()) + " frames ***", FileLoc{});
+  for (const TraceLine& t : traces.Tail()) diag_.Trace(t.Text(), prog_.ToFileLoc(t.loc));
+}
+
+std::string TraceLine::Text() const {
+  if (!moduleCall) return message;
+  std::string call = "call of '" + message + "(";
+  for (std::size_t i = 0; i < callParams.size(); ++i) {
+    if (i) call += ", ";
+    call += callParams[i].first + " = " + callParams[i].second.ToEchoString();
   }
-  const long skipped = -(depth + static_cast<long>(ring.size()));
-  if (skipped > 0)
-    diag_.Trace("  *** Excluding " + std::to_string(skipped) + " frames ***", FileLoc{});
-  for (const TraceLine* t : ring) diag_.Trace(t->message, prog_.ToFileLoc(t->loc));
+  return call + ")'";
+}
+
+void TraceLog::Add(TraceLine line) {
+  // A line that does not continue the previous line's frame ends that frame.
+  if (any_ && !line.sameFrame) ++framesEnded_;
+  any_ = true;
+  if (framesEnded_ < kTraceDepth) {
+    head_.push_back(std::move(line));
+    return;
+  }
+  if (tail_.size() == static_cast<std::size_t>(kTraceDepth)) tail_.pop_front();
+  tail_.push_back(std::move(line));
+}
+
+long TraceLog::Excluded() const {
+  const long frames = framesEnded_ + (any_ ? 1 : 0);
+  return frames - kTraceDepth - static_cast<long>(tail_.size());
 }
 
 }  // namespace coons::io::scad

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -20,18 +21,55 @@ struct ChildrenInfo {
   FrameRef scope;  ///< where the instantiation was written
 };
 
-/// An evaluation error on its way up: the error and the TRACE lines added as it leaves
-/// calls.
+/// One TRACE line of an error on its way up.
 struct TraceLine {
   std::string message;
   Loc loc;
   /// Set on the second line of a frame that OpenSCAD reports with two (an overwritten
   /// assignment): trace folding counts frames, not lines.
   bool sameFrame = false;
+  /// A user module's "call of 'name(a = v, ...)'" line keeps the parameter values and is
+  /// formatted only if it is printed: formatting every frame of a deep recursion over growing
+  /// vectors costs quadratic time and memory.
+  std::vector<std::pair<std::string, Value>> callParams;
+  bool moduleCall = false;  ///< message is the module's name, callParams its parameters
+  /// The message, or for a module call line "call of 'message(params)'".
+  std::string Text() const;
 };
+
+/// The TRACE lines of an aborting evaluation as OpenSCAD prints them: the lines of the first
+/// kTraceDepth frames, then "*** Excluding N frames ***", then the last kTraceDepth lines.
+/// Only those are kept as lines are added (innermost call first), so that a trace through
+/// 10^6 frames stays small.
+class TraceLog {
+ public:
+  static constexpr long kTraceDepth = 12;  // OpenSCAD's default traceDepth
+  void emplace_back(std::string message, Loc loc, bool sameFrame = false) {
+    TraceLine line;
+    line.message = std::move(message);
+    line.loc = loc;
+    line.sameFrame = sameFrame;
+    Add(std::move(line));
+  }
+  void Add(TraceLine line);
+  const std::vector<TraceLine>& Head() const { return head_; }
+  const std::deque<TraceLine>& Tail() const { return tail_; }
+  /// Frames between the head and the tail, as OpenSCAD counts them (frames past the first
+  /// kTraceDepth, less the lines of the tail).
+  long Excluded() const;
+
+ private:
+  std::vector<TraceLine> head_;
+  std::deque<TraceLine> tail_;
+  long framesEnded_ = 0;  // frames before the last line's
+  bool any_ = false;
+};
+
+/// An evaluation error on its way up: the error and the TRACE lines added as it leaves
+/// calls.
 struct EvalAbort {
   Error error;
-  std::vector<TraceLine> traces;
+  TraceLog traces;
   /// OpenSCAD prints this error's ERROR line without "in file ..., line N".
   bool unlocatedInLog = false;
 };
@@ -237,7 +275,7 @@ class Evaluator {
   }
   void CheckStack(const char* kind, Sym name, const Loc& loc);
   // Logs an abort's trace lines (innermost first) folded as OpenSCAD folds them.
-  void ReportTraces(const std::vector<TraceLine>& traces);
+  void ReportTraces(const TraceLog& traces);
   const std::string& Name(Sym s) const { return prog_.symbols.Name(s); }
   Value ParentModule(const std::vector<Argument>& args, const Loc& loc);
 
