@@ -1,9 +1,10 @@
 #!/usr/bin/env node
 // What real consumers see in files Coons exported, one JSON object per file and line on stdout:
 //   node inspect.mjs validate FILE.(gltf|glb)...   Khronos glTF-Validator's issue counts/codes
-//   node inspect.mjs three FILE.(gltf|glb|3mf)...  three.js's loader (GLTFLoader, 3MFLoader):
-//       triangles, world bounding box, node names, and per material its name, colour (linear,
-//       as three.js stores it), opacity and triangle count
+//   node inspect.mjs three FILE.(gltf|glb|3mf|obj|stl|ply)...  three.js's loader (GLTFLoader,
+//       3MFLoader, OBJLoader with MTLLoader for its mtllib, STLLoader, PLYLoader): triangles,
+//       world bounding box, node names, and per material its name, colour (linear, as three.js
+//       stores it), opacity and triangle count; for OBJ also its material libraries
 // A file the tool fails on gives {"error": "..."}. Exit 0 when the tools ran, 2 on bad usage.
 import {readFileSync} from 'node:fs';
 import {readFile} from 'node:fs/promises';
@@ -124,7 +125,35 @@ async function three(file) {
     if (!group) fail('3MFLoader returned nothing');
     return summarize(group);
   }
+  if (lower.endsWith('.obj')) return obj(file, bytes.toString('utf8'));
+  if (lower.endsWith('.stl') || lower.endsWith('.ply')) {
+    const {STLLoader} = await import('three/examples/jsm/loaders/STLLoader.js');
+    const {PLYLoader} = await import('three/examples/jsm/loaders/PLYLoader.js');
+    const geometry = (lower.endsWith('.stl') ? new STLLoader() : new PLYLoader()).parse(data);
+    const THREE = globalThis.THREE_MODULE;
+    const out = summarize(new THREE.Mesh(geometry, new THREE.MeshBasicMaterial()));
+    out.vertexColors = geometry.hasAttribute('color');
+    return out;
+  }
   fail('unknown extension');
+}
+
+// OBJLoader only lists an OBJ's mtllib records; as in a viewer, the first library (relative to
+// the OBJ's folder) is parsed with MTLLoader and given to a second OBJLoader pass.
+async function obj(file, text) {
+  const {OBJLoader} = await import('three/examples/jsm/loaders/OBJLoader.js');
+  const {MTLLoader} = await import('three/examples/jsm/loaders/MTLLoader.js');
+  const libraries = new OBJLoader().parse(text).materialLibraries;
+  const loader = new OBJLoader();
+  if (libraries.length > 0) {
+    const mtl = readFileSync(resolve(dirname(file), libraries[0]), 'utf8');
+    const creator = new MTLLoader().parse(mtl, '');
+    creator.preload();
+    loader.setMaterials(creator);
+  }
+  const out = summarize(loader.parse(text));
+  out.materialLibraries = libraries;
+  return out;
 }
 
 if (mode === 'three') {
