@@ -60,7 +60,7 @@ deps:
 CONSUMERS := tests/consumers
 node-deps:
 	@if ! command -v npm >/dev/null 2>&1; then \
-	  echo "coons: npm not found: the glTF/3MF consumer tests will skip"; \
+	  echo "coons: npm not found: the three.js/glTF-Validator consumer tests will skip"; \
 	elif [ ! -f $(CONSUMERS)/node_modules/.package-lock.json ] || \
 	     [ $(CONSUMERS)/package-lock.json -nt $(CONSUMERS)/node_modules/.package-lock.json ]; then \
 	  npm ci --prefix $(CONSUMERS) --no-audit --no-fund; \
