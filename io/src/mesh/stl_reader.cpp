@@ -27,77 +27,99 @@ std::uint32_t HashCorner(const T* c) {
 }
 
 // Merges exactly equal corners into shared vertices numbered in order of first occurrence.
-// `corner(i, xyz)` gives corner i (of 3 per triangle) with -0 made +0. The open-addressing
-// table holds the keys themselves (one cache line per probe, prefetched a few corners ahead);
-// it is the cost of reading STL.
+// `corner(i, xyz)` gives corner i (of 3 per triangle) with -0 made +0. Two levels, both exact:
+// a small direct-mapped table of recently seen corners (it stays in L2 and catches nearly all
+// repeats, because exporters write neighbouring facets near each other) in front of an
+// open-addressing table of (hash, vertex) pairs over all vertices, whose keys are the
+// positions themselves. The large table is touched (and prefetched) only for corners the small
+// one misses, mostly new vertices, so it costs one cache miss per vertex instead of one per
+// corner. Every entry of either table is an exact key with its final id, so the ids are the
+// first-occurrence order whatever the hit rate.
 template <typename T, typename Corner>
 void Weld(std::size_t n, const Corner& corner, kernel::Mesh& mesh) {
-  struct Slot {
+  struct Recent {
     T xyz[3];
     std::uint32_t index;  // kEmpty when free
   };
+  struct Slot {
+    std::uint32_t hash;
+    std::uint32_t index;  // kEmpty when free
+  };
   constexpr std::uint32_t kEmpty = 0xffffffffu;
-  // Closed meshes have about n/6 distinct corners; the table doubles when half full.
-  std::size_t capacity = std::bit_ceil(std::max<std::size_t>(64, n / 3));
+  constexpr std::size_t kRecent = std::size_t{1} << 14;
+  std::vector<Recent> recent(kRecent, Recent{{0, 0, 0}, kEmpty});
+  // Closed meshes have about n/6 distinct corners; the table grows when 5/8 full.
+  std::size_t capacity = std::bit_ceil(std::max<std::size_t>(64, n / 4));
   std::vector<Slot> slots;
   mesh::ReserveLarge(slots, capacity);
-  slots.assign(capacity, Slot{{0, 0, 0}, kEmpty});
-  std::vector<T> unique;
-  mesh::ReserveLarge(unique, 3 * std::min<std::size_t>(n, capacity));  // grows when needed
+  slots.assign(capacity, Slot{0, kEmpty});
+  std::vector<kernel::Vec3>& positions = mesh.positions;
+  positions.clear();
+  mesh::ReserveLarge(positions, std::min<std::size_t>(n, capacity));  // grows when needed
   mesh::ResizeLarge(mesh.triangles, n / 3);
   std::uint32_t* index = mesh.triangles.empty() ? nullptr : mesh.triangles[0].data();
-  std::size_t used = 0;
-  auto insert = [&](const T* c, std::uint32_t h, std::uint32_t v) {
-    std::size_t s = h & (capacity - 1);
-    while (slots[s].index != kEmpty) s = (s + 1) & (capacity - 1);
-    slots[s] = Slot{{c[0], c[1], c[2]}, v};
-  };
+  auto recentSlot = [](std::uint32_t h) { return (h >> 7) & (kRecent - 1); };
   auto grow = [&]() {
     capacity *= 2;
     std::vector<Slot>().swap(slots);
     mesh::ReserveLarge(slots, capacity);
-    slots.assign(capacity, Slot{{0, 0, 0}, kEmpty});
-    for (std::uint32_t v = 0; v < used; ++v)
-      insert(unique.data() + 3 * v, HashCorner(unique.data() + 3 * v), v);
+    slots.assign(capacity, Slot{0, kEmpty});
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+      const T c[3] = {static_cast<T>(positions[v].x), static_cast<T>(positions[v].y),
+                      static_cast<T>(positions[v].z)};
+      const std::uint32_t h = HashCorner(c);
+      std::size_t s = h & (capacity - 1);
+      while (slots[s].index != kEmpty) s = (s + 1) & (capacity - 1);
+      slots[s] = Slot{h, static_cast<std::uint32_t>(v)};
+    }
+  };
+  auto inRecent = [&](const T* c, std::uint32_t h) {
+    const Recent& r = recent[recentSlot(h)];
+    return r.index != kEmpty && r.xyz[0] == c[0] && r.xyz[1] == c[1] && r.xyz[2] == c[2];
   };
   constexpr std::size_t kAhead = 8;
   T ring[kAhead][3];
   std::uint32_t ringHash[kAhead];
-  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) {
-    corner(i, ring[i]);
-    ringHash[i] = HashCorner(ring[i]);
-    __builtin_prefetch(&slots[ringHash[i] & (capacity - 1)]);
-  }
+  auto load = [&](std::size_t i, std::size_t r) {
+    corner(i, ring[r]);
+    ringHash[r] = HashCorner(ring[r]);
+    if (!inRecent(ring[r], ringHash[r])) __builtin_prefetch(&slots[ringHash[r] & (capacity - 1)]);
+  };
+  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) load(i, i);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t r = i % kAhead;
     const T c[3] = {ring[r][0], ring[r][1], ring[r][2]};
     const std::uint32_t h = ringHash[r];
-    if (i + kAhead < n) {
-      corner(i + kAhead, ring[r]);
-      ringHash[r] = HashCorner(ring[r]);
-      __builtin_prefetch(&slots[ringHash[r] & (capacity - 1)]);
+    if (i + kAhead < n) load(i + kAhead, r);
+    Recent& rec = recent[recentSlot(h)];
+    if (rec.index != kEmpty && rec.xyz[0] == c[0] && rec.xyz[1] == c[1] && rec.xyz[2] == c[2]) {
+      index[i] = rec.index;
+      continue;
     }
     std::size_t s = h & (capacity - 1);
+    std::uint32_t v;
     while (true) {
-      const Slot& slot = slots[s];
+      const Slot slot = slots[s];
       if (slot.index == kEmpty) {
-        const auto v = static_cast<std::uint32_t>(used++);
-        slots[s] = Slot{{c[0], c[1], c[2]}, v};
-        unique.insert(unique.end(), c, c + 3);
-        index[i] = v;
-        if (2 * used > capacity) grow();
+        v = static_cast<std::uint32_t>(positions.size());
+        slots[s] = Slot{h, v};
+        positions.emplace_back(c[0], c[1], c[2]);
+        if (8 * positions.size() > 5 * capacity) grow();
         break;
       }
-      if (slot.xyz[0] == c[0] && slot.xyz[1] == c[1] && slot.xyz[2] == c[2]) {
-        index[i] = slot.index;
-        break;
+      if (slot.hash == h) {
+        const kernel::Vec3& p = positions[slot.index];
+        // Exact: a T widened to double compares as the T itself.
+        if (p.x == c[0] && p.y == c[1] && p.z == c[2]) {
+          v = slot.index;
+          break;
+        }
       }
       s = (s + 1) & (capacity - 1);
     }
+    index[i] = v;
+    rec = Recent{{c[0], c[1], c[2]}, v};
   }
-  mesh::ResizeLarge(mesh.positions, used);
-  for (std::size_t v = 0; v < used; ++v)
-    mesh.positions[v] = kernel::Vec3(unique[3 * v], unique[3 * v + 1], unique[3 * v + 2]);
 }
 
 Result<MeshFile> ParseBinary(std::string_view bytes, const std::string& name,
