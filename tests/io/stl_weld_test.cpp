@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -89,6 +90,18 @@ TEST(StlWeld, DistinctCornersMatchAMapDedupe) {
   for (Corner& c : corners) c = {real(rng), real(rng), real(rng)};
   for (std::size_t i = 5; i < corners.size(); i += 11) corners[i] = corners[i / 2];
   ExpectMatchesMapDedupe(corners);
+}
+
+// Non-finite coordinates are found while merging; the error names the first one.
+TEST(StlWeld, NonFiniteCornerLaterInTheFileIsLocated) {
+  std::vector<Corner> corners(3 * 1000, Corner{1, 2, 3});
+  corners[3 * 700 + 2][1] = std::numeric_limits<float>::quiet_NaN();
+  corners[3 * 800][0] = std::numeric_limits<float>::infinity();
+  auto file = ParseStl(BinaryStl(corners), "n.stl");
+  ASSERT_FALSE(file.ok());
+  // Triangle 700 starts at 84 + 50 * 700; its third corner's y is 12 + 24 + 4 bytes in.
+  EXPECT_EQ(file.error().ToString(), "n.stl: at byte " + std::to_string(84 + 50 * 700 + 40) +
+                                         ": binary STL triangle 700 has a non-finite coordinate");
 }
 
 TEST(StlWeld, EmptyFileHasNoVertices) { ExpectMatchesMapDedupe({}); }

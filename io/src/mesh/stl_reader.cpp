@@ -1,9 +1,8 @@
 // STL reading, binary and ASCII. STL repeats every corner per facet; exactly coincident corners
 // are merged (first occurrence gives the vertex order) so that the mesh is connected.
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 #include "coons/io/mesh_readers.h"
@@ -138,24 +137,22 @@ Result<MeshFile> ParseBinary(std::string_view bytes, const std::string& name,
   COONS_RETURN_IF_ERROR(
       mesh::CheckTriangles(n, options, "binary STL declares", FileLoc{name, 0, 0}));
   const char* facets = bytes.data() + 84;
-  // Non-finite coordinates, checked in parallel before anything is built.
-  constexpr std::size_t kBlock = 1 << 16;
-  std::vector<std::uint8_t> bad((n + kBlock - 1) / kBlock, 0);
-  tbb::parallel_for(std::size_t{0}, bad.size(), [&](std::size_t b) {
-    for (std::size_t t = b * kBlock, e = std::min<std::size_t>(n, t + kBlock); t < e; ++t) {
-      float f[9];
-      std::memcpy(f, facets + 50 * t + 12, 36);
-      bool ok = true;
-      for (float v : f) ok &= std::isfinite(v);
-      if (!ok) {
-        bad[b] = 1;
-        return;
-      }
-    }
-  });
-  for (std::size_t b = 0; b < bad.size(); ++b) {
-    if (!bad[b]) continue;
-    for (std::size_t t = b * kBlock; t < n; ++t)
+  // Non-finite coordinates are noted while merging (one pass over the file instead of two; a
+  // NaN only makes a vertex of its own) and located afterwards.
+  bool finite = true;
+  MeshFile file;
+  Weld<float>(
+      3 * std::size_t{n},
+      [&](std::size_t i, float* xyz) {
+        std::memcpy(xyz, facets + 50 * (i / 3) + 12 + 12 * (i % 3), 12);
+        for (int k = 0; k < 3; ++k) {
+          finite &= std::isfinite(xyz[k]);
+          xyz[k] += 0.0f;  // -0 and +0 are one vertex
+        }
+      },
+      file.mesh);
+  if (!finite) {
+    for (std::size_t t = 0; t < n; ++t)
       for (int k = 0; k < 9; ++k) {
         float f;
         std::memcpy(&f, facets + 50 * t + 12 + 4 * k, 4);
@@ -165,14 +162,6 @@ Result<MeshFile> ParseBinary(std::string_view bytes, const std::string& name,
               "binary STL triangle " + std::to_string(t) + " has a non-finite coordinate");
       }
   }
-  MeshFile file;
-  Weld<float>(
-      3 * std::size_t{n},
-      [&](std::size_t i, float* xyz) {
-        std::memcpy(xyz, facets + 50 * (i / 3) + 12 + 12 * (i % 3), 12);
-        for (int k = 0; k < 3; ++k) xyz[k] += 0.0f;  // -0 and +0 are one vertex
-      },
-      file.mesh);
   return file;
 }
 
