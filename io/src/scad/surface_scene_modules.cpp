@@ -233,7 +233,7 @@ Result<InstancePtr> BSplineSurfaceModule(ModuleCall& call) {
                      {std::move(surface).value()}, tol, {});
 }
 
-// The [r, z] profile as a polyline (a degree-1 B-spline through the points) in the xz plane,
+// The [r, z] profile as a polyline (degree-1 B-spline segments through the points) in the xz plane,
 // revolved about z. Seams of a 360° turn and of a closed profile are found as shared edges
 // within a tolerance (the arc's end row is computed from cos/sin of 2 pi, not bit-equal to its
 // start).
@@ -264,11 +264,21 @@ Result<InstancePtr> Lathe(ModuleCall& call) {
                       "lathe angle must be a number in (0, 360] (got " + a[1].ToEchoString() + ")");
     angle = a[1].AsNumber();
   }
-  auto curve = curves::BSplineCurve::CreateClampedUniform(1, profile);
-  if (!curve.ok()) return SurfaceError(call, "lathe", "points", 0, curve.error());
-  auto surface = surfaces::Revolve(*curve, kernel::Vec3(0.0), kernel::Vec3(0.0, 0.0, 1.0), 0.0,
-                                   angle * M_PI / 180.0);
-  if (!surface.ok()) return SurfaceError(call, "lathe", "points", 0, surface.error());
+  // One patch per profile segment: the tessellator then never spans a profile corner (a
+  // single degree-1 profile gave 54k triangles at 1e-2 on a rectangle), and the rows of
+  // neighbouring segments, revolved from the same point, match bit for bit.
+  std::vector<surfaces::BSplineSurface> patches;
+  for (std::size_t i = 0; i + 1 < profile.size(); ++i) {
+    if (profile[i] == profile[i + 1]) continue;
+    auto curve = curves::BSplineCurve::CreateClampedUniform(1, {profile[i], profile[i + 1]});
+    if (!curve.ok()) return SurfaceError(call, "lathe", "points", 0, curve.error());
+    auto surface = surfaces::Revolve(*curve, kernel::Vec3(0.0), kernel::Vec3(0.0, 0.0, 1.0), 0.0,
+                                     angle * M_PI / 180.0);
+    if (!surface.ok()) return SurfaceError(call, "lathe", "points", 0, surface.error());
+    patches.push_back(std::move(surface).value());
+  }
+  if (patches.empty())
+    return ArgError(call, "points", 0, "lathe profile points are all the same point");
   const auto tol = ReadSurfaceTolerance(call, "lathe", a, 2, 3);
   std::string text = "points = " + a[0].ToEchoString() + ", angle = " + DumpNumber(angle) + ", " +
                      SurfaceToleranceText(tol);
@@ -276,8 +286,7 @@ Result<InstancePtr> Lathe(ModuleCall& call) {
   for (const kernel::Vec3& p : profile) size = std::max({size, std::abs(p.x), std::abs(p.z)});
   surfaces::NetworkOptions options;
   options.matchTolerance = 1e-12 * std::max(size, 1.0);
-  return NetworkLeaf(call, "lathe", "lathe", std::move(text), {std::move(surface).value()}, tol,
-                     options);
+  return NetworkLeaf(call, "lathe", "lathe", std::move(text), std::move(patches), tol, options);
 }
 
 // The polyhedron below subdivide(): the first child, through groups of one child.
