@@ -23,7 +23,8 @@ void AddVoxelizeCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd = AddSubcommand(
       app, "voxelize",
       "Voxelize a solid into an octree and write the voxels as a blocky closed mesh",
-      "Evaluate a scene (.scad/.csg) or read a closed mesh (.obj/.stl/.off), voxelize it and\n"
+      "Evaluate a scene (.scad/.csg) or read a closed mesh (.obj/.stl/.ply/.off/.gltf/.glb/\n"
+      ".3mf), voxelize it and\n"
       "write the solid voxels as a blocky closed mesh.\n"
       "The grid has N voxels along the longest side of the bounding box (cubic voxels; the\n"
       "other sides get as many as they need) and is stored as an octree whose cells are\n"
@@ -32,7 +33,7 @@ void AddVoxelizeCommand(CLI::App& app, int& exitCode) {
       "square (two triangles) per face between a solid and an empty voxel, with outward\n"
       "normals; where voxels touch only along an edge or at a corner, vertices are split so\n"
       "that the mesh stays 2-manifold. The output format comes from the extension of -o:\n"
-      ".obj or .stl. Exit codes: 0 ok, 1 bad input (unreadable or open mesh, ...), 2 usage,\n"
+      ".obj, .stl, .ply, .off, .gltf, .glb or .3mf. Exit codes: 0 ok, 1 bad input (unreadable or open mesh, ...), 2 usage,\n"
       "3 internal error.");
   AddModelInputOptions(cmd, o->model);
   cmd->add_option("--res", o->resolution,
@@ -40,7 +41,7 @@ void AddVoxelizeCommand(CLI::App& app, int& exitCode) {
                       std::to_string(kernel::kMaxVoxelResolution) + ")")
       ->required()
       ->check(CLI::Range(1, kernel::kMaxVoxelResolution));
-  cmd->add_option("-o,--output", o->output, "Output mesh file (.obj or .stl)")->required();
+  cmd->add_option("-o,--output", o->output, "Output mesh file (.obj, .stl, .ply, .off, .gltf, .glb or .3mf)")->required();
   cmd->add_flag("--full-only", o->fullOnly,
                 "Export only the full voxels (default: full and partial, which covers the "
                 "whole solid)");
