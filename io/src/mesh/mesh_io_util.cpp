@@ -94,8 +94,10 @@ void AddPolygons(const PolygonSoup& polygons, kernel::Mesh& mesh) {
     if (withMaterials)
       mesh.sourceIds.insert(mesh.sourceIds.end(), polygons.materials.begin(),
                             polygons.materials.end());
-    std::memcpy(mesh.triangles.data() + base, polygons.corners.data(),
-                n * sizeof(kernel::Triangle));
+    // memcpy's pointers must not be null, even for 0 bytes (an empty vector's data() may be).
+    if (n > 0)
+      std::memcpy(mesh.triangles.data() + base, polygons.corners.data(),
+                  n * sizeof(kernel::Triangle));
     return;
   }
   // Fixed-size blocks (not one per thread) so that the output order is the polygon order.
