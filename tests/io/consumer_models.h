@@ -3,6 +3,7 @@
 // consumer should see of them (float32 boxes, sRGB colours in linear).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -17,6 +18,7 @@
 #include "coons/io/scene_export.h"
 #include "coons/io/scene_reader.h"
 #include "coons/kernel/mesh.h"
+#include "gltf_consumer_tools.h"
 
 namespace coons::test {
 
@@ -112,5 +114,35 @@ inline std::vector<std::string> Examples() {
   std::sort(names.begin(), names.end());
   return names;
 }
+
+/// One example scene per test, evaluated into model_, with a scratch folder dir_ named
+/// `<prefix>_<pid>_<example>` that TearDown removes. Skips without node; fails when node is
+/// there but the npm packages are not.
+class ExampleConsumerTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  explicit ExampleConsumerTest(std::string prefix) : prefix_(std::move(prefix)) {}
+  void SetUp() override {
+    if (!HaveNode()) GTEST_SKIP() << "node is not installed: the consumer tests skip";
+    const std::string missing = MissingNodePackages();
+    ASSERT_TRUE(missing.empty()) << missing;
+    dir_ = std::filesystem::temp_directory_path() /
+           (prefix_ + "_" + std::to_string(::getpid()) + "_" + GetParam());
+    std::filesystem::create_directories(dir_);
+    model_ =
+        Evaluate(std::filesystem::path(COONS_SOURCE_DIR) / "examples" / (GetParam() + ".scad"));
+    ASSERT_GT(model_.mesh.TriangleCount(), 0u);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!dir_.empty()) std::filesystem::remove_all(dir_, ec);
+  }
+  std::string Path(const std::string& suffix) const {
+    return (dir_ / (model_.name + suffix)).string();
+  }
+
+  std::string prefix_;
+  std::filesystem::path dir_;
+  Exported model_;
+};
 
 }  // namespace coons::test

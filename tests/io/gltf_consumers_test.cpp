@@ -66,29 +66,9 @@ std::map<std::array<double, 4>, int> ExpectedColours(const Exported& e, bool qua
   return out;
 }
 
-class Consumers : public ::testing::TestWithParam<std::string> {
+class Consumers : public test::ExampleConsumerTest {
  protected:
-  void SetUp() override {
-    if (!test::HaveNode()) GTEST_SKIP() << "node is not installed: the consumer tests skip";
-    const std::string missing = test::MissingNodePackages();
-    ASSERT_TRUE(missing.empty()) << missing;
-    dir_ = fs::temp_directory_path() /
-           ("coons_consumers_" + std::to_string(::getpid()) + "_" + GetParam());
-    fs::create_directories(dir_);
-    model_ = Evaluate(fs::path(COONS_SOURCE_DIR) / "examples" / (GetParam() + ".scad"));
-    ASSERT_GT(model_.mesh.TriangleCount(), 0u);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    if (!dir_.empty()) fs::remove_all(dir_, ec);
-  }
-
-  std::string Path(const std::string& suffix) const {
-    return (dir_ / (model_.name + suffix)).string();
-  }
-
-  fs::path dir_;
-  Exported model_;
+  Consumers() : ExampleConsumerTest("coons_consumers") {}
 };
 
 TEST_P(Consumers, GltfIsValidAndThreeJsAndAssimpSeeWhatTheSceneSays) {

@@ -29,28 +29,15 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Colour = std::array<double, 4>;  // sRGB RGB and opacity
 
-class MeshConsumers : public ::testing::TestWithParam<std::string> {
+class MeshConsumers : public test::ExampleConsumerTest {
  protected:
+  MeshConsumers() : ExampleConsumerTest("coons_mesh_consumers") {}
   void SetUp() override {
-    if (!test::HaveNode()) GTEST_SKIP() << "node is not installed: the consumer tests skip";
-    const std::string missing = test::MissingNodePackages();
-    ASSERT_TRUE(missing.empty()) << missing;
-    dir_ = fs::temp_directory_path() /
-           ("coons_mesh_consumers_" + std::to_string(::getpid()) + "_" + GetParam());
-    fs::create_directories(dir_);
-    model_ = test::Evaluate(fs::path(COONS_SOURCE_DIR) / "examples" / (GetParam() + ".scad"));
-    ASSERT_GT(model_.mesh.TriangleCount(), 0u);
+    ExampleConsumerTest::SetUp();
+    if (IsSkipped() || HasFatalFailure()) return;
     // As `coons export` does: the sources' colours when any source has one.
     for (const auto& c : model_.scene.sourceColors) anyColour_ |= c.has_value();
     if (anyColour_) options_.sourceColors = model_.scene.sourceColors;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    if (!dir_.empty()) fs::remove_all(dir_, ec);
-  }
-
-  std::string Path(const std::string& suffix) const {
-    return (dir_ / (model_.name + suffix)).string();
   }
 
   // three.js's count and box, Coons' reader's count and assimp's count for each file.
@@ -73,8 +60,6 @@ class MeshConsumers : public ::testing::TestWithParam<std::string> {
     }
   }
 
-  fs::path dir_;
-  test::Exported model_;
   MeshWriteOptions options_;
   bool anyColour_ = false;
 };
