@@ -18,6 +18,7 @@
 #include "coons/kernel/weld.h"
 #include "coons/tessellate/primitives.h"
 #include "coplanarity.h"
+#include "derived_solids.h"
 #include "evaluation_progress.h"
 #include "postorder.h"
 #include "rounding_repair.h"
@@ -102,8 +103,7 @@ std::uint64_t Mix(std::uint64_t h, const void* p, std::size_t n) {
   return h;
 }
 
-std::uint64_t KeyOf(std::uint64_t nodeHash, const kernel::Transform& xf,
-                    const Paint& paint) {
+std::uint64_t KeyOf(std::uint64_t nodeHash, const kernel::Transform& xf, const Paint& paint) {
   std::uint64_t h = Mix(0xcbf29ce484222325ull, &nodeHash, sizeof nodeHash);
   h = Mix(h, &xf.matrix(), sizeof(kernel::Mat4));
   if (paint.color) h = Mix(h, &*paint.color, sizeof(kernel::Vec4));
@@ -173,149 +173,22 @@ class Evaluator {
         BooleanEngine::Rounded r,
         engine_.ToMeshWithRounding(v.solid, detail::ForwardTo(finish.Part(0.0, 0.5), "rounding")));
     finish.Phase(phase::kChecks, 0.5);
-    Result<kernel::Mesh> repaired = RepairRounding(std::move(r.mesh), r.movedVertices, finish);
+    Result<kernel::Mesh> repaired =
+        RepairRoundedResult(std::move(r.mesh), r.movedVertices, finish, repairs_, warnings_);
     finish.At(1.0);
     return repaired;
-  }
-
-  // Rounding the exact result to doubles can make distinct vertices coincide (features
-  // thinner than a double's resolution), which leaves zero-area triangles and folded or
-  // touching faces. Merge the vertices that became equal and drop the triangles that
-  // collapse; what cannot be repaired this way is reported, never returned silently.
-  // `moved` (per vertex, when the engine knows) says which vertices rounding may have moved:
-  // only triangles with such a vertex can have come to intersect others, so the first check
-  // tests only those (operands are taken to be free of self-intersections, as corefinement
-  // requires; ToSolid does not test them either).
-  Result<kernel::Mesh> RepairRounding(kernel::Mesh mesh,
-                                      const std::optional<std::vector<std::uint8_t>>& moved,
-                                      const detail::ProgressRange& progress) {
-    const kernel::MeshCheckOptions first = MovedTrianglesOnly(mesh, moved);
-    kernel::MeshReport before = kernel::CheckMesh(mesh, first);
-    if (before.Valid()) return mesh;
-    progress.Phase(phase::kRoundingRepair, 0.75);
-    // The repairs below compare complete defect counts.
-    if (!first.selfIntersectionCandidates.empty()) before = kernel::CheckMesh(mesh);
-    kernel::Mesh best = mesh;
-    kernel::MeshReport bestReport = before;
-    COONS_RETURN_IF_ERROR(MergeRoundedVertices(mesh, best, bestReport));
-    MendZeroAreaCaps(best, bestReport);
-    if (!bestReport.Valid()) {
-      std::string summary = bestReport.Summary();
-      for (char& c : summary)
-        if (c == '\n') c = ';';
-      warnings_.push_back(MakeError(ErrorCode::kGeometry,
-                                    "the result has defects after rounding to double: " + summary));
-    }
-    return best;
   }
 
   std::vector<std::string> TakeRepairs() { return std::move(repairs_); }
 
  private:
-  // Check options that test only the triangles with a vertex rounding may have moved (all
-  // triangles when `moved` is unknown).
-  static kernel::MeshCheckOptions MovedTrianglesOnly(
-      const kernel::Mesh& mesh, const std::optional<std::vector<std::uint8_t>>& moved) {
-    kernel::MeshCheckOptions first;
-    if (moved && moved->size() == mesh.positions.size()) {
-      first.selfIntersectionCandidates.assign(mesh.triangles.size(), 0);
-      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const kernel::Triangle& tri = mesh.triangles[t];
-        first.selfIntersectionCandidates[t] =
-            (*moved)[tri[0]] | (*moved)[tri[1]] | (*moved)[tri[2]];
-      }
-    }
-    return first;
-  }
-
-  static std::size_t Defects(const kernel::MeshReport& r) {
-    return r.boundaryEdgeCount + r.nonManifoldEdgeCount + r.nonManifoldVertexCount +
-           r.misorientedEdgeCount + r.degenerateCount + r.selfIntersectionCount;
-  }
-
-  // Whether a repair candidate is a closed, oriented 2-manifold with fewer defects than the
-  // best so far (a candidate must not trade a defect for non-manifoldness).
-  static bool Better(const kernel::MeshReport& r, const kernel::MeshReport& bestReport) {
-    return r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
-           Defects(r) < Defects(bestReport);
-  }
-
-  // First merge only vertices that rounding made equal; then also those closer than 1e-12 of
-  // the model's size, which collapses the walls of steps thinner than doubles resolve at
-  // that scale. Between the two, edges shorter than that tolerance collapse: that joins only
-  // vertices an edge connects, so parts that touch (each with its own copies of the
-  // touching vertices, which welding by position would join into a pinch) stay apart. The
-  // best candidate replaces `best`. Errors: those of WeldVertices.
-  Status MergeRoundedVertices(const kernel::Mesh& mesh, kernel::Mesh& best,
-                              kernel::MeshReport& bestReport) {
-    const double tolerance = 1e-12 * kernel::Bounds(mesh).Diagonal();
-    std::string how;
-    for (int attempt = 0; attempt < 3; ++attempt) {
-      kernel::Mesh candidate;
-      std::string what;
-      if (attempt == 1) {
-        candidate = mesh;
-        kernel::CollapseShortEdges(candidate, tolerance);
-        what = "edges shorter than " + kernel::FormatNumber(tolerance) + " collapsed";
-      } else {
-        kernel::WeldOptions weld;
-        weld.tolerance = attempt == 0 ? 0.0 : tolerance;
-        COONS_ASSIGN_OR_RETURN(candidate, kernel::WeldVertices(mesh, weld));
-        what = "vertices within " + kernel::FormatNumber(weld.tolerance) + " merged";
-      }
-      kernel::MeshReport r = kernel::CheckMesh(candidate);
-      if (Better(r, bestReport)) {
-        how = std::to_string(mesh.TriangleCount() - candidate.TriangleCount()) +
-              " triangles collapsed by rounding to double were removed (" + what + ")";
-        best = std::move(candidate);
-        bestReport = r;
-        if (r.Valid()) break;
-      }
-    }
-    if (!how.empty()) repairs_.push_back(how);
-    return {};
-  }
-
-  // Zero-area caps (a vertex rounded onto the opposite edge) go by edge flips; a cap whose
-  // flip would double an edge may be the flat tip of three triangles, or its flip may part
-  // two sheets. Each step is kept only if it is Better.
-  void MendZeroAreaCaps(kernel::Mesh& best, kernel::MeshReport& bestReport) {
-    auto keepIfBetter = [&](kernel::Mesh candidate, std::size_t changes, const char* what) {
-      if (changes == 0) return;
-      kernel::MeshReport r = kernel::CheckMesh(candidate);
-      if (!Better(r, bestReport)) return;
-      repairs_.push_back(std::to_string(changes) + what);
-      best = std::move(candidate);
-      bestReport = r;
-    };
-    if (bestReport.degenerateCount > 0) {
-      kernel::Mesh flipped = best;
-      const std::size_t flips = FlipCapTriangles(flipped);
-      keepIfBetter(std::move(flipped), flips, " zero-area triangles flipped away");
-    }
-    if (bestReport.degenerateCount > 0) {
-      kernel::Mesh tipped = best;
-      const std::size_t tips = RemoveFlatCapTips(tipped);
-      if (tips > 0) FlipCapTriangles(tipped);
-      keepIfBetter(std::move(tipped), tips, " flat tips of zero-area triangles removed");
-    }
-    if (bestReport.degenerateCount > 0) {
-      kernel::Mesh parted = best;
-      const std::size_t caps = FlipCapsApart(parted);
-      if (caps > 0) FlipCapTriangles(parted);
-      keepIfBetter(std::move(parted), caps,
-                   " zero-area triangles flipped away, parting the sheets that then touch");
-    }
-  }
-
   void Step(const Node& node, bool cacheHit, const std::vector<std::string>& path) {
     ++done_;
     progress_.NodeDone(node, cacheHit, done_, path);
   }
 
   Result<Value> Leaf(const NodePtr& node, Result<kernel::Mesh> mesh, const kernel::Transform& xf,
-                     const Paint& paint,
-                     const std::vector<std::string>& path) {
+                     const Paint& paint, const std::vector<std::string>& path) {
     if (!mesh.ok()) return std::move(mesh).error();
     // One source per structurally equal leaf and colour: every copy of a leaf (the same
     // NodePtr under several transforms, or the same primitive written twice) is the same
@@ -326,7 +199,8 @@ class Evaluator {
       if (e.paint == paint && StructurallyEqual(e.leaf, node)) id = e.id;
     if (id == UINT32_MAX) {
       id = static_cast<std::uint32_t>(cache_.sources.size());
-      cache_.sources.push_back(SourceInfo{node->Name(), node->loc(), paint.color, path, paint.material});
+      cache_.sources.push_back(
+          SourceInfo{node->Name(), node->loc(), paint.color, path, paint.material});
       cache_.sourceIndex[skey].push_back({node, paint, id});
     }
     auto leaf = std::make_shared<kernel::Mesh>(std::move(mesh).value());
@@ -349,8 +223,8 @@ class Evaluator {
     return v;
   }
 
-  Result<Value> EvalKind(const NodePtr& node, const kernel::Transform& xf,
-                         const Paint& paint, std::vector<std::string>& path) {
+  Result<Value> EvalKind(const NodePtr& node, const kernel::Transform& xf, const Paint& paint,
+                         std::vector<std::string>& path) {
     return std::visit(
         Overloaded{
             [&](const tessellate::CubeSpec& s) {
@@ -402,10 +276,96 @@ class Evaluator {
               if (!inner.color) inner.color = c.rgba;
               if (!inner.material) inner.material = c.material;
               return Combine(BooleanOp::kUnion, node, xf, inner, path);
+            },
+            [&](const auto&) -> Result<Value> {
+              if (!detail::IsDerivedSolid(*node))
+                return MakeError(ErrorCode::kInternal,
+                                 "the 2D " + node->Name() + " reached a 3D evaluation");
+              detail::DerivedContext ctx = Derived(path);
+              return Leaf(node, detail::DerivedSolidMesh(node, ctx), xf, paint, path);
             }},
         node->kind());
   }
 
+  // What 2D evaluation needs: 3D children (projection's) evaluated here, under no transform.
+  detail::ShapeContext Shapes(std::vector<std::string>& path) {
+    detail::ShapeContext ctx;
+    ctx.solidOf = [this, &path](const Node& parent) { return SolidOf(parent, path); };
+    ctx.solidOfChild = [this, &path](const Node& parent, std::size_t i) {
+      return SolidOfChild(parent, i, path);
+    };
+    ctx.warnings = &warnings_;
+    ctx.dimensions = &dimensions_;
+    return ctx;
+  }
+
+  detail::DerivedContext Derived(std::vector<std::string>& path) {
+    detail::DerivedContext ctx;
+    ctx.shapes = Shapes(path);
+    ctx.unite = [this](std::vector<kernel::Mesh> meshes) { return Unite(std::move(meshes)); };
+    ctx.maxTriangles = options_.maxTriangles ? options_.maxTriangles : UINT64_MAX;
+    return ctx;
+  }
+
+  Result<kernel::Mesh> MeshOf(Value v) {
+    if (!v.IsSolid()) return std::move(v.mesh);
+    return engine_.ToMesh(v.solid);
+  }
+
+  // The union of `parent`'s 3D children under no transform, rounded to a mesh.
+  Result<kernel::Mesh> SolidOf(const Node& parent, std::vector<std::string>& path) {
+    std::vector<Value> values;
+    const auto& children = parent.children();
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      if (!children[i] || DimensionOf(children[i], dimensions_) != Dimension::k3) continue;
+      COONS_ASSIGN_OR_RETURN(Value v, Eval(children[i], ChildLabel(i, *children[i]),
+                                           kernel::Transform(), Paint{}, path));
+      if (!v.Empty()) values.push_back(std::move(v));
+    }
+    if (values.empty()) return kernel::Mesh{};
+    if (values.size() == 1) return MeshOf(std::move(values[0]));
+    std::vector<kernel::Mesh> meshes;
+    for (Value& v : values) {
+      COONS_ASSIGN_OR_RETURN(kernel::Mesh m, MeshOf(std::move(v)));
+      meshes.push_back(std::move(m));
+    }
+    return Unite(std::move(meshes));
+  }
+
+  Result<kernel::Mesh> SolidOfChild(const Node& parent, std::size_t i,
+                                    std::vector<std::string>& path) {
+    const NodePtr& c = parent.children().at(i);
+    COONS_ASSIGN_OR_RETURN(Value v, Eval(c, ChildLabel(i, *c), kernel::Transform(), Paint{}, path));
+    return MeshOf(std::move(v));
+  }
+
+  // The union of closed meshes by the engine, rounded to doubles.
+  Result<kernel::Mesh> Unite(std::vector<kernel::Mesh> meshes) {
+    if (meshes.empty()) return kernel::Mesh{};
+    if (meshes.size() == 1) return std::move(meshes[0]);
+    std::vector<SolidPtr> solids;
+    for (const kernel::Mesh& m : meshes) {
+      COONS_ASSIGN_OR_RETURN(SolidPtr s, engine_.FromMesh(m));
+      solids.push_back(std::move(s));
+    }
+    COONS_ASSIGN_OR_RETURN(SolidPtr u, engine_.Boolean(BooleanOp::kUnion, solids, {}));
+    return engine_.ToMesh(u);
+  }
+
+  static std::string ChildLabel(std::size_t i, const Node& child) {
+    return "[" + std::to_string(i) + "] " + child.Name();
+  }
+
+ public:
+  // The region of a 2D root.
+  Result<kernel::Region2> EvalShapeRoot(const NodePtr& root) {
+    std::vector<std::string> path;
+    detail::ShapeContext ctx = Shapes(path);
+    return detail::EvaluateShape(root, kernel::Transform(), ctx);
+  }
+  Dimension DimensionOfNode(const NodePtr& n) { return DimensionOf(n, dimensions_); }
+
+ private:
   // `meetsOthers`: the operand's box overlaps another operand's, so the engine intersects it.
   Result<SolidPtr> ToSolid(Value& v, const NodePtr& child, std::size_t index, const char* opName,
                            bool meetsOthers) {
@@ -474,7 +434,15 @@ class Evaluator {
     std::vector<Value> values;
     std::vector<std::size_t> indices;
     for (std::size_t i = 0; i < children.size(); ++i) {
-      const std::string label = "[" + std::to_string(i) + "] " + children[i]->Name();
+      const std::string label = ChildLabel(i, *children[i]);
+      if (DimensionOf(children[i], dimensions_) == Dimension::k2) {
+        warnings_.push_back(
+            MakeError(ErrorCode::kGeometry, "Mixing 2D and 3D objects is not supported: the 2D " +
+                                                children[i]->Name() + " in 3D " + node->Name() +
+                                                " is left out")
+                .At(children[i]->loc()));
+        continue;
+      }
       COONS_ASSIGN_OR_RETURN(Value v, Eval(children[i], label, xf, paint, path));
       values.push_back(std::move(v));
       indices.push_back(i);
@@ -520,6 +488,7 @@ class Evaluator {
   // Self-intersecting triangle pairs of each user mesh, tested once per node.
   std::unordered_map<const Node*, std::size_t> selfIntersections_;
   std::vector<std::string> repairs_;
+  std::unordered_map<const Node*, Dimension> dimensions_;
   // CountSteps' memo: the whole tree's steps, then those of each cache hit's subtree.
   std::unordered_map<const Node*, std::size_t> steps_;
   detail::EvaluationProgress progress_;
@@ -535,9 +504,13 @@ Result<Model> EvaluateTree(const NodePtr& root, BooleanEngine& engine,
   Model model;
   std::shared_ptr<EvalCache> cache = options.cache ? options.cache : std::make_shared<EvalCache>();
   Evaluator ev(engine, options, cache->impl(), root);
+  if (ev.DimensionOfNode(root) == Dimension::k2)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "the model is 2D (its top-level object is a 2D " + root->Name() +
+                         "): a solid needs 3D objects; extrude it, or export it as SVG or DXF")
+        .At(root->loc());
   std::vector<std::string> path;
-  COONS_ASSIGN_OR_RETURN(Value v,
-                         ev.Eval(root, root->Name(), kernel::Transform(), Paint{}, path));
+  COONS_ASSIGN_OR_RETURN(Value v, ev.Eval(root, root->Name(), kernel::Transform(), Paint{}, path));
   Result<kernel::Mesh> mesh = ev.Finish(std::move(v));
   if (!mesh.ok()) return std::move(mesh).error().At(root->loc()).WithParent(root->Name());
   model.mesh = std::move(mesh).value();
@@ -558,6 +531,40 @@ Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine, const Evaluat
   std::optional<Result<Model>> model;
   COONS_RETURN_IF_ERROR(
       kernel::RunWithLargeStack([&] { model.emplace(EvaluateTree(root, engine, options)); }));
+  return std::move(*model);
+}
+
+Result<ShapeModel> EvaluateShape(const NodePtr& root, const EvaluateOptions& options) {
+  if (!root) return ShapeModel{};
+  COONS_RETURN_IF_ERROR(CheckTreeLimits(root, options.maxTriangles));
+  auto engine = options.engine == Engine::kBsp ? MakeBspEngine() : MakeExactEngine(options.exact);
+  std::optional<Result<ShapeModel>> model;
+  auto run = [&] {
+    std::shared_ptr<EvalCache> cache =
+        options.cache ? options.cache : std::make_shared<EvalCache>();
+    Evaluator ev(*engine, options, cache->impl(), root);
+    if (ev.DimensionOfNode(root) == Dimension::k3) {
+      model.emplace(MakeError(ErrorCode::kInvalidArgument,
+                              "the model is 3D (its top-level object is a 3D " + root->Name() +
+                                  "): 2D output needs 2D objects, or a projection()")
+                        .At(root->loc()));
+      return;
+    }
+    Result<kernel::Region2> region = ev.EvalShapeRoot(root);
+    if (!region.ok()) {
+      model.emplace(std::move(region).error().At(root->loc()).WithParent(root->Name()));
+      return;
+    }
+    ShapeModel m;
+    m.region = std::move(region).value();
+    m.warnings = ev.TakeWarnings();
+    model.emplace(std::move(m));
+  };
+  if (TreeDepth(root) <= kInlineEvaluationDepth) {
+    run();
+  } else {
+    COONS_RETURN_IF_ERROR(kernel::RunWithLargeStack(run));
+  }
   return std::move(*model);
 }
 

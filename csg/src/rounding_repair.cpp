@@ -7,7 +7,11 @@
 #include <optional>
 
 #include "coons/kernel/disjoint_sets.h"
+#include "coons/kernel/edge_collapse.h"
+#include "coons/kernel/format.h"
+#include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
+#include "coons/kernel/weld.h"
 
 namespace coons::csg {
 
@@ -303,6 +307,157 @@ std::size_t FlipCapsApart(Mesh& mesh, double areaTolerance) {
                            }
                            return true;
                          });
+}
+
+namespace {
+
+// The repair of one rounded result; collects what it did in `repairs` and what it could not
+// mend in `warnings`.
+class RoundedResultRepair {
+ public:
+  RoundedResultRepair(std::vector<std::string>& repairs, std::vector<Error>& warnings)
+      : repairs_(repairs), warnings_(warnings) {}
+
+  // Rounding the exact result to doubles can make distinct vertices coincide (features
+  // thinner than a double's resolution), which leaves zero-area triangles and folded or
+  // touching faces. Merge the vertices that became equal and drop the triangles that
+  // collapse; what cannot be repaired this way is reported, never returned silently.
+  // `moved` (per vertex, when the engine knows) says which vertices rounding may have moved:
+  // only triangles with such a vertex can have come to intersect others, so the first check
+  // tests only those (operands are taken to be free of self-intersections, as corefinement
+  // requires; ToSolid does not test them either).
+  Result<kernel::Mesh> RepairRounding(kernel::Mesh mesh,
+                                      const std::optional<std::vector<std::uint8_t>>& moved,
+                                      const detail::ProgressRange& progress) {
+    const kernel::MeshCheckOptions first = MovedTrianglesOnly(mesh, moved);
+    kernel::MeshReport before = kernel::CheckMesh(mesh, first);
+    if (before.Valid()) return mesh;
+    progress.Phase(phase::kRoundingRepair, 0.75);
+    // The repairs below compare complete defect counts.
+    if (!first.selfIntersectionCandidates.empty()) before = kernel::CheckMesh(mesh);
+    kernel::Mesh best = mesh;
+    kernel::MeshReport bestReport = before;
+    COONS_RETURN_IF_ERROR(MergeRoundedVertices(mesh, best, bestReport));
+    MendZeroAreaCaps(best, bestReport);
+    if (!bestReport.Valid()) {
+      std::string summary = bestReport.Summary();
+      for (char& c : summary)
+        if (c == '\n') c = ';';
+      warnings_.push_back(MakeError(ErrorCode::kGeometry,
+                                    "the result has defects after rounding to double: " + summary));
+    }
+    return best;
+  }
+
+  // Check options that test only the triangles with a vertex rounding may have moved (all
+  // triangles when `moved` is unknown).
+  static kernel::MeshCheckOptions MovedTrianglesOnly(
+      const kernel::Mesh& mesh, const std::optional<std::vector<std::uint8_t>>& moved) {
+    kernel::MeshCheckOptions first;
+    if (moved && moved->size() == mesh.positions.size()) {
+      first.selfIntersectionCandidates.assign(mesh.triangles.size(), 0);
+      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const kernel::Triangle& tri = mesh.triangles[t];
+        first.selfIntersectionCandidates[t] =
+            (*moved)[tri[0]] | (*moved)[tri[1]] | (*moved)[tri[2]];
+      }
+    }
+    return first;
+  }
+
+  static std::size_t Defects(const kernel::MeshReport& r) {
+    return r.boundaryEdgeCount + r.nonManifoldEdgeCount + r.nonManifoldVertexCount +
+           r.misorientedEdgeCount + r.degenerateCount + r.selfIntersectionCount;
+  }
+
+  // Whether a repair candidate is a closed, oriented 2-manifold with fewer defects than the
+  // best so far (a candidate must not trade a defect for non-manifoldness).
+  static bool Better(const kernel::MeshReport& r, const kernel::MeshReport& bestReport) {
+    return r.Closed() && r.Oriented() && r.EdgeManifold() && r.VertexManifold() &&
+           Defects(r) < Defects(bestReport);
+  }
+
+  // First merge only vertices that rounding made equal; then also those closer than 1e-12 of
+  // the model's size, which collapses the walls of steps thinner than doubles resolve at
+  // that scale. Between the two, edges shorter than that tolerance collapse: that joins only
+  // vertices an edge connects, so parts that touch (each with its own copies of the
+  // touching vertices, which welding by position would join into a pinch) stay apart. The
+  // best candidate replaces `best`. Errors: those of WeldVertices.
+  Status MergeRoundedVertices(const kernel::Mesh& mesh, kernel::Mesh& best,
+                              kernel::MeshReport& bestReport) {
+    const double tolerance = 1e-12 * kernel::Bounds(mesh).Diagonal();
+    std::string how;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      kernel::Mesh candidate;
+      std::string what;
+      if (attempt == 1) {
+        candidate = mesh;
+        kernel::CollapseShortEdges(candidate, tolerance);
+        what = "edges shorter than " + kernel::FormatNumber(tolerance) + " collapsed";
+      } else {
+        kernel::WeldOptions weld;
+        weld.tolerance = attempt == 0 ? 0.0 : tolerance;
+        COONS_ASSIGN_OR_RETURN(candidate, kernel::WeldVertices(mesh, weld));
+        what = "vertices within " + kernel::FormatNumber(weld.tolerance) + " merged";
+      }
+      kernel::MeshReport r = kernel::CheckMesh(candidate);
+      if (Better(r, bestReport)) {
+        how = std::to_string(mesh.TriangleCount() - candidate.TriangleCount()) +
+              " triangles collapsed by rounding to double were removed (" + what + ")";
+        best = std::move(candidate);
+        bestReport = r;
+        if (r.Valid()) break;
+      }
+    }
+    if (!how.empty()) repairs_.push_back(how);
+    return {};
+  }
+
+  // Zero-area caps (a vertex rounded onto the opposite edge) go by edge flips; a cap whose
+  // flip would double an edge may be the flat tip of three triangles, or its flip may part
+  // two sheets. Each step is kept only if it is Better.
+  void MendZeroAreaCaps(kernel::Mesh& best, kernel::MeshReport& bestReport) {
+    auto keepIfBetter = [&](kernel::Mesh candidate, std::size_t changes, const char* what) {
+      if (changes == 0) return;
+      kernel::MeshReport r = kernel::CheckMesh(candidate);
+      if (!Better(r, bestReport)) return;
+      repairs_.push_back(std::to_string(changes) + what);
+      best = std::move(candidate);
+      bestReport = r;
+    };
+    if (bestReport.degenerateCount > 0) {
+      kernel::Mesh flipped = best;
+      const std::size_t flips = FlipCapTriangles(flipped);
+      keepIfBetter(std::move(flipped), flips, " zero-area triangles flipped away");
+    }
+    if (bestReport.degenerateCount > 0) {
+      kernel::Mesh tipped = best;
+      const std::size_t tips = RemoveFlatCapTips(tipped);
+      if (tips > 0) FlipCapTriangles(tipped);
+      keepIfBetter(std::move(tipped), tips, " flat tips of zero-area triangles removed");
+    }
+    if (bestReport.degenerateCount > 0) {
+      kernel::Mesh parted = best;
+      const std::size_t caps = FlipCapsApart(parted);
+      if (caps > 0) FlipCapTriangles(parted);
+      keepIfBetter(std::move(parted), caps,
+                   " zero-area triangles flipped away, parting the sheets that then touch");
+    }
+  }
+
+ private:
+  std::vector<std::string>& repairs_;
+  std::vector<Error>& warnings_;
+};
+
+}  // namespace
+
+Result<kernel::Mesh> RepairRoundedResult(kernel::Mesh mesh,
+                                         const std::optional<std::vector<std::uint8_t>>& moved,
+                                         const detail::ProgressRange& progress,
+                                         std::vector<std::string>& repairs,
+                                         std::vector<Error>& warnings) {
+  return RoundedResultRepair(repairs, warnings).RepairRounding(std::move(mesh), moved, progress);
 }
 
 }  // namespace coons::csg

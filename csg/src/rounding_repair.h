@@ -3,8 +3,15 @@
 // leaves (csg::Evaluate runs them after each rounding); they keep the surface in place.
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
 
+#include "coons/kernel/error.h"
 #include "coons/kernel/mesh.h"
+#include "coons/kernel/result.h"
+#include "evaluation_progress.h"
 
 namespace coons::csg {
 
@@ -39,5 +46,19 @@ std::size_t RemoveFlatCapTips(kernel::Mesh& mesh, double areaTolerance = 1e-14);
 /// in MeshCheckOptions. Preconditions: the mesh is edge-manifold and consistently oriented.
 /// Returns the number of caps flipped.
 std::size_t FlipCapsApart(kernel::Mesh& mesh, double areaTolerance = 1e-14);
+
+/// Rounding an exact boolean result to doubles can make distinct vertices coincide (features
+/// thinner than a double's resolution), which leaves zero-area triangles and folded or
+/// touching faces. Returns `mesh` with the vertices that became equal merged, the triangles
+/// that collapse dropped and the caps above mended, each repair kept only if it leaves fewer
+/// defects; each repair made is described in `repairs`, and a result that still has defects
+/// adds a kGeometry warning to `warnings`. `moved` (per vertex, when the engine knows) says
+/// which vertices rounding may have moved: the first check tests only triangles with such a
+/// vertex for intersections. Errors: those of kernel::WeldVertices.
+Result<kernel::Mesh> RepairRoundedResult(kernel::Mesh mesh,
+                                         const std::optional<std::vector<std::uint8_t>>& moved,
+                                         const detail::ProgressRange& progress,
+                                         std::vector<std::string>& repairs,
+                                         std::vector<Error>& warnings);
 
 }  // namespace coons::csg

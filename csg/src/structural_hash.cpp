@@ -99,6 +99,44 @@ std::uint64_t HashOne(const Node& node,
                           h.Num(c.rgba.b);
                           h.Num(c.rgba.a);
                           h.U64(c.material ? *c.material + 1ull : 0ull);
+                        },
+                        [&](const ShapeLeaf& l) {
+                          h.Bytes(l.name.data(), l.name.size());
+                          if (!l.region) return;
+                          for (const auto& o : l.region->outlines) {
+                            h.U64(o.size());
+                            for (const auto& p : o) {
+                              h.Num(p.x);
+                              h.Num(p.y);
+                            }
+                          }
+                        },
+                        [&](const OffsetNode& o) {
+                          h.Num(o.amount);
+                          h.U64(static_cast<std::uint64_t>(o.join));
+                          h.Frag(o.fragments);
+                        },
+                        [&](const LinearExtrudeNode& e) {
+                          const tessellate::LinearExtrudeSpec& s = e.spec;
+                          h.Num(s.height);
+                          h.U64(s.center);
+                          h.Num(s.twist);
+                          h.U64(static_cast<std::uint64_t>(s.slices));
+                          h.U64(static_cast<std::uint64_t>(s.segments));
+                          h.Num(s.scale.x);
+                          h.Num(s.scale.y);
+                          h.Vec(s.direction);
+                        },
+                        [&](const RotateExtrudeNode& e) {
+                          h.Num(e.spec.angle);
+                          h.Num(e.spec.start);
+                          h.Frag(e.spec.fragments);
+                        },
+                        [&](const HullNode&) {}, [&](const MinkowskiNode&) {},
+                        [&](const ProjectionNode& p) { h.U64(p.cut); },
+                        [&](const ResizeNode& r) {
+                          h.Vec(r.size);
+                          for (bool a : r.autoSize) h.U64(a);
                         }},
              node.kind());
   h.U64(node.children().size());
@@ -121,26 +159,7 @@ namespace {
 // Whether two nodes agree in kind, parameters and child count (not in their children).
 bool SameNode(const Node& a, const Node& b) {
   if (a.kind().index() != b.kind().index()) return false;
-  bool same = std::visit(
-      Overloaded{[&](const MeshLeaf& m) {
-                   const auto& o = std::get<MeshLeaf>(b.kind());
-                   if (m.mesh == o.mesh) return true;
-                   return m.mesh && o.mesh && m.mesh->positions == o.mesh->positions &&
-                          m.mesh->triangles == o.mesh->triangles;
-                 },
-                 [&](const TransformNode& t) {
-                   return t.transform == std::get<TransformNode>(b.kind()).transform;
-                 },
-                 [&](const BooleanNode& n) { return n.op == std::get<BooleanNode>(b.kind()).op; },
-                 [&](const ColorNode& c) {
-                   const auto& o = std::get<ColorNode>(b.kind());
-                   return c.rgba == o.rgba && c.material == o.material;
-                 },
-                 [&](const auto& spec) {
-                   using T = std::decay_t<decltype(spec)>;
-                   return spec == std::get<T>(b.kind());
-                 }},
-      a.kind());
+  const bool same = SameParameters(a.kind(), b.kind());
   return same && a.children().size() == b.children().size();
 }
 

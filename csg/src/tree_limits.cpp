@@ -32,14 +32,23 @@ std::uint64_t SpecTriangles(const Spec& s) {
 }
 
 std::uint64_t LeafTriangles(const Node& node) {
-  return std::visit(
-      Overloaded{
-          [](const MeshLeaf& m) -> std::uint64_t { return m.mesh ? m.mesh->TriangleCount() : 0; },
-          [](const TransformNode&) -> std::uint64_t { return 0; },
-          [](const BooleanNode&) -> std::uint64_t { return 0; },
-          [](const ColorNode&) -> std::uint64_t { return 0; },
-          [](const auto& spec) -> std::uint64_t { return SpecTriangles(spec); }},
-      node.kind());
+  return std::visit(Overloaded{[](const MeshLeaf& m) -> std::uint64_t {
+                                 return m.mesh ? m.mesh->TriangleCount() : 0;
+                               },
+                               [](const TransformNode&) -> std::uint64_t { return 0; },
+                               [](const BooleanNode&) -> std::uint64_t { return 0; },
+                               [](const ColorNode&) -> std::uint64_t { return 0; },
+                               [](const ShapeLeaf&) -> std::uint64_t { return 0; },
+                               [](const auto& spec) -> std::uint64_t {
+                                 if constexpr (requires { spec.children; }) {
+                                   // Operations whose output size depends on evaluated children
+                                   // (extrusions, hulls, ...) check their own bound when they run.
+                                   return 0;
+                                 } else {
+                                   return SpecTriangles(spec);
+                                 }
+                               }},
+                    node.kind());
 }
 
 // The extent of one node from its children's.

@@ -9,6 +9,7 @@
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
 #include "coons/tessellate/polygon_triangulation.h"
+#include "coons/tessellate/shapes.h"
 
 namespace coons::tessellate {
 namespace {
@@ -40,10 +41,7 @@ Status CheckFragments(const Fragments& f) {
 
 // Circle points at angles 360 j / n, with OpenSCAD's degree-exact trigonometry.
 void Circle(double r, int n, double z, std::vector<Vec3>& out) {
-  for (int j = 0; j < n; ++j) {
-    double phi = 360.0 * j / n;
-    out.emplace_back(r * kernel::CosDegrees(phi), r * kernel::SinDegrees(phi), z);
-  }
+  for (const kernel::Vec2& p : CirclePoints(r, n)) out.emplace_back(p, z);
 }
 
 void Fan(std::uint32_t first, int n, bool reverse, Mesh& m) {

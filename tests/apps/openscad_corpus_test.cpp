@@ -207,6 +207,11 @@ const std::set<std::string> kRefused = {"nullspace-minkowski-intersection",
                                         "issue1246",
                                         "issue802"};
 
+// Tier-1 files whose OpenSCAD dump is a different scene: it prints infinite sizes as a bare
+// `inf`, which reads back as an unknown variable (undef, so the module's default), while the
+// .scad's 1/0 is refused.
+const std::set<std::string> kDumpIsAnotherScene = {"primitive-inf-tests"};
+
 struct Info {
   ProcessResult run;
   std::string Field(const std::string& key) const {
@@ -280,7 +285,7 @@ TEST(OpenScadCorpus, TierOneScenesMatchOpenScadsOwnDumps) {
     else
       scad[i / 2] = RunInfo(kCorpus / f.path, false);
   });
-  int compared = 0, bothRefused = 0;
+  int compared = 0, bothRefused = 0, anotherScene = 0;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const CorpusFile& f = files[i];
     SCOPED_TRACE(f.name);
@@ -288,6 +293,10 @@ TEST(OpenScadCorpus, TierOneScenesMatchOpenScadsOwnDumps) {
     const Info& theirs = csg[i];
     ASSERT_TRUE(mine.run.exited && mine.run.code <= 1) << Describe(mine.run);
     ASSERT_TRUE(theirs.run.exited && theirs.run.code <= 1) << Describe(theirs.run);
+    if (kDumpIsAnotherScene.count(f.name)) {
+      ++anotherScene;
+      continue;
+    }
     ASSERT_EQ(mine.run.code, theirs.run.code) << mine.run.output << theirs.run.output;
     if (mine.run.code == 1) {
       EXPECT_TRUE(kRefused.count(f.name)) << mine.run.output;
@@ -300,7 +309,7 @@ TEST(OpenScadCorpus, TierOneScenesMatchOpenScadsOwnDumps) {
     ++compared;
   }
   // 23 dumps of tier-1 inputs.
-  EXPECT_EQ(compared + bothRefused, 23);
+  EXPECT_EQ(compared + bothRefused + anotherScene, 23);
   EXPECT_GE(compared, 18);
   RecordProperty("compared", compared);
 }

@@ -44,24 +44,7 @@ std::size_t HashOf(const Instance& i) {
 bool SameGeometry(const std::optional<csg::NodeKind>& a, const std::optional<csg::NodeKind>& b) {
   if (a.has_value() != b.has_value()) return false;
   if (!a) return true;
-  if (a->index() != b->index()) return false;
-  return std::visit(
-      [&](const auto& x) -> bool {
-        using T = std::decay_t<decltype(x)>;
-        const T& y = std::get<T>(*b);
-        if constexpr (std::is_same_v<T, csg::MeshLeaf>) {
-          return x.mesh == y.mesh && x.name == y.name;
-        } else if constexpr (std::is_same_v<T, csg::TransformNode>) {
-          return x.transform == y.transform;
-        } else if constexpr (std::is_same_v<T, csg::BooleanNode>) {
-          return x.op == y.op;
-        } else if constexpr (std::is_same_v<T, csg::ColorNode>) {
-          return x.rgba == y.rgba && x.material == y.material;
-        } else {
-          return x == y;
-        }
-      },
-      *a);
+  return csg::SameParameters(*a, *b);
 }
 
 bool SameInstance(const Instance& a, const Instance& b) {
@@ -113,18 +96,6 @@ InstancePtr InstanceBuilder::WithModifiers(const InstancePtr& instance, Modifier
   return Make(std::move(copy));
 }
 
-namespace {
-
-// The children of a converted inner node, in the kinds that have them.
-std::vector<csg::NodePtr>* ChildrenOf(csg::NodeKind& kind) {
-  if (auto* t = std::get_if<csg::TransformNode>(&kind)) return &t->children;
-  if (auto* b = std::get_if<csg::BooleanNode>(&kind)) return &b->children;
-  if (auto* c = std::get_if<csg::ColorNode>(&kind)) return &c->children;
-  return nullptr;
-}
-
-}  // namespace
-
 Result<csg::NodePtr> ToCsg(const InstancePtr& root) {
   if (!root) return csg::Union({});
   // Memoized postorder on an explicit stack; a background (%) subtree maps to null and is left
@@ -160,7 +131,7 @@ Result<csg::NodePtr> ToCsg(const InstancePtr& root) {
       node = csg::Union(std::move(kids), inst->loc);
     } else {
       csg::NodeKind kind = *inst->geometry;
-      if (std::vector<csg::NodePtr>* slot = ChildrenOf(kind)) *slot = std::move(kids);
+      if (std::vector<csg::NodePtr>* slot = csg::MutableChildren(kind)) *slot = std::move(kids);
       node = csg::MakeNode(std::move(kind), inst->loc);
     }
     memo.emplace(inst, std::move(node));

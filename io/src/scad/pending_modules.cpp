@@ -1,5 +1,5 @@
-// The modules whose geometry Coons does not have yet: 2D shapes (square, circle, polygon, text,
-// offset), extrusions (linear_extrude, rotate_extrude), hull, minkowski, projection, surface,
+// square, circle and polygon, and the modules whose geometry Coons does not have yet: text,
+// offset, extrusions (linear_extrude, rotate_extrude), hull, minkowski, projection, surface,
 // roof and fill. Their arguments are bound and checked as OpenSCAD does, they are kept in the
 // tree and in the dump, and converting them gives "<name> is not supported yet".
 #include <algorithm>
@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "coons/tessellate/shapes.h"
 #include "module_support.h"
 #include "module_tables.h"
 
@@ -35,6 +36,13 @@ std::optional<double> ValidNumber(ModuleCall& call, std::string_view name, const
   return v.AsNumber();
 }
 
+// A 2D leaf: the region as a csg::ShapeLeaf.
+InstancePtr MakeShape(ModuleCall& call, std::string name, std::string dumpArgs,
+                      kernel::Region2 region) {
+  csg::ShapeLeaf leaf{std::make_shared<const kernel::Region2>(std::move(region)), name};
+  return MakeInstance(call, std::move(name), std::move(dumpArgs), csg::NodeKind(std::move(leaf)));
+}
+
 Result<InstancePtr> Square(ModuleCall& call) {
   NoChildren(call);
   static constexpr std::string_view kParams[] = {"size", "center"};
@@ -52,9 +60,10 @@ Result<InstancePtr> Square(ModuleCall& call) {
                      ", ...) parameter to a number or a vec2 of numbers");
   }
   const bool center = a[1].IsBool() && a[1].AsBool();
-  return MakeUnsupported(call, "square",
-                         "size = [" + DumpNumber(size[0]) + ", " + DumpNumber(size[1]) +
-                             "], center = " + DumpBool(center));
+  return MakeShape(call, "square",
+                   "size = [" + DumpNumber(size[0]) + ", " + DumpNumber(size[1]) +
+                       "], center = " + DumpBool(center),
+                   tessellate::SquareRegion(kernel::Vec2(size[0], size[1]), center));
 }
 
 Result<InstancePtr> Circle(ModuleCall& call) {
@@ -64,7 +73,8 @@ Result<InstancePtr> Circle(ModuleCall& call) {
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
   Discretizer disc = ReadDiscretizer(call, a);
   const double r = LookupRadius(call, a[1], a[0], "d", "r").value_or(1.0);
-  return MakeUnsupported(call, "circle", disc.Dump() + ", r = " + DumpNumber(r));
+  return MakeShape(call, "circle", disc.Dump() + ", r = " + DumpNumber(r),
+                   tessellate::CircleRegion(r, disc.fragments()));
 }
 
 // Index lists as OpenSCAD's polygon() reads them: bad entries warn and are dropped.
@@ -117,7 +127,9 @@ Result<InstancePtr> Polygon(ModuleCall& call) {
       t += ']';
     }
     t += ", convexity = " + std::to_string(convexity);
-    return MakeUnsupported(call, "polygon", std::move(t));
+    std::vector<kernel::Vec2> xy(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) xy[i] = {points[i][0], points[i][1]};
+    return MakeShape(call, "polygon", std::move(t), tessellate::PolygonRegion(xy, paths));
   };
   if (!a[0].IsVector()) {
     Warn(call, "Unable to convert points = " + a[0].ToEchoString() + " to a vector of coordinates");

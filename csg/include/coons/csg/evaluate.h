@@ -13,6 +13,7 @@
 #include "coons/csg/tree_limits.h"
 #include "coons/kernel/error.h"
 #include "coons/kernel/mesh.h"
+#include "coons/kernel/region2.h"
 #include "coons/kernel/result.h"
 
 namespace coons::csg {
@@ -103,6 +104,17 @@ struct Model {
 /// cannot carry out. Every error carries the source location and (except for the depth) the
 /// node path of the offending node.
 Result<Model> Evaluate(const NodePtr& root, const EvaluateOptions& options = {});
+
+/// An evaluated 2D model (the root is 2D: see DimensionOf).
+struct ShapeModel {
+  kernel::Region2 region;  ///< sanitized
+  std::vector<Error> warnings;
+};
+
+/// Evaluates a 2D tree to its region (for SVG and DXF export): shapes, 2D transforms and
+/// booleans, offsets, 2D hulls, projections of 3D subtrees (evaluated with `options`).
+/// Errors: kInvalidArgument for a 3D root; those of Evaluate and of the 2D operations.
+Result<ShapeModel> EvaluateShape(const NodePtr& root, const EvaluateOptions& options = {});
 
 /// Evaluates with a caller-supplied engine (e.g. to cross-check engines).
 Result<Model> Evaluate(const NodePtr& root, BooleanEngine& engine,

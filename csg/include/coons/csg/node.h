@@ -2,10 +2,12 @@
 // The immutable CSG tree. Nodes are shared (std::shared_ptr<const Node>), so identical
 // subtrees can be reused freely and trees can be edited by rebuilding only the changed path.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <variant>
 #include <vector>
 
@@ -13,7 +15,9 @@
 #include "coons/kernel/error.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
+#include "coons/kernel/region2.h"
 #include "coons/kernel/transform.h"
+#include "coons/tessellate/extrusion.h"
 #include "coons/tessellate/patch_network_spec.h"
 #include "coons/tessellate/primitives.h"
 
@@ -51,10 +55,78 @@ struct ColorNode {
   std::optional<std::uint32_t> material;
 };
 
+/// A planar region as a leaf (square, circle, polygon, text, an imported DXF or SVG): 2D
+/// geometry in the z = 0 plane. Transforms above it act on it as OpenSCAD applies them to 2D
+/// objects (kernel::ToAffine2); booleans of 2D children are 2D booleans.
+struct ShapeLeaf {
+  std::shared_ptr<const kernel::Region2> region;
+  std::string name;  ///< "square", "circle", "polygon", "text", "import", ...
+};
+
+/// How offset() joins the offset edges: round (offset(r)), mitred (offset(delta)) or cut
+/// square (offset(delta, chamfer = true)).
+enum class OffsetJoin { kRound, kMiter, kChamfer };
+
+/// offset(r | delta, chamfer) of the union of its 2D children; a negative amount shrinks.
+/// Round joins are flattened by the fragment rules for a circle of radius |amount|.
+struct OffsetNode {
+  double amount = 0.0;
+  OffsetJoin join = OffsetJoin::kRound;
+  tessellate::Fragments fragments;
+  std::vector<NodePtr> children;
+};
+
+/// linear_extrude of the union of its 2D children: a 3D solid.
+struct LinearExtrudeNode {
+  tessellate::LinearExtrudeSpec spec;
+  std::vector<NodePtr> children;
+};
+
+/// rotate_extrude of the union of its 2D children: a 3D solid.
+struct RotateExtrudeNode {
+  tessellate::RotateExtrudeSpec spec;
+  std::vector<NodePtr> children;
+};
+
+/// The convex hull of its children (all 2D or all 3D).
+struct HullNode {
+  std::vector<NodePtr> children;
+};
+
+/// The Minkowski sum of its children (all 2D or all 3D).
+struct MinkowskiNode {
+  std::vector<NodePtr> children;
+};
+
+/// projection(cut) of the union of its 3D children onto z = 0: the outline of its shadow, or
+/// with `cut` its section by the plane z = 0. A 2D result.
+struct ProjectionNode {
+  bool cut = false;
+  std::vector<NodePtr> children;
+};
+
+/// resize(newsize, auto) of the union of its children: scaled about the origin so that the
+/// bounding box has the new size on each axis with size > 0; an axis with size 0 keeps its
+/// scale, or with `autoSize` takes the largest scale of the resized axes (OpenSCAD's rule).
+struct ResizeNode {
+  kernel::Vec3 size{0.0};
+  std::array<bool, 3> autoSize{false, false, false};
+  std::vector<NodePtr> children;
+};
+
 using NodeKind =
     std::variant<tessellate::CubeSpec, tessellate::SphereSpec, tessellate::CylinderSpec,
                  tessellate::PolyhedronSpec, tessellate::TorusSpec, MeshLeaf, TransformNode,
-                 BooleanNode, ColorNode, tessellate::PatchNetworkSpec>;
+                 BooleanNode, ColorNode, tessellate::PatchNetworkSpec, ShapeLeaf, OffsetNode,
+                 LinearExtrudeNode, RotateExtrudeNode, HullNode, MinkowskiNode, ProjectionNode,
+                 ResizeNode>;
+
+/// The children of the kinds that have them, for building trees; nullptr for leaf kinds.
+std::vector<NodePtr>* MutableChildren(NodeKind& kind);
+
+/// Whether two kinds are the same with the same parameters, children left out (meshes and
+/// regions compared by content).
+bool SameParameters(const NodeKind& a, const NodeKind& b);
 
 /// A CSG node: what it is, and where in a source file it was written.
 class Node {
@@ -70,7 +142,9 @@ class Node {
   const FileLoc& loc() const { return loc_; }
   /// The OpenSCAD-style name: "cube", "sphere", "cylinder", "polyhedron", "torus", "mesh",
   /// "multmatrix", "union", "difference", "intersection", "color" ("material" for a colour
-  /// node with a material id), "patch_network".
+  /// node with a material id), "patch_network"; a ShapeLeaf's own name ("square", ...),
+  /// "offset", "linear_extrude", "rotate_extrude", "hull", "minkowski", "projection",
+  /// "resize".
   std::string Name() const;
   /// Children of an inner node; empty for leaves.
   const std::vector<NodePtr>& children() const;
@@ -111,6 +185,18 @@ NodePtr Color(const kernel::Vec4& rgba, std::vector<NodePtr> children, FileLoc l
 /// A colour node that also gives its leaves the material id `material`.
 NodePtr Material(const kernel::Vec4& rgba, std::uint32_t material, std::vector<NodePtr> children,
                  FileLoc loc = {});
+
+/// A 2D region as a leaf (see ShapeLeaf).
+NodePtr Shape(kernel::Region2 region, std::string name, FileLoc loc = {});
+
+/// What a subtree is: nothing (no leaves), 2D (regions) or 3D (solids). A leaf kind fixes
+/// it (extrusions are 3D, offset and projection 2D); other inner nodes take the dimension
+/// of their first child that has one, as OpenSCAD does (children of the other dimension
+/// are left out of them with a warning when the tree is evaluated). Memoized, constant stack.
+enum class Dimension { kNone, k2, k3 };
+Dimension DimensionOf(const NodePtr& root);
+/// The same with a caller's memo, for many queries on one tree.
+Dimension DimensionOf(const NodePtr& root, std::unordered_map<const Node*, Dimension>& memo);
 
 /// Number of nodes in the tree (shared subtrees counted each time they appear). Uses
 /// constant stack whatever the depth.

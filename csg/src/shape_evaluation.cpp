@@ -1,0 +1,151 @@
+#include "shape_evaluation.h"
+
+#include <algorithm>
+
+#include "coons/csg/region_booleans.h"
+#include "coons/kernel/convex_hull.h"
+#include "coons/kernel/overloaded.h"
+#include "projection.h"
+
+namespace coons::csg::detail {
+namespace {
+
+std::string Label(std::size_t index, const Node& child) {
+  return "[" + std::to_string(index) + "] " + child.Name();
+}
+
+Dimension DimOf(const NodePtr& n, ShapeContext& ctx) {
+  if (ctx.dimensions) return DimensionOf(n, *ctx.dimensions);
+  return DimensionOf(n);
+}
+
+// The regions of the 2D children under `xf`, 3D children left out with a warning.
+Result<std::vector<kernel::Region2>> ChildRegions(const Node& node, const kernel::Transform& xf,
+                                                  ShapeContext& ctx) {
+  std::vector<kernel::Region2> out;
+  const auto& children = node.children();
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    const NodePtr& c = children[i];
+    if (!c) continue;
+    const Dimension d = DimOf(c, ctx);
+    if (d == Dimension::kNone) continue;
+    if (d == Dimension::k3) {
+      if (ctx.warnings)
+        ctx.warnings->push_back(MakeError(ErrorCode::kGeometry,
+                                          "Mixing 2D and 3D objects is not supported: the 3D " +
+                                              c->Name() + " in 2D " + node.Name() + " is left out")
+                                    .At(c->loc()));
+      continue;
+    }
+    Result<kernel::Region2> r = EvaluateShape(c, xf, ctx);
+    if (!r.ok()) return std::move(r).error().At(c->loc()).WithParent(Label(i, *c));
+    out.push_back(std::move(r).value());
+  }
+  return out;
+}
+
+Result<kernel::Region2> UnionOf(std::vector<kernel::Region2> regions) {
+  if (regions.empty()) return kernel::Region2{};
+  if (regions.size() == 1 && regions[0].sanitized) return std::move(regions[0]);
+  return Combine(BooleanOp::kUnion, regions);
+}
+
+}  // namespace
+
+Result<kernel::Region2> EvaluateShapes(const std::vector<NodePtr>& children, ShapeContext& ctx) {
+  BooleanNode group{BooleanOp::kUnion, children};
+  const Node node(std::move(group), FileLoc{});
+  COONS_ASSIGN_OR_RETURN(std::vector<kernel::Region2> regions,
+                         ChildRegions(node, kernel::Transform(), ctx));
+  return UnionOf(std::move(regions));
+}
+
+Result<kernel::Region2> EvaluateShape(const NodePtr& node, const kernel::Transform& xf,
+                                      ShapeContext& ctx) {
+  return std::visit(
+      Overloaded{
+          [&](const ShapeLeaf& l) -> Result<kernel::Region2> {
+            if (!l.region) return kernel::Region2{};
+            kernel::Region2 r = kernel::Transformed(*l.region, xf);
+            if (r.sanitized) return r;
+            return Sanitize(r, FillRule::kEvenOdd);
+          },
+          [&](const TransformNode& t) -> Result<kernel::Region2> {
+            COONS_ASSIGN_OR_RETURN(auto regions, ChildRegions(*node, xf * t.transform, ctx));
+            return UnionOf(std::move(regions));
+          },
+          [&](const ColorNode&) -> Result<kernel::Region2> {
+            COONS_ASSIGN_OR_RETURN(auto regions, ChildRegions(*node, xf, ctx));
+            return UnionOf(std::move(regions));
+          },
+          [&](const BooleanNode& b) -> Result<kernel::Region2> {
+            COONS_ASSIGN_OR_RETURN(auto regions, ChildRegions(*node, xf, ctx));
+            if (regions.size() <= 1) return UnionOf(std::move(regions));
+            return Combine(b.op, regions);
+          },
+          [&](const OffsetNode& o) -> Result<kernel::Region2> {
+            COONS_ASSIGN_OR_RETURN(kernel::Region2 r, EvaluateShapes(o.children, ctx));
+            COONS_ASSIGN_OR_RETURN(r, Offset(r, o.amount, o.join, o.fragments));
+            return kernel::Transformed(r, xf);
+          },
+          [&](const HullNode&) -> Result<kernel::Region2> {
+            COONS_ASSIGN_OR_RETURN(auto regions, ChildRegions(*node, xf, ctx));
+            std::vector<kernel::Vec2> points;
+            for (const kernel::Region2& r : regions)
+              for (const kernel::Outline2& o : r.outlines)
+                points.insert(points.end(), o.begin(), o.end());
+            kernel::Region2 out;
+            out.sanitized = true;
+            kernel::Outline2 hull = kernel::ConvexHull2(points);
+            if (!hull.empty()) out.outlines.push_back(std::move(hull));
+            return out;
+          },
+          [&](const MinkowskiNode&) -> Result<kernel::Region2> {
+            return MakeError(ErrorCode::kUnsupported, "2D minkowski is not supported yet");
+          },
+          [&](const ProjectionNode& p) -> Result<kernel::Region2> {
+            if (!ctx.solidOf)
+              return MakeError(ErrorCode::kInternal, "projection needs a 3D evaluation");
+            COONS_ASSIGN_OR_RETURN(kernel::Mesh solid, ctx.solidOf(*node));
+            COONS_ASSIGN_OR_RETURN(kernel::Region2 r, Project(solid, p.cut));
+            return kernel::Transformed(r, xf);
+          },
+          [&](const ResizeNode& rs) -> Result<kernel::Region2> {
+            COONS_ASSIGN_OR_RETURN(kernel::Region2 r, EvaluateShapes(rs.children, ctx));
+            const kernel::Vec3 s = ResizeScale(kernel::Bounds(r), rs, 2, ctx.warnings, node->loc());
+            r = kernel::Transformed(r, kernel::Transform::Scale(s));
+            return kernel::Transformed(r, xf);
+          },
+          [&](const auto&) -> Result<kernel::Region2> {
+            return MakeError(ErrorCode::kInternal, "a 3D " + node->Name() + " in a 2D evaluation");
+          }},
+      node->kind());
+}
+
+kernel::Vec3 ResizeScale(const kernel::AABB& box, const ResizeNode& resize, int dims,
+                         std::vector<Error>* warnings, const FileLoc& loc) {
+  kernel::Vec3 scale(1.0);
+  const kernel::Vec3 size = box.Size();
+  double autoScale = 0.0;
+  bool any = false;
+  for (int i = 0; i < dims; ++i) {
+    if (resize.size[i] <= 0.0) continue;
+    if (size[i] == 0.0) {
+      if (warnings)
+        warnings->push_back(MakeError(ErrorCode::kGeometry,
+                                      "Resize in direction " + std::to_string(i) +
+                                          " has zero thickness. Change in scale is unsupported")
+                                .At(loc));
+      continue;
+    }
+    scale[i] = resize.size[i] / size[i];
+    autoScale = any ? std::max(autoScale, scale[i]) : scale[i];
+    any = true;
+  }
+  if (any)
+    for (int i = 0; i < dims; ++i)
+      if (resize.size[i] <= 0.0 && resize.autoSize[i]) scale[i] = autoScale;
+  return scale;
+}
+
+}  // namespace coons::csg::detail
