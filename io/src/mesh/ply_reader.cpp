@@ -515,6 +515,13 @@ Result<MeshFile> ParsePly(std::string_view bytes, const std::string& name,
     if (isVertex) {
       mesh::ReserveLarge(file.mesh.positions, e.count);  // checked against the file size above
       if (hasColor) file.vertexColors.reserve(e.count);
+    } else if (e.name == "face") {
+      // A face takes at least 4 bytes even in binary (a one-byte count and three one-byte
+      // indices), so the file size bounds a count no reader has checked yet.
+      const std::size_t faces = static_cast<std::size_t>(std::min<std::uint64_t>(
+          e.count, (bytes.size() - std::min<std::size_t>(bytes.size(), at)) / 4));
+      mesh::ReserveLarge(soup.sizes, soup.sizes.size() + faces);
+      mesh::ReserveLarge(soup.corners, soup.corners.size() + 3 * faces);
     }
     for (std::uint64_t i = 0; i < e.count; ++i) {
       kernel::Vec3 p;

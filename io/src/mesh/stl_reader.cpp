@@ -168,6 +168,9 @@ Result<MeshFile> ParseBinary(std::string_view bytes, const std::string& name,
 Result<MeshFile> ParseAscii(std::string_view text, const std::string& name,
                             const MeshReadOptions& options) {
   std::vector<double> corners;
+  // About 200 bytes a facet with full-precision coordinates: one reservation (with huge pages)
+  // instead of a doubling chain of copies, each a fresh round of page faults.
+  mesh::ReserveLarge(corners, 9 * (text.size() / 160 + 1));
   const char* p = text.data();
   const char* const end = p + text.size();
   int line = 0;
