@@ -92,6 +92,7 @@ SceneParts SplitScene(const kernel::Mesh& mesh, const SceneExport& scene) {
       m.srgba = {Clamp01(sm.diffuse.r), Clamp01(sm.diffuse.g), Clamp01(sm.diffuse.b),
                  Clamp01(sm.opacity)};
       m.shininess = sm.shininess;
+      m.specular = sm.specular;
       m.name = PortableName(sm.name, "material_" + std::to_string(*mat));
     } else if (color) {
       const kernel::Vec4 c{Clamp01(color->r), Clamp01(color->g), Clamp01(color->b),

@@ -21,6 +21,7 @@ struct PartMaterial {
   std::string name;    ///< portable and unique among the materials
   kernel::Vec4 srgba;  ///< display colour, sRGB with alpha
   double shininess = kDefaultShininess;
+  std::optional<kernel::Vec3> specular;  ///< a scene material's specular colour (sRGB)
 };
 
 struct PartObject {

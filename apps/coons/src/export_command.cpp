@@ -49,6 +49,7 @@ Status Export(const LoadedModel& model, const ExportOpts& o) {
     threeMf.units = o.units;
     return io::WriteThreeMf(o.output, model.mesh, threeMf);
   }
+  if (ext == ".obj") return io::WriteSceneObj(o.output, model.mesh, SceneOf(model, o));
   io::MeshWriteOptions obj;
   obj.ascii = o.ascii;
   bool anyColor = false;
@@ -66,26 +67,28 @@ void AddExportCommand(CLI::App& app, int& exitCode) {
       "Evaluate a scene or read a mesh and write it as .obj, .stl, .ply, .off, .gltf, .glb or .3mf",
       "Evaluate a scene (.scad/.csg) or read a mesh (.obj/.stl/.ply/.off/.gltf/.glb/.3mf) and\n"
       "write it as a mesh. The output format comes from the extension of -o:\n"
-      "  .obj   Wavefront OBJ, with an .mtl beside it when the scene has colours\n"
+      "  .obj   Wavefront OBJ: one `o` per top-level object (one with --flatten), and an\n"
+      "         .mtl beside it when the scene has colours or materials (Kd, d, Ks, Ns)\n"
       "  .stl   STL, binary (or text with --ascii)\n"
       "  .ply   PLY, binary little-endian with double coordinates (or text with --ascii)\n"
       "  .off   OFF, with face colours when the scene has colours\n"
       "  .gltf  glTF 2.0 JSON with a .bin beside it (or embedded with --embed)\n"
       "  .glb   glTF 2.0 binary\n"
       "  .3mf   3MF package, colours as base materials on the triangles (--units)\n"
-      "glTF and 3MF get one object per top-level statement of the scene (one with --flatten),\n"
-      "named after its material or its first operation and line; glTF also gets the scene's\n"
-      "camera and lights (KHR_lights_punctual) and is Y-up (Coons' Z-up turned). The files\n"
-      "are written atomically: on any error no partial output is left behind. Text numbers are\n"
-      "the shortest that read back exactly.");
+      "glTF, 3MF and OBJ get one object per top-level statement of the scene (one with\n"
+      "--flatten), named after its material or its first operation and line; glTF also gets\n"
+      "the scene's camera and lights (KHR_lights_punctual) and is Y-up (Coons' Z-up turned).\n"
+      "The files are written atomically: on any error no partial output is left behind. Text\n"
+      "numbers are the shortest that read back exactly.");
   AddModelInputOptions(cmd, o->model);
   cmd->add_option("-o,--output", o->output,
                   "Output mesh file (.obj, .stl, .ply, .off, .gltf, .glb or .3mf)")
       ->required();
   auto* ascii = cmd->add_flag("--ascii", o->ascii, "STL and PLY: write text");
   cmd->add_flag("--binary", o->binary, "STL and PLY: write binary (the default)")->excludes(ascii);
-  cmd->add_flag("--flatten", o->flatten,
-                "glTF/3MF: one object holding every triangle instead of one per top-level object");
+  cmd->add_flag(
+      "--flatten", o->flatten,
+      "glTF/3MF/OBJ: one object holding every triangle instead of one per top-level object");
   cmd->add_option("--crease-angle", o->creaseAngle,
                   "glTF: faces meeting at more than this angle (degrees) keep a sharp edge; 0 "
                   "shades flat, 180 smooths everything")

@@ -1,8 +1,10 @@
 // Wavefront OBJ (+MTL) writing.
 #include <filesystem>
 
+#include "../scene_parts.h"
 #include "coons/io/atomic_file.h"
 #include "coons/io/mesh_writers.h"
+#include "coons/io/scene_export.h"
 #include "mesh_io_util.h"
 
 namespace coons::io {
@@ -41,7 +43,68 @@ Status WriteMtl(const std::string& path,
   });
 }
 
+void AppendFace(std::string& out, const kernel::Triangle& tri) {
+  out += "f ";
+  mesh::AppendNumber(out, std::uint64_t{tri[0]} + 1);
+  out += ' ';
+  mesh::AppendNumber(out, std::uint64_t{tri[1]} + 1);
+  out += ' ';
+  mesh::AppendNumber(out, std::uint64_t{tri[2]} + 1);
+  out += '\n';
+}
+
+std::string Header(const kernel::Mesh& mesh, const std::string* mtlFile) {
+  std::string head = "# Coons OBJ: " + std::to_string(mesh.VertexCount()) + " vertices, " +
+                     std::to_string(mesh.TriangleCount()) + " triangles\n";
+  if (mtlFile) head += "mtllib " + *mtlFile + "\n";
+  return head;
+}
+
+void WriteVertices(std::ostream& os, const kernel::Mesh& mesh) {
+  mesh::WriteFormatted(os, mesh.positions.size(),
+                       [&](std::size_t b, std::size_t e, std::string& out) {
+                         out.reserve((e - b) * 64);
+                         for (std::size_t i = b; i < e; ++i) {
+                           out += "v ";
+                           AppendVec(out, mesh.positions[i]);
+                           out += '\n';
+                         }
+                       });
+}
+
 }  // namespace
+
+Status WriteSceneObj(const std::string& path, const kernel::Mesh& mesh, const SceneExport& scene) {
+  COONS_RETURN_IF_ERROR(mesh::CheckWritable(path, mesh));
+  const detail::SceneParts parts = detail::SplitScene(mesh, scene);
+  const bool withMaterials = parts.anyColor;
+  std::filesystem::path mtlPath(path);
+  mtlPath.replace_extension(".mtl");
+  const std::string mtlFile = mtlPath.filename().string();
+  if (withMaterials) {
+    std::vector<std::optional<MeshMaterial>> materials;
+    for (const detail::PartMaterial& p : parts.materials)
+      materials.push_back(MeshMaterial{p.name, p.srgba, p.specular, p.shininess});
+    COONS_RETURN_IF_ERROR(WriteMtl(mtlPath.string(), materials));
+  }
+  return WriteFileAtomically(path, [&](std::ostream& os) -> Status {
+    os << Header(mesh, withMaterials ? &mtlFile : nullptr);
+    WriteVertices(os, mesh);
+    for (const detail::PartObject& object : parts.objects) {
+      os << "o " << object.name << '\n';
+      for (std::size_t m = 0; m < object.trianglesByMaterial.size(); ++m) {
+        const std::vector<std::uint32_t>& tris = object.trianglesByMaterial[m];
+        if (tris.empty()) continue;
+        if (withMaterials) os << "usemtl " << parts.materials[m].name << '\n';
+        mesh::WriteFormatted(os, tris.size(), [&](std::size_t b, std::size_t e, std::string& out) {
+          out.reserve((e - b) * 32);
+          for (std::size_t i = b; i < e; ++i) AppendFace(out, mesh.triangles[tris[i]]);
+        });
+      }
+    }
+    return {};
+  });
+}
 
 Status WriteObj(const std::string& path, const kernel::Mesh& mesh,
                 const MeshWriteOptions& options) {
@@ -56,34 +119,17 @@ Status WriteObj(const std::string& path, const kernel::Mesh& mesh,
     const std::size_t id = mesh.SourceId(t);
     return id < materials.size() && materials[id] ? materials[id]->name : kDefault;
   };
+  const std::string mtlFile = mtlPath.filename().string();
   return WriteFileAtomically(path, [&](std::ostream& os) -> Status {
-    std::string head = "# Coons OBJ: " + std::to_string(mesh.VertexCount()) + " vertices, " +
-                       std::to_string(mesh.TriangleCount()) + " triangles\n";
-    if (withMaterials) head += "mtllib " + mtlPath.filename().string() + "\n";
-    os << head;
-    mesh::WriteFormatted(os, mesh.positions.size(),
-                         [&](std::size_t b, std::size_t e, std::string& out) {
-                           out.reserve((e - b) * 64);
-                           for (std::size_t i = b; i < e; ++i) {
-                             out += "v ";
-                             AppendVec(out, mesh.positions[i]);
-                             out += '\n';
-                           }
-                         });
+    os << Header(mesh, withMaterials ? &mtlFile : nullptr);
+    WriteVertices(os, mesh);
     mesh::WriteFormatted(
         os, mesh.triangles.size(), [&](std::size_t b, std::size_t e, std::string& out) {
           out.reserve((e - b) * 32);
           for (std::size_t t = b; t < e; ++t) {
             if (withMaterials && (t == 0 || materialName(t) != materialName(t - 1)))
               out += "usemtl " + materialName(t) + "\n";
-            out += "f ";
-            const kernel::Triangle& tri = mesh.triangles[t];
-            mesh::AppendNumber(out, std::uint64_t{tri[0]} + 1);
-            out += ' ';
-            mesh::AppendNumber(out, std::uint64_t{tri[1]} + 1);
-            out += ' ';
-            mesh::AppendNumber(out, std::uint64_t{tri[2]} + 1);
-            out += '\n';
+            AppendFace(out, mesh.triangles[t]);
           }
         });
     return {};

@@ -11,6 +11,8 @@
 #include "coons/csg/node.h"
 #include "coons/io/scene_settings.h"
 #include "coons/kernel/math.h"
+#include "coons/kernel/mesh.h"
+#include "coons/kernel/result.h"
 
 namespace coons::io {
 
@@ -33,6 +35,15 @@ struct SceneExport {
   /// One object holding every triangle instead of one per top-level object.
   bool flatten = false;
 };
+
+/// Writes an OBJ with its .mtl beside it (same stem) as Blender and three.js group a scene:
+/// one `o` per top-level object (SceneExport::sourceObjects; one "model" with `flatten`),
+/// within it one `usemtl` run per scene material or colour, named as glTF and 3MF name them,
+/// and one .mtl material each (Kd and d from the colour or material, Ks and Ns from a scene
+/// material, Ns 32 for a plain colour). Vertices are shared by every object. Without any
+/// colour or material it writes what WriteObj writes. Both files are written atomically.
+/// Errors: those of WriteObj.
+Status WriteSceneObj(const std::string& path, const kernel::Mesh& mesh, const SceneExport& scene);
 
 /// The top-level objects of an evaluated scene and the object of each source id.
 struct SceneObjects {
