@@ -82,3 +82,9 @@ if(TARGET coons_csg_tests)
   target_link_libraries(coons_csg_tests PRIVATE CGAL::CGAL)
   target_compile_definitions(coons_csg_tests PRIVATE CGAL_HAS_NO_THREADS)
 endif()
+
+# The Delaunay tests compare with CGAL's Delaunay_triangulation_2.
+if(TARGET coons_tessellate_tests)
+  target_link_libraries(coons_tessellate_tests PRIVATE CGAL::CGAL)
+  target_compile_definitions(coons_tessellate_tests PRIVATE CGAL_HAS_NO_THREADS)
+endif()

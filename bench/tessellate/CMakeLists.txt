@@ -9,3 +9,8 @@ target_link_libraries(bench_tessellate PRIVATE coons_options coons_tessellate co
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKTopAlgo TKMesh)
 target_compile_definitions(bench_tessellate PRIVATE
   COONS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+# Delaunay triangulation against CGAL's Delaunay_triangulation_2 (spatial sort, Epick).
+add_executable(bench_delaunay bench_delaunay.cpp)
+target_link_libraries(bench_delaunay PRIVATE coons_options coons_tessellate CGAL::CGAL)
+target_compile_definitions(bench_delaunay PRIVATE CGAL_HAS_NO_THREADS)

@@ -99,7 +99,102 @@ Sign Orient3dInteger(const double (&v)[12]) {
   return ToSign(det.Sign());
 }
 
+// --- InCircle: v = {ax, ay, bx, by, cx, cy, dx, dy}. Products of four differences: the inputs
+// must lie in [2^-200, 2^200] for expansions (see kLow) -- a narrower range than orient's.
+constexpr double kInCircleLow = 0x1p-200;
+constexpr double kInCircleHigh = 0x1p200;
+
+Sign InCircleExpansion(const double (&v)[8]) {
+  using internal::Difference;
+  using internal::Negated;
+  using internal::Product;
+  using internal::Sum;
+  Expansion<2> x[3], y[3];
+  for (int k = 0; k < 3; ++k) {
+    x[k] = Difference(v[2 * k], v[6]);
+    y[k] = Difference(v[2 * k + 1], v[7]);
+  }
+  // lift_k * (x_i y_j - x_j y_i), the lift |p_k - d|^2 multiplied in one factor at a time.
+  auto term = [&](int k, int i, int j) {
+    const auto minor = Sum(Product(x[i], y[j]), Negated(Product(x[j], y[i])));
+    return Sum(Product(Product(minor, x[k]), x[k]), Product(Product(minor, y[k]), y[k]));
+  };
+  return ToSign(Sum(Sum(term(0, 1, 2), term(1, 2, 0)), term(2, 0, 1)).Sign());
+}
+
+Sign InCircleInteger(const double (&v)[8]) {
+  BigInteger n[8];
+  ToIntegers(v, n);
+  BigInteger x[3], y[3], lift[3];
+  for (int k = 0; k < 3; ++k) {
+    x[k] = n[2 * k] - n[6];
+    y[k] = n[2 * k + 1] - n[7];
+    lift[k] = x[k] * x[k] + y[k] * y[k];
+  }
+  const BigInteger det = lift[0] * (x[1] * y[2] - x[2] * y[1]) +
+                         lift[1] * (x[2] * y[0] - x[0] * y[2]) +
+                         lift[2] * (x[0] * y[1] - x[1] * y[0]);
+  return ToSign(det.Sign());
+}
+
 }  // namespace
+
+namespace {
+
+// InCircle when the six differences to d are exact doubles that are small integers times one
+// power of two (grids, quantized data, points on a lattice at any scale; exactly where the
+// determinant is often zero and the filter always fails): in 26-bit integers the lifts and
+// minors are exact in 64 bits and their products in 128. False when they are not.
+bool InCircleLattice(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Sign& sign) {
+  const Vec2 p[3] = {a, b, c};
+  double diff[6];
+  for (int k = 0; k < 3; ++k) {
+    for (int axis = 0; axis < 2; ++axis) {
+      double x, y;
+      internal::TwoSum(p[k][axis], -d[axis], x, y);
+      if (y != 0.0) return false;
+      diff[2 * k + axis] = x;
+    }
+  }
+  int low = INT_MAX, high = INT_MIN;
+  for (double v : diff) {
+    if (v == 0.0) continue;
+    int e = 0;
+    const double f = std::frexp(v, &e);  // |v| = |f| 2^e, 0.5 <= |f| < 1
+    const auto m = static_cast<std::uint64_t>(std::ldexp(std::fabs(f), 53));
+    low = std::min(low, e - 53 + __builtin_ctzll(m));
+    high = std::max(high, e);
+  }
+  if (low == INT_MAX) {
+    sign = Sign::kZero;
+    return true;
+  }
+  if (high - low > 26) return false;
+  std::int64_t n[6];
+  for (int i = 0; i < 6; ++i) n[i] = static_cast<std::int64_t>(std::ldexp(diff[i], -low));
+  __int128 det = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const std::int64_t lift = n[2 * k] * n[2 * k] + n[2 * k + 1] * n[2 * k + 1];
+    const std::int64_t minor = n[2 * i] * n[2 * j + 1] - n[2 * j] * n[2 * i + 1];
+    det += static_cast<__int128>(lift) * minor;
+  }
+  sign = det > 0 ? Sign::kPositive : (det < 0 ? Sign::kNegative : Sign::kZero);
+  return true;
+}
+
+}  // namespace
+
+Sign internal::InCircleExact(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  Sign lattice;
+  if (InCircleLattice(a, b, c, d, lattice)) return lattice;
+  const double v[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
+  const bool inRange = std::all_of(v, v + 8, [](double x) {
+    const double m = std::fabs(x);
+    return m == 0.0 || (m >= kInCircleLow && m <= kInCircleHigh);
+  });
+  return inRange ? InCircleExpansion(v) : InCircleInteger(v);
+}
 
 Sign internal::Orient2dExact(double ax, double ay, double bx, double by, double cx, double cy) {
   const double ux = bx - ax, uy = by - ay, wx = cx - ax, wy = cy - ay;

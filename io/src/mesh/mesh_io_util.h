@@ -16,6 +16,7 @@
 #include "coons/io/mesh_readers.h"
 #include "coons/io/mesh_writers.h"
 #include "coons/kernel/error.h"
+#include "coons/kernel/huge_pages.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
 
@@ -81,16 +82,8 @@ inline void AppendNumber(std::string& out, std::uint64_t v) {
   out.append(buf, q);
 }
 
-/// Asks the kernel to back [p, p + bytes) with huge pages where it is large enough: page
-/// faults, not parsing, dominate filling fresh buffers of tens of MB.
-void AdviseHugePages(const void* p, std::size_t bytes);
-
-/// v.reserve(n), with huge pages advised for a large buffer before it is touched.
-template <typename V>
-void ReserveLarge(V& v, std::size_t n) {
-  v.reserve(n);
-  AdviseHugePages(v.data(), v.capacity() * sizeof(typename V::value_type));
-}
+using kernel::AdviseHugePages;
+using kernel::ReserveLarge;
 
 /// v.resize(n) of a fresh vector, likewise.
 template <typename V>

@@ -73,6 +73,12 @@ inline Sign OrientProjected(const Vec3& a, const Vec3& b, const Vec3& c, int axi
 /// True if a, b, c lie on one line (exactly; two or three equal points are collinear).
 bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c);
 
+/// Whether d lies inside the circle through a, b, c: the sign of the lifted determinant
+/// det[a - d, |a - d|^2; b - d, |b - d|^2; c - d, |c - d|^2], positive when d is inside the
+/// circle and a, b, c turn counter-clockwise (the sign flips for clockwise a, b, c), zero when
+/// the four points are cocircular (or a, b, c collinear and d on their line).
+inline Sign InCircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+
 // --- Implementation: the filters inline, the exact stages out of line.
 namespace internal {
 
@@ -81,6 +87,8 @@ inline constexpr double kPredicateTiny = 0x1p-1074;   // absolute underflow erro
 // Relative error bounds of the filters; Shewchuk's analysis gives (3 + 16e)e and (7 + 56e)e.
 inline constexpr double kOrient2dBound = 4.0 * kPredicateEpsilon;
 inline constexpr double kOrient3dBound = 8.0 * kPredicateEpsilon;
+// Shewchuk's incircle bound is (10 + 96e)e.
+inline constexpr double kInCircleBound = 11.0 * kPredicateEpsilon;
 
 /// The exact stages of Orient2d and Orient3d: a test for determinants that are zero
 /// structurally (each term has a zero factor: differences of doubles are zero exactly when
@@ -88,6 +96,7 @@ inline constexpr double kOrient3dBound = 8.0 * kPredicateEpsilon;
 /// caps of tessellated primitives are), then expansions, then big integers.
 Sign Orient2dExact(double ax, double ay, double bx, double by, double cx, double cy);
 Sign Orient3dExact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+Sign InCircleExact(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
 inline Sign SignOf(double v) {
   return v > 0.0 ? Sign::kPositive : (v < 0.0 ? Sign::kNegative : Sign::kZero);
@@ -156,6 +165,28 @@ inline bool TryOrient3dFast(const Vec3& a, const Vec3& b, const Vec3& c, const V
 inline Sign Orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   Sign s;
   return TryOrient3dFast(a, b, c, d, s) ? s : internal::Orient3dExact(a, b, c, d);
+}
+
+inline Sign InCircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double adx = a.x - d.x, ady = a.y - d.y;
+  const double bdx = b.x - d.x, bdy = b.y - d.y;
+  const double cdx = c.x - d.x, cdy = c.y - d.y;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double alift = adx * adx + ady * ady;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det =
+      alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  // Underflow in the squares and products errs by an absolute amount the lifts then scale.
+  const double bound = internal::kInCircleBound * permanent +
+                       64.0 * internal::kPredicateTiny * (alift + blift + clift + 1.0);
+  if (det > bound || -det > bound) return internal::SignOf(det);
+  return internal::InCircleExact(a, b, c, d);
 }
 
 }  // namespace coons::kernel
