@@ -31,7 +31,9 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
       "|da + db|, absolute and relative, with the ratio |da|/|db| (C1), and relative normal-\n"
       "curvature difference (G2), each with the edge parameter t of the first patch's edge\n"
       "where it occurs, then the verdict (the highest of C0, G1, C1 that holds, and G2) and a\n"
-      "summary per verdict.");
+      "summary per verdict. A scene prints the same for each of its patch networks\n"
+      "(patch_network, bezier_surface, lathe, sweep, tube, coons_patch, teapot(), ...) after\n"
+      "the mesh's measures.");
   AddModelInputOptions(cmd, o->model);
   cmd->add_flag("--no-self-intersections", o->noSelfIntersections,
                 "Skip the self-intersection test (it is the slowest check)");
@@ -73,7 +75,7 @@ void AddInfoCommand(CLI::App& app, int& exitCode) {
     std::printf("touching:       %zu coincident vertices\n", r.coincidentVertexCount);
     std::printf("valid:          %s\n",
                 r.selfIntersectionsChecked ? yes(r.Valid()) : "not fully checked");
-    exitCode = kExitOk;
+    exitCode = PrintSceneNetworks(model->networks, o->network);
   });
 }
 

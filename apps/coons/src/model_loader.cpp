@@ -5,6 +5,8 @@
 #include <iostream>
 #include <string>
 #include <string_view>
+#include <unordered_set>
+#include <variant>
 
 #include "commands.h"
 #include "coons/csg/evaluate.h"
@@ -18,6 +20,29 @@
 
 namespace coons::app {
 namespace {
+
+// The patch network leaves of a tree, each network once, depth first in child order; an
+// explicit stack, since scene trees may nest deeper than a recursive walk could go.
+std::vector<SceneNetwork> FindNetworks(const csg::NodePtr& root) {
+  std::vector<SceneNetwork> out;
+  std::unordered_set<const void*> seen;
+  std::vector<const csg::Node*> stack;
+  if (root) stack.push_back(root.get());
+  while (!stack.empty()) {
+    const csg::Node* node = stack.back();
+    stack.pop_back();
+    if (!seen.insert(node).second) continue;
+    if (const auto* spec = std::get_if<tessellate::PatchNetworkSpec>(&node->kind())) {
+      if (spec->network && seen.insert(spec->network.get()).second)
+        out.push_back({spec->name, node->loc(), spec->network});
+      continue;
+    }
+    const auto& children = node->children();
+    for (auto it = children.rbegin(); it != children.rend(); ++it)
+      if (*it) stack.push_back(it->get());
+  }
+  return out;
+}
 
 // The detail of the evaluation's progress line, e.g.
 // "difference: subtrahend union 130/271, corefinement (547/549 nodes)".
@@ -109,6 +134,7 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
   io::SceneObjects objects = io::FindSceneObjects(scene.root, evaluated.sources, model.settings);
   model.sourceObjects = std::move(objects.sourceObjects);
   model.objectNames = std::move(objects.names);
+  model.networks = FindNetworks(scene.root);
   return model;
 }
 

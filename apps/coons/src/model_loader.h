@@ -13,6 +13,7 @@
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
 #include "coons/kernel/result.h"
+#include "coons/surfaces/patch_network.h"
 #include "progress_line.h"
 
 namespace coons::app {
@@ -33,6 +34,14 @@ struct LoadOptions {
   std::vector<std::string> libraryPaths;
 };
 
+/// A patch network leaf of a scene (patch_network, lathe, sweep, teapot(), ...) and where the
+/// scene makes it.
+struct SceneNetwork {
+  std::string name;  ///< the leaf's name: a file, "lathe", "teapot"
+  FileLoc loc;
+  std::shared_ptr<const surfaces::PatchNetwork> network;
+};
+
 /// An evaluated model: the final mesh and, per source id, the colour the scene gave that leaf
 /// (RGBA in 0..1) and its material (an index into settings.materials), if any; and what the
 /// scene says about rendering it (empty for a mesh file).
@@ -49,6 +58,8 @@ struct LoadedModel {
   std::vector<std::string> objectNames;
   /// What a scene said about how to render it (empty for meshes).
   io::SceneSettings settings;
+  /// The scene's patch network leaves, each network once, in tree order (empty for meshes).
+  std::vector<SceneNetwork> networks;
 };
 
 /// The input every model-reading subcommand takes: a file and the boolean engine for scenes.

@@ -39,12 +39,13 @@ std::string EdgeList(const std::vector<surfaces::EdgeRef>& edges) {
   return s;
 }
 
-void PrintTopology(const std::string& path, const PatchNetwork& net) {
+// `label` is "file:           " or "network:        ".
+void PrintTopology(const char* label, const std::string& path, const PatchNetwork& net) {
   int reversed = 0, consistent = 0;
   for (const surfaces::SharedEdge& e : net.SharedEdges())
     reversed += e.reversed, consistent += e.consistentOrientation;
   const kernel::AABB box = net.ControlBox();
-  std::printf("file:           %s\n", path.c_str());
+  std::printf("%s%s\n", label, path.c_str());
   std::printf("patches:        %zu\n", net.Patches().size());
   std::printf("control box:    [%.10g, %.10g, %.10g] .. [%.10g, %.10g, %.10g]\n", box.min.x,
               box.min.y, box.min.z, box.max.x, box.max.y, box.max.z);
@@ -135,10 +136,27 @@ int RunNetworkInfo(const std::string& path, const NetworkInfoOptions& o) {
   Result<LoadedNetwork> loaded = LoadNetwork(path, {.matchTolerance = o.matchTolerance});
   if (!loaded.ok()) return ReportError(loaded.error());
   const PatchNetwork& net = *loaded->network;
-  PrintTopology(path, net);
+  PrintTopology("file:           ", path, net);
   Result<surfaces::ContinuityReport> report = Measure(net, o.continuity);
   if (!report.ok()) return ReportError(report.error());
   PrintReport(*report);
+  return kExitOk;
+}
+
+int PrintSceneNetworks(const std::vector<SceneNetwork>& networks, const NetworkInfoOptions& o) {
+  for (std::size_t i = 0; i < networks.size(); ++i) {
+    const SceneNetwork& n = networks[i];
+    std::printf("\npatch network %zu of %zu\n", i + 1, networks.size());
+    std::string where = n.name;
+    if (!n.loc.file.empty()) where += " (" + n.loc.ToString() + ")";
+    PrintTopology("network:        ", where, *n.network);
+    Result<surfaces::ContinuityReport> report = Measure(*n.network, o.continuity);
+    if (!report.ok()) {
+      Error e = report.error();
+      return ReportError(Error(e.code(), n.name + ": " + e.message()).At(n.loc));
+    }
+    PrintReport(*report);
+  }
   return kExitOk;
 }
 

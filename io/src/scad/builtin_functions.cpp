@@ -2,6 +2,9 @@
 
 #include <array>
 
+#include <vector>
+
+#include "curve_values.h"
 #include "function_args.h"
 
 namespace coons::io::scad {
@@ -104,6 +107,14 @@ constexpr std::array kFunctions = {
 
 }  // namespace
 
-std::span<const BuiltinFunction> BuiltinFunctions() { return kFunctions; }
+std::span<const BuiltinFunction> BuiltinFunctions() {
+  // The curve functions (curve_values.cpp) join the table once.
+  static const std::vector<BuiltinFunction> all = [] {
+    std::vector<BuiltinFunction> v(kFunctions.begin(), kFunctions.end());
+    for (const BuiltinFunction& f : CurveFunctions()) v.push_back(f);
+    return v;
+  }();
+  return all;
+}
 
 }  // namespace coons::io::scad

@@ -15,11 +15,11 @@
 #include "coons/surfaces/control_grid.h"
 #include "coons/surfaces/revolution.h"
 #include "coons/surfaces/subdivision_surface.h"
+#include "curve_values.h"
 #include "module_support.h"
 #include "surface_module_support.h"
 
 namespace coons::io::scad {
-namespace {
 
 using surfaces::ControlGrid;
 
@@ -75,6 +75,8 @@ Result<ControlGrid> PointGrid(const ModuleCall& call, std::string_view module,
     return ArgError(call, param, position, std::string(module) + ": " + s.error().message());
   return grid;
 }
+
+namespace {
 
 std::vector<kernel::Vec3> Flatten(const ControlGrid& grid) {
   std::vector<kernel::Vec3> out;
@@ -233,17 +235,30 @@ Result<InstancePtr> BSplineSurfaceModule(ModuleCall& call) {
                      {std::move(surface).value()}, tol, {});
 }
 
-// The [r, z] profile as a polyline (degree-1 B-spline segments through the points) in the xz plane,
+// A curve profile goes to LatheCurve (curve_scene_modules.cpp). The [r, z] profile as a polyline (degree-1 B-spline segments through the points) in the xz plane,
 // revolved about z. Seams of a 360° turn and of a closed profile are found as shared edges
 // within a tolerance (the arc's end row is computed from cos/sin of 2 pi, not bit-equal to its
 // start).
 Result<InstancePtr> Lathe(ModuleCall& call) {
   NoChildren(call);
   static constexpr std::string_view kParams[] = {"points", "angle", "tolerance", "angular"};
-  ModuleArgs a = BindModuleArgs(call, kParams);
+  static constexpr std::string_view kNamed[] = {"curve"};
+  ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
+  double angle = 360.0;
+  if (!a[1].IsUndef()) {
+    if (!a[1].IsNumber() || !(a[1].AsNumber() > 0.0) || !(a[1].AsNumber() <= 360.0))
+      return ArgError(call, "angle", 1,
+                      "lathe angle must be a number in (0, 360] (got " + a[1].ToEchoString() + ")");
+    angle = a[1].AsNumber();
+  }
+  const Value& profileValue = a.given[4] ? a[4] : a[0];
+  if (IsCurveValue(profileValue))
+    return LatheCurve(call, profileValue, a.given[4] ? "curve" : "points", a.given[4] ? 4 : 0,
+                      angle, ReadSurfaceTolerance(call, "lathe", a, 2, 3));
   if (!a[0].IsVector())
     return ArgError(call, "points", 0,
-                    "lathe points must be a vector of [r, z] (got " + a[0].ToEchoString() + ")");
+                    "lathe points must be a curve or a vector of [r, z] (got " +
+                        a[0].ToEchoString() + ")");
   std::vector<kernel::Vec3> profile;
   for (const Value& p : a[0].AsVector()) {
     double rz[2];
@@ -257,13 +272,6 @@ Result<InstancePtr> Lathe(ModuleCall& call) {
   if (profile.size() < 2)
     return ArgError(call, "points", 0,
                     "lathe needs at least 2 profile points, got " + std::to_string(profile.size()));
-  double angle = 360.0;
-  if (!a[1].IsUndef()) {
-    if (!a[1].IsNumber() || !(a[1].AsNumber() > 0.0) || !(a[1].AsNumber() <= 360.0))
-      return ArgError(call, "angle", 1,
-                      "lathe angle must be a number in (0, 360] (got " + a[1].ToEchoString() + ")");
-    angle = a[1].AsNumber();
-  }
   // One patch per profile segment: the tessellator then never spans a profile corner (a
   // single degree-1 profile gave 54k triangles at 1e-2 on a rectangle), and the rows of
   // neighbouring segments, revolved from the same point, match bit for bit.

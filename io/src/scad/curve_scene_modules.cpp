@@ -1,0 +1,287 @@
+// Surfaces made from curve values (curve_values.h) in scenes: lathe(curve, angle) (the curve
+// branch of lathe), sweep(profile, path), tube(path, r), coons_patch(c0, c1, d0, d1), and
+// teapot(). Each becomes a patch-network leaf (NetworkLeaf), tessellated under $tol / $ang
+// when the scene is evaluated; the closed ones are solids.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coons/curves/conics.h"
+#include "coons/io/bpt_format.h"
+#include "coons/surfaces/coons_patch.h"
+#include "coons/surfaces/loft.h"
+#include "coons/surfaces/revolution.h"
+#include "coons/surfaces/sweep.h"
+#include "curve_values.h"
+#include "module_support.h"
+#include "surface_module_support.h"
+#include "teapot_data.h"
+
+namespace coons::io::scad {
+
+using curves::BSplineCurve;
+using kernel::Vec3;
+
+namespace {
+
+// The curve of argument `param`, or its error at the argument.
+Result<BSplineCurve> CurveArg(const ModuleCall& call, std::string_view module,
+                              std::string_view param, std::size_t position, const Value& v) {
+  auto c = CurveFromValue(v, std::string(module) + " " + std::string(param));
+  if (!c.ok()) return ArgError(call, param, position, c.error().message());
+  return c;
+}
+
+Error SurfaceFailure(const ModuleCall& call, std::string_view module, std::string_view param,
+                     std::size_t position, const Error& e) {
+  return Error(e.code(), std::string(module) + ": " + e.message())
+      .At(ArgumentLoc(call, param, position));
+}
+
+// The same curve with every control point mapped by `f` (weights and knots kept).
+template <typename F>
+Result<BSplineCurve> MapPoints(const BSplineCurve& c, F f) {
+  std::vector<Vec3> points;
+  for (const Vec3& p : c.ControlPoints()) points.push_back(f(p));
+  return BSplineCurve::Create(c.Degree(), c.Knots(), std::move(points), c.Weights());
+}
+
+double CurveSize(const BSplineCurve& c) {
+  double s = 0.0;
+  for (const Vec3& p : c.ControlPoints())
+    s = std::max({s, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return s;
+}
+
+// A clamped curve whose ends meet (within 1e-12 of its size): a closed profile.
+bool IsClosed(const BSplineCurve& c) {
+  const auto& p = c.ControlPoints();
+  return p.size() > 2 && glm::length(p.front() - p.back()) <= 1e-12 * std::max(CurveSize(c), 1.0);
+}
+
+// The network's match tolerance: seams computed through cos/sin or frames are equal to
+// rounding, not bit for bit.
+surfaces::NetworkOptions SeamOptions(double size) {
+  surfaces::NetworkOptions o;
+  o.matchTolerance = 1e-12 * std::max(size, 1.0);
+  return o;
+}
+
+// ---- lathe(curve)
+
+}  // namespace
+
+Result<InstancePtr> LatheCurve(ModuleCall& call, const Value& profile, std::string_view param,
+                               std::size_t position, double angleDegrees,
+                               const tessellate::SurfaceTolerance& tol) {
+  COONS_ASSIGN_OR_RETURN(BSplineCurve curve, CurveArg(call, "lathe", param, position, profile));
+  // [r, z] in the curve's x and y; its control polygon must stay off the -r side (then, with
+  // weights > 0, so does the curve).
+  for (std::size_t i = 0; i < curve.ControlPoints().size(); ++i) {
+    const Vec3& p = curve.ControlPoints()[i];
+    if (p.x < 0.0 || p.z != 0.0)
+      return ArgError(call, param, position,
+                      "lathe profile control point " + std::to_string(i) + " is [" +
+                          DumpNumber(p.x) + ", " + DumpNumber(p.y) + ", " + DumpNumber(p.z) +
+                          "]: a profile is [r, z] with r >= 0");
+  }
+  auto xz = MapPoints(curve, [](const Vec3& p) { return Vec3(p.x, 0.0, p.y); });
+  if (!xz.ok()) return SurfaceFailure(call, "lathe", param, position, xz.error());
+  auto surface = surfaces::Revolve(*xz, Vec3(0.0), Vec3(0.0, 0.0, 1.0), 0.0,
+                                   angleDegrees * M_PI / 180.0);
+  if (!surface.ok()) return SurfaceFailure(call, "lathe", param, position, surface.error());
+  std::string text = "curve = " + profile.ToEchoString() + ", angle = " + DumpNumber(angleDegrees) +
+                     ", " + SurfaceToleranceText(tol);
+  return NetworkLeaf(call, "lathe", "lathe", std::move(text), {std::move(surface).value()}, tol,
+                     SeamOptions(CurveSize(curve)));
+}
+
+namespace {
+
+// ---- sweep, tube
+
+// A flat cap closing the swept surface's row `column` (0 or NumV - 1): the ruled surface from
+// that boundary curve (its control points, knots and weights copied, so the edge matches bit
+// for bit) to the centroid of its control polygon, which is the flat disc fan of a
+// star-shaped planar profile.
+Result<surfaces::BSplineSurface> Cap(const surfaces::BSplineSurface& s, int column) {
+  const int n = s.NumU(), m = s.NumV();
+  std::vector<Vec3> row(n);
+  std::vector<double> w(n, 1.0);
+  for (int i = 0; i < n; ++i) {
+    row[i] = s.ControlPoints()[i * m + column];
+    if (s.IsRational()) w[i] = s.Weights()[i * m + column];
+  }
+  // The closed row repeats its first point last: leave it out of the centroid.
+  Vec3 centre(0.0);
+  for (int i = 0; i + 1 < n; ++i) centre += row[i];
+  centre /= static_cast<double>(n - 1);
+  std::vector<Vec3> points;
+  std::vector<double> weights;
+  for (int i = 0; i < n; ++i) {
+    points.push_back(row[i]);
+    points.push_back(centre);
+    weights.push_back(w[i]);
+    weights.push_back(w[i]);
+  }
+  if (!s.IsRational()) weights.clear();
+  return surfaces::BSplineSurface::Create(s.DegreeU(), 1, s.KnotsU(), {0.0, 0.0, 1.0, 1.0}, n, 2,
+                                          std::move(points), std::move(weights));
+}
+
+// The sweep at `sections`, or at 16, 32, ... 2048 sections until its measured error is at
+// most a quarter of the chordal tolerance (the rest is the tessellation's).
+Result<surfaces::ApproximateSurface> FittedSweep(ModuleCall& call, std::string_view module,
+                                                 const BSplineCurve& profile,
+                                                 const BSplineCurve& path,
+                                                 std::optional<int> sections,
+                                                 const tessellate::SurfaceTolerance& tol) {
+  if (sections) return surfaces::Sweep(profile, path, {.sections = *sections});
+  for (int n = 16;; n *= 2) {
+    auto s = surfaces::Sweep(profile, path, {.sections = n});
+    if (!s.ok()) return s;
+    const double bound =
+        tol.relative ? tol.chordal * s->surface.ControlBox().Diagonal() : tol.chordal;
+    if (s->maxError <= 0.25 * bound) return s;
+    if (2 * n > surfaces::kMaxLoftSections) {
+      Warn(call, std::string(module) + ": the sweep's measured error " + DumpNumber(s->maxError) +
+                     " at " + std::to_string(n) + " sections is over a quarter of $tol (" +
+                     DumpNumber(bound) + ")");
+      return s;
+    }
+  }
+}
+
+Result<std::optional<int>> Sections(const ModuleCall& call, std::string_view module,
+                                    std::size_t position, const Value& v) {
+  if (v.IsUndef()) return std::optional<int>();
+  const double d = v.IsNumber() ? v.AsNumber() : NAN;
+  if (!(d >= 2 && d <= surfaces::kMaxLoftSections && d == std::floor(d)))
+    return ArgError(call, "sections", position,
+                    std::string(module) + " sections must be an integer in [2, " +
+                        std::to_string(surfaces::kMaxLoftSections) + "] (got " +
+                        v.ToEchoString() + ")");
+  return std::optional<int>(static_cast<int>(d));
+}
+
+// The swept leaf, capped at both ends when the profile is closed and the path open.
+Result<InstancePtr> SweptLeaf(ModuleCall& call, std::string_view module, std::string text,
+                              const BSplineCurve& profile, const BSplineCurve& path,
+                              std::optional<int> sections,
+                              const tessellate::SurfaceTolerance& tol) {
+  auto swept = FittedSweep(call, module, profile, path, sections, tol);
+  if (!swept.ok()) return SurfaceFailure(call, module, "path", 1, swept.error());
+  const surfaces::BSplineSurface& s = swept->surface;
+  std::vector<surfaces::BSplineSurface> patches{s};
+  if (IsClosed(profile) && !IsClosed(path)) {
+    for (int column : {0, s.NumV() - 1}) {
+      auto cap = Cap(s, column);
+      if (!cap.ok()) return SurfaceFailure(call, module, "profile", 0, cap.error());
+      patches.push_back(std::move(cap).value());
+    }
+  }
+  text += ", sections = " + std::to_string(swept->surface.NumV()) +
+          ", error = " + DumpNumber(swept->maxError) + ", " + SurfaceToleranceText(tol);
+  return NetworkLeaf(call, module, std::string(module), std::move(text), std::move(patches), tol,
+                     SeamOptions(s.ControlBox().Diagonal()));
+}
+
+Result<InstancePtr> SweepModule(ModuleCall& call) {
+  NoChildren(call);
+  static constexpr std::string_view kParams[] = {"profile", "path", "sections", "tolerance",
+                                                 "angle"};
+  ModuleArgs a = BindModuleArgs(call, kParams);
+  COONS_ASSIGN_OR_RETURN(BSplineCurve profile, CurveArg(call, "sweep", "profile", 0, a[0]));
+  COONS_ASSIGN_OR_RETURN(BSplineCurve path, CurveArg(call, "sweep", "path", 1, a[1]));
+  COONS_ASSIGN_OR_RETURN(std::optional<int> sections, Sections(call, "sweep", 2, a[2]));
+  const auto tol = ReadSurfaceTolerance(call, "sweep", a, 3, 4);
+  std::string text = "profile = " + a[0].ToEchoString() + ", path = " + a[1].ToEchoString();
+  return SweptLeaf(call, "sweep", std::move(text), profile, path, sections, tol);
+}
+
+Result<InstancePtr> TubeModule(ModuleCall& call) {
+  NoChildren(call);
+  static constexpr std::string_view kParams[] = {"path", "r", "sections", "tolerance", "angle"};
+  static constexpr std::string_view kNamed[] = {"d"};
+  ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
+  COONS_ASSIGN_OR_RETURN(BSplineCurve path, CurveArg(call, "tube", "path", 0, a[0]));
+  double r = 1.0;
+  std::string_view rParam = "r";
+  std::size_t rPos = 1;
+  if (a.given[5]) {
+    rParam = "d", rPos = 5;
+    r = a[5].IsNumber() ? a[5].AsNumber() / 2.0 : NAN;
+  } else if (a.given[1]) {
+    r = a[1].IsNumber() ? a[1].AsNumber() : NAN;
+  }
+  if (!(r > 0.0) || !std::isfinite(r))
+    return ArgError(call, rParam, rPos,
+                    "tube " + std::string(rParam) + " must be a finite number > 0 (got " +
+                        a[rPos].ToEchoString() + ")");
+  COONS_ASSIGN_OR_RETURN(std::optional<int> sections, Sections(call, "tube", 2, a[2]));
+  // The exact rational circle in the profile plane z = 0 of the sweep's frames.
+  auto circle = curves::Circle(Vec3(0.0), Vec3(0.0, 0.0, 1.0), r);
+  if (!circle.ok()) return SurfaceFailure(call, "tube", rParam, rPos, circle.error());
+  const auto tol = ReadSurfaceTolerance(call, "tube", a, 3, 4);
+  std::string text = "path = " + a[0].ToEchoString() + ", r = " + DumpNumber(r);
+  return SweptLeaf(call, "tube", std::move(text), *circle, path, sections, tol);
+}
+
+// ---- coons_patch
+
+Result<InstancePtr> CoonsPatchModule(ModuleCall& call) {
+  NoChildren(call);
+  static constexpr std::string_view kParams[] = {"c0", "c1", "d0", "d1", "tolerance", "angle"};
+  ModuleArgs a = BindModuleArgs(call, kParams);
+  std::vector<BSplineCurve> c;
+  for (std::size_t i = 0; i < 4; ++i) {
+    COONS_ASSIGN_OR_RETURN(BSplineCurve curve,
+                           CurveArg(call, "coons_patch", kParams[i], i, a[i]));
+    c.push_back(std::move(curve));
+  }
+  double size = 0.0;
+  for (const BSplineCurve& k : c) size = std::max(size, CurveSize(k));
+  surfaces::CoonsPatchOptions options;
+  options.cornerTolerance = 1e-9 * std::max(size, 1.0);
+  auto patch = surfaces::CoonsPatch(c[0], c[1], c[2], c[3], options);
+  if (!patch.ok()) return Error(patch.error().code(), "coons_patch: " + patch.error().message())
+                       .At(call.loc);
+  const auto tol = ReadSurfaceTolerance(call, "coons_patch", a, 4, 5);
+  std::string text;
+  for (std::size_t i = 0; i < 4; ++i)
+    text += std::string(kParams[i]) + " = " + a[i].ToEchoString() + ", ";
+  text += SurfaceToleranceText(tol);
+  return NetworkLeaf(call, "coons_patch", "coons_patch", std::move(text),
+                     {std::move(patch).value()}, tol, {});
+}
+
+// ---- teapot
+
+Result<InstancePtr> TeapotModule(ModuleCall& call) {
+  NoChildren(call);
+  static constexpr std::string_view kParams[] = {"tolerance", "angle"};
+  ModuleArgs a = BindModuleArgs(call, kParams);
+  auto patches = ParseBpt(std::string(TeapotBpt()), "teapot.bpt");
+  if (!patches.ok())
+    return Error(ErrorCode::kInternal, "teapot: the built-in data does not parse: " +
+                                           patches.error().ToString())
+        .At(call.loc);
+  std::vector<surfaces::BSplineSurface> splines;
+  for (const surfaces::BezierSurface& b : *patches) splines.push_back(b.ToBSpline());
+  const auto tol = ReadSurfaceTolerance(call, "teapot", a, 0, 1);
+  return NetworkLeaf(call, "teapot", "teapot", SurfaceToleranceText(tol), std::move(splines), tol,
+                     {});
+}
+
+constexpr BuiltinModule kModules[] = {{"sweep", SweepModule},
+                                      {"tube", TubeModule},
+                                      {"coons_patch", CoonsPatchModule},
+                                      {"teapot", TeapotModule}};
+
+}  // namespace
+
+std::span<const BuiltinModule> CurveSceneModules() { return kModules; }
+
+}  // namespace coons::io::scad
