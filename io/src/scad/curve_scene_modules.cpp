@@ -1,7 +1,8 @@
 // Surfaces made from curve values (curve_values.h) in scenes: lathe(curve, angle) (the curve
 // branch of lathe), sweep(profile, path), tube(path, r), coons_patch(c0, c1, d0, d1), and
 // teapot(). Each becomes a patch-network leaf (NetworkLeaf), tessellated under $tol / $ang
-// when the scene is evaluated; the closed ones are solids.
+// when the scene is evaluated; the closed ones are solids. A closed profile swept along an
+// open path is a capped mesh leaf instead (capped_sweep.cpp).
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -102,54 +103,31 @@ namespace {
 
 // ---- sweep, tube
 
-// A flat cap closing the swept surface's row `column` (0 or NumV - 1): the ruled surface from
-// that boundary curve (its control points, knots and weights copied, so the edge matches bit
-// for bit) to the centroid of its control polygon, which is the flat disc fan of a
-// star-shaped planar profile.
-Result<surfaces::BSplineSurface> Cap(const surfaces::BSplineSurface& s, int column) {
-  const int n = s.NumU(), m = s.NumV();
-  std::vector<Vec3> row(n);
-  std::vector<double> w(n, 1.0);
-  for (int i = 0; i < n; ++i) {
-    row[i] = s.ControlPoints()[i * m + column];
-    if (s.IsRational()) w[i] = s.Weights()[i * m + column];
-  }
-  // The closed row repeats its first point last: leave it out of the centroid.
-  Vec3 centre(0.0);
-  for (int i = 0; i + 1 < n; ++i) centre += row[i];
-  centre /= static_cast<double>(n - 1);
-  std::vector<Vec3> points;
-  std::vector<double> weights;
-  for (int i = 0; i < n; ++i) {
-    points.push_back(row[i]);
-    points.push_back(centre);
-    weights.push_back(w[i]);
-    weights.push_back(w[i]);
-  }
-  if (!s.IsRational()) weights.clear();
-  return surfaces::BSplineSurface::Create(s.DegreeU(), 1, s.KnotsU(), {0.0, 0.0, 1.0, 1.0}, n, 2,
-                                          std::move(points), std::move(weights));
-}
-
 // The sweep at `sections`, or at 16, 32, ... 2048 sections until its measured error is at
 // most a quarter of the chordal tolerance (the rest is the tessellation's).
-Result<surfaces::ApproximateSurface> FittedSweep(ModuleCall& call, std::string_view module,
-                                                 const BSplineCurve& profile,
-                                                 const BSplineCurve& path,
-                                                 std::optional<int> sections,
-                                                 const tessellate::SurfaceTolerance& tol) {
-  if (sections) return surfaces::Sweep(profile, path, {.sections = *sections});
+struct FittedSurface {
+  surfaces::ApproximateSurface swept;
+  int sections = 0;
+};
+Result<FittedSurface> FittedSweep(ModuleCall& call, std::string_view module,
+                                  const BSplineCurve& profile, const BSplineCurve& path,
+                                  std::optional<int> sections,
+                                  const tessellate::SurfaceTolerance& tol) {
+  if (sections) {
+    COONS_ASSIGN_OR_RETURN(auto s, surfaces::Sweep(profile, path, {.sections = *sections}));
+    return FittedSurface{std::move(s), *sections};
+  }
   for (int n = 16;; n *= 2) {
     auto s = surfaces::Sweep(profile, path, {.sections = n});
-    if (!s.ok()) return s;
+    if (!s.ok()) return std::move(s).error();
     const double bound =
         tol.relative ? tol.chordal * s->surface.ControlBox().Diagonal() : tol.chordal;
-    if (s->maxError <= 0.25 * bound) return s;
+    if (s->maxError <= 0.25 * bound) return FittedSurface{std::move(s).value(), n};
     if (2 * n > surfaces::kMaxLoftSections) {
       Warn(call, std::string(module) + ": the sweep's measured error " + DumpNumber(s->maxError) +
                      " at " + std::to_string(n) + " sections is over a quarter of $tol (" +
                      DumpNumber(bound) + ")");
-      return s;
+      return FittedSurface{std::move(s).value(), n};
     }
   }
 }
@@ -166,26 +144,30 @@ Result<std::optional<int>> Sections(const ModuleCall& call, std::string_view mod
   return std::optional<int>(static_cast<int>(d));
 }
 
-// The swept leaf, capped at both ends when the profile is closed and the path open.
+// The swept leaf: a patch-network leaf, or for a closed profile on an open path a solid,
+// the side tessellated now (under the call's $tol / $ang) and capped (CappedSweepMesh).
 Result<InstancePtr> SweptLeaf(ModuleCall& call, std::string_view module, std::string text,
                               const BSplineCurve& profile, const BSplineCurve& path,
                               std::optional<int> sections,
                               const tessellate::SurfaceTolerance& tol) {
-  auto swept = FittedSweep(call, module, profile, path, sections, tol);
-  if (!swept.ok()) return SurfaceFailure(call, module, "path", 1, swept.error());
-  const surfaces::BSplineSurface& s = swept->surface;
-  std::vector<surfaces::BSplineSurface> patches{s};
-  if (IsClosed(profile) && !IsClosed(path)) {
-    for (int column : {0, s.NumV() - 1}) {
-      auto cap = Cap(s, column);
-      if (!cap.ok()) return SurfaceFailure(call, module, "profile", 0, cap.error());
-      patches.push_back(std::move(cap).value());
-    }
-  }
-  text += ", sections = " + std::to_string(swept->surface.NumV()) +
-          ", error = " + DumpNumber(swept->maxError) + ", " + SurfaceToleranceText(tol);
-  return NetworkLeaf(call, module, std::string(module), std::move(text), std::move(patches), tol,
-                     SeamOptions(s.ControlBox().Diagonal()));
+  auto fitted = FittedSweep(call, module, profile, path, sections, tol);
+  if (!fitted.ok()) return SurfaceFailure(call, module, "path", 1, fitted.error());
+  const surfaces::ApproximateSurface& swept = fitted->swept;
+  const surfaces::NetworkOptions seams = SeamOptions(swept.surface.ControlBox().Diagonal());
+  text += ", sections = " + std::to_string(fitted->sections) +
+          ", error = " + DumpNumber(swept.maxError) + ", " + SurfaceToleranceText(tol);
+  if (!IsClosed(profile) || IsClosed(path))
+    return NetworkLeaf(call, module, std::string(module), std::move(text), {swept.surface}, tol,
+                       seams);
+  auto side = surfaces::PatchNetwork::Create({swept.surface}, seams);
+  if (!side.ok()) return SurfaceFailure(call, module, "profile", 0, side.error());
+  auto mesh = CappedSweepMesh(*side, tol);
+  if (!mesh.ok())
+    return Error(mesh.error().code(), std::string(module) + ": " + mesh.error().message())
+        .At(call.loc);
+  csg::MeshLeaf leaf{std::make_shared<const kernel::Mesh>(std::move(mesh).value()),
+                     std::string(module)};
+  return MakeInstance(call, std::string(module), std::move(text), csg::NodeKind(std::move(leaf)));
 }
 
 Result<InstancePtr> SweepModule(ModuleCall& call) {

@@ -67,6 +67,13 @@ Result<InstancePtr> LatheCurve(ModuleCall& call, const Value& profile, std::stri
                                std::size_t position, double angleDegrees,
                                const tessellate::SurfaceTolerance& tol);
 
+/// The closed solid of a one-patch swept side whose two ends are closed loops: the side
+/// tessellated to `tol`, each end closed by a flat cap triangulated from the side's boundary
+/// vertices (ear clipping in the loop's plane), outward. Errors: those of the tessellation, and
+/// kGeometry when the side's open boundary is not two simple loops.
+Result<kernel::Mesh> CappedSweepMesh(const surfaces::PatchNetwork& side,
+                                     const tessellate::SurfaceTolerance& tol);
+
 /// bicubic_patch, bezier_surface, bspline_surface, lathe, subdivide
 /// (surface_scene_modules.cpp).
 std::span<const BuiltinModule> SurfaceSceneModules();
