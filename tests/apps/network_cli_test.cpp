@@ -154,6 +154,38 @@ TEST(NetworkCli, BadInputAndUsage) {
   EXPECT_EQ(r.code, 1) << r.output;
 }
 
+// A scene's patch networks get the same report after the mesh's measures: a lathed torus
+// (one exact NURBS patch whose two seams are C1).
+TEST(NetworkCli, InfoOnASceneReportsEachNetwork) {
+  const std::string scene = Write(
+      "networks.scad",
+      "k = sqrt(0.5);\n"
+      "lathe(nurbs([[3, 0], [3, 1], [2, 1], [1, 1], [1, 0], [1, -1], [2, -1], [3, -1], [3, 0]],\n"
+      "            [1, k, 1, k, 1, k, 1, k, 1], 2, [0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4]));\n");
+  CliRun r = Coons({"info", scene});
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(Has(r.output, "closed:         yes\n")) << r.output;
+  EXPECT_TRUE(Has(r.output, "patch network 1 of 1\n")) << r.output;
+  EXPECT_TRUE(Has(r.output, "network:        lathe (" + scene + ":2:1)\n")) << r.output;
+  EXPECT_TRUE(Has(r.output, "shared edges:   2 (2 same order")) << r.output;
+  EXPECT_TRUE(Has(r.output, "summary:        C1 2, G1 0")) << r.output;
+  // A mesh-only scene prints no network section.
+  CliRun cube = Coons({"info", Write("cube.scad", "cube(1);\n")});
+  ASSERT_EQ(cube.code, 0) << cube.output;
+  EXPECT_FALSE(Has(cube.output, "patch network")) << cube.output;
+  // A scene whose network misses its required continuity is bad input.
+  CliRun kink = Coons(
+      {"info",
+       Write("kink.scad",
+             "patch_network(patches = [[[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]],\n"
+             "  [[[1, 0, 0], [1, 1, 0]], [[1, 0, 1], [1, 1, 1]]]], continuity = \"G1\");\n")});
+  EXPECT_EQ(kink.code, 1) << kink.output;
+  EXPECT_TRUE(Has(kink.output,
+                  "kink.scad:1:1: patch_network: continuity G1 does not hold at "
+                  "patch 0 edge u1 / patch 1 edge u0: kink 90 degrees"))
+      << kink.output;
+}
+
 TEST(NetworkCli, HelpIsComplete) {
   CliRun s = Coons({"stitch", "--help"});
   EXPECT_EQ(s.code, 0);
@@ -161,8 +193,9 @@ TEST(NetworkCli, HelpIsComplete) {
        {"--continuity", "--tolerance", "-o,--output", "C0", "G1", "C1", "atomically", "Exit codes"})
     EXPECT_TRUE(Has(s.output, w)) << w << "\n" << s.output;
   CliRun i = Coons({"info", "--help"});
-  for (const char* w : {"--match-tolerance", "--samples", "--gap-tolerance", "--angle-tolerance",
-                        "--cross-tolerance", "--curvature-tolerance", ".bpt"})
+  for (const char* w :
+       {"--match-tolerance", "--samples", "--gap-tolerance", "--angle-tolerance",
+        "--cross-tolerance", "--curvature-tolerance", ".bpt", "each of its patch networks"})
     EXPECT_TRUE(Has(i.output, w)) << w << "\n" << i.output;
   EXPECT_TRUE(Has(Coons({"--help"}).output, "stitch"));
 }

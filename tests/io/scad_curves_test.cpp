@@ -114,11 +114,10 @@ TEST(ScadCurves, CurveValuesAreTheCurvesOfTheLibrary) {
     EXPECT_LT(glm::length((*d)[1] - tangents[k]), 1e-12) << k;
   }
   // A quarter circle as a rational quadratic: every point at radius 1.
-  const BSplineCurve arc = FromScene(
-      "nurbs", {Points({{1, 0, 0}, {1, 1, 0}, {0, 1, 0}}), Numbers({1, std::sqrt(0.5), 1}), N(2),
-                Numbers({0, 0, 0, 1, 1, 1})});
-  for (int i = 0; i <= 64; ++i)
-    EXPECT_NEAR(glm::length(*arc.Point(i / 64.0)), 1.0, 1e-15) << i;
+  const BSplineCurve arc =
+      FromScene("nurbs", {Points({{1, 0, 0}, {1, 1, 0}, {0, 1, 0}}),
+                          Numbers({1, std::sqrt(0.5), 1}), N(2), Numbers({0, 0, 0, 1, 1, 1})});
+  for (int i = 0; i <= 64; ++i) EXPECT_NEAR(glm::length(*arc.Point(i / 64.0)), 1.0, 1e-15) << i;
 }
 
 TEST(ScadCurves, CurveValuesEchoTheirKindAndFilledInKnots) {
@@ -279,8 +278,7 @@ TEST(ScadCurves, ContinuityRequirementNamesTheEdgeAndTheMeasuredKink) {
       << c1.ToString();
   // Slightly kinked (atan(0.01) = 0.573 degrees): within a 1 degree tolerance, not 0.1.
   const std::string slight = "[[2, 0, 0.01], [2, 1, 0.01]]";
-  EXPECT_TRUE(
-      Render(TwoPatches(slight, ", continuity = \"G1\", continuity_tolerance = 1")).ok());
+  EXPECT_TRUE(Render(TwoPatches(slight, ", continuity = \"G1\", continuity_tolerance = 1")).ok());
   const Error s = Failure(TwoPatches(slight, ", continuity = \"G1\", continuity_tolerance = 0.1"));
   EXPECT_NE(s.message().find("kink 0.572939 degrees"), std::string::npos) << s.ToString();
   const Error bad = Failure(TwoPatches(slight, ", continuity = \"G3\""));
@@ -289,7 +287,8 @@ TEST(ScadCurves, ContinuityRequirementNamesTheEdgeAndTheMeasuredKink) {
 
 // The mesh edges of `m` that only one triangle uses.
 std::vector<std::pair<Vec3, Vec3>> BoundaryEdges(const kernel::Mesh& m) {
-  const kernel::MeshReport r = kernel::CheckMesh(m, {.selfIntersections = false, .maxListed = 1u << 20});
+  const kernel::MeshReport r =
+      kernel::CheckMesh(m, {.selfIntersections = false, .maxListed = 1u << 20});
   std::vector<std::pair<Vec3, Vec3>> out;
   for (const auto& e : r.boundaryEdges) out.emplace_back(m.positions[e.a], m.positions[e.b]);
   return out;
@@ -334,8 +333,8 @@ TEST(ScadCurves, TeapotIsTheThirtyTwoPatchNetworkWithCracksOnlyAtItsFreeEdges) {
   // 16 free edges (its vertices are points of that edge, to rounding).
   std::vector<curves::BezierCurve> free;
   for (const surfaces::EdgeRef& e : net.FreeEdges())
-    free.push_back(*curves::BezierCurve::Create(
-        surfaces::EdgeControlPoints(net.Patches()[e.patch], e.side)));
+    free.push_back(
+        *curves::BezierCurve::Create(surfaces::EdgeControlPoints(net.Patches()[e.patch], e.side)));
   const auto open = BoundaryEdges(model->mesh);
   EXPECT_GT(open.size(), 16u);
   for (const auto& [a, b] : open) {

@@ -1,7 +1,6 @@
 // The registry of built-in functions (one entry each) and the argument checks they share.
 
 #include <array>
-
 #include <vector>
 
 #include "curve_values.h"

@@ -4,6 +4,7 @@
 // within a chord's sagitta of the rim next to the patch's collapsed edge, where they poke
 // through the side's wall; triangulating the boundary polygon has no interior vertices at all,
 // and shares the rim bit for bit.
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -59,8 +60,8 @@ Result<kernel::Mesh> CappedSweepMesh(const surfaces::PatchNetwork& side,
   kernel::Mesh mesh = std::move(tess.mesh);
   COONS_ASSIGN_OR_RETURN(auto loops, BoundaryLoops(mesh));
   if (loops.size() != 2)
-    return Error(ErrorCode::kGeometry, "the swept side has " + std::to_string(loops.size()) +
-                                           " open ends, not 2");
+    return Error(ErrorCode::kGeometry,
+                 "the swept side has " + std::to_string(loops.size()) + " open ends, not 2");
   for (std::vector<std::uint32_t>& loop : loops) {
     // The cap runs each rim edge the other way round.
     std::reverse(loop.begin(), loop.end());

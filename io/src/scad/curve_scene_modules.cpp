@@ -90,8 +90,8 @@ Result<InstancePtr> LatheCurve(ModuleCall& call, const Value& profile, std::stri
   }
   auto xz = MapPoints(curve, [](const Vec3& p) { return Vec3(p.x, 0.0, p.y); });
   if (!xz.ok()) return SurfaceFailure(call, "lathe", param, position, xz.error());
-  auto surface = surfaces::Revolve(*xz, Vec3(0.0), Vec3(0.0, 0.0, 1.0), 0.0,
-                                   angleDegrees * M_PI / 180.0);
+  auto surface =
+      surfaces::Revolve(*xz, Vec3(0.0), Vec3(0.0, 0.0, 1.0), 0.0, angleDegrees * M_PI / 180.0);
   if (!surface.ok()) return SurfaceFailure(call, "lathe", param, position, surface.error());
   std::string text = "curve = " + profile.ToEchoString() + ", angle = " + DumpNumber(angleDegrees) +
                      ", " + SurfaceToleranceText(tol);
@@ -139,8 +139,8 @@ Result<std::optional<int>> Sections(const ModuleCall& call, std::string_view mod
   if (!(d >= 2 && d <= surfaces::kMaxLoftSections && d == std::floor(d)))
     return ArgError(call, "sections", position,
                     std::string(module) + " sections must be an integer in [2, " +
-                        std::to_string(surfaces::kMaxLoftSections) + "] (got " +
-                        v.ToEchoString() + ")");
+                        std::to_string(surfaces::kMaxLoftSections) + "] (got " + v.ToEchoString() +
+                        ")");
   return std::optional<int>(static_cast<int>(d));
 }
 
@@ -219,8 +219,7 @@ Result<InstancePtr> CoonsPatchModule(ModuleCall& call) {
   ModuleArgs a = BindModuleArgs(call, kParams);
   std::vector<BSplineCurve> c;
   for (std::size_t i = 0; i < 4; ++i) {
-    COONS_ASSIGN_OR_RETURN(BSplineCurve curve,
-                           CurveArg(call, "coons_patch", kParams[i], i, a[i]));
+    COONS_ASSIGN_OR_RETURN(BSplineCurve curve, CurveArg(call, "coons_patch", kParams[i], i, a[i]));
     c.push_back(std::move(curve));
   }
   double size = 0.0;
@@ -228,8 +227,8 @@ Result<InstancePtr> CoonsPatchModule(ModuleCall& call) {
   surfaces::CoonsPatchOptions options;
   options.cornerTolerance = 1e-9 * std::max(size, 1.0);
   auto patch = surfaces::CoonsPatch(c[0], c[1], c[2], c[3], options);
-  if (!patch.ok()) return Error(patch.error().code(), "coons_patch: " + patch.error().message())
-                       .At(call.loc);
+  if (!patch.ok())
+    return Error(patch.error().code(), "coons_patch: " + patch.error().message()).At(call.loc);
   const auto tol = ReadSurfaceTolerance(call, "coons_patch", a, 4, 5);
   std::string text;
   for (std::size_t i = 0; i < 4; ++i)
@@ -247,8 +246,8 @@ Result<InstancePtr> TeapotModule(ModuleCall& call) {
   ModuleArgs a = BindModuleArgs(call, kParams);
   auto patches = ParseBpt(std::string(TeapotBpt()), "teapot.bpt");
   if (!patches.ok())
-    return Error(ErrorCode::kInternal, "teapot: the built-in data does not parse: " +
-                                           patches.error().ToString())
+    return Error(ErrorCode::kInternal,
+                 "teapot: the built-in data does not parse: " + patches.error().ToString())
         .At(call.loc);
   std::vector<surfaces::BSplineSurface> splines;
   for (const surfaces::BezierSurface& b : *patches) splines.push_back(b.ToBSpline());

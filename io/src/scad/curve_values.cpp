@@ -50,8 +50,7 @@ Result<std::vector<Vec3>> Points(const Value& v, std::string_view kind, std::str
   return out;
 }
 
-Result<std::vector<double>> Numbers(const Value& v, std::string_view kind,
-                                    std::string_view field) {
+Result<std::vector<double>> Numbers(const Value& v, std::string_view kind, std::string_view field) {
   if (!v.IsVector())
     return Invalid(Field(kind, field) + " must be a vector of numbers (got " +
                    v.ToEchoString(256).value_or("...") + ")");
@@ -59,8 +58,7 @@ Result<std::vector<double>> Numbers(const Value& v, std::string_view kind,
   for (const Value& x : v.AsVector()) {
     if (!x.IsNumber() || !std::isfinite(x.AsNumber()))
       return Invalid(Field(kind, field) + "[" + std::to_string(out.size()) +
-                     "] must be a finite number (got " + x.ToEchoString(256).value_or("...") +
-                     ")");
+                     "] must be a finite number (got " + x.ToEchoString(256).value_or("...") + ")");
     out.push_back(x.AsNumber());
   }
   return out;
@@ -99,9 +97,9 @@ Result<BSplineCurve> SplineCurve(std::string_view kind, const Value& points, con
   if (!weights.IsUndef()) {
     COONS_ASSIGN_OR_RETURN(w, Numbers(weights, kind, "weights"));
     if (w.size() != p.size())
-      return Invalid(std::string(kind) + " needs one weight per point: " +
-                     std::to_string(w.size()) + " weights for " + std::to_string(p.size()) +
-                     " points");
+      return Invalid(std::string(kind) +
+                     " needs one weight per point: " + std::to_string(w.size()) + " weights for " +
+                     std::to_string(p.size()) + " points");
   }
   if (knots.IsUndef())
     return Named(BSplineCurve::CreateClampedUniform(deg, std::move(p), std::move(w)), kind);
@@ -193,11 +191,10 @@ Result<Value> BezierFunction(FunctionCall& call) {
 
 Result<Value> BSplineFunction(FunctionCall& call, std::string_view kind) {
   const bool rational = kind == "nurbs";
-  auto a = rational ? Bind<4>(call, {"points", "weights", "degree", "knots"})
-                    : [&] {
-                        auto b = Bind<3>(call, {"points", "degree", "knots"});
-                        return std::array<Value, 4>{b[0], Value(), b[1], b[2]};
-                      }();
+  auto a = rational ? Bind<4>(call, {"points", "weights", "degree", "knots"}) : [&] {
+    auto b = Bind<3>(call, {"points", "degree", "knots"});
+    return std::array<Value, 4>{b[0], Value(), b[1], b[2]};
+  }();
   if (rational && a[1].IsUndef())
     return Error(Invalid("nurbs needs weights (one per point; bspline() is the curve without)"))
         .At(call.loc);
@@ -229,9 +226,9 @@ Result<Value> CatmullRomFunction(FunctionCall& call) {
 }
 
 constexpr BuiltinFunction kCurveFunctions[] = {
-    {"bezier", BezierFunction},         {"bspline", BSplineOnly},
-    {"nurbs", NurbsFunction},           {"hermite", HermiteFunction},
-    {"cardinal", CardinalFunction},     {"catmull_rom", CatmullRomFunction},
+    {"bezier", BezierFunction},     {"bspline", BSplineOnly},
+    {"nurbs", NurbsFunction},       {"hermite", HermiteFunction},
+    {"cardinal", CardinalFunction}, {"catmull_rom", CatmullRomFunction},
 };
 
 }  // namespace

@@ -78,9 +78,8 @@ Miss EdgeMiss(const surfaces::EdgeContinuity& e, const surfaces::ContinuityRepor
   };
   auto at = [](const surfaces::EdgeMaximum& m) { return " at t = " + DumpNumber(m.t); };
   const surfaces::ContinuityOptions& o = r.options;
-  Miss m{over(e.gap.value, r.gapTolerance),
-         "gap " + DumpNumber(e.gap.value) + at(e.gap) + " (tolerance " +
-             DumpNumber(r.gapTolerance) + ")"};
+  Miss m{over(e.gap.value, r.gapTolerance), "gap " + DumpNumber(e.gap.value) + at(e.gap) +
+                                                " (tolerance " + DumpNumber(r.gapTolerance) + ")"};
   if (m.ratio > 0.0 || level == "C0") return m;
   m = {over(e.angleDegrees.value, o.angleDegrees),
        "kink " + DumpNumber(e.angleDegrees.value) + " degrees" + at(e.angleDegrees) +
@@ -118,8 +117,8 @@ Status CheckContinuity(const ModuleCall& call, const std::string& name,
                name + ": continuity " + required.level + " does not hold at " +
                    worst->edge.a.ToString() + " / " + worst->edge.b.ToString() + ": " +
                    worstMiss.text + "; " + std::to_string(failing) + " of " +
-                   std::to_string(report->edges.size()) + " shared edges miss " +
-                   required.level + " (measured " + worst->Verdict() + " there)")
+                   std::to_string(report->edges.size()) + " shared edges miss " + required.level +
+                   " (measured " + worst->Verdict() + " there)")
       .At(call.loc);
 }
 
@@ -156,7 +155,8 @@ Result<ContinuityRequirement> ReadRequirement(const ModuleCall& call, const Modu
     if (s != "C0" && s != "G1" && s != "C1" && s != "G2")
       return ArgError(call, "continuity", levelIndex,
                       "patch_network continuity must be \"C0\", \"G1\", \"C1\" or \"G2\" "
-                      "(got " + a[levelIndex].ToEchoString() + ")");
+                      "(got " +
+                          a[levelIndex].ToEchoString() + ")");
     r.level = s;
   }
   if (!a[tolIndex].IsUndef()) {
@@ -176,8 +176,8 @@ Result<ContinuityRequirement> ReadRequirement(const ModuleCall& call, const Modu
 
 // patches = [grid, ...]: Bezier patches of any degree, each a grid of rows of points (or 16
 // points in a row, a bicubic patch as BPT lists it).
-Result<std::vector<surfaces::BSplineSurface>> InlinePatches(const ModuleCall& call,
-                                                            const Value& v, std::size_t index) {
+Result<std::vector<surfaces::BSplineSurface>> InlinePatches(const ModuleCall& call, const Value& v,
+                                                            std::size_t index) {
   if (!v.IsVector() || v.AsVector().empty())
     return ArgError(call, "patches", index,
                     "patch_network patches must be a non-empty vector of patches (got " +
@@ -186,8 +186,8 @@ Result<std::vector<surfaces::BSplineSurface>> InlinePatches(const ModuleCall& ca
   for (const Value& p : v.AsVector()) {
     const std::string what = "patch_network patches[" + std::to_string(out.size()) + "]";
     Result<surfaces::BezierSurface> patch = Error(ErrorCode::kInternal, "unset");
-    const bool flat = p.IsVector() && p.AsVector().size() == 16 &&
-                      p.AsVector()[0].IsVector() && !p.AsVector()[0].AsVector().empty() &&
+    const bool flat = p.IsVector() && p.AsVector().size() == 16 && p.AsVector()[0].IsVector() &&
+                      !p.AsVector()[0].AsVector().empty() &&
                       p.AsVector()[0].AsVector()[0].IsNumber();
     if (flat) {
       auto points = PointList(call, what, "patches", index, p);

@@ -235,10 +235,10 @@ Result<InstancePtr> BSplineSurfaceModule(ModuleCall& call) {
                      {std::move(surface).value()}, tol, {});
 }
 
-// A curve profile goes to LatheCurve (curve_scene_modules.cpp). The [r, z] profile as a polyline (degree-1 B-spline segments through the points) in the xz plane,
-// revolved about z. Seams of a 360° turn and of a closed profile are found as shared edges
-// within a tolerance (the arc's end row is computed from cos/sin of 2 pi, not bit-equal to its
-// start).
+// A curve profile goes to LatheCurve (curve_scene_modules.cpp). The [r, z] profile as a polyline
+// (degree-1 B-spline segments through the points) in the xz plane, revolved about z. Seams of a
+// 360° turn and of a closed profile are found as shared edges within a tolerance (the arc's end row
+// is computed from cos/sin of 2 pi, not bit-equal to its start).
 Result<InstancePtr> Lathe(ModuleCall& call) {
   NoChildren(call);
   static constexpr std::string_view kParams[] = {"points", "angle", "tolerance", "angular"};
@@ -256,9 +256,9 @@ Result<InstancePtr> Lathe(ModuleCall& call) {
     return LatheCurve(call, profileValue, a.given[4] ? "curve" : "points", a.given[4] ? 4 : 0,
                       angle, ReadSurfaceTolerance(call, "lathe", a, 2, 3));
   if (!a[0].IsVector())
-    return ArgError(call, "points", 0,
-                    "lathe points must be a curve or a vector of [r, z] (got " +
-                        a[0].ToEchoString() + ")");
+    return ArgError(
+        call, "points", 0,
+        "lathe points must be a curve or a vector of [r, z] (got " + a[0].ToEchoString() + ")");
   std::vector<kernel::Vec3> profile;
   for (const Value& p : a[0].AsVector()) {
     double rz[2];
