@@ -287,8 +287,10 @@ TEST(ScadCurves, ContinuityRequirementNamesTheEdgeAndTheMeasuredKink) {
 
 // The mesh edges of `m` that only one triangle uses.
 std::vector<std::pair<Vec3, Vec3>> BoundaryEdges(const kernel::Mesh& m) {
-  const kernel::MeshReport r =
-      kernel::CheckMesh(m, {.selfIntersections = false, .maxListed = 1u << 20});
+  kernel::MeshCheckOptions options;
+  options.selfIntersections = false;
+  options.maxListed = 1u << 20;
+  const kernel::MeshReport r = kernel::CheckMesh(m, options);
   std::vector<std::pair<Vec3, Vec3>> out;
   for (const auto& e : r.boundaryEdges) out.emplace_back(m.positions[e.a], m.positions[e.b]);
   return out;
