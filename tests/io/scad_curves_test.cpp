@@ -163,6 +163,24 @@ TEST(ScadCurves, BadCurvesGiveLocatedErrors) {
     ASSERT_TRUE(e.loc().has_value()) << c.source;
     EXPECT_EQ(e.loc()->line, 2) << c.source;
   }
+  // Bad sweeps and tubes: the rule, the value, the argument.
+  const Case sweeps[] = {
+      {"tube([[0, 0, 0], [0, 0, 0]], r = 1);", "tube: zero tangent at t = 0"},
+      {"tube([[0, 0, 0], [0, 0, 1]], r = -1);", "tube r must be a finite number > 0 (got -1)"},
+      {"sweep(bezier([[0, 0], [1, 0]]), [[0, 0, 0], [0, 0, 1]], sections = 1);",
+       "sweep sections must be an integer in [2, 2048] (got 1)"},
+      {"sweep([for (i = [0 : 300000]) [i, 0]], [[0, 0, 0], [0, 0, 1]]);",
+       "sweep: 300001 profile control points at 16 sections are past the limit"},
+      {"coons_patch(nurbs([[0, 0], [1, 0]], [1, 2], 1), [[0, 1], [1, 1]], [[0, 0], [0, 1]], "
+       "[[1, 0], [1, 1]]);",
+       "boundary c0 is rational"},
+  };
+  for (const Case& c : sweeps) {
+    const Error e = Failure("x = 1;\n" + c.source);
+    EXPECT_NE(e.message().find(c.message), std::string::npos) << c.source << "\n" << e.ToString();
+    ASSERT_TRUE(e.loc().has_value()) << c.source;
+    EXPECT_EQ(e.loc()->line, 2) << c.source;
+  }
   // A module given something that is no curve names its argument.
   const Error e = Failure("x = 1;\ntube(path = 3, r = 1);");
   EXPECT_NE(e.message().find("tube path must be a curve"), std::string::npos) << e.ToString();

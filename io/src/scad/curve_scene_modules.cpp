@@ -5,6 +5,7 @@
 // open path is a capped mesh leaf instead (capped_sweep.cpp).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -109,21 +110,35 @@ struct FittedSurface {
   surfaces::ApproximateSurface swept;
   int sections = 0;
 };
+// The largest profile control points x sections a sweep builds (about 100 MB of points):
+// a long polyline profile at 2048 sections would otherwise exhaust memory.
+constexpr std::uint64_t kMaxSweepPoints = std::uint64_t{1} << 22;
+
 Result<FittedSurface> FittedSweep(ModuleCall& call, std::string_view module,
                                   const BSplineCurve& profile, const BSplineCurve& path,
                                   std::optional<int> sections,
                                   const tessellate::SurfaceTolerance& tol) {
+  const std::uint64_t perSection = static_cast<std::uint64_t>(profile.NumControlPoints());
+  auto tooLarge = [&](int n) {
+    return Error(ErrorCode::kLimitExceeded, std::string(module) + ": " +
+                                                std::to_string(perSection) +
+                                                " profile control points at " + std::to_string(n) +
+                                                " sections are past the limit of " +
+                                                std::to_string(kMaxSweepPoints) + " swept points");
+  };
   if (sections) {
+    if (perSection * *sections > kMaxSweepPoints) return tooLarge(*sections);
     COONS_ASSIGN_OR_RETURN(auto s, surfaces::Sweep(profile, path, {.sections = *sections}));
     return FittedSurface{std::move(s), *sections};
   }
+  if (perSection * 16 > kMaxSweepPoints) return tooLarge(16);
   for (int n = 16;; n *= 2) {
     auto s = surfaces::Sweep(profile, path, {.sections = n});
     if (!s.ok()) return std::move(s).error();
     const double bound =
         tol.relative ? tol.chordal * s->surface.ControlBox().Diagonal() : tol.chordal;
     if (s->maxError <= 0.25 * bound) return FittedSurface{std::move(s).value(), n};
-    if (2 * n > surfaces::kMaxLoftSections) {
+    if (2 * n > surfaces::kMaxLoftSections || perSection * 2 * n > kMaxSweepPoints) {
       Warn(call, std::string(module) + ": the sweep's measured error " + DumpNumber(s->maxError) +
                      " at " + std::to_string(n) + " sections is over a quarter of $tol (" +
                      DumpNumber(bound) + ")");
@@ -146,12 +161,14 @@ Result<std::optional<int>> Sections(const ModuleCall& call, std::string_view mod
 
 // The swept leaf: a patch-network leaf, or for a closed profile on an open path a solid,
 // the side tessellated now (under the call's $tol / $ang) and capped (CappedSweepMesh).
+// `pathPosition` and `profileParam` / `profilePosition` locate errors.
 Result<InstancePtr> SweptLeaf(ModuleCall& call, std::string_view module, std::string text,
                               const BSplineCurve& profile, const BSplineCurve& path,
-                              std::optional<int> sections,
-                              const tessellate::SurfaceTolerance& tol) {
+                              std::optional<int> sections, const tessellate::SurfaceTolerance& tol,
+                              std::size_t pathPosition, std::string_view profileParam,
+                              std::size_t profilePosition) {
   auto fitted = FittedSweep(call, module, profile, path, sections, tol);
-  if (!fitted.ok()) return SurfaceFailure(call, module, "path", 1, fitted.error());
+  if (!fitted.ok()) return SurfaceFailure(call, module, "path", pathPosition, fitted.error());
   const surfaces::ApproximateSurface& swept = fitted->swept;
   const surfaces::NetworkOptions seams = SeamOptions(swept.surface.ControlBox().Diagonal());
   text += ", sections = " + std::to_string(fitted->sections) +
@@ -160,7 +177,7 @@ Result<InstancePtr> SweptLeaf(ModuleCall& call, std::string_view module, std::st
     return NetworkLeaf(call, module, std::string(module), std::move(text), {swept.surface}, tol,
                        seams);
   auto side = surfaces::PatchNetwork::Create({swept.surface}, seams);
-  if (!side.ok()) return SurfaceFailure(call, module, "profile", 0, side.error());
+  if (!side.ok()) return SurfaceFailure(call, module, profileParam, profilePosition, side.error());
   auto mesh = CappedSweepMesh(*side, tol);
   if (!mesh.ok())
     return Error(mesh.error().code(), std::string(module) + ": " + mesh.error().message())
@@ -180,7 +197,7 @@ Result<InstancePtr> SweepModule(ModuleCall& call) {
   COONS_ASSIGN_OR_RETURN(std::optional<int> sections, Sections(call, "sweep", 2, a[2]));
   const auto tol = ReadSurfaceTolerance(call, "sweep", a, 3, 4);
   std::string text = "profile = " + a[0].ToEchoString() + ", path = " + a[1].ToEchoString();
-  return SweptLeaf(call, "sweep", std::move(text), profile, path, sections, tol);
+  return SweptLeaf(call, "sweep", std::move(text), profile, path, sections, tol, 1, "profile", 0);
 }
 
 Result<InstancePtr> TubeModule(ModuleCall& call) {
@@ -208,7 +225,7 @@ Result<InstancePtr> TubeModule(ModuleCall& call) {
   if (!circle.ok()) return SurfaceFailure(call, "tube", rParam, rPos, circle.error());
   const auto tol = ReadSurfaceTolerance(call, "tube", a, 3, 4);
   std::string text = "path = " + a[0].ToEchoString() + ", r = " + DumpNumber(r);
-  return SweptLeaf(call, "tube", std::move(text), *circle, path, sections, tol);
+  return SweptLeaf(call, "tube", std::move(text), *circle, path, sections, tol, 0, rParam, rPos);
 }
 
 // ---- coons_patch
