@@ -299,6 +299,14 @@ TEST(ScadCurves, ContinuityRequirementNamesTheEdgeAndTheMeasuredKink) {
   EXPECT_TRUE(Render(TwoPatches(slight, ", continuity = \"G1\", continuity_tolerance = 1")).ok());
   const Error s = Failure(TwoPatches(slight, ", continuity = \"G1\", continuity_tolerance = 0.1"));
   EXPECT_NE(s.message().find("kink 0.572939 degrees"), std::string::npos) << s.ToString();
+  // Tangent to the plane but bending up (S_uu = (0, 0, 2), |S_u| = 2: normal curvature 1/2
+  // against the plane's 0): G1, not G2. The flat stretched pair is G2 (both curvatures 0).
+  const std::string bent = "[[2, 0, 0], [2, 1, 0]], [[3, 0, 1], [3, 1, 1]]";
+  EXPECT_TRUE(Render(TwoPatches(bent, ", continuity = \"G1\"")).ok());
+  const Error g2 = Failure(TwoPatches(bent, ", continuity = \"G2\""));
+  EXPECT_NE(g2.message().find("normal curvature differs by 1 (relative)"), std::string::npos)
+      << g2.ToString();
+  EXPECT_TRUE(Render(TwoPatches(stretched, ", continuity = \"G2\"")).ok());
   const Error bad = Failure(TwoPatches(slight, ", continuity = \"G3\""));
   EXPECT_NE(bad.message().find("must be \"C0\", \"G1\", \"C1\" or \"G2\""), std::string::npos);
 }
