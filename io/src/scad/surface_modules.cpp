@@ -1,9 +1,12 @@
-// Spline surfaces in scenes: patch_network(file = "x.bpt", tolerance, angle) reads a BPT patch
-// set and makes a patch-network leaf, tessellated to the chordal tolerance (`tolerance`, else
-// $tol, else 1e-3 of the network's size) and the angular one (`angle` in degrees, else $ang,
-// else 28.65, OCCT's 0.5 rad) when the scene is evaluated. The single-surface modules
+// Spline surfaces in scenes: patch_network(file = "x.bpt" | patches = [...], tolerance, angle,
+// continuity, continuity_tolerance, match_tolerance) reads a BPT patch set (or inline Bezier
+// grids) and makes a patch-network leaf, tessellated to the chordal tolerance (`tolerance`,
+// else $tol, else 1e-3 of the network's size) and the angular one (`angle` in degrees, else
+// $ang, else 28.65, OCCT's 0.5 rad) when the scene is evaluated; a required continuity is
+// measured at the call (surfaces/continuity_report.h). The single-surface modules
 // (bicubic_patch, bezier_surface, bspline_surface, lathe, subdivide) are in
-// surface_scene_modules.cpp and share NetworkLeaf / ReadSurfaceTolerance from here.
+// surface_scene_modules.cpp, the curve ones (sweep, tube, coons_patch, teapot) in
+// curve_scene_modules.cpp; all share NetworkLeaf / ReadSurfaceTolerance from here.
 #include <cmath>
 #include <filesystem>
 #include <memory>

@@ -1,8 +1,8 @@
 // Single surfaces and derived solids in scenes: bicubic_patch(points), bezier_surface(grid),
-// bspline_surface(points, degree, knots, weights) and lathe(points, angle) become patch-network
-// leaves (one helper, NetworkLeaf, tessellated under $tol / $ang when the scene is evaluated);
-// subdivide(scheme, levels) polyhedron(...) becomes a mesh leaf, the cage's limit surface or
-// its refined mesh, computed when the call is evaluated.
+// bspline_surface(points, degree, knots, weights) and lathe(points | curve, angle) become
+// patch-network leaves (one helper, NetworkLeaf, tessellated under $tol / $ang when the scene is
+// evaluated); subdivide(scheme, levels) polyhedron(...) becomes a mesh leaf, the cage's limit
+// surface or its refined mesh, computed when the call is evaluated.
 #include <algorithm>
 #include <cmath>
 #include <memory>
