@@ -227,6 +227,17 @@ TEST(ScadCurves, TubeAlongACurvedPathIsAValidSolid) {
                2 * M_PI * r * M_PI * R / 2 + 2 * M_PI * r * r, tol);
 }
 
+TEST(ScadCurves, TubeAlongACircleIsAClosedRing) {
+  // Along a whole planar circle the frames come back to themselves: the tube's ends are one
+  // shared edge and it is the torus of volume 2 pi^2 R r^2 with no caps.
+  const double R = 3.0, r = 0.5, tol = 1e-3;
+  ExpectVolume(
+      "k = sqrt(0.5);\ntube(nurbs([[3, 0], [3, 3], [0, 3], [-3, 3], [-3, 0], [-3, -3], [0, -3], "
+      "[3, -3], [3, 0]], [1, k, 1, k, 1, k, 1, k, 1], 2, [0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4]), "
+      "r = 0.5, tolerance = 1e-3);",
+      2 * M_PI * M_PI * R * r * r, 4 * M_PI * M_PI * R * r, tol);
+}
+
 TEST(ScadCurves, LatheOfASemicircleIsASphere) {
   const double r = 2.0, tol = 1e-3;
   const std::string semi =

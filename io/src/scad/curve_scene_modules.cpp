@@ -87,7 +87,7 @@ Result<InstancePtr> LatheCurve(ModuleCall& call, const Value& profile, std::stri
       return ArgError(call, param, position,
                       "lathe profile control point " + std::to_string(i) + " is [" +
                           DumpNumber(p.x) + ", " + DumpNumber(p.y) + ", " + DumpNumber(p.z) +
-                          "]: a profile is [r, z] with r >= 0");
+                          "]: a profile is 2D, [r, z] with r >= 0");
   }
   auto xz = MapPoints(curve, [](const Vec3& p) { return Vec3(p.x, 0.0, p.y); });
   if (!xz.ok()) return SurfaceFailure(call, "lathe", param, position, xz.error());
