@@ -17,6 +17,10 @@
 #include "instance.h"
 #include "value.h"
 
+namespace coons::io::text {
+class FontCatalog;
+}
+
 namespace coons::io::scad {
 
 /// One evaluated argument of a call; `name` is empty for a positional one.
@@ -95,6 +99,8 @@ struct ModuleCall {
   SceneSettings& settings;
   /// The folder of the file the call is written in (for import(), surface(), ...).
   std::string_view fileDirectory;
+  /// The evaluation's fonts (for text()); nullptr: text() opens fonts of its own.
+  text::FontCatalog* fonts = nullptr;
 };
 /// A built-in module returns its instance (nullptr for none, e.g. camera()), or an Error that
 /// stops the evaluation (a sphere of radius -2.5: kInvalidArgument at the argument).

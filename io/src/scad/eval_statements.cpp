@@ -306,7 +306,8 @@ InstancePtr Evaluator::CallBuiltinModule(ModuleHandler handler, const Statement&
                   *sink_,
                   builder_,
                   settings_,
-                  prog_.files[s.loc.file]->directory};
+                  prog_.files[s.loc.file]->directory,
+                  &fonts_};
   Result<InstancePtr> r = handler(call);
   for (Diagnostic& d : held.Take()) sink_->Add(std::move(d));
   if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(s.loc)), {}};

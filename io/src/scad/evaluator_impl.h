@@ -12,6 +12,7 @@
 
 #include "closure.h"
 #include "evaluator.h"
+#include "../text/font_catalog.h"
 
 namespace coons::io::scad {
 
@@ -290,6 +291,7 @@ class Evaluator {
   Diagnostics* sink_ = nullptr;  ///< where module children report (buffered, see CallBuiltinModule)
   SceneSettings settings_;
   std::uint64_t randomState_ = 0;
+  text::FontCatalog fonts_;  ///< loaded at the first text()
   FramePtr builtinFrame_;
   FramePtr topFrame_;
   std::vector<FramePtr> usedFrames_;  ///< per file index, the top frame of a use<>d file

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../text/text_module.h"
 #include "coons/tessellate/shapes.h"
 #include "module_support.h"
 #include "module_tables.h"
@@ -164,28 +165,8 @@ Result<InstancePtr> Polygon(ModuleCall& call) {
   return finish();
 }
 
-Result<InstancePtr> Text(ModuleCall& call) {
-  NoChildren(call);
-  static constexpr std::string_view kParams[] = {"text", "size", "font"};
-  static constexpr std::string_view kNamed[] = {"direction", "language", "script", "halign",
-                                                "valign",    "spacing",  "em"};
-  ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
-  Discretizer disc = ReadDiscretizer(call, a);
-  auto str = [&](std::size_t i, const char* dflt) {
-    return a[i].IsString() ? a[i].AsString() : std::string(dflt);
-  };
-  auto num = [&](std::size_t i, double dflt) { return a[i].IsNumber() ? a[i].AsNumber() : dflt; };
-  std::string text = a[0].IsUndef() ? "" : a[0].ToStrString();
-  const std::string script = str(5, "");
-  std::string t = "text = " + DumpString(text) + ", size = " + DumpNumber(num(1, 10.0)) +
-                  ", spacing = " + DumpNumber(num(8, 1.0)) + ", font = " + DumpString(str(2, "")) +
-                  ", direction = " + DumpString(str(3, "ltr")) +
-                  ", language = " + DumpString(str(4, "en"));
-  if (!script.empty()) t += ", script = " + DumpString(script);
-  t += ", halign = " + DumpString(str(6, "left")) + ", valign = " + DumpString(str(7, "baseline")) +
-       ", " + disc.Dump();
-  return MakeUnsupported(call, "text", std::move(t));
-}
+// text() lives in io/src/text (FreeType, HarfBuzz and fontconfig).
+Result<InstancePtr> Text(ModuleCall& call) { return text::TextModule(call); }
 
 Result<InstancePtr> Offset(ModuleCall& call) {
   static constexpr std::string_view kParams[] = {"r"};
