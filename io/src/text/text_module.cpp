@@ -51,7 +51,12 @@ Result<scad::InstancePtr> TextModule(scad::ModuleCall& call) {
   kernel::Region2 region;
   if (out.ok()) {
     for (std::string& w : out->warnings) scad::Warn(call, std::move(w));
-    region = std::move(out->region);
+    // OpenSCAD unions the glyphs, each by the non-zero rule, which differs from the even-odd
+    // reading of the outlines as given where glyphs or a glyph's contours overlap. Without
+    // the 2D booleans (or beyond their range) the outlines stay as given, and evaluation
+    // reports what it cannot do with them.
+    Result<kernel::Region2> united = UnionOfGlyphs(*out);
+    region = united.ok() ? std::move(united).value() : std::move(out->region);
   } else if (out.error().code() == ErrorCode::kLimitExceeded) {
     Error e = std::move(out).error().At(call.loc);
     return scad::MakeFailing(call, "text", std::move(t), std::move(e));

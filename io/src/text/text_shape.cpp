@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coons/csg/region_booleans.h"
+
 namespace coons::io::text {
 namespace {
 
@@ -124,12 +126,34 @@ Result<TextOutput> LayOutText(const ShapedText& shaped, const TextSpec& spec, in
   const double y = YOffset(spec.valign, ascend, descend, out.warnings);
   Pen pen(spec.size, segments, out.region);
   for (const ShapedGlyph& g : shaped.glyphs) {
+    const std::size_t start = out.region.outlines.size();
     pen.StartGlyph(Vec2(x + g.offset.x, y + g.offset.y));
     for (const OutlineStep& s : g.outline) pen.Step(s);
     pen.Close();
+    if (out.region.outlines.size() > start) out.glyphStarts.push_back(start);
     pen.Advance(g.advance * spec.spacing);
   }
   return out;
+}
+
+Result<kernel::Region2> UnionOfGlyphs(const TextOutput& text) {
+  std::vector<kernel::Region2> glyphs;
+  const auto& all = text.region.outlines;
+  for (std::size_t i = 0; i < text.glyphStarts.size(); ++i) {
+    const std::size_t end = i + 1 < text.glyphStarts.size() ? text.glyphStarts[i + 1] : all.size();
+    kernel::Region2 glyph;
+    glyph.outlines.assign(all.begin() + static_cast<std::ptrdiff_t>(text.glyphStarts[i]),
+                          all.begin() + static_cast<std::ptrdiff_t>(end));
+    COONS_ASSIGN_OR_RETURN(kernel::Region2 clean, csg::Sanitize(glyph, csg::FillRule::kNonZero));
+    glyphs.push_back(std::move(clean));
+  }
+  if (glyphs.empty()) {
+    kernel::Region2 empty;
+    empty.sanitized = true;
+    return empty;
+  }
+  if (glyphs.size() == 1) return std::move(glyphs.front());
+  return csg::Combine(csg::BooleanOp::kUnion, glyphs);
 }
 
 Result<TextOutput> TextRegion(FontCatalog& fonts, const TextSpec& spec) {

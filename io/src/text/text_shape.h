@@ -41,8 +41,14 @@ inline constexpr std::size_t kMaxTextVertices = std::size_t{1} << 24;
 /// ...", "Could not load glyph ...").
 struct TextOutput {
   kernel::Region2 region;  ///< as given (even-odd), one outline per glyph contour
+  /// Per glyph (that has outlines), the index of its first outline in `region`.
+  std::vector<std::size_t> glyphStarts;
   std::vector<std::string> warnings;
 };
+
+/// OpenSCAD's result: the union of the glyphs, each glyph's outlines read by the non-zero
+/// rule (csg::Sanitize, csg::Combine). Errors: those of Sanitize and Combine.
+Result<kernel::Region2> UnionOfGlyphs(const TextOutput& text);
 
 /// Lays out shaped glyphs: halign/valign offsets from the advances and grid-fitted boxes,
 /// advances scaled by `spec.spacing`, Bezier steps flattened into `segments` points each,

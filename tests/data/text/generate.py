@@ -15,7 +15,8 @@ import subprocess
 import sys
 import tempfile
 
-# name, statement. Names are the test's keys; statements are passed to Coons verbatim.
+# name, statement. Names are the test's keys; statements are passed to Coons verbatim. Names
+# starting with "union_" need the 2D booleans.
 CASES = [
     ("hello", 'text("Hello");'),
     ("center", 'text("Coons", size = 5, halign = "center", valign = "center");'),
@@ -33,6 +34,9 @@ CASES = [
     ("small", 'text("small", size = 0.5);'),
     ("mono", 'text("mono 0", font = "Liberation Mono");'),
     ("empty", 'text("");'),
+    # Overlapping glyphs: OpenSCAD's union differs from the even-odd reading of the outlines
+    # (the test checks these once the 2D booleans are there).
+    ("union_overlap", 'text("OO", spacing = 0.6);'),
 ]
 
 NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
