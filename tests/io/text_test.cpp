@@ -224,6 +224,16 @@ TEST(Text, DumpDetectsScriptAndDirectionAsOpenScad) {
             "text(text = \"12\", size = 10, spacing = 1, font = \"\", direction = \"ltr\", "
             "language = \"en\", halign = \"left\", valign = \"baseline\", $fn = 0, $fa = 12, "
             "$fs = 2);\n");
+  // A script HarfBuzz cannot read stays as given; a direction it cannot read is detected;
+  // one it can is normalized ("right" is rtl). (These are `openscad -o x.csg` lines too.)
+  EXPECT_EQ(DumpOf("text(\"ab\", language = 3, script = \"zzzz\", direction = \"q\");"),
+            "text(text = \"ab\", size = 10, spacing = 1, font = \"\", direction = \"ltr\", "
+            "language = \"en\", script = \"zzzz\", halign = \"left\", valign = \"baseline\", "
+            "$fn = 0, $fa = 12, $fs = 2);\n");
+  EXPECT_EQ(DumpOf("text(\"ab\", script = \"latin\", direction = \"right\");"),
+            "text(text = \"ab\", size = 10, spacing = 1, font = \"\", direction = \"rtl\", "
+            "language = \"en\", script = \"Lati\", halign = \"left\", valign = \"baseline\", "
+            "$fn = 0, $fa = 12, $fs = 2);\n");
   // A text that is no string is "" (OpenSCAD's lookup_variable_with_default).
   EXPECT_EQ(DumpOf("text(3);"),
             "text(text = \"\", size = 10, spacing = 1, font = \"\", direction = \"ltr\", "

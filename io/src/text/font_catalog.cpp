@@ -124,6 +124,7 @@ TextProperties DetectTextProperties(std::string_view text, std::string_view scri
     hb_buffer_destroy(buf);
   }
   TextProperties out;
+  out.script = scriptName;  // kept as given when it names no script (OpenSCAD's set_script)
   if (!IgnoredScript(s)) {
     char tag[5] = {0};
     hb_tag_to_string(hb_script_to_iso15924_tag(s), tag);

@@ -57,8 +57,8 @@ struct ShapedText {
 /// The script and direction OpenSCAD's detect_properties gives a string: the given script if
 /// HarfBuzz reads it, else the one script of the string's characters (none when they have
 /// none, e.g. digits, or several); the given direction if HarfBuzz reads it, else the script's
-/// horizontal direction. Both as the .csg dump prints them ("Latn", "ltr"); `script` is empty
-/// when there is none.
+/// horizontal direction. Both as the .csg dump prints them ("Latn", "ltr"); `script` is the
+/// given one (empty by default) when neither names a script.
 struct TextProperties {
   std::string script;
   std::string direction;
