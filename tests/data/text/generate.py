@@ -34,9 +34,29 @@ CASES = [
     ("small", 'text("small", size = 0.5);'),
     ("mono", 'text("mono 0", font = "Liberation Mono");'),
     ("empty", 'text("");'),
+    ("ttb_center", 'text("ttb center", direction = "ttb", halign = "center", valign = "center");'),
+    ("btt", 'text("abc", direction = "btt");'),
+    ("rtl_center_top", 'text("rtl center", direction = "rtl", halign = "center", valign = "top");'),
+    ("negative_size", 'text("neg", size = -4);'),
+    ("sentence", 'text("Quick brown fox, 0123456789!?", size = 3.3);'),
+    ("serif_bold_italic",
+     'text("BoldItalic", font = "Liberation Serif:style=Bold Italic", halign = "right", '
+     'valign = "bottom");'),
+    ("fn7_spacing", 'text("spaced", spacing = 0.9, $fn = 7);'),
+    ("big", 'text("big", size = 100);'),
+    ("cyrillic", 'text("\u041f\u0440\u0438\u0432\u0435\u0442 \u043c\u0438\u0440");'),
+    ("greek", 'text("\u03b1\u03b2\u03b3 \u03a9\u03bc\u03ad\u03b3\u03b1", size = 8);'),
+    ("serif_ligatures", 'text("ffi ffl", font = "Liberation Serif");'),
     # Overlapping glyphs: OpenSCAD's union differs from the even-odd reading of the outlines
     # (the test checks these once the 2D booleans are there).
     ("union_overlap", 'text("OO", spacing = 0.6);'),
+    ("union_overlaps", 'text("OOOO", spacing = 0.3);'),
+    # Glyphs whose own contours overlap (read by the non-zero rule).
+    ("union_mono_bold_symbols",
+     'text("%&$#@{}[]", font = "Liberation Mono:style=Bold", $fa = 1, $fs = 0.1);'),
+    ("union_dollars", 'text("$$$", font = "Liberation Mono:style=Bold");'),
+    # Near Clipper's grid (2^-16): its cleaning decides the vertex count.
+    ("union_tiny", 'text("tiny", size = 0.01);'),
 ]
 
 NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
