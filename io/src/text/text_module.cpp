@@ -12,6 +12,22 @@ using scad::DumpNumber;
 using scad::DumpString;
 using scad::ModuleArgs;
 
+namespace {
+
+// OpenSCAD's FreetypeRenderer::Params as the .csg dump prints them.
+std::string DumpArgs(const TextSpec& spec, const scad::Discretizer& disc) {
+  std::string t = "text = " + DumpString(spec.text) + ", size = " + DumpNumber(spec.size) +
+                  ", spacing = " + DumpNumber(spec.spacing) + ", font = " + DumpString(spec.font) +
+                  ", direction = " + DumpString(spec.direction) +
+                  ", language = " + DumpString(spec.language);
+  if (!spec.script.empty()) t += ", script = " + DumpString(spec.script);
+  t += ", halign = " + DumpString(spec.halign) + ", valign = " + DumpString(spec.valign) + ", " +
+       disc.Dump();
+  return t;
+}
+
+}  // namespace
+
 Result<scad::InstancePtr> TextModule(scad::ModuleCall& call) {
   scad::NoChildren(call);
   static constexpr std::string_view kParams[] = {"text", "size", "font"};
@@ -36,13 +52,7 @@ Result<scad::InstancePtr> TextModule(scad::ModuleCall& call) {
   spec.script = detected.script;
   spec.direction = detected.direction;
 
-  std::string t = "text = " + DumpString(spec.text) + ", size = " + DumpNumber(spec.size) +
-                  ", spacing = " + DumpNumber(spec.spacing) + ", font = " + DumpString(spec.font) +
-                  ", direction = " + DumpString(spec.direction) +
-                  ", language = " + DumpString(spec.language);
-  if (!spec.script.empty()) t += ", script = " + DumpString(spec.script);
-  t += ", halign = " + DumpString(spec.halign) + ", valign = " + DumpString(spec.valign) + ", " +
-       disc.Dump();
+  std::string t = DumpArgs(spec, disc);
 
   std::unique_ptr<FontCatalog> own;
   FontCatalog* fonts = call.fonts;
