@@ -22,7 +22,8 @@ Outline2 ClipToBisector(const Outline2& poly, const Vec2& p, const Vec2& q) {
     const Vec2& b = poly[(i + 1) % poly.size()];
     const double sa = side(a), sb = side(b);
     if (sa <= 0.0) out.push_back(a);
-    if ((sa < 0.0 && sb > 0.0) || (sa > 0.0 && sb < 0.0)) out.push_back(a + (sa / (sa - sb)) * (b - a));
+    if ((sa < 0.0 && sb > 0.0) || (sa > 0.0 && sb < 0.0))
+      out.push_back(a + (sa / (sa - sb)) * (b - a));
   }
   return out;
 }
@@ -57,7 +58,9 @@ Result<VoronoiDiagram> Voronoi(std::span<const kernel::Vec2> points, const kerne
       if (a > b) link(a, b);
     }
   }
-  const Outline2 rect{{box.min.x, box.min.y}, {box.max.x, box.min.y}, {box.max.x, box.max.y},
+  const Outline2 rect{{box.min.x, box.min.y},
+                      {box.max.x, box.min.y},
+                      {box.max.x, box.max.y},
                       {box.min.x, box.max.y}};
   out.cells.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) {

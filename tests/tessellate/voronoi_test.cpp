@@ -68,10 +68,10 @@ TEST(Voronoi, CollinearSitesMakeStrips) {
   const std::vector<Vec2> pts{{0, 0}, {2, 0}, {1, 0}, {5, 0}};
   auto v = Voronoi(pts, Box(-1, -1, 6, 1));
   ASSERT_TRUE(v.ok());
-  EXPECT_NEAR(kernel::SignedArea(v->cells[0]), 1.5 * 2, 1e-12);   // x in [-1, 0.5]
-  EXPECT_NEAR(kernel::SignedArea(v->cells[2]), 1.0 * 2, 1e-12);   // [0.5, 1.5]
-  EXPECT_NEAR(kernel::SignedArea(v->cells[1]), 2.0 * 2, 1e-12);   // [1.5, 3.5]
-  EXPECT_NEAR(kernel::SignedArea(v->cells[3]), 2.5 * 2, 1e-12);   // [3.5, 6]
+  EXPECT_NEAR(kernel::SignedArea(v->cells[0]), 1.5 * 2, 1e-12);  // x in [-1, 0.5]
+  EXPECT_NEAR(kernel::SignedArea(v->cells[2]), 1.0 * 2, 1e-12);  // [0.5, 1.5]
+  EXPECT_NEAR(kernel::SignedArea(v->cells[1]), 2.0 * 2, 1e-12);  // [1.5, 3.5]
+  EXPECT_NEAR(kernel::SignedArea(v->cells[3]), 2.5 * 2, 1e-12);  // [3.5, 6]
 }
 
 TEST(Voronoi, BadBoxIsAnError) {

@@ -92,6 +92,7 @@ void AddConvertCommand(CLI::App& app, int& exitCode);
 void AddRenderCommand(CLI::App& app, int& exitCode);
 void AddInfoCommand(CLI::App& app, int& exitCode);
 void AddVoxelizeCommand(CLI::App& app, int& exitCode);
+void AddTriangulateCommand(CLI::App& app, int& exitCode);
 void AddDumpCommand(CLI::App& app, int& exitCode);
 void AddEchoCommand(CLI::App& app, int& exitCode);
 /// network_commands.cpp: `coons stitch` for patch networks (.bpt).

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   AddDumpCommand(app, exitCode);
   AddEchoCommand(app, exitCode);
   AddStitchCommand(app, exitCode);
+  AddTriangulateCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
