@@ -27,6 +27,9 @@ pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 find_package(PNG REQUIRED)
 # 3MF import/export (coons_io's .cpp files only).
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
+# SVG import (coons_io's .cpp files only): libxml2 reads the XML, Clipper strokes open paths.
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 find_package(CLI11 REQUIRED)
 
 # Flags shared by every Coons target.

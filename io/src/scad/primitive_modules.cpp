@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "coons/io/mesh_readers.h"
+#include "import_shapes.h"
 #include "module_support.h"
 #include "module_tables.h"
 
@@ -217,8 +218,9 @@ Result<InstancePtr> Torus(ModuleCall& call) {
   return Leaf(call, "torus", std::move(text), spec);
 }
 
-// import("part.stl"): a mesh file, relative to the folder of the file the call is in. A file
-// that cannot be read keeps its error in the instance: dumps still work, conversion fails.
+// import("part.stl"): a mesh file (or a .dxf / .svg drawing: import_shapes.cpp), relative to the
+// folder of the file the call is in. A file that cannot be read keeps its error in the instance:
+// dumps still work, conversion fails.
 Result<InstancePtr> Import(ModuleCall& call) {
   NoChildren(call);
   static constexpr std::string_view kParams[] = {"file", "layer", "convexity", "origin", "scale"};
@@ -245,6 +247,27 @@ Result<InstancePtr> Import(ModuleCall& call) {
                      DumpNumber(origin[0]) + ", " + DumpNumber(origin[1]) +
                      "], scale = " + DumpNumber(scale) + ", center = " + DumpBool(center) +
                      ", convexity = " + std::to_string(convexity) + ", " + disc.Dump();
+  const std::string ext = LowerExtension(path.string());
+  if (ext == ".dxf" || ext == ".svg") {
+    ImportShape shape;
+    shape.path = path.string();
+    shape.layer = a[1].IsUndef() ? "" : a[1].ToStrString();
+    shape.origin = {origin[0], origin[1]};
+    shape.scale = scale;
+    shape.fragments = disc.fragments();
+    shape.center = center;
+    if (a[9].IsNumber()) {
+      if (a[9].AsNumber() < 0.001)
+        Warn(call,
+             "Invalid dpi value giving, using default of 72.000000 dpi. Value must be "
+             "positive and >= 0.001");
+      else
+        shape.dpi = a[9].AsNumber();
+    }
+    return ImportShapeInstance(
+        call, std::move(text), shape,
+        ArgumentLoc(call, a.given[7] && !a.given[0] ? "filename" : "file", 0));
+  }
   auto mesh = ReadMesh(path.string());
   if (!mesh.ok()) {
     Error e = std::move(mesh).error();
