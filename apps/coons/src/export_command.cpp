@@ -2,9 +2,11 @@
 #include <memory>
 
 #include "commands.h"
+#include "coons/io/dxf.h"
 #include "coons/io/gltf.h"
 #include "coons/io/mesh_readers.h"
 #include "coons/io/mesh_writers.h"
+#include "coons/io/svg.h"
 #include "coons/io/threemf.h"
 #include "model_loader.h"
 
@@ -63,9 +65,11 @@ void AddExportCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ExportOpts>();
   CLI::App* cmd = AddSubcommand(
       app, "export",
-      "Evaluate a scene or read a mesh and write it as .obj, .stl, .ply, .off, .gltf, .glb or .3mf",
+      "Evaluate a scene or read a mesh and write it as .obj, .stl, .ply, .off, .gltf, .glb, .3mf, "
+      "or a 2D scene as .svg or .dxf",
       "Evaluate a scene (.scad/.csg) or read a mesh (.obj/.stl/.ply/.off/.gltf/.glb/.3mf) and\n"
-      "write it as a mesh. The output format comes from the extension of -o:\n"
+      "write it as a mesh, or a 2D scene as a drawing. The output format comes from the\n"
+      "extension of -o:\n"
       "  .obj   Wavefront OBJ, with an .mtl beside it when the scene has colours\n"
       "  .stl   STL, binary (or text with --ascii)\n"
       "  .ply   PLY, binary little-endian with double coordinates (or text with --ascii)\n"
@@ -73,14 +77,17 @@ void AddExportCommand(CLI::App& app, int& exitCode) {
       "  .gltf  glTF 2.0 JSON with a .bin beside it (or embedded with --embed)\n"
       "  .glb   glTF 2.0 binary\n"
       "  .3mf   3MF package, colours as base materials on the triangles (--units)\n"
+      "  .svg   2D models only: one path, y up in mm, as OpenSCAD writes it\n"
+      "  .dxf   2D models only: DXF R12 LINE entities on layer 0, as OpenSCAD writes it\n"
       "glTF and 3MF get one object per top-level statement of the scene (one with --flatten),\n"
       "named after its material or its first operation and line; glTF also gets the scene's\n"
       "camera and lights (KHR_lights_punctual) and is Y-up (Coons' Z-up turned). The files\n"
       "are written atomically: on any error no partial output is left behind. Text numbers are\n"
-      "the shortest that read back exactly.");
+      "the shortest that read back exactly. A 3D model to .svg/.dxf, or a 2D model to a mesh\n"
+      "format, is an error (exit 1).");
   AddModelInputOptions(cmd, o->model);
   cmd->add_option("-o,--output", o->output,
-                  "Output mesh file (.obj, .stl, .ply, .off, .gltf, .glb or .3mf)")
+                  "Output file (.obj, .stl, .ply, .off, .gltf, .glb, .3mf; .svg, .dxf for 2D)")
       ->required();
   auto* ascii = cmd->add_flag("--ascii", o->ascii, "STL and PLY: write text");
   cmd->add_flag("--binary", o->binary, "STL and PLY: write binary (the default)")->excludes(ascii);
@@ -99,6 +106,20 @@ void AddExportCommand(CLI::App& app, int& exitCode) {
                              "mm", "cm", "in", "ft", "m"}));
   cmd->add_flag("--embed", o->embed, ".gltf: embed the buffer as base64 instead of a .bin file");
   cmd->callback([o, &exitCode]() {
+    const std::string ext = io::LowerExtension(o->output);
+    if (ext == ".svg" || ext == ".dxf") {
+      LoadOptions load;
+      load.progress = o->model.progress;
+      load.maxTriangles = o->model.maxTriangles;
+      load.defines = o->model.defines;
+      load.libraryPaths = o->model.libraryPaths;
+      auto region = LoadShape(o->model.path, load);
+      Status s = !region.ok()    ? Status(region.error())
+                 : ext == ".svg" ? io::WriteSvg(o->output, region.value())
+                                 : io::WriteDxf(o->output, region.value());
+      exitCode = s.ok() ? kExitOk : ReportError(s.error());
+      return;
+    }
     auto model = LoadOrReport(o->model, exitCode);
     if (!model) return;
     Status s = Export(*model, *o);

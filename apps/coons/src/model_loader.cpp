@@ -42,6 +42,37 @@ std::string Describe(const csg::Progress& p) {
 
 }  // namespace
 
+Result<io::Scene> ReadScene(const std::string& path, const LoadOptions& options) {
+  io::SceneReadOptions read;
+  read.import.maxTriangles = options.maxTriangles;
+  read.defines = options.defines;
+  read.libraryPaths = options.libraryPaths;
+  io::SceneReport report = io::EvaluateSceneFile(path, read);
+  PrintSceneLog(report);
+  if (report.error) return WithSourceContext(report, *report.error);
+  return std::move(*report.scene);
+}
+
+Result<kernel::Region2> LoadShape(const std::string& path, const LoadOptions& options) {
+  const std::string ext = io::LowerExtension(path);
+  if (ext != ".scad" && ext != ".csg")
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "cannot export '" + path +
+                         "' as a 2D drawing: only scenes (.scad, .csg) "
+                         "have 2D models");
+  COONS_ASSIGN_OR_RETURN(io::Scene scene, ReadScene(path, options));
+  if (csg::DimensionOf(scene.root) == csg::Dimension::k3)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "the model is 3D: SVG and DXF export take a 2D model (export it as a "
+                     "mesh, or take a projection())")
+        .At(FileLoc{path, 0, 0});
+  csg::EvaluateOptions eval;
+  eval.maxTriangles = options.maxTriangles;
+  COONS_ASSIGN_OR_RETURN(csg::ShapeModel shape, csg::EvaluateShape(scene.root, eval));
+  for (const Error& w : shape.warnings) std::cerr << w.ToString() << " [warning]\n";
+  return std::move(shape.region);
+}
+
 Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& options) {
   const std::string ext = io::LowerExtension(path);
   LoadedModel model;
@@ -69,14 +100,7 @@ Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& option
                      "cannot read '" + path + "': unknown extension '" + ext +
                          "' (supported: .scad, .csg, " + io::ReadableMeshExtensions() + ")");
   }
-  io::SceneReadOptions read;
-  read.import.maxTriangles = options.maxTriangles;
-  read.defines = options.defines;
-  read.libraryPaths = options.libraryPaths;
-  io::SceneReport report = io::EvaluateSceneFile(path, read);
-  PrintSceneLog(report);
-  if (report.error) return WithSourceContext(report, *report.error);
-  io::Scene scene = std::move(*report.scene);
+  COONS_ASSIGN_OR_RETURN(io::Scene scene, ReadScene(path, options));
   model.settings = scene.settings;
   csg::EvaluateOptions eval;
   if (options.engine == "bsp") {

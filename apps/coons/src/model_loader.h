@@ -12,6 +12,7 @@
 #include "coons/kernel/error.h"
 #include "coons/kernel/math.h"
 #include "coons/kernel/mesh.h"
+#include "coons/kernel/region2.h"
 #include "coons/kernel/result.h"
 #include "progress_line.h"
 
@@ -70,6 +71,11 @@ std::optional<LoadedModel> LoadOrReport(const ModelInput& input, int& exitCode);
 /// Reads `path` and evaluates it to a mesh. The format comes from the extension.
 /// Errors carry file:line:col where the input has one.
 Result<LoadedModel> LoadModel(const std::string& path, const LoadOptions& options = {});
+
+/// Reads the scene `path` (.scad/.csg) and evaluates its 2D model to a region (for SVG and
+/// DXF export). Errors: kInvalidArgument for another extension or a 3D model; those of
+/// reading the scene and of csg::EvaluateShape.
+Result<kernel::Region2> LoadShape(const std::string& path, const LoadOptions& options = {});
 
 /// Prints `error` as "file:line:col: message" to stderr and returns the exit code for it
 /// (a kLimitExceeded error names the --max-triangles option that sets the limit).

@@ -10,6 +10,7 @@
 #include "coons/tessellate/shapes.h"
 #include "module_support.h"
 #include "module_tables.h"
+#include "surface_module.h"
 
 namespace coons::io::scad {
 namespace {
@@ -377,9 +378,10 @@ Result<InstancePtr> Surface(ModuleCall& call) {
     path = std::filesystem::path(std::string(call.fileDirectory)) / path;
   const bool center = a[1].IsBool() && a[1].AsBool();
   const bool invert = a[3].IsBool() && a[3].AsBool();
-  return MakeUnsupported(call, "surface",
+  return SurfaceInstance(call,
                          "file = " + DumpString(path.string()) + ", center = " + DumpBool(center) +
-                             ", invert = " + DumpBool(invert));
+                             ", invert = " + DumpBool(invert),
+                         path.string(), center, invert, ArgumentLoc(call, "file", 0));
 }
 
 Result<InstancePtr> Roof(ModuleCall& call) {
