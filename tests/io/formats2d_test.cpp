@@ -326,20 +326,24 @@ TEST(Formats2dFuzz, ReadersNeverCrash) {
       DxfReadOptions o;
       o.maxSegments = 100000;
       auto r = ParseDxf(bytes, seed.name, o);
-      if (!r.ok())
+      if (!r.ok()) {
         EXPECT_TRUE(r.error().loc().has_value()) << r.error().ToString();
-      else
+      } else {
         EXPECT_TRUE(kernel::IsFinite(r.value().region));
+      }
     } else if (ext == ".svg") {
       auto r = ParseSvg(bytes, seed.name);
-      if (r.ok())
+      if (r.ok()) {
         for (const auto& s : r.value().shapes) EXPECT_TRUE(kernel::IsFinite(s));
+      }
     } else {
       auto r = ParseHeightDat(bytes, seed.name);
       if (r.ok()) {
         auto m = tessellate::HeightmapMesh(r.value(), false);
         ASSERT_TRUE(m.ok());
-        if (!m.value().Empty()) EXPECT_TRUE(kernel::IsClosed(m.value()));
+        if (!m.value().Empty()) {
+          EXPECT_TRUE(kernel::IsClosed(m.value()));
+        }
       }
     }
   }

@@ -42,6 +42,8 @@ std::string Describe(const csg::Progress& p) {
 
 }  // namespace
 
+namespace {
+
 Result<io::Scene> ReadScene(const std::string& path, const LoadOptions& options) {
   io::SceneReadOptions read;
   read.import.maxTriangles = options.maxTriangles;
@@ -52,6 +54,8 @@ Result<io::Scene> ReadScene(const std::string& path, const LoadOptions& options)
   if (report.error) return WithSourceContext(report, *report.error);
   return std::move(*report.scene);
 }
+
+}  // namespace
 
 Result<kernel::Region2> LoadShape(const std::string& path, const LoadOptions& options) {
   const std::string ext = io::LowerExtension(path);

@@ -29,8 +29,8 @@ std::string SvgText(const kernel::Region2& region) {
   out += "<path d=\"\n";
   for (const kernel::Outline2& o : region.outlines) {
     if (o.empty()) continue;
-    // -0 would print as "-0": negate only non-zero values
-    auto y = [](double v) { return kernel::FormatNumber(v == 0.0 ? 0.0 : -v); };
+    // y negated, 0 as "-0" as in OpenSCAD's files
+    auto y = [](double v) { return kernel::FormatNumber(-v); };
     out += "M " + kernel::FormatNumber(o[0].x) + "," + y(o[0].y);
     for (std::size_t i = 1; i < o.size(); ++i) {
       out += " L " + kernel::FormatNumber(o[i].x) + "," + y(o[i].y);
