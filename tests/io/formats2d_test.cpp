@@ -119,6 +119,15 @@ TEST(DxfImport, MatchesOpenScad) {
   ExpectNear2D("circle.dxf:fn36", EvenOddArea(c36), kernel::Bounds(c36));
   kernel::Region2 c = Dxf("circle.dxf");
   ExpectNear2D("circle.dxf:default", EvenOddArea(c), kernel::Bounds(c));
+  for (const char* f : {"ellipse.dxf", "blocks.dxf"}) {
+    kernel::Region2 r = Dxf(f);
+    ExpectNear2D(f, EvenOddArea(r), kernel::Bounds(r));
+  }
+  DxfReadOptions fn24;
+  fn24.fragments.fn = 24;
+  kernel::Region2 open = Dxf("open_arc.dxf", fn24);
+  EXPECT_EQ(open.outlines.size(), 2u) << "two open paths, each closed";
+  ExpectNear2D("open_arc.dxf", EvenOddArea(open), kernel::Bounds(open));
 }
 
 TEST(DxfImport, AnalyticAreas) {
@@ -206,8 +215,8 @@ SvgImport Svg(const std::string& file, SvgReadOptions o = {}) {
 }
 
 TEST(SvgImport, MatchesOpenScad) {
-  for (const char* f :
-       {"rect_circle.svg", "arc_path.svg", "group_transform.svg", "stroke_line.svg"}) {
+  for (const char* f : {"rect_circle.svg", "arc_path.svg", "group_transform.svg", "stroke_line.svg",
+                        "curves.svg", "rounded_ellipse.svg", "skew_nested.svg"}) {
     SvgImport s = Svg(f);
     ExpectNear2D(f, SvgArea(s), SvgBounds(s));
   }
@@ -215,6 +224,10 @@ TEST(SvgImport, MatchesOpenScad) {
   centered.center = true;
   SvgImport s = Svg("rect_circle.svg", centered);
   ExpectNear2D("rect_circle.svg:center", SvgArea(s), SvgBounds(s));
+  SvgReadOptions dpi96;
+  dpi96.dpi = 96;
+  SvgImport d = Svg("skew_nested.svg", dpi96);
+  ExpectNear2D("skew_nested.svg:dpi96", SvgArea(d), SvgBounds(d));
 }
 
 TEST(SvgImport, AnalyticAreas) {

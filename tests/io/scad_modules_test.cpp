@@ -266,13 +266,17 @@ TEST(ScadModules, PendingGeometryIsKeptAndUnsupported) {
             "projection(cut = true, convexity = 0);");
   EXPECT_EQ(h.Dump("circle", {Arg("d", N(4))}), "circle($fn = 0, $fa = 12, $fs = 2, r = 2);");
   for (std::string_view m : {"hull", "minkowski", "text", "offset",
-                             "projection", "surface", "resize", "roof", "fill"}) {
+                             "projection", "resize", "roof", "fill"}) {
     auto inst = h.Call(m, {});
     ASSERT_TRUE(inst.ok()) << m;
     auto conv = ToCsg(*inst);
     ASSERT_FALSE(conv.ok()) << m;
     EXPECT_EQ(conv.error().message(), std::string(m) + " is not supported yet");
   }
+  // surface() has its geometry: without a file it is an error, not "not supported"
+  auto surface = h.Call("surface", {});
+  ASSERT_TRUE(surface.ok());
+  EXPECT_FALSE(ToCsg(*surface).ok());
 }
 
 TEST(ScadModules, ImportReadsMeshesBesideTheFile) {
