@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "apps/input_fuzz.h"
+#include "coons/csg/evaluate.h"
 #include "coons/io/dxf.h"
 #include "coons/io/heightmap.h"
+#include "coons/io/scene_reader.h"
 #include "coons/io/svg.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
@@ -319,6 +321,67 @@ TEST(Surface, RaggedRowsAndVolume) {
   auto bad = ParseHeightDat("1 2\n3 x\n", "b.dat");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().ToString().rfind("b.dat:2:3", 0), 0u) << bad.error().ToString();
+}
+
+// The scene language: import() and surface() resolve files beside the scene.
+Result<Scene> SceneIn(const fs::path& dir, const std::string& text) {
+  return ParseScene(text, (dir / "scene.scad").string());
+}
+const kernel::Region2* FindShape(const csg::NodePtr& n) {
+  if (!n) return nullptr;
+  if (const auto* leaf = std::get_if<csg::ShapeLeaf>(&n->kind())) return leaf->region.get();
+  for (const csg::NodePtr& c : n->children())
+    if (const kernel::Region2* r = FindShape(c)) return r;
+  return nullptr;
+}
+
+TEST(Formats2dScene, ImportAndSurfaceInScenes) {
+  auto surface = SceneIn(kDir, "surface(\"ramp.dat\", center = true);");
+  ASSERT_TRUE(surface.ok()) << surface.error().ToString();
+  auto model = csg::Evaluate(surface.value().root);
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  EXPECT_TRUE(kernel::IsClosed(model.value().mesh));
+  EXPECT_NEAR(kernel::SignedVolume(model.value().mesh), Expected().at("ramp.dat:center").volume,
+              1e-9);
+  auto layer = SceneIn(kDir, "import(\"layers.dxf\", layer = \"B\");");
+  ASSERT_TRUE(layer.ok()) << layer.error().ToString();
+  ASSERT_NE(FindShape(layer.value().root), nullptr);
+  EXPECT_DOUBLE_EQ(EvenOddArea(*FindShape(layer.value().root)), 900.0);
+  EXPECT_EQ(csg::DimensionOf(layer.value().root), csg::Dimension::k2);
+  auto fn = SceneIn(kDir, "import(\"circle.dxf\", $fn = 36);");
+  ASSERT_TRUE(fn.ok());
+  ASSERT_NE(FindShape(fn.value().root), nullptr);
+  EXPECT_EQ(FindShape(fn.value().root)->outlines.at(0).size(), 36u);
+  auto svg = SceneIn(kDir, "import(file = \"rect_circle.svg\", center = true);");
+  ASSERT_TRUE(svg.ok()) << svg.error().ToString();
+  ASSERT_NE(FindShape(svg.value().root), nullptr);
+  EXPECT_NEAR(EvenOddArea(*FindShape(svg.value().root)),
+              Expected().at("rect_circle.svg:center").volume, 1e-3);
+}
+
+TEST(Formats2dScene, BadFilesAreLocatedErrors) {
+  const fs::path dir = fs::temp_directory_path() / "coons_formats2d_scene";
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.dat") << "1 2 3\n4 five 6\n";
+  std::ofstream(dir / "bad.dxf") << "  0\nSECTION\n  2\nENTITIES\n  0\nLINE\n 10\nx\n";
+  std::ofstream(dir / "bad.svg") << "<svg><rect></svg>";
+  struct Case {
+    const char* scene;
+    std::string where;
+  } cases[] = {
+      {"surface(\"bad.dat\");", (dir / "bad.dat").string() + ":2:3: "},
+      {"import(\"bad.dxf\");", (dir / "bad.dxf").string() + ":8: "},
+      {"import(\"bad.svg\");", (dir / "bad.svg").string() + ":1"},
+      {"\n  import(\"missing.dxf\");", (dir / "scene.scad").string() + ":2:10: "},
+      {"surface(file = \"missing.png\");", (dir / "scene.scad").string() + ":1:9: "},
+  };
+  for (const Case& c : cases) {
+    auto r = SceneIn(dir, c.scene);
+    ASSERT_FALSE(r.ok()) << c.scene;
+    EXPECT_EQ(r.error().ToString().rfind(c.where, 0), 0u)
+        << c.scene << ": " << r.error().ToString();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(Formats2dFuzz, ReadersNeverCrash) {
