@@ -196,6 +196,30 @@ TEST(DxfImport, LocatedErrors) {
             std::string::npos);
 }
 
+TEST(DxfImport, AnglesThatWouldNeverWrapAreRefused) {
+  // stop += 360 does not change 1e20: OpenSCAD's wrap-around loop would not end
+  auto arc = ParseDxf(
+      "  0\nSECTION\n  2\nENTITIES\n  0\nARC\n 10\n0\n 20\n0\n 40\n1\n 50\n1.0000000000000016e20\n"
+      " 51\n1e20\n  0\nENDSEC\n",
+      "a.dxf");
+  ASSERT_FALSE(arc.ok());
+  EXPECT_EQ(arc.error().ToString().rfind("a.dxf:5", 0), 0u) << arc.error().ToString();
+}
+
+TEST(SvgImport, HugeRoundStrokesStayBounded) {
+  std::string points;
+  for (int i = 0; i < 2000; ++i) points += std::to_string(i) + "," + std::to_string(i % 2) + " ";
+  auto r =
+      ParseSvg("<svg><polyline points='" + points +
+                   "' stroke-width='1e9' stroke-linejoin='round' stroke-linecap='round'/></svg>",
+               "wide.svg");
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  std::size_t vertices = 0;
+  for (const auto& shape : r.value().shapes) vertices += shape.VertexCount();
+  EXPECT_GT(vertices, 0u);
+  EXPECT_LT(vertices, 20'000'000u);
+}
+
 double SvgArea(const SvgImport& s) {
   double a = 0;
   for (const auto& r : s.shapes) a += EvenOddArea(r);

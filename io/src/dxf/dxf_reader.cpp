@@ -143,7 +143,8 @@ Status Reader::Flatten(const Entity& e) {
     const kernel::Vec2 c(e.xs[0], e.ys[0]);
     int n = tessellate::FragmentCount(e.radius, o_.fragments);
     double start = e.arcStart, stop = e.arcStop;
-    if (!std::isfinite(start) || !std::isfinite(stop) || start - stop > 3.6e5)
+    // beyond 1e9 adding 360 may not change the angle: the wrap-around would never end
+    if (!(std::fabs(start) <= 1e9) || !(std::fabs(stop) <= 1e9) || start - stop > 3.6e5)
       return ParseError(e.line, "ARC angles " + kernel::FormatNumber(start) + " to " +
                                     kernel::FormatNumber(stop) + " are out of range");
     while (start > stop) stop += 360.0;
@@ -162,7 +163,7 @@ Status Reader::Flatten(const Entity& e) {
   }
   // ELLIPSE: center, major axis end (relative), ratio in group 40, angles in radians.
   double start = e.ellipseStart, stop = e.ellipseStop;
-  if (!std::isfinite(start) || !std::isfinite(stop) || start - stop > 1e4)
+  if (!(std::fabs(start) <= 1e7) || !(std::fabs(stop) <= 1e7) || start - stop > 1e4)
     return ParseError(e.line, "ELLIPSE parameters " + kernel::FormatNumber(start) + " to " +
                                   kernel::FormatNumber(stop) + " are out of range");
   while (start > stop) stop += 2 * kPi;

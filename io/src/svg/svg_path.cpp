@@ -160,6 +160,19 @@ void StrokeInto(std::vector<Polyline>& out, const Polyline& line, const Stroke& 
   ClipperLib::Paths result;
   try {
     ClipperLib::ClipperOffset co;
+    // Round joins and caps take about pi / acos(1 - tolerance / delta) points each; past a
+    // budget of 10^7 points for the polyline the tolerance grows (Clipper's default 0.25 for
+    // every drawing OpenSCAD can stroke in reasonable time).
+    if (stroke.join == 1 || stroke.cap == 1) {
+      const double delta = stroke.width * 5000.0;
+      const double budget = 1e7 / static_cast<double>(std::max<std::size_t>(line.size(), 1));
+      double tolerance = 0.25;
+      auto steps = [&](double t) {
+        return 3.14159265358979323846 / std::acos(1 - std::min(t / delta, 1.0));
+      };
+      while (steps(tolerance) > budget && tolerance < delta) tolerance *= 4;
+      co.ArcTolerance = tolerance;
+    }
     co.AddPath(path, joins[stroke.join], ends[stroke.cap]);
     co.Execute(result, stroke.width * 5000.0);
   } catch (...) {  // Clipper's range errors: nothing to draw
@@ -524,9 +537,8 @@ Stroke StrokeOf(const Attributes& attrs) {
   };
   Stroke s;
   const double w = ParseNumber(value("stroke-width"));
-  // libsvg's default below 0.01; very wide strokes are capped (Clipper's round joins grow
-  // with the width).
-  s.width = !(w >= 0.01) ? 1 : std::min(w, 1e4);
+  // libsvg's default below 0.01; capped so that the offset stays in Clipper's range.
+  s.width = !(w >= 0.01) ? 1 : std::min(w, 1e6);
   const std::string cap = value("stroke-linecap");
   s.cap = cap == "butt" ? 0 : cap == "round" ? 1 : 2;
   const std::string join = value("stroke-linejoin");
