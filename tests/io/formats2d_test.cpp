@@ -291,6 +291,10 @@ TEST(SvgImport, LocatedErrors) {
   auto missing = ReadSvg((kDir / "no_such.svg").string());
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().code(), ErrorCode::kIo);
+  auto prefix = ParseSvg("<svg><rect xlink:href='#a' width='2' height='3'/></svg>", "p.svg");
+  ASSERT_TRUE(prefix.ok()) << "an undeclared prefix is recovered from: "
+                           << prefix.error().ToString();
+  EXPECT_EQ(prefix.value().shapes.size(), 1u);
   auto defs = ParseSvg("<svg><defs><rect width='1' height='1'/></defs></svg>", "d.svg");
   ASSERT_TRUE(defs.ok());
   EXPECT_TRUE(defs.value().shapes.empty()) << "elements in <defs> are not drawn";

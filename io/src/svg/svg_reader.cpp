@@ -294,7 +294,9 @@ Result<std::vector<Element>> ReadElements(std::string_view text, const std::stri
     }
   }
   xmlFreeTextReader(reader);
-  if (ret != 0 || !errors.message.empty())
+  // As libsvg, only an error that stops the reader fails the import (namespace errors such
+  // as an undeclared xlink: prefix are reported by libxml2 but recovered from).
+  if (ret != 0)
     return MakeError(ErrorCode::kParse, errors.message.empty() ? "malformed XML" : errors.message)
         .At(FileLoc{name, errors.line, 0});
   return out;
