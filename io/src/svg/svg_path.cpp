@@ -376,17 +376,11 @@ std::vector<Polyline> PathPolylines(const std::string& d, const Stroke& stroke) 
         break;
       case 'v':
       case 'V':
-        if (point == 0) {
-          y = rel ? y + p : p;
-          list.back().emplace_back(x, y);
-          point = -1;
-          lastCubic = lastQuad = false;
-        }
-        break;
       case 'h':
       case 'H':
         if (point == 0) {
-          x = rel ? x + p : p;
+          double& coordinate = (cmd == 'v' || cmd == 'V') ? y : x;
+          coordinate = rel ? coordinate + p : p;
           list.back().emplace_back(x, y);
           point = -1;
           lastCubic = lastQuad = false;
