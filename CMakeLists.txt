@@ -24,6 +24,8 @@ find_package(TBB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+# Clipper 6.4.2 (2D booleans and offsets, coons_csg's .cpp files only).
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 find_package(PNG REQUIRED)
 # 3MF import/export (coons_io's .cpp files only).
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)

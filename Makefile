@@ -29,7 +29,7 @@ ASAN_EXCLUDE_TESTS ?= ^DeepNesting\.(ExpressionsNestUpToTheLimitTooWithinAStatem
 # Debian packages the build, the tests and the benchmarks need.
 PACKAGES := cmake make g++ pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev \
-  libglm-dev libtbb-dev ccache \
+  libglm-dev libtbb-dev ccache libpolyclipping-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libpng-dev nlohmann-json3-dev libcli11-dev \
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev \

@@ -6,6 +6,7 @@
 #include "coons/kernel/convex_hull.h"
 #include "coons/kernel/overloaded.h"
 #include "projection.h"
+#include "region_minkowski.h"
 
 namespace coons::csg::detail {
 namespace {
@@ -101,7 +102,11 @@ Result<kernel::Region2> EvaluateShape(const NodePtr& node, const kernel::Transfo
             return out;
           },
           [&](const MinkowskiNode&) -> Result<kernel::Region2> {
-            return MakeError(ErrorCode::kUnsupported, "2D minkowski is not supported yet");
+            // In the node's own frame, then placed: a translation must move the sum once,
+            // not once per operand.
+            COONS_ASSIGN_OR_RETURN(auto regions, ChildRegions(*node, kernel::Transform(), ctx));
+            COONS_ASSIGN_OR_RETURN(kernel::Region2 r, MinkowskiOfRegions(regions));
+            return kernel::Transformed(r, xf);
           },
           [&](const ProjectionNode& p) -> Result<kernel::Region2> {
             if (!ctx.solidOf)

@@ -213,7 +213,12 @@ Result<InstancePtr> Offset(ModuleCall& call) {
   std::string t = (radius ? "r = " : "delta = ") + DumpNumber(delta);
   if (!radius) t += std::string(", chamfer = ") + DumpBool(chamfer);
   t += ", " + disc.Dump();
-  return MakeUnsupported(call, "offset", std::move(t));
+  csg::OffsetNode node;
+  node.amount = delta;
+  node.join = radius ? csg::OffsetJoin::kRound
+                     : chamfer ? csg::OffsetJoin::kChamfer : csg::OffsetJoin::kMiter;
+  node.fragments = disc.fragments();
+  return MakeInstance(call, "offset", std::move(t), csg::NodeKind(std::move(node)));
 }
 
 Result<InstancePtr> LinearExtrude(ModuleCall& call) {
@@ -361,9 +366,10 @@ Result<InstancePtr> Projection(ModuleCall& call) {
   static constexpr std::string_view kNamed[] = {"convexity"};
   ModuleArgs a = BindModuleArgs(call, kParams, kNamed);
   const bool cut = a[0].IsBool() && a[0].AsBool();
-  return MakeUnsupported(
+  return MakeInstance(
       call, "projection",
-      std::string("cut = ") + DumpBool(cut) + ", convexity = " + std::to_string(ToInt(a[1])));
+      std::string("cut = ") + DumpBool(cut) + ", convexity = " + std::to_string(ToInt(a[1])),
+      csg::NodeKind(csg::ProjectionNode{.cut = cut, .children = {}}));
 }
 
 Result<InstancePtr> Surface(ModuleCall& call) {
