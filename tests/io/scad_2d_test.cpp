@@ -85,5 +85,41 @@ TEST(Scad2d, ScenesAgreeWithOpenScad) {
   EXPECT_LE(pending, 4u);
 }
 
+Result<csg::ShapeModel> Shape(const std::string& text) {
+  auto scene = ParseScene(text, "s.scad");
+  if (!scene.ok()) return std::move(scene).error();
+  return csg::EvaluateShape(scene->root);
+}
+
+TEST(Scad2d, CoordinatesBeyondTheGridAreLocatedErrors) {
+  auto far = Shape("union() {\n  square(1);\n  polygon([[0, 0], [1e15, 0], [0, 1]]);\n}");
+  ASSERT_FALSE(far.ok());
+  EXPECT_EQ(far.error().code(), ErrorCode::kInvalidArgument);
+  EXPECT_NE(far.error().ToString().find("s.scad:3:3:"), std::string::npos)
+      << far.error().ToString();
+  EXPECT_NE(far.error().message().find(
+                "outline 0 vertex 1: x = 1000000000000000 is beyond the 2D grid's range"),
+            std::string::npos)
+      << far.error().message();
+  auto offset = Shape("offset(delta = 1e14) square(1);");
+  ASSERT_FALSE(offset.ok());
+  EXPECT_EQ(offset.error().code(), ErrorCode::kInvalidArgument);
+  EXPECT_NE(offset.error().ToString().find("s.scad:1:1:"), std::string::npos)
+      << offset.error().ToString();
+}
+
+TEST(Scad2d, OffsetAndProjectionBuildTheirNodes) {
+  auto r = Shape("offset(delta = 1) offset(r = -1) square(10);");
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  // Rounding in by 1 and growing back mitred gives the square back.
+  EXPECT_NEAR(kernel::Area(r->region), 100.0, 1e-3);
+  auto empty = Shape("projection() cube(0);");
+  ASSERT_TRUE(empty.ok()) << empty.error().ToString();
+  EXPECT_TRUE(empty->region.Empty());
+  auto mixed = Shape("projection(cut = true) { cube(4, center = true); square(100); }");
+  ASSERT_TRUE(mixed.ok()) << mixed.error().ToString();
+  EXPECT_DOUBLE_EQ(kernel::Area(mixed->region), 16.0);
+}
+
 }  // namespace
 }  // namespace coons::io
