@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <polyclipping/clipper.hpp>
+#include <string>
 #include <string_view>
 
 #include "coons/kernel/region2.h"
@@ -48,15 +49,20 @@ Result<ClipperLib::Paths> ToClipperPaths(const kernel::Region2& region);
 /// so the region is sanitized.
 kernel::Region2 FromPolyTree(const ClipperLib::PolyTree& tree);
 
-/// Runs `run` (which calls Clipper), turning an exception from Clipper into kInternal naming
-/// `operation`.
+/// Runs `run` (which calls Clipper), turning an exception from Clipper into an error naming
+/// `operation`: kInvalidArgument for its range check (a point an operation made, e.g. a long
+/// mitre, beyond the grid), kInternal for anything else.
 template <typename F>
 Status GuardClipper(std::string_view operation, F&& run) {
   try {
     run();
   } catch (const std::exception& e) {
-    return MakeError(ErrorCode::kInternal,
-                     std::string(operation) + ": Clipper failed: " + e.what());
+    const std::string what = e.what();
+    if (what.find("outside allowed range") != std::string::npos)
+      return MakeError(
+          ErrorCode::kInvalidArgument,
+          std::string(operation) + ": a point beyond the 2D grid's range (" + what + ")");
+    return MakeError(ErrorCode::kInternal, std::string(operation) + ": Clipper failed: " + what);
   } catch (...) {
     return MakeError(ErrorCode::kInternal, std::string(operation) + ": Clipper failed");
   }

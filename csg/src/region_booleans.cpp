@@ -114,32 +114,31 @@ Result<kernel::Region2> Combine(BooleanOp op, const std::vector<kernel::Region2>
 
 Result<kernel::Region2> Offset(const kernel::Region2& region, double amount, OffsetJoin join,
                                const tessellate::Fragments& fragments) {
-  if (!std::isfinite(amount) || !(std::fabs(amount) < detail::ClipperRangeLimit()))
-    return MakeError(
-        ErrorCode::kInvalidArgument,
-        "offset amount " + std::to_string(amount) + " is not finite or beyond the 2D grid's range");
-  // An operand as given has its outlines turned counter-clockwise, as OpenSCAD's
-  // fromPolygon2d does for an unsanitized polygon.
+  const double r = std::fabs(amount);
+  if (!std::isfinite(amount))
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "offset amount " + std::to_string(amount) + " is not finite");
   COONS_ASSIGN_OR_RETURN(ClipperLib::Paths paths, detail::ToClipperPaths(region));
   // The grown outlines must stay on the grid too.
   if (!region.Empty()) {
     const kernel::AABB box = kernel::Bounds(region);
     const double reach = std::max({std::fabs(box.min.x), std::fabs(box.min.y), std::fabs(box.max.x),
                                    std::fabs(box.max.y)}) +
-                         std::fabs(amount);
+                         r;
     if (!(reach < detail::ClipperRangeLimit()))
       return MakeError(ErrorCode::kInvalidArgument,
                        "offset by " + std::to_string(amount) +
                            " reaches beyond the 2D grid's range (|x|, |y| < " +
                            std::to_string(detail::ClipperRangeLimit()) + ")");
   }
+  // A region as given has its outlines turned counter-clockwise, as OpenSCAD's fromPolygon2d
+  // does for an unsanitized polygon.
   if (!region.sanitized)
     for (ClipperLib::Path& p : paths)
       if (!ClipperLib::Orientation(p)) ClipperLib::ReversePath(p);
   // OpenSCAD's offset node: the arc tolerance that gives the circle's fragment count for
   // radius |amount|, and a miter limit high enough never to square off a mitred corner.
-  const double r = std::fabs(amount);
-  const double n = tessellate::FragmentCount(r, fragments);
+  const int n = tessellate::FragmentCount(r, fragments);
   const double arcTolerance = r * (1.0 - kernel::CosDegrees(180.0 / n));
   constexpr double kMiterLimit = 1000000.0;
   ClipperLib::JoinType type = ClipperLib::jtRound;

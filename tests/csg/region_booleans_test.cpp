@@ -218,6 +218,13 @@ TEST(RegionBooleans, BadCoordinatesAreLocatedErrors) {
   auto d = Offset(Square(1), std::numeric_limits<double>::infinity(), OffsetJoin::kMiter);
   ASSERT_FALSE(d.ok());
   EXPECT_EQ(d.error().code(), ErrorCode::kInvalidArgument);
+  // A needle's mitre reaches a million times the offset, past the grid.
+  Region2 needle{{{{0, 0}, {1000, 0}, {0, 0.004}}}, true};
+  auto f = Offset(needle, 1.5e8, OffsetJoin::kMiter);
+  ASSERT_FALSE(f.ok());
+  EXPECT_EQ(f.error().code(), ErrorCode::kInvalidArgument) << f.error().ToString();
+  EXPECT_NE(f.error().message().find("beyond the 2D grid's range"), std::string::npos)
+      << f.error().message();
   // The largest coordinates the grid holds still work.
   auto e = Sanitize(Square(1, {7e13, -7e13}));
   ASSERT_TRUE(e.ok()) << e.error().ToString();
