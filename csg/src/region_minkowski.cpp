@@ -63,6 +63,72 @@ void AddInsides(const Paths& a, const Paths& b, Paths& out) {
   }
 }
 
+__extension__ using Int128 = __int128;
+
+Int128 Cross(const IntPoint& o, const IntPoint& a, const IntPoint& b) {
+  return (static_cast<Int128>(a.X) - o.X) * (static_cast<Int128>(b.Y) - o.Y) -
+         (static_cast<Int128>(a.Y) - o.Y) * (static_cast<Int128>(b.X) - o.X);
+}
+
+// The convex hull of `points`, counter-clockwise, collinear points left out (monotone chain,
+// exact on the grid).
+Path ConvexHull(Path points) {
+  std::sort(points.begin(), points.end(), [](const IntPoint& a, const IntPoint& b) {
+    return a.X < b.X || (a.X == b.X && a.Y < b.Y);
+  });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return points;
+  Path hull(2 * points.size());
+  std::size_t k = 0;
+  for (const IntPoint& p : points) {
+    while (k >= 2 && Cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && Cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+// Whether `paths` is one convex outline, counter-clockwise: its vertices, collinear ones left
+// out, are its hull's in the same cyclic order.
+bool IsConvex(const Paths& paths) {
+  if (paths.size() != 1 || paths[0].size() < 3) return false;
+  const Path& p = paths[0];
+  Path corners;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const IntPoint& prev = p[(i + p.size() - 1) % p.size()];
+    const IntPoint& next = p[(i + 1) % p.size()];
+    if (Cross(prev, p[i], next) != 0) corners.push_back(p[i]);
+  }
+  const Path hull = ConvexHull(p);
+  if (corners.size() != hull.size() || hull.size() < 3) return false;
+  const auto start = std::find(corners.begin(), corners.end(), hull[0]);
+  if (start == corners.end()) return false;
+  std::rotate(corners.begin(), start, corners.end());
+  return corners == hull;
+}
+
+// For a convex `b`: each edge of every outline of `a` swept along b, the hull of b placed at
+// both ends of the edge. The union of these convex pieces is what the quadrilaterals of
+// AddSweptQuads cover, from one piece per edge of a instead of |b| overlapping ones.
+void AddSweptEdges(const Paths& a, const Path& b, Paths& out) {
+  Path ends(2 * b.size());
+  for (const Path& outline : a) {
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+      const IntPoint& p = outline[i];
+      const IntPoint& q = outline[(i + 1) % outline.size()];
+      for (std::size_t j = 0; j < b.size(); ++j) {
+        ends[2 * j] = IntPoint(p.X + b[j].X, p.Y + b[j].Y);
+        ends[2 * j + 1] = IntPoint(q.X + b[j].X, q.Y + b[j].Y);
+      }
+      out.push_back(ConvexHull(ends));
+    }
+  }
+}
+
 // A region's outlines on the grid, counter-clockwise where it is given unsanitized (as
 // OpenSCAD's fromPolygon2d reads a polygon as given).
 Result<Paths> OperandPaths(const kernel::Region2& region, std::size_t index) {
@@ -98,9 +164,15 @@ Result<kernel::Region2> MinkowskiOfRegions(const std::vector<kernel::Region2>& o
                            " x " + std::to_string(countB) + " vertices sweep more than " +
                            std::to_string(kMaxQuads) + " quadrilaterals");
     Paths terms;
-    terms.reserve(countA * countB);
-    for (const Path& b : next)
-      for (const Path& a : sum) AddSweptQuads(a, b, terms);
+    if (IsConvex(next)) {
+      AddSweptEdges(sum, next[0], terms);
+    } else if (IsConvex(sum)) {
+      AddSweptEdges(next, sum[0], terms);
+    } else {
+      terms.reserve(countA * countB);
+      for (const Path& b : next)
+        for (const Path& a : sum) AddSweptQuads(a, b, terms);
+    }
     AddInsides(sum, next, terms);
     AddInsides(next, sum, terms);
     const bool last = k + 1 == operands.size();

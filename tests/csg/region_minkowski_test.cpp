@@ -81,6 +81,26 @@ TEST(RegionMinkowski, NonConvexAndHoledOperands) {
   EXPECT_DOUBLE_EQ(kernel::Area(*closed), 34.0 * 34.0);
 }
 
+TEST(RegionMinkowski, NonConvexPairsAgreeWithTheUnionOverAConvexSplit) {
+  // A+(B1 u B2) = (A+B1) u (A+B2): with B an L of two rectangles, the left side sums two
+  // non-convex operands (swept quadrilaterals), the right side convex ones (swept edges).
+  std::vector<Vec2> gear;
+  for (int i = 0; i < 60; ++i) {
+    const double a = i * std::numbers::pi / 30, r = i % 2 ? 9 : 10;
+    gear.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  Region2 ell = tessellate::PolygonRegion({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {0, 2}}, {});
+  auto whole = Eval(Minkowski({Leaf(tessellate::PolygonRegion(gear, {})), Leaf(ell)}));
+  ASSERT_TRUE(whole.ok()) << whole.error().ToString();
+  auto split = Eval(Union({Minkowski({Leaf(tessellate::PolygonRegion(gear, {})), Square(3, 1)}),
+                           Minkowski({Leaf(tessellate::PolygonRegion(gear, {})), Square(1, 2)})}));
+  ASSERT_TRUE(split.ok()) << split.error().ToString();
+  EXPECT_EQ(whole->outlines.size(), split->outlines.size());
+  EXPECT_NEAR(kernel::Area(*whole), kernel::Area(*split), 1e-6);
+  EXPECT_EQ(kernel::Bounds(*whole).min, kernel::Bounds(*split).min);
+  EXPECT_EQ(kernel::Bounds(*whole).max, kernel::Bounds(*split).max);
+}
+
 TEST(RegionMinkowski, ThreeOperandsAndDegenerateCounts) {
   auto three = Eval(Minkowski({Square(1, 1), Square(2, 1), Square(1, 3)}));
   ASSERT_TRUE(three.ok());
