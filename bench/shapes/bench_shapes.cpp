@@ -26,6 +26,8 @@ constexpr Scene kScenes[] = {
     {"projection_sphere_100k", "projection() rotate([10, 20, 0]) sphere(10, $fn = 320);"},
     {"projection_cut_sphere_100k",
      "projection(cut = true) rotate([10, 20, 0]) sphere(10, $fn = 320);"},
+    {"projection_two_spheres",
+     "projection() { sphere(10, $fn = 100); translate([8, 0, 3]) sphere(10, $fn = 100); }"},
     {"union_400_circles",
      "union() { for (i = [0:19], j = [0:19]) translate([i * 3, j * 3]) circle(2, $fn = 64); }"},
     {"difference_400_circles",

@@ -51,6 +51,25 @@ Result<kernel::Region2> UnionOf(std::vector<kernel::Region2> regions) {
   return Combine(BooleanOp::kUnion, regions);
 }
 
+// projection() of the 3D children, each projected alone and the regions united, as OpenSCAD
+// projects them: the shadow (or section) of a union is the union of the shadows (sections),
+// and no 3D union is needed. 2D children are left out, as OpenSCAD leaves them.
+Result<kernel::Region2> ProjectChildren(const Node& node, bool cut, ShapeContext& ctx) {
+  if (!ctx.solidOfChild) return MakeError(ErrorCode::kInternal, "projection needs a 3D evaluation");
+  std::vector<kernel::Region2> regions;
+  const auto& children = node.children();
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    const NodePtr& c = children[i];
+    if (!c || DimOf(c, ctx) != Dimension::k3) continue;
+    Result<kernel::Mesh> solid = ctx.solidOfChild(node, i);
+    if (!solid.ok()) return std::move(solid).error();
+    Result<kernel::Region2> r = Project(solid.value(), cut);
+    if (!r.ok()) return std::move(r).error().At(c->loc()).WithParent(Label(i, *c));
+    if (!r->Empty()) regions.push_back(std::move(r).value());
+  }
+  return UnionOf(std::move(regions));
+}
+
 }  // namespace
 
 Result<kernel::Region2> EvaluateShapes(const std::vector<NodePtr>& children, ShapeContext& ctx) {
@@ -109,10 +128,7 @@ Result<kernel::Region2> EvaluateShape(const NodePtr& node, const kernel::Transfo
             return kernel::Transformed(r, xf);
           },
           [&](const ProjectionNode& p) -> Result<kernel::Region2> {
-            if (!ctx.solidOf)
-              return MakeError(ErrorCode::kInternal, "projection needs a 3D evaluation");
-            COONS_ASSIGN_OR_RETURN(kernel::Mesh solid, ctx.solidOf(*node));
-            COONS_ASSIGN_OR_RETURN(kernel::Region2 r, Project(solid, p.cut));
+            COONS_ASSIGN_OR_RETURN(kernel::Region2 r, ProjectChildren(*node, p.cut, ctx));
             return kernel::Transformed(r, xf);
           },
           [&](const ResizeNode& rs) -> Result<kernel::Region2> {

@@ -118,6 +118,21 @@ TEST(Projection, ShadowOfOverhangs) {
   EXPECT_DOUBLE_EQ(kernel::Area(*r), 20.0);
 }
 
+TEST(Projection, OverlappingChildrenAreUnited) {
+  // Two 10 x 10 x 10 cubes overlapping in 5 x 5 x 10, and a 2D child, which is left out.
+  std::vector<NodePtr> children = {
+      Cube({10, 10, 10}, true), Translate({5, 5, 0}, {Cube({10, 10, 10}, true)}),
+      Shape(kernel::Region2{{{{50, 50}, {60, 50}, {60, 60}}}, true}, "polygon")};
+  for (bool cut : {false, true}) {
+    SCOPED_TRACE(cut);
+    auto r = Eval(Project(cut, children));
+    ASSERT_TRUE(r.ok()) << r.error().ToString();
+    ASSERT_EQ(r->outlines.size(), 1u);
+    EXPECT_EQ(r->outlines[0].size(), 8u);
+    EXPECT_DOUBLE_EQ(kernel::Area(*r), 175.0);
+  }
+}
+
 TEST(Projection, SectionOfACubeThroughAndOnThePlane) {
   for (double z : {-5.0, 0.0, -10.0}) {  // through the middle, bottom on z = 0, top on z = 0
     SCOPED_TRACE(z);
