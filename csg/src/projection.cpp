@@ -43,8 +43,11 @@ class EdgeChains {
       while (!out[start].empty()) {
         ClipperLib::Path loop;
         std::uint32_t at = start;
-        do {  // balanced in and out, so the walk can only end back at start
+        // With as many edges in as out at every point the walk can only end back at start;
+        // an open mesh (the precondition broken) ends it early, the path closed as it is.
+        do {
           loop.push_back(points_[at]);
+          if (out[at].empty()) break;
           const std::uint32_t next = out[at].back();
           out[at].pop_back();
           at = next;

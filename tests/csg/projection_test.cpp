@@ -168,6 +168,19 @@ TEST(Projection, SectionOfADrilledCubeHasAHole) {
   EXPECT_NEAR(kernel::Area(*r), 400.0 - HoleArea(5), 1e-3);
 }
 
+TEST(Projection, AnOpenMeshDoesNotCrash) {
+  // A cube without its top and one side: not a solid, but projection must still answer.
+  auto cube = Evaluate(Cube({4, 4, 4}, true));
+  ASSERT_TRUE(cube.ok());
+  auto open = std::make_shared<kernel::Mesh>(cube->mesh);
+  open->triangles.resize(open->triangles.size() - 4);
+  open->sourceIds.clear();
+  for (bool cut : {false, true}) {
+    auto r = Eval(Project(cut, {FromMesh(open, "import")}));
+    if (r.ok()) EXPECT_TRUE(r->sanitized || r->Empty());
+  }
+}
+
 TEST(Projection, LargeMeshes) {
   // About 100k triangles: a sphere of 320 fragments (160 rings), shadow and section.
   const NodePtr solid = Rotate({10, 20, 0}, {Sphere(10, {.fn = 320})});
