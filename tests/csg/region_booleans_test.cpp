@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "coons/csg/evaluate.h"
 #include "coons/tessellate/shapes.h"
 
 namespace coons::csg {
@@ -229,6 +230,31 @@ TEST(RegionBooleans, BadCoordinatesAreLocatedErrors) {
   auto e = Sanitize(Square(1, {7e13, -7e13}));
   ASSERT_TRUE(e.ok()) << e.error().ToString();
   EXPECT_EQ(e->outlines.size(), 1u);
+}
+
+TEST(RegionBooleans, TransformsAndMirrorsKeepOrientation) {
+  // An L of area 51 with a 2 x 2 square hole cut from its corner block, mirrored in x,
+  // rotated and scaled by (2, 0.5): area 51 - 4 (scale's determinant 1), still CCW outside.
+  NodePtr ell =
+      Shape(tessellate::PolygonRegion({{0, 0}, {10, 0}, {10, 3}, {3, 3}, {3, 10}, {0, 10}}, {}),
+            "polygon");
+  NodePtr holed = Difference({ell, Shape(Square(2, {0.5, 0.5}), "square")});
+  for (const NodePtr& n :
+       {Mirror({1, 0, 0}, {holed}), Mirror({1, 1, 0}, {holed}),
+        Rotate({0, 0, 30}, {Scale({2, 0.5, 1}, {Mirror({0, 1, 0}, {holed})})})}) {
+    auto r = EvaluateShape(n);
+    ASSERT_TRUE(r.ok()) << r.error().ToString();
+    ASSERT_EQ(r->region.outlines.size(), 2u);
+    EXPECT_GT(kernel::SignedArea(r->region.outlines[0]), 0.0);
+    EXPECT_LT(kernel::SignedArea(r->region.outlines[1]), 0.0);
+    // The transform reaches the leaves before the grid: a rotated vertex is truncated by less
+    // than a step per axis.
+    EXPECT_NEAR(kernel::Area(r->region), 47.0, 2 * 80 * kStep);
+  }
+  auto m = EvaluateShape(Mirror({1, 0, 0}, {holed}));
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(kernel::Bounds(m->region).min, kernel::Vec3(-10, 0, 0));
+  EXPECT_EQ(kernel::Bounds(m->region).max, kernel::Vec3(0, 10, 0));
 }
 
 TEST(RegionBooleans, NoOperandsAndOneOperand) {
