@@ -215,8 +215,9 @@ Result<InstancePtr> Offset(ModuleCall& call) {
   t += ", " + disc.Dump();
   csg::OffsetNode node;
   node.amount = delta;
-  node.join = radius ? csg::OffsetJoin::kRound
-                     : chamfer ? csg::OffsetJoin::kChamfer : csg::OffsetJoin::kMiter;
+  node.join = radius    ? csg::OffsetJoin::kRound
+              : chamfer ? csg::OffsetJoin::kChamfer
+                        : csg::OffsetJoin::kMiter;
   node.fragments = disc.fragments();
   return MakeInstance(call, "offset", std::move(t), csg::NodeKind(std::move(node)));
 }
