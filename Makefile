@@ -29,12 +29,12 @@ ASAN_EXCLUDE_TESTS ?= ^DeepNesting\.(ExpressionsNestUpToTheLimitTooWithinAStatem
 # Debian packages the build, the tests and the benchmarks need.
 PACKAGES := cmake make g++ pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev \
-  libglm-dev libtbb-dev ccache \
+  libglm-dev libtbb-dev ccache libpolyclipping-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libpng-dev nlohmann-json3-dev libcli11-dev \
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev \
   libosmesa6-dev libsisl-dev libosd-dev libopenmesh-dev \
-  lib3mf-dev libzip-dev libxml2-dev libpolyclipping-dev assimp-utils libtinyobjloader-dev \
+  lib3mf-dev libzip-dev libxml2-dev assimp-utils libtinyobjloader-dev \
   libassimp-dev libfreetype-dev libharfbuzz-dev libfontconfig-dev fonts-liberation2
 
 .PHONY: all deps node-deps configure build run test check test-release test-asan asan-build bench clean

@@ -6,6 +6,7 @@
 #include "coons/kernel/convex_hull.h"
 #include "coons/kernel/overloaded.h"
 #include "projection.h"
+#include "region_minkowski.h"
 
 namespace coons::csg::detail {
 namespace {
@@ -48,6 +49,25 @@ Result<kernel::Region2> UnionOf(std::vector<kernel::Region2> regions) {
   if (regions.empty()) return kernel::Region2{};
   if (regions.size() == 1 && regions[0].sanitized) return std::move(regions[0]);
   return Combine(BooleanOp::kUnion, regions);
+}
+
+// projection() of the 3D children, each projected alone and the regions united, as OpenSCAD
+// projects them: the shadow (or section) of a union is the union of the shadows (sections),
+// and no 3D union is needed. 2D children are left out, as OpenSCAD leaves them.
+Result<kernel::Region2> ProjectChildren(const Node& node, bool cut, ShapeContext& ctx) {
+  if (!ctx.solidOfChild) return MakeError(ErrorCode::kInternal, "projection needs a 3D evaluation");
+  std::vector<kernel::Region2> regions;
+  const auto& children = node.children();
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    const NodePtr& c = children[i];
+    if (!c || DimOf(c, ctx) != Dimension::k3) continue;
+    Result<kernel::Mesh> solid = ctx.solidOfChild(node, i);
+    if (!solid.ok()) return std::move(solid).error();
+    Result<kernel::Region2> r = Project(solid.value(), cut);
+    if (!r.ok()) return std::move(r).error().At(c->loc()).WithParent(Label(i, *c));
+    if (!r->Empty()) regions.push_back(std::move(r).value());
+  }
+  return UnionOf(std::move(regions));
 }
 
 }  // namespace
@@ -101,13 +121,14 @@ Result<kernel::Region2> EvaluateShape(const NodePtr& node, const kernel::Transfo
             return out;
           },
           [&](const MinkowskiNode&) -> Result<kernel::Region2> {
-            return MakeError(ErrorCode::kUnsupported, "2D minkowski is not supported yet");
+            // In the node's own frame, then placed: a translation must move the sum once,
+            // not once per operand.
+            COONS_ASSIGN_OR_RETURN(auto regions, ChildRegions(*node, kernel::Transform(), ctx));
+            COONS_ASSIGN_OR_RETURN(kernel::Region2 r, MinkowskiOfRegions(regions));
+            return kernel::Transformed(r, xf);
           },
           [&](const ProjectionNode& p) -> Result<kernel::Region2> {
-            if (!ctx.solidOf)
-              return MakeError(ErrorCode::kInternal, "projection needs a 3D evaluation");
-            COONS_ASSIGN_OR_RETURN(kernel::Mesh solid, ctx.solidOf(*node));
-            COONS_ASSIGN_OR_RETURN(kernel::Region2 r, Project(solid, p.cut));
+            COONS_ASSIGN_OR_RETURN(kernel::Region2 r, ProjectChildren(*node, p.cut, ctx));
             return kernel::Transformed(r, xf);
           },
           [&](const ResizeNode& rs) -> Result<kernel::Region2> {
