@@ -303,7 +303,8 @@ void DumpOne(const NodePtr& node, std::size_t depth, std::ostringstream& out) {
             out << "(height=" << s.height << ", center=" << (s.center ? "true" : "false")
                 << ", twist=" << s.twist << ", slices=" << s.slices << ", segments=" << s.segments
                 << ", scale=[" << s.scale.x << ", " << s.scale.y << "], v=[" << s.direction.x
-                << ", " << s.direction.y << ", " << s.direction.z << "])";
+                << ", " << s.direction.y << ", " << s.direction.z << "], $fn=" << s.fragments.fn
+                << ", $fa=" << s.fragments.fa << ", $fs=" << s.fragments.fs << ")";
           },
           [&](const RotateExtrudeNode& e) {
             const tessellate::RotateExtrudeSpec& s = e.spec;

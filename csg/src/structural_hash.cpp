@@ -126,6 +126,7 @@ std::uint64_t HashOne(const Node& node,
                           h.Num(s.scale.x);
                           h.Num(s.scale.y);
                           h.Vec(s.direction);
+                          h.Frag(s.fragments);
                         },
                         [&](const RotateExtrudeNode& e) {
                           h.Num(e.spec.angle);

@@ -163,20 +163,20 @@ TEST(ScadInstance, BackgroundIsLeftOutHighlightKept) {
 TEST(ScadInstance, UnsupportedGivesItsLocatedError) {
   InstanceBuilder b;
   Instance ext;
-  ext.name = "linear_extrude";
+  ext.name = "roof";
   ext.dumpArgs = "height = 10";
   ext.loc = At(4, 3);
   ext.unsupported =
-      MakeError(ErrorCode::kUnsupported, "linear_extrude is not supported yet").At(ext.loc);
+      MakeError(ErrorCode::kUnsupported, "roof is not supported yet").At(ext.loc);
   InstancePtr e = b.Make(std::move(ext));
   auto node = ToCsg(b.Group({Cube(b, 1), Translate(b, {1, 1, 1}, {e}, "t")}, At(1)));
   ASSERT_FALSE(node.ok());
   EXPECT_EQ(node.error().code(), ErrorCode::kUnsupported);
-  EXPECT_EQ(node.error().ToString(), "t.scad:4:3: linear_extrude is not supported yet");
+  EXPECT_EQ(node.error().ToString(), "t.scad:4:3: roof is not supported yet");
   // Under % it is not part of the geometry, so nothing fails.
   EXPECT_TRUE(ToCsg(b.Group({Cube(b, 1), b.WithModifiers(e, Modifiers{true, false})}, At(1))).ok());
   // The dump keeps it.
-  EXPECT_EQ(DumpCsg(e), "linear_extrude(height = 10);\n");
+  EXPECT_EQ(DumpCsg(e), "roof(height = 10);\n");
 }
 
 // Runs `body` on a thread with a 256 KB stack: deep recursion there would crash the test.

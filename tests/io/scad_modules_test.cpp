@@ -252,10 +252,16 @@ TEST(ScadModules, PendingGeometryIsKeptAndUnsupported) {
             "linear_extrude(height = 10, twist = 30, $fn = 0, $fa = 12, $fs = 2) {\n"
             "\tsquare(size = [10, 10], center = true);\n"
             "}\n");
+  // linear_extrude converts to its node with the resolved spec (slices left to the rule).
   auto node = ToCsg(*ext);
-  ASSERT_FALSE(node.ok());
-  EXPECT_EQ(node.error().code(), ErrorCode::kUnsupported);
-  EXPECT_EQ(node.error().ToString(), "m.scad:3:5: linear_extrude is not supported yet");
+  ASSERT_TRUE(node.ok()) << node.error().ToString();
+  const auto* le = std::get_if<csg::LinearExtrudeNode>(&(*node)->kind());
+  ASSERT_NE(le, nullptr);
+  EXPECT_EQ(le->spec.height, 10.0);
+  EXPECT_EQ(le->spec.twist, 30.0);
+  EXPECT_EQ(le->spec.slices, 0u);
+  EXPECT_EQ(le->spec.direction, kernel::Vec3(0, 0, 1));
+  EXPECT_EQ((*node)->children().size(), 1u);
   EXPECT_EQ(h.Dump("rotate_extrude", {}),
             "rotate_extrude(angle = 360, start = 180, convexity = 2, $fn = 0, $fa = 12, $fs = 2);");
   EXPECT_EQ(h.Dump("resize", {Pos(V({5, 0})), Arg("auto", Value::Bool(true))}),

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "coons/tessellate/extrusion.h"
 #include "coons/tessellate/shapes.h"
 #include "module_support.h"
 #include "module_tables.h"
@@ -304,7 +305,18 @@ Result<InstancePtr> LinearExtrude(ModuleCall& call) {
     t += ", scale = " + DumpNumber(scale[0]);
   if (!(slicesIn && segmentsIn)) t += ", " + disc.Dump();
   if (convexity > 1) t += ", convexity = " + std::to_string(convexity);
-  return MakeUnsupported(call, "linear_extrude", std::move(t));
+  tessellate::LinearExtrudeSpec spec;
+  spec.height = len;
+  if (len > 0) spec.direction = kernel::Vec3(dir[0] / len, dir[1] / len, dir[2] / len);
+  spec.center = center;
+  spec.twist = twist;
+  if (slicesIn) spec.slices = clampUnsigned(*slicesIn, 1);  // else OpenSCAD's slice rule
+  if (segmentsIn) spec.segments = clampUnsigned(*segmentsIn, 0);
+  spec.scale = kernel::Vec2(scale[0], scale[1]);
+  spec.fragments = disc.fragments();
+  spec.convexity = static_cast<int>(std::min<unsigned>(convexity, 2147483647u));
+  return MakeInstance(call, "linear_extrude", std::move(t),
+                      csg::NodeKind(csg::LinearExtrudeNode{spec, {}}));
 }
 
 Result<InstancePtr> RotateExtrude(ModuleCall& call) {
@@ -335,9 +347,15 @@ Result<InstancePtr> RotateExtrude(ModuleCall& call) {
         "In future releases, rotational extrusion without \"angle\" will start at zero, the +X "
         "axis.  Set start=180 to explicitly start on the -X axis.",
         {});
-  return MakeUnsupported(call, "rotate_extrude",
-                         "angle = " + DumpNumber(angle) + ", start = " + DumpNumber(start) +
-                             ", convexity = " + std::to_string(convexity) + ", " + disc.Dump());
+  tessellate::RotateExtrudeSpec spec;
+  spec.angle = angle;
+  spec.start = start;
+  spec.fragments = disc.fragments();
+  spec.convexity = convexity;
+  std::string t = "angle = " + DumpNumber(angle) + ", start = " + DumpNumber(start) +
+                  ", convexity = " + std::to_string(convexity) + ", " + disc.Dump();
+  return MakeInstance(call, "rotate_extrude", std::move(t),
+                      csg::NodeKind(csg::RotateExtrudeNode{spec, {}}));
 }
 
 Result<InstancePtr> Hull(ModuleCall& call) {
