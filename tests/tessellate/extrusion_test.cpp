@@ -188,6 +188,20 @@ TEST(LinearExtrude, ScaleZeroIsAnApex) {
   EXPECT_NEAR(kernel::SignedVolume(m), NgonArea(10, 4) * 6 / 3, 1e-9);
 }
 
+TEST(LinearExtrude, EachOutlineHasItsOwnApex) {
+  // Outer and hole cones meet at one point: one apex vertex each, so both stay manifold.
+  LinearExtrudeSpec s;
+  s.height = 5;
+  s.twist = 90;
+  s.scale = Vec2(0.0);
+  const Region2 r = WithHole(SquareRegion({10, 10}, true), CircleRegion(2, Fn(8)));
+  const Mesh m = Linear(r, s);
+  ExpectValid(m);
+  EXPECT_EQ(m.VertexCount(), 12u * LinearExtrudeSlices(r, s) + 2u);
+  s.slices = 400;
+  EXPECT_NEAR(kernel::SignedVolume(Linear(r, s)), (100 - NgonArea(8, 2)) * 5 / 3, 0.01 * 150);
+}
+
 TEST(LinearExtrude, TwistToAnApexMatchesOpenScad) {
   LinearExtrudeSpec s;
   s.height = 10;
