@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <string>
 
 #include "coons/kernel/mesh_checks.h"
@@ -318,6 +319,30 @@ TEST(LinearExtrude, ValidateNamesTheRule) {
   EXPECT_EQ(Validate(r).error().message(), "rotate_extrude angle must be in [-360, 360] (got 400)");
 }
 
+// Random star-shaped profiles with holes, random twist, scale and slices: every solid valid.
+TEST(LinearExtrude, RandomProfilesGiveValidSolids) {
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 24; ++trial) {
+    SCOPED_TRACE(trial);
+    Outline2 star;
+    const int n = 5 + trial * 3;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * kernel::kPi * i / n, r = 4 + 4 * unit(rng);
+      star.push_back({r * std::cos(a) + 1, r * std::sin(a)});
+    }
+    Region2 r{{star}, true};
+    if (trial % 2) r = WithHole(r, Translated(CircleRegion(1 + unit(rng), Fn(5 + trial)), 1, 0));
+    LinearExtrudeSpec s;
+    s.height = 1 + 10 * unit(rng);
+    s.twist = 720 * unit(rng) - 360;
+    s.slices = 0;  // OpenSCAD's rule: at most 12 degrees a slice here
+    s.scale = trial % 3 == 0 ? Vec2(0.0) : Vec2(0.2 + 2 * unit(rng), 0.2 + 2 * unit(rng));
+    s.center = trial % 4 == 1;
+    ExpectValid(Linear(r, s));
+  }
+}
+
 // rotate_extrude of a polygon is n sin(angle / n) A xc (xc its centroid's distance from the
 // axis): the flat quads of each fragment cut the circle by chords. Pappus' 2 pi xc A is the
 // limit.
@@ -396,6 +421,36 @@ TEST(RotateExtrude, HoleWithEndCaps) {
   const Mesh m = Rotate(r, s);
   ExpectLikeOpenScad("re_hole", m);
   EXPECT_NEAR(kernel::SignedVolume(m), RevolvedVolume(9, 270, 16 - NgonArea(6, 1), 4), 1e-9);
+}
+
+TEST(RotateExtrude, RandomProfilesGiveValidSolids) {
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 16; ++trial) {
+    SCOPED_TRACE(trial);
+    Outline2 star;
+    const int n = 5 + trial * 2;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * kernel::kPi * i / n, r = 2 + 2 * unit(rng);
+      star.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    // Left of the axis on odd trials; touching it (at its leftmost or rightmost vertex) on
+    // trials 0, 1, 4, 5, ...
+    double minX = INFINITY, maxX = -INFINITY;
+    for (const Vec2& p : star) {
+      minX = std::min(minX, p.x);
+      maxX = std::max(maxX, p.x);
+    }
+    const bool left = trial % 2 == 1, touch = trial % 4 < 2;
+    const double shift = touch ? (left ? -maxX : -minX) : (left ? -5.0 : 5.0);
+    Region2 r = Translated(Region2{{star}, true}, shift, 0);
+    if (trial % 3 == 0 && !touch) r = WithHole(r, Translated(CircleRegion(1, Fn(6)), shift, 0));
+    RotateExtrudeSpec s;
+    s.angle = trial % 5 == 0 ? 360 : 720 * unit(rng) - 360;
+    s.start = 360 * unit(rng);
+    s.fragments = Fn(3 + trial);
+    ExpectValid(Rotate(r, s));
+  }
 }
 
 TEST(RotateExtrude, LimitsAndEmpty) {
