@@ -255,15 +255,16 @@ void SplitFoldedTop(kernel::Mesh& m, std::size_t firstTriangle, std::uint32_t to
 
 }  // namespace
 
-Result<kernel::Mesh> LinearExtrudeMesh(const kernel::Region2& profile,
-                                       const LinearExtrudeSpec& spec, std::uint64_t maxTriangles) {
+Result<kernel::Mesh> LinearExtrudeMesh(const kernel::Region2& given, const LinearExtrudeSpec& spec,
+                                       std::uint64_t maxTriangles) {
   COONS_RETURN_IF_ERROR(Validate(spec));
   kernel::Mesh mesh;
-  if (!(spec.height * spec.direction.z > 0.0) || profile.Empty()) return mesh;
-  if (!profile.sanitized)
+  if (!(spec.height * spec.direction.z > 0.0) || given.Empty()) return mesh;
+  if (!given.sanitized)
     return MakeError(ErrorCode::kInvalidArgument,
                      "linear_extrude needs a sanitized profile (simple outlines, CCW outer "
                      "boundaries, CW holes)");
+  const kernel::Region2 profile = JoinTouchingOutlines(given);
   const std::uint32_t n = LinearExtrudeSlices(profile, spec);
   const Numbering num = Number(profile);
   const double count = static_cast<double>(num.count);
@@ -343,15 +344,16 @@ Result<kernel::Mesh> LinearExtrudeMesh(const kernel::Region2& profile,
   return mesh;
 }
 
-Result<kernel::Mesh> RotateExtrudeMesh(const kernel::Region2& profile,
-                                       const RotateExtrudeSpec& spec, std::uint64_t maxTriangles) {
+Result<kernel::Mesh> RotateExtrudeMesh(const kernel::Region2& given, const RotateExtrudeSpec& spec,
+                                       std::uint64_t maxTriangles) {
   COONS_RETURN_IF_ERROR(Validate(spec));
   kernel::Mesh mesh;
-  if (profile.Empty() || spec.angle == 0.0) return mesh;  // OpenSCAD draws nothing for 0
-  if (!profile.sanitized)
+  if (given.Empty() || spec.angle == 0.0) return mesh;  // OpenSCAD draws nothing for 0
+  if (!given.sanitized)
     return MakeError(ErrorCode::kInvalidArgument,
                      "rotate_extrude needs a sanitized profile (simple outlines, CCW outer "
                      "boundaries, CW holes)");
+  const kernel::Region2 profile = JoinTouchingOutlines(given);
   double minX = 0.0, maxX = 0.0;
   for (const kernel::Outline2& o : profile.outlines)
     for (const Vec2& v : o) {

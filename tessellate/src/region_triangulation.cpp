@@ -214,6 +214,66 @@ Status ClipEars(const std::vector<Vec2>& pts, const std::vector<std::uint32_t>& 
 
 }  // namespace
 
+kernel::Region2 JoinTouchingOutlines(const kernel::Region2& region) {
+  // Every vertex with its successor; reconnecting two occurrences of a point swaps their
+  // successors, which joins two outlines into one or splits one into two.
+  std::vector<Vec2> pts;
+  std::vector<std::size_t> next, prev;
+  for (const kernel::Outline2& o : region.outlines) {
+    const std::size_t base = pts.size();
+    for (std::size_t i = 0; i < o.size(); ++i) {
+      pts.push_back(o[i]);
+      next.push_back(base + (i + 1) % o.size());
+      prev.push_back(base + (i + o.size() - 1) % o.size());
+    }
+  }
+  std::vector<std::size_t> order(pts.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return pts[a].x < pts[b].x || (pts[a].x == pts[b].x && pts[a].y < pts[b].y);
+  });
+  bool changed = false;
+  for (std::size_t s = 0; s < order.size();) {
+    std::size_t e = s + 1;
+    while (e < order.size() && pts[order[e]] == pts[order[s]]) ++e;
+    // Each pair of occurrences whose wedges overlap is reconnected (a few rounds settle
+    // points where more than two outlines meet).
+    for (int round = 0; round < 4 && e - s > 1; ++round) {
+      bool swapped = false;
+      for (std::size_t a = s; a < e; ++a)
+        for (std::size_t b = a + 1; b < e; ++b) {
+          const std::size_t i = order[a], j = order[b];
+          const Vec2 &p = pts[i], &pi = pts[prev[i]], &ni = pts[next[i]];
+          const Vec2 &pj = pts[prev[j]], &nj = pts[next[j]];
+          if (pi == p || ni == p || pj == p || nj == p) continue;
+          const bool overlap = InWedge(pi, p, ni, pj) || InWedge(pi, p, ni, nj) ||
+                               InWedge(pj, p, nj, pi) || InWedge(pj, p, nj, ni);
+          if (!overlap) continue;
+          std::swap(next[i], next[j]);
+          prev[next[i]] = i;
+          prev[next[j]] = j;
+          swapped = changed = true;
+        }
+      if (!swapped) break;
+    }
+    s = e;
+  }
+  if (!changed) return region;
+  kernel::Region2 out;
+  out.sanitized = region.sanitized;
+  std::vector<bool> used(pts.size(), false);
+  for (std::size_t start = 0; start < pts.size(); ++start) {
+    if (used[start]) continue;
+    kernel::Outline2 o;
+    for (std::size_t k = start; !used[k]; k = next[k]) {
+      used[k] = true;
+      o.push_back(pts[k]);
+    }
+    out.outlines.push_back(std::move(o));
+  }
+  return out;
+}
+
 Result<std::vector<kernel::Triangle>> TriangulateRegion(const kernel::Region2& region) {
   std::vector<Vec2> pts;
   std::vector<std::vector<std::uint32_t>> rings;

@@ -270,6 +270,29 @@ TEST(LinearExtrude, HolesAndSeveralOutlines) {
   EXPECT_NEAR(kernel::SignedVolume(m2), 14.0, 1e-9);
 }
 
+TEST(LinearExtrude, OutlinesTouchingAtAVertex) {
+  // A hole touching the outer boundary at (5, 0), a square touching at (10, 10): each wedge at
+  // the shared points gets its own vertices, so the solid is 2-manifold.
+  Region2 r{{{{0, 0}, {5, 0}, {10, 0}, {10, 10}, {0, 10}}}, true};
+  r.outlines.push_back({{5, 0}, {3, 4}, {7, 4}});
+  r.outlines.push_back({{10, 10}, {12, 10}, {12, 12}, {10, 12}});
+  LinearExtrudeSpec s;
+  s.height = 2;
+  const Mesh m = Linear(r, s);
+  ExpectValid(m);
+  EXPECT_NEAR(kernel::SignedVolume(m), (100 - 8 + 4) * 2, 1e-9);
+  s.twist = 30;
+  s.scale = Vec2(0.5);
+  ExpectValid(Linear(r, s));
+  RotateExtrudeSpec rs;
+  rs.angle = 120;
+  rs.fragments = Fn(12);
+  const Mesh t = Rotate(Translated(r, 1, 0), rs);
+  ExpectValid(t);
+  rs.angle = 360;
+  ExpectValid(Rotate(Translated(r, 1, 0), rs));
+}
+
 TEST(LinearExtrude, DirectionShearsAndEmptyCases) {
   LinearExtrudeSpec s;
   s.height = 2;

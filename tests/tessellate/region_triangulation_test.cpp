@@ -117,6 +117,27 @@ TEST(RegionTriangulation, RandomStarsWithHoles) {
   }
 }
 
+// The outer boundary with a vertex at (5, 0), a triangular hole touching it there, and a
+// second square touching the first at its corner (10, 10) from outside.
+Region2 TouchingRegion() {
+  Region2 r{{{{0, 0}, {5, 0}, {10, 0}, {10, 10}, {0, 10}}}, true};
+  AddHole(r, Region2{{{{5, 0}, {7, 4}, {3, 4}}}, true});
+  r.outlines.push_back({{10, 10}, {12, 10}, {12, 12}, {10, 12}});
+  return r;
+}
+
+TEST(RegionTriangulation, TouchingOutlinesAreJoinedWhereTheyShareAWedge) {
+  const Region2 joined = JoinTouchingOutlines(TouchingRegion());
+  // The hole joins its outline; the square touching from outside stays apart.
+  ASSERT_EQ(joined.outlines.size(), 2u);
+  EXPECT_EQ(joined.outlines[0].size() + joined.outlines[1].size(), 12u);
+  EXPECT_NEAR(kernel::Area(joined), 100 - 8 + 4, 1e-12);
+  ExpectTiles(joined);
+  // Untouched regions come back as they are.
+  const Region2 plain = SquareRegion({1, 1}, false);
+  EXPECT_EQ(JoinTouchingOutlines(plain), plain);
+}
+
 TEST(RegionTriangulation, AHoleOutsideEveryOutlineFails) {
   Region2 r{{}, true};
   AddHole(r, SquareRegion({1, 1}, false));
