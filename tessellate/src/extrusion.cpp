@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -253,6 +252,38 @@ void SplitFoldedTop(kernel::Mesh& m, std::size_t firstTriangle, std::uint32_t to
   }
 }
 
+// The top vertices of outline `o` when a scale axis is 0: the outline collapses onto a point
+// (both axes) or a segment, and vertices that land on the same spot (up to the rounding of
+// the symmetric points' coordinates) are one vertex.
+void CollapsedTop(const kernel::Outline2& o, const Layer2& xf, const Vec3& offset,
+                  const Vec2& scale, std::vector<Vec3>& positions, std::uint32_t* top) {
+  std::vector<std::pair<double, std::size_t>> along(o.size());
+  double extent = 0.0;
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    const Vec2 p = xf.Apply(o[i]);
+    const double c = scale.x == 0.0 && scale.y == 0.0 ? 0.0 : scale.x == 0.0 ? p.y : p.x;
+    along[i] = {c, i};
+    extent = std::max(extent, std::fabs(c));
+  }
+  std::sort(along.begin(), along.end());
+  std::vector<std::size_t> rep(o.size());
+  for (std::size_t s = 0; s < along.size();) {
+    std::size_t e = s + 1;
+    while (e < along.size() && along[e].first - along[e - 1].first <= 1e-9 * extent) ++e;
+    std::size_t first = along[s].second;
+    for (std::size_t m = s; m < e; ++m) first = std::min(first, along[m].second);
+    for (std::size_t m = s; m < e; ++m) rep[along[m].second] = first;
+    s = e;
+  }
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    if (rep[i] != i) continue;
+    const Vec2 p = xf.Apply(o[i]);
+    top[i] = static_cast<std::uint32_t>(positions.size());
+    positions.push_back(Vec3(p.x + offset.x, p.y + offset.y, offset.z));
+  }
+  for (std::size_t i = 0; i < o.size(); ++i) top[i] = top[rep[i]];
+}
+
 }  // namespace
 
 Result<kernel::Mesh> LinearExtrudeMesh(const kernel::Region2& given, const LinearExtrudeSpec& spec,
@@ -287,19 +318,15 @@ Result<kernel::Mesh> LinearExtrudeMesh(const kernel::Region2& given, const Linea
     const Layer2 xf = LayerTransform(spec, j, n);
     const Vec3 offset = h1 + (h2 - h1) * static_cast<double>(j) / static_cast<double>(n);
     for (std::size_t k = 0; k < profile.outlines.size(); ++k) {
-      std::map<std::pair<double, double>, std::uint32_t> seen;
-      for (std::size_t i = 0; i < profile.outlines[k].size(); ++i) {
-        const Vec2 p = xf.Apply(profile.outlines[k][i]);
-        const Vec3 pos(p.x + offset.x, p.y + offset.y, offset.z);
-        if (j == n && collapsed) {
-          auto [it, fresh] =
-              seen.try_emplace({pos.x, pos.y}, static_cast<std::uint32_t>(mesh.positions.size()));
-          top[num.start[k] + i] = it->second;
-          if (!fresh) continue;
-        } else if (j == n) {
-          top[num.start[k] + i] = static_cast<std::uint32_t>(mesh.positions.size());
-        }
-        mesh.positions.push_back(pos);
+      const kernel::Outline2& o = profile.outlines[k];
+      if (j == n && collapsed) {
+        CollapsedTop(o, xf, offset, spec.scale, mesh.positions, &top[num.start[k]]);
+        continue;
+      }
+      for (std::size_t i = 0; i < o.size(); ++i) {
+        const Vec2 p = xf.Apply(o[i]);
+        if (j == n) top[num.start[k] + i] = static_cast<std::uint32_t>(mesh.positions.size());
+        mesh.positions.push_back(Vec3(p.x + offset.x, p.y + offset.y, offset.z));
       }
     }
   }

@@ -241,6 +241,13 @@ TEST(LinearExtrude, NonUniformScale) {
   const Mesh wedge = Linear(SquareRegion({2, 2}, true), w);
   ExpectLikeOpenScad("le_scale_x0", wedge);
   EXPECT_NEAR(kernel::SignedVolume(wedge), 8.0, 1e-9);
+  // A circle folded onto a segment, with and without twist: the fold's two sides meet.
+  LinearExtrudeSpec fold;
+  fold.height = 3;
+  fold.scale = Vec2(1.5, 0);
+  ExpectValid(Linear(CircleRegion(2, Fn(17)), fold));
+  fold.twist = 90;
+  ExpectValid(Linear(Translated(CircleRegion(2, Fn(17)), 1, 0.5), fold));
 }
 
 TEST(LinearExtrude, ConicalTwistMatchesOpenScad) {

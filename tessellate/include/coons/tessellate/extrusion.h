@@ -65,15 +65,24 @@ Status Validate(const LinearExtrudeSpec& s);
 Status Validate(const RotateExtrudeSpec& s);
 
 /// The closed, outward, 2-manifold solid of the extrusion of `profile` (a sanitized region,
-/// see kernel::Region2), with OpenSCAD 2021.01's vertices. Caps are triangulated with
-/// TriangulateRegion; side quads are split along their shorter diagonal as OpenSCAD does. A
-/// collapsed top (scale 0) becomes one apex per outline; rotate_extrude profile vertices on
-/// the axis (x = 0) become one vertex each, shared by every ring. An empty profile gives an
-/// empty mesh. Vertices are shared where OpenSCAD's coincide, so counts compare. Triangles beyond
-/// `maxTriangles` (counted before anything is built; also above 2^31 vertices or triangles) give
-/// kLimitExceeded. Errors: those of Validate;
-/// kInvalidArgument for a rotate_extrude profile with points on both sides of the axis
-/// ("all points for rotate_extrude() must have the same X coordinate sign (range is -2 -> 3)").
+/// see kernel::Region2), with OpenSCAD 2021.01's vertices:
+/// - outlines touching at a vertex are first reconnected (JoinTouchingOutlines), so that each
+///   wedge of the region there has its own vertex;
+/// - caps are triangulated with TriangulateRegion; side quads are split along their shorter
+///   diagonal, ties and collapsed tops as OpenSCAD splits them;
+/// - a top collapsed by scale 0 is one apex per outline; with one scale axis 0 the top folds
+///   onto a segment, whose two sides are split at each other's vertices (T-junctions closed;
+///   exact for convex outlines, a non-convex fold overlaps itself);
+/// - rotate_extrude profile vertices on the axis (x = 0) are one vertex for every ring (two,
+///   one per cone, where a full turn pinches the solid at a profile vertex touching the axis).
+/// Vertex counts therefore equal OpenSCAD's distinct positions (OpenSCAD adds near-copies of
+/// the last ring for its rotated caps). An empty profile, height 0 and angle 0 give an empty
+/// mesh. Triangles beyond `maxTriangles` (counted before anything is built; also above 2^31
+/// vertices or triangles) give kLimitExceeded. Errors: those of Validate; kInvalidArgument
+/// for a profile that is not sanitized and for a rotate_extrude profile with points on both
+/// sides of the axis ("all points for rotate_extrude() must have the same X coordinate sign
+/// (range is -1.00 -> 2.00)"); kGeometry when a cap cannot be triangulated (see
+/// TriangulateRegion).
 Result<kernel::Mesh> LinearExtrudeMesh(const kernel::Region2& profile,
                                        const LinearExtrudeSpec& spec,
                                        std::uint64_t maxTriangles = UINT64_MAX);
