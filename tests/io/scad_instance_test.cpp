@@ -166,8 +166,7 @@ TEST(ScadInstance, UnsupportedGivesItsLocatedError) {
   ext.name = "roof";
   ext.dumpArgs = "height = 10";
   ext.loc = At(4, 3);
-  ext.unsupported =
-      MakeError(ErrorCode::kUnsupported, "roof is not supported yet").At(ext.loc);
+  ext.unsupported = MakeError(ErrorCode::kUnsupported, "roof is not supported yet").At(ext.loc);
   InstancePtr e = b.Make(std::move(ext));
   auto node = ToCsg(b.Group({Cube(b, 1), Translate(b, {1, 1, 1}, {e}, "t")}, At(1)));
   ASSERT_FALSE(node.ok());
