@@ -40,12 +40,19 @@ constexpr std::uint32_t kNone = UINT32_MAX;
 // A hull triangle during construction: counter-clockwise vertices seen from outside, the
 // face across each edge (edge i runs v[i] -> v[i + 1]), the floating-point plane of the
 // exact Orient3d filter (as PlaneSide's), and its conflict list (the points strictly above
-// it, linked through QuickHull::next_), with the farthest of them.
+// it, with their coordinates so that passing them on reads memory in order), with the
+// farthest of them.
+struct Conflict {
+  Vec3 p;
+  std::uint32_t index;
+};
+
 struct Face {
   std::uint32_t v[3];
   std::uint32_t adj[3];
   Vec3 normal, magnitude;
-  std::uint32_t head = kNone, farthest = kNone;
+  std::vector<Conflict> conflicts;
+  std::uint32_t farthest = kNone;
   double farthestDet = 0.0;
   bool alive = true;
   std::uint32_t mark = 0;
@@ -53,7 +60,7 @@ struct Face {
 
 class QuickHull {
  public:
-  explicit QuickHull(std::span<const Vec3> p) : p_(p), next_(p.size(), kNone) {}
+  explicit QuickHull(std::span<const Vec3> p) : p_(p) {}
 
   // The hull's triangles (alive faces) or false when the points are all coplanar.
   bool Run();
@@ -63,12 +70,16 @@ class QuickHull {
   bool Simplex(std::uint32_t s[4]) const;
   std::uint32_t NewFace(std::uint32_t a, std::uint32_t b, std::uint32_t c);
   // Whether point i is strictly above face f (the exact sign); det is the filter's value.
-  bool Above(const Face& f, std::uint32_t i, double& det) const;
-  void Assign(std::uint32_t point, const std::uint32_t* faces, std::size_t count);
-  void AddPoint(std::uint32_t f0);
+  bool Above(const Face& f, const Vec3& q, double& det) const;
+  void Assign(const Conflict& c, const std::uint32_t* faces, std::size_t count);
+  // Adds point apex, strictly above face f0, passing the visible faces' points on.
+  void AddPoint(std::uint32_t f0, std::uint32_t apex);
+  // The input's extreme points along 26 directions, the simplex's first.
+  std::vector<std::uint32_t> Extremes() const;
+  // Passes every point to the first of `faces` it is strictly above.
+  void AssignAll(const std::vector<std::uint32_t>& faces);
 
   std::span<const Vec3> p_;
-  std::vector<std::uint32_t> next_;
   std::vector<Face> faces_;
   std::vector<std::uint32_t> free_, stack_;
   // Scratch of AddPoint, kept to reuse their storage.
@@ -87,7 +98,11 @@ std::uint32_t QuickHull::NewFace(std::uint32_t a, std::uint32_t b, std::uint32_t
     faces_.emplace_back();
   }
   Face& f = faces_[id];
-  f = Face{};
+  f.conflicts.clear();  // keeps the storage of the slot's previous face
+  f.farthest = kNone;
+  f.farthestDet = 0.0;
+  f.alive = true;
+  f.mark = 0;
   f.v[0] = a, f.v[1] = b, f.v[2] = c;
   const Vec3 w = p_[b] - p_[a], t = p_[c] - p_[a];
   const Vec3 pp(w.y * t.z, w.z * t.x, w.x * t.y), qq(w.z * t.y, w.x * t.z, w.y * t.x);
@@ -96,10 +111,10 @@ std::uint32_t QuickHull::NewFace(std::uint32_t a, std::uint32_t b, std::uint32_t
   return id;
 }
 
-bool QuickHull::Above(const Face& f, std::uint32_t i, double& det) const {
+bool QuickHull::Above(const Face& f, const Vec3& q, double& det) const {
   // PlaneSide::TryFast on the stored plane, the exact Orient3d when it cannot decide.
   const Vec3& a = p_[f.v[0]];
-  const Vec3 u = p_[i] - a;
+  const Vec3 u = q - a;
   det = u.x * f.normal.x + u.y * f.normal.y + u.z * f.normal.z;
   const Vec3 au = glm::abs(u);
   const double permanent = au.x * f.magnitude.x + au.y * f.magnitude.y + au.z * f.magnitude.z;
@@ -107,17 +122,16 @@ bool QuickHull::Above(const Face& f, std::uint32_t i, double& det) const {
                        64.0 * internal::kPredicateTiny * (au.x + au.y + au.z + 1.0);
   if (det > bound) return true;
   if (-det > bound) return false;
-  return internal::Orient3dExact(a, p_[f.v[1]], p_[f.v[2]], p_[i]) == Sign::kPositive;
+  return internal::Orient3dExact(a, p_[f.v[1]], p_[f.v[2]], q) == Sign::kPositive;
 }
 
-void QuickHull::Assign(std::uint32_t point, const std::uint32_t* faces, std::size_t count) {
+void QuickHull::Assign(const Conflict& c, const std::uint32_t* faces, std::size_t count) {
   for (std::size_t k = 0; k < count; ++k) {
     Face& f = faces_[faces[k]];
     double det;
-    if (!Above(f, point, det)) continue;
-    next_[point] = f.head;
-    f.head = point;
-    if (f.farthest == kNone || det > f.farthestDet) f.farthest = point, f.farthestDet = det;
+    if (!Above(f, c.p, det)) continue;
+    f.conflicts.push_back(c);
+    if (f.farthest == kNone || det > f.farthestDet) f.farthest = c.index, f.farthestDet = det;
     return;
   }
   // Not strictly above any face: inside or on the hull, never a vertex.
@@ -188,23 +202,87 @@ bool QuickHull::Run() {
   link(f1, f3, f2, f0);  // edges 0-3, 3-1, 1-0
   link(f2, f1, f3, f0);  // edges 1-3, 3-2, 2-1
   link(f3, f2, f1, f0);  // edges 2-3, 3-0, 0-2
-  const std::uint32_t initial[4] = {f0, f1, f2, f3};
-  for (std::uint32_t i = 0; i < p_.size(); ++i)
-    if (i != s[0] && i != s[1] && i != s[2] && i != s[3]) Assign(i, initial, 4);
   startFace_.assign(p_.size(), kNone);
   endFace_.assign(p_.size(), kNone);
+  // The hull of the extremes along 26 directions first (Akl-Toussaint): most points of a solid
+  // point cloud fall inside it and are dropped in one pass, before any conflict list exists.
+  for (std::uint32_t e : Extremes())
+    for (std::uint32_t f = 0; f < faces_.size(); ++f) {
+      double det;
+      if (faces_[f].alive && Above(faces_[f], p_[e], det)) {
+        AddPoint(f, e);
+        break;
+      }
+    }
+  std::vector<std::uint32_t> initial;
+  for (std::uint32_t f = 0; f < faces_.size(); ++f)
+    if (faces_[f].alive) initial.push_back(f);
+  AssignAll(initial);
   for (std::uint32_t f : initial)
-    if (faces_[f].head != kNone) stack_.push_back(f);
+    if (!faces_[f].conflicts.empty()) stack_.push_back(f);
   while (!stack_.empty()) {
     const std::uint32_t f = stack_.back();
     stack_.pop_back();
-    if (faces_[f].alive && faces_[f].head != kNone) AddPoint(f);
+    if (faces_[f].alive && !faces_[f].conflicts.empty()) AddPoint(f, faces_[f].farthest);
   }
   return true;
 }
 
-void QuickHull::AddPoint(std::uint32_t f0) {
-  const std::uint32_t apex = faces_[f0].farthest;
+void QuickHull::AssignAll(const std::vector<std::uint32_t>& faces) {
+  // Most points of a solid cloud are inside these faces. One bound per face, for the largest
+  // |point - corner| over the input's box, lets a plain (vectorised) loop certify that a point
+  // is below every face; the other points take the exact route of Assign. Vertices and their
+  // duplicates are above no face, so every point can be passed.
+  Vec3 lo = p_[0], hi = p_[0];
+  for (const Vec3& q : p_) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  const std::size_t m = faces.size();
+  std::vector<double> ax(m), ay(m), az(m), nx(m), ny(m), nz(m), bound(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const Face& f = faces_[faces[k]];
+    const Vec3& a = p_[f.v[0]];
+    const Vec3 e = glm::max(hi - a, a - lo);
+    ax[k] = a.x, ay[k] = a.y, az[k] = a.z, nx[k] = f.normal.x, ny[k] = f.normal.y,
+    nz[k] = f.normal.z;
+    bound[k] = internal::kOrient3dBound * glm::dot(e, f.magnitude) +
+               64.0 * internal::kPredicateTiny * (e.x + e.y + e.z + 1.0);
+  }
+  for (std::uint32_t i = 0; i < p_.size(); ++i) {
+    const Vec3 q = p_[i];
+    int inside = 1;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double det = (q.x - ax[k]) * nx[k] + (q.y - ay[k]) * ny[k] + (q.z - az[k]) * nz[k];
+      inside &= det < -bound[k];
+    }
+    if (!inside) Assign({q, i}, faces.data(), m);
+  }
+}
+
+std::vector<std::uint32_t> QuickHull::Extremes() const {
+  // 13 directions (axes, face and corner diagonals), a minimum and a maximum along each.
+  constexpr int kDirs = 13;
+  Vec3 dirs[kDirs];
+  int k = 0;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x > 0 || (x == 0 && (y > 0 || (y == 0 && z > 0)))) dirs[k++] = Vec3(x, y, z);
+  std::uint32_t lo[kDirs] = {}, hi[kDirs] = {};
+  double loV[kDirs], hiV[kDirs];
+  for (int d = 0; d < kDirs; ++d) loV[d] = hiV[d] = glm::dot(dirs[d], p_[0]);
+  for (std::uint32_t i = 1; i < p_.size(); ++i)
+    for (int d = 0; d < kDirs; ++d) {
+      const double v = glm::dot(dirs[d], p_[i]);
+      if (v < loV[d]) loV[d] = v, lo[d] = i;
+      if (v > hiV[d]) hiV[d] = v, hi[d] = i;
+    }
+  std::vector<std::uint32_t> out(lo, lo + kDirs);
+  out.insert(out.end(), hi, hi + kDirs);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void QuickHull::AddPoint(std::uint32_t f0, std::uint32_t apex) {
   markCounter_ += 2;
   const std::uint32_t visibleMark = markCounter_, hiddenMark = markCounter_ + 1;
   // The faces apex is strictly above: a disk around f0, found across edges. Each face is
@@ -221,7 +299,7 @@ void QuickHull::AddPoint(std::uint32_t f0) {
       if (gf.mark == visibleMark) continue;
       double det;
       if (gf.mark != hiddenMark) {
-        if (Above(gf, apex, det)) {
+        if (Above(gf, p_[apex], det)) {
           gf.mark = visibleMark;
           visible_.push_back(g);
           continue;
@@ -257,17 +335,13 @@ void QuickHull::AddPoint(std::uint32_t f0) {
   for (std::uint32_t f : visible_) {
     Face& vf = faces_[f];
     vf.alive = false;
-    std::uint32_t i = vf.head;
-    vf.head = kNone;
-    while (i != kNone) {
-      const std::uint32_t nx = next_[i];
-      if (i != apex) Assign(i, newFaces_.data(), newFaces_.size());
-      i = nx;
-    }
+    for (const Conflict& c : vf.conflicts)
+      if (c.index != apex) Assign(c, newFaces_.data(), newFaces_.size());
+    vf.conflicts.clear();
   }
   for (std::uint32_t f : visible_) free_.push_back(f);
   for (std::uint32_t nf : newFaces_)
-    if (faces_[nf].head != kNone) stack_.push_back(nf);
+    if (!faces_[nf].conflicts.empty()) stack_.push_back(nf);
 }
 
 }  // namespace
