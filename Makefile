@@ -34,7 +34,8 @@ PACKAGES := cmake make g++ pkg-config \
   libpng-dev nlohmann-json3-dev libcli11-dev \
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev \
   libosmesa6-dev libsisl-dev libosd-dev libopenmesh-dev \
-  lib3mf-dev libzip-dev assimp-utils libtinyobjloader-dev libassimp-dev
+  lib3mf-dev libzip-dev assimp-utils libtinyobjloader-dev libassimp-dev \
+  libqhull-dev qhull-bin
 
 .PHONY: all deps node-deps configure build run test check test-release test-asan asan-build bench clean
 

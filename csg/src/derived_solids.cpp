@@ -59,7 +59,7 @@ Result<kernel::Mesh> DerivedSolidMesh(const NodePtr& node, DerivedContext& ctx) 
             std::vector<kernel::Vec3> points;
             for (const kernel::Mesh& m : solids)
               points.insert(points.end(), m.positions.begin(), m.positions.end());
-            return kernel::ConvexHull3(points);
+            return kernel::ConvexHull3WithoutSlivers(points);
           },
           [&](const MinkowskiNode&) -> Result<kernel::Mesh> {
             COONS_ASSIGN_OR_RETURN(std::vector<kernel::Mesh> solids, ChildSolids(*node, ctx));

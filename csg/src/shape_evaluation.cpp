@@ -124,12 +124,18 @@ Result<kernel::Region2> EvaluateShape(const NodePtr& node, const kernel::Transfo
 
 kernel::Vec3 ResizeScale(const kernel::AABB& box, const ResizeNode& resize, int dims,
                          std::vector<Error>* warnings, const FileLoc& loc) {
+  // OpenSCAD 2021.01's PolySet::resize and Polygon2d::resize: a positive size sets its axis'
+  // scale; the auto axes (size not positive) take the scale of the axis with the largest
+  // requested size (the first of equal ones), 1 when that size is not positive. Its
+  // CGAL_Nef_polyhedron::resize agrees on positive sizes (it mirrors for negative ones). A
+  // flat axis keeps scale 1 with OpenSCAD's warning (OpenSCAD would divide by zero).
   kernel::Vec3 scale(1.0);
   const kernel::Vec3 size = box.Size();
-  double autoScale = 0.0;
-  bool any = false;
+  int maxdim = 0;
+  for (int i = 1; i < dims; ++i)
+    if (resize.size[i] > resize.size[maxdim]) maxdim = i;
   for (int i = 0; i < dims; ++i) {
-    if (resize.size[i] <= 0.0) continue;
+    if (!(resize.size[i] > 0.0)) continue;
     if (size[i] == 0.0) {
       if (warnings)
         warnings->push_back(MakeError(ErrorCode::kGeometry,
@@ -139,12 +145,10 @@ kernel::Vec3 ResizeScale(const kernel::AABB& box, const ResizeNode& resize, int 
       continue;
     }
     scale[i] = resize.size[i] / size[i];
-    autoScale = any ? std::max(autoScale, scale[i]) : scale[i];
-    any = true;
   }
-  if (any)
-    for (int i = 0; i < dims; ++i)
-      if (resize.size[i] <= 0.0 && resize.autoSize[i]) scale[i] = autoScale;
+  const double autoScale = scale[maxdim];
+  for (int i = 0; i < dims; ++i)
+    if (resize.autoSize[i] && !(resize.size[i] > 0.0)) scale[i] = autoScale;
   return scale;
 }
 

@@ -265,8 +265,7 @@ TEST(ScadModules, PendingGeometryIsKeptAndUnsupported) {
   EXPECT_EQ(h.Dump("projection", {Arg("cut", Value::Bool(true))}),
             "projection(cut = true, convexity = 0);");
   EXPECT_EQ(h.Dump("circle", {Arg("d", N(4))}), "circle($fn = 0, $fa = 12, $fs = 2, r = 2);");
-  for (std::string_view m : {"hull", "minkowski", "text", "offset",
-                             "projection", "surface", "resize", "roof", "fill"}) {
+  for (std::string_view m : {"text", "offset", "projection", "surface", "roof", "fill"}) {
     auto inst = h.Call(m, {});
     ASSERT_TRUE(inst.ok()) << m;
     auto conv = ToCsg(*inst);

@@ -342,7 +342,7 @@ Result<InstancePtr> RotateExtrude(ModuleCall& call) {
 
 Result<InstancePtr> Hull(ModuleCall& call) {
   BindModuleArgs(call, {});
-  return MakeUnsupported(call, "hull", "");
+  return MakeInstance(call, "hull", "", csg::NodeKind(csg::HullNode{}));
 }
 
 Result<InstancePtr> Fill(ModuleCall& call) {
@@ -353,7 +353,8 @@ Result<InstancePtr> Fill(ModuleCall& call) {
 Result<InstancePtr> Minkowski(ModuleCall& call) {
   static constexpr std::string_view kParams[] = {"convexity"};
   ModuleArgs a = BindModuleArgs(call, kParams);
-  return MakeUnsupported(call, "minkowski", "convexity = " + std::to_string(ToInt(a[0])));
+  return MakeInstance(call, "minkowski", "convexity = " + std::to_string(ToInt(a[0])),
+                      csg::NodeKind(csg::MinkowskiNode{}));
 }
 
 Result<InstancePtr> Projection(ModuleCall& call) {

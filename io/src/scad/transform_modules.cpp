@@ -253,7 +253,10 @@ Result<InstancePtr> Resize(ModuleCall& call) {
     text += autosize[i] ? '1' : '0';
   }
   text += "], convexity = " + std::to_string(ToInt(a[2]));
-  return MakeUnsupported(call, "resize", std::move(text));
+  csg::ResizeNode node;
+  node.size = kernel::Vec3(size[0], size[1], size[2]);
+  node.autoSize = {autosize[0], autosize[1], autosize[2]};
+  return MakeInstance(call, "resize", std::move(text), csg::NodeKind(std::move(node)));
 }
 
 constexpr BuiltinModule kTransforms[] = {
