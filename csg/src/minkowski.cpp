@@ -1,5 +1,6 @@
 #include "minkowski.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <unordered_map>
@@ -99,6 +100,16 @@ bool NearlyConvex(const kernel::Mesh& m) {
   return volume > 0.0 && hullVolume - volume <= kConvexVolumeTolerance * hullVolume;
 }
 
+// Whether two vertices share a position: the solid touches itself there (its parts meet
+// along an edge or at a corner, kept apart in the mesh).
+bool TouchesItself(const kernel::Mesh& m) {
+  std::vector<kernel::Vec3> p = m.positions;
+  std::sort(p.begin(), p.end(), [](const kernel::Vec3& a, const kernel::Vec3& b) {
+    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.z < b.z)));
+  });
+  return std::adjacent_find(p.begin(), p.end()) != p.end();
+}
+
 // The hull of {a + b}: a convex (or flat, then empty) solid.
 Result<kernel::Mesh> SumHull(std::span<const kernel::Vec3> a, std::span<const kernel::Vec3> b,
                              std::vector<kernel::Vec3>& scratch) {
@@ -162,6 +173,11 @@ Result<kernel::Mesh> MinkowskiSum(const std::vector<kernel::Mesh>& operands,
   if (nonConvex.empty()) return kernel::ConvexHull3WithoutSlivers(convex);
   const kernel::Mesh& a = *nonConvex[0];
   if (!anyConvex) return a;
+  // The union below takes the operand itself; the engine needs it 2-manifold.
+  if (!kernel::IsEdgeManifold(a) || !kernel::IsVertexManifold(a) || TouchesItself(a))
+    return MakeError(ErrorCode::kUnsupported,
+                     "minkowski of a non-convex solid that touches itself along an edge or at a "
+                     "vertex is not supported yet");
   COONS_RETURN_IF_ERROR(CheckSumSize(4 * a.triangles.size(), convex.size()));
   std::vector<kernel::Mesh> pieces;
   pieces.reserve(a.triangles.size() + 1);

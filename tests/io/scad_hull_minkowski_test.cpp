@@ -102,7 +102,8 @@ TEST(ScadHullMinkowski, CubePlusSphereFollowsSteinersFormula) {
   ASSERT_TRUE(sphere.ok());
   const ConvexFigures p = FiguresOf(*sphere);
   const double s = 4.0;
-  const double expected = p.volume + s * (p.projectedArea.x + p.projectedArea.y + p.projectedArea.z) +
+  const double expected = p.volume +
+                          s * (p.projectedArea.x + p.projectedArea.y + p.projectedArea.z) +
                           s * s * (p.width.x + p.width.y + p.width.z) + s * s * s;
   auto m = Solid("minkowski() { cube(4); sphere(1.5, $fn = 18); }");
   ASSERT_TRUE(m.ok()) << m.error().ToString();
@@ -110,12 +111,13 @@ TEST(ScadHullMinkowski, CubePlusSphereFollowsSteinersFormula) {
   EXPECT_NEAR(kernel::SignedVolume(*m), expected, 1e-9 * expected);
   // Below the smooth sphere's bound s^3 + 6 s^2 r + 3 pi s r^2 + 4/3 pi r^3.
   const double r = 1.5;
-  EXPECT_LT(kernel::SignedVolume(*m),
-            s * s * s + 6 * s * s * r + 3 * kernel::kPi * s * r * r + 4.0 / 3 * kernel::kPi * r * r * r);
+  EXPECT_LT(kernel::SignedVolume(*m), s * s * s + 6 * s * s * r + 3 * kernel::kPi * s * r * r +
+                                          4.0 / 3 * kernel::kPi * r * r * r);
 }
 
 TEST(ScadHullMinkowski, TwoBoxesSumToABox) {
-  auto m = Solid("minkowski() { translate([1, 2, 3]) cube([1, 2, 3]); cube([4, 5, 6], center = true); }");
+  auto m = Solid(
+      "minkowski() { translate([1, 2, 3]) cube([1, 2, 3]); cube([4, 5, 6], center = true); }");
   ASSERT_TRUE(m.ok()) << m.error().ToString();
   ExpectValid(*m);
   EXPECT_EQ(m->VertexCount(), 8u);
@@ -142,14 +144,16 @@ TEST(ScadHullMinkowski, LShapePlusCubeIsTheUnionOfTheGrownBoxes) {
   // Difference both ways is empty.
   auto diff = Solid(
       "difference() { minkowski() { union() { cube([3, 1, 1]); cube([1, 3, 1]); }"
-      " cube(0.5, center = true); } union() { translate([-0.25, -0.25, -0.25]) cube([3.5, 1.5, 1.5]);"
+      " cube(0.5, center = true); } union() { translate([-0.25, -0.25, -0.25]) cube([3.5, 1.5, "
+      "1.5]);"
       " translate([-0.25, -0.25, -0.25]) cube([1.5, 3.5, 1.5]); } }");
   ASSERT_TRUE(diff.ok());
   EXPECT_NEAR(kernel::SignedVolume(*diff), 0.0, 1e-12);
 }
 
 TEST(ScadHullMinkowski, HullOfPointsOnlyGivesItsCorners) {
-  auto m = Solid("hull() { for (x = [0, 1, 2], y = [0, 1, 2], z = [0, 1, 2]) translate([x, y, z]) cube(1); }");
+  auto m = Solid(
+      "hull() { for (x = [0, 1, 2], y = [0, 1, 2], z = [0, 1, 2]) translate([x, y, z]) cube(1); }");
   ASSERT_TRUE(m.ok()) << m.error().ToString();
   ExpectValid(*m);
   EXPECT_EQ(m->VertexCount(), 8u);
@@ -171,6 +175,15 @@ TEST(ScadHullMinkowski, TwoNonConvexOperandsAreALocatedError) {
       "minkowski() {\n difference() { cube(4); cube(2); }\n difference() { cube(4); cube(2); } }");
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().ToString().find("non-convex"), std::string::npos) << m.error().ToString();
+  EXPECT_NE(m.error().ToString().find("s.scad:1:1"), std::string::npos) << m.error().ToString();
+}
+
+TEST(ScadHullMinkowski, ASolidTouchingItselfIsALocatedErrorNotACrash) {
+  // Two cubes sharing an edge (OpenSCAD's misc/minkowski-cubes-touch-edge.scad).
+  auto m = Solid(
+      "minkowski() {\n union() { cube(); translate([1, 1, 0]) cube(); }\n sphere(0.1, $fn = 8); }");
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().code(), ErrorCode::kUnsupported);
   EXPECT_NE(m.error().ToString().find("s.scad:1:1"), std::string::npos) << m.error().ToString();
 }
 
