@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""minkowski() against OpenSCAD 2021.01: every .scad of ../shared/corpus/openscad and
-../shared/peers that uses minkowski, and examples/rounded_box.scad, exported to STL by
+"""minkowski() and hull() against OpenSCAD 2021.01: every .scad of ../shared/corpus/openscad
+and ../shared/peers that uses minkowski or hull, and examples/rounded_box.scad, exported to STL by
 /usr/bin/openscad and by `coons export`, one after the other in this session. Times are the
 child processes' CPU seconds (user + system; the machine is shared). Prints a markdown table.
 
@@ -37,7 +37,8 @@ def scenes():
                 if f.endswith(".scad"):
                     p = os.path.join(d, f)
                     with open(p, errors="replace") as fh:
-                        if "minkowski" in fh.read():
+                        text = fh.read()
+                        if "minkowski" in text or "hull" in text:
                             out.append(p)
     out.sort()
     out.append(os.path.join(ROOT, "examples", "rounded_box.scad"))
