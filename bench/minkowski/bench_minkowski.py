@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """minkowski() and hull() against OpenSCAD 2021.01: every .scad of ../shared/corpus/openscad
-and ../shared/peers that uses minkowski or hull, and examples/rounded_box.scad, exported to STL by
+and ../shared/peers that uses minkowski or hull, bench/minkowski/cases/*.scad and
+examples/rounded_box.scad, exported to STL by
 /usr/bin/openscad and by `coons export`, one after the other in this session. Times are the
 child processes' CPU seconds (user + system; the machine is shared). Prints a markdown table.
 
@@ -41,6 +42,8 @@ def scenes():
                         if "minkowski" in text or "hull" in text:
                             out.append(p)
     out.sort()
+    cases = os.path.join(ROOT, "bench", "minkowski", "cases")
+    out += [os.path.join(cases, f) for f in sorted(os.listdir(cases)) if f.endswith(".scad")]
     out.append(os.path.join(ROOT, "examples", "rounded_box.scad"))
     return out
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <exception>
 #include <string>
 #include <unordered_map>
 
@@ -186,7 +187,22 @@ Result<kernel::Mesh> MinkowskiSum(const std::vector<kernel::Mesh>& operands,
     COONS_ASSIGN_OR_RETURN(kernel::Mesh piece, SumHull(corners, convex, scratch));
     if (!piece.Empty()) pieces.push_back(std::move(piece));
   }
-  return unite(std::move(pieces));
+  const std::size_t count = pieces.size();
+  // The pieces overlap along many coplanar faces, which the exact engine cannot always
+  // corefine (CGAL then throws): a limit of this route, not a fault of the model.
+  auto refused = [&](const std::string& why) -> Error {
+    return MakeError(ErrorCode::kUnsupported,
+                     "minkowski of this non-convex solid is not supported yet: the union of its " +
+                         std::to_string(count) + " convex pieces failed (" + why + ")");
+  };
+  try {
+    Result<kernel::Mesh> sum = unite(std::move(pieces));
+    if (!sum.ok() && sum.error().code() == ErrorCode::kInternal)
+      return refused(sum.error().message());
+    return sum;
+  } catch (const std::exception& e) {
+    return refused(e.what());
+  }
 }
 
 }  // namespace coons::csg::detail

@@ -371,26 +371,29 @@ Result<Mesh> ConvexHull3(std::span<const Vec3> points) {
 
 Result<Mesh> ConvexHull3WithoutSlivers(std::span<const Vec3> points, double areaTolerance) {
   COONS_ASSIGN_OR_RETURN(Mesh hull, ConvexHull3(points));
-  // Each round drops one corner, so the loop ends within the corner count.
+  // Each round drops at least one corner (every sliver's widest-angle corner at once), so the
+  // loop ends within the corner count, after a few rounds in practice.
+  std::vector<bool> drop;
   while (!hull.Empty()) {
     Vec3 lo = hull.positions[0], hi = lo;
     for (const Vec3& p : hull.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
     const double diag2 = glm::dot(hi - lo, hi - lo);
-    std::uint32_t drop = UINT32_MAX;
+    drop.assign(hull.positions.size(), false);
+    bool any = false;
     for (const Triangle& t : hull.triangles) {
       const Vec3 &a = hull.positions[t[0]], &b = hull.positions[t[1]], &c = hull.positions[t[2]];
       if (glm::length(glm::cross(b - a, c - a)) > 2.0 * areaTolerance * diag2) continue;
       // The corner opposite the longest edge lies nearest the line of the other two.
       const double ea = glm::dot(c - b, c - b), eb = glm::dot(a - c, a - c),
                    ec = glm::dot(b - a, b - a);
-      drop = ea >= eb && ea >= ec ? t[0] : (eb >= ec ? t[1] : t[2]);
-      break;
+      drop[ea >= eb && ea >= ec ? t[0] : (eb >= ec ? t[1] : t[2])] = true;
+      any = true;
     }
-    if (drop == UINT32_MAX) break;
+    if (!any) break;
     std::vector<Vec3> rest;
-    rest.reserve(hull.positions.size() - 1);
+    rest.reserve(hull.positions.size());
     for (std::uint32_t i = 0; i < hull.positions.size(); ++i)
-      if (i != drop) rest.push_back(hull.positions[i]);
+      if (!drop[i]) rest.push_back(hull.positions[i]);
     COONS_ASSIGN_OR_RETURN(hull, ConvexHull3(rest));
   }
   return hull;

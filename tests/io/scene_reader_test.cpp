@@ -123,7 +123,7 @@ TEST(SceneReader, MalformedInputGivesFileLineColumn) {
   EXPECT_EQ(ParseFails("cube(1) @").ToString(), "part.scad:1:9: unexpected character '@'");
   EXPECT_EQ(ParseFails("cube(\"abc);").ToString(), "part.scad:1:6: unterminated string");
   EXPECT_EQ(ParseFails("/* open").ToString(), "part.scad:1:1: unterminated /* comment");
-  EXPECT_EQ(ParseFails("hull() cube(1);").code(), ErrorCode::kUnsupported);
+  EXPECT_EQ(ParseFails("roof() cube(1);").code(), ErrorCode::kUnsupported);
   EXPECT_EQ(ParseFails("assert(1 > 2, \"too small\");").ToString(),
             "part.scad:1:1: Assertion '(1 > 2)' failed: \"too small\"");
 }
