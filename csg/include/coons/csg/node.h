@@ -107,7 +107,8 @@ struct ProjectionNode {
 
 /// resize(newsize, auto) of the union of its children: scaled about the origin so that the
 /// bounding box has the new size on each axis with size > 0; an axis with size 0 keeps its
-/// scale, or with `autoSize` takes the largest scale of the resized axes (OpenSCAD's rule).
+/// scale, or with `autoSize` takes the scale of the axis with the largest requested size
+/// (OpenSCAD 2021.01's rule, see detail::ResizeScale).
 struct ResizeNode {
   kernel::Vec3 size{0.0};
   std::array<bool, 3> autoSize{false, false, false};
