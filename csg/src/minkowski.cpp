@@ -127,9 +127,9 @@ Result<std::vector<kernel::Vec3>> Corners(const kernel::Mesh& m) {
   return std::move(hull.positions);
 }
 
-// The point count of a vertex-sum hull, refused past this (a bound on memory, not a limit any
-// model of OpenSCAD's kind meets: two 300-vertex spheres give 90,000).
-constexpr std::size_t kMaxSumPoints = std::size_t{1} << 27;
+// The point count of a vertex-sum hull, refused past this (a bound on memory, 400 MB of points,
+// not a limit models of OpenSCAD's kind meet: two 300-vertex spheres give 90,000).
+constexpr std::size_t kMaxSumPoints = std::size_t{1} << 24;
 
 Status CheckSumSize(std::size_t a, std::size_t b) {
   if (a != 0 && b > kMaxSumPoints / a)
