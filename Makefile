@@ -35,7 +35,8 @@ PACKAGES := cmake make g++ pkg-config \
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev \
   libosmesa6-dev libsisl-dev libosd-dev libopenmesh-dev \
   lib3mf-dev libzip-dev libxml2-dev assimp-utils libtinyobjloader-dev \
-  libassimp-dev libfreetype-dev libharfbuzz-dev libfontconfig-dev fonts-liberation2
+  libassimp-dev libfreetype-dev libharfbuzz-dev libfontconfig-dev fonts-liberation2 \
+  libqhull-dev qhull-bin
 
 .PHONY: all deps node-deps configure build run test check test-release test-asan asan-build bench clean
 
