@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "coons/kernel/math.h"
+#include "degree_reduction.h"
 #include "function_args.h"
 
 namespace coons::io::scad {
@@ -90,8 +91,8 @@ Result<Value> Binary(FunctionCall& call) {
 
 double Abs(double x) { return std::fabs(x); }
 double Sign(double x) { return x < 0 ? -1.0 : (x > 0 ? 1.0 : 0.0); }
-double Sin(double x) { return kernel::SinDegrees(x); }
-double Cos(double x) { return kernel::CosDegrees(x); }
+double Sin(double x) { return SinDegreesFast(x); }
+double Cos(double x) { return CosDegreesFast(x); }
 double Floor(double x) { return std::floor(x); }
 double Round(double x) { return std::round(x); }
 double Ceil(double x) { return std::ceil(x); }

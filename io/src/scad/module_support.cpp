@@ -8,37 +8,6 @@
 
 namespace coons::io::scad {
 
-void AppendDumpNumber(std::string& out, double v) {
-  // Small integers are most of a dump's numbers; %g prints them as plain integers.
-  if (v == std::trunc(v) && std::fabs(v) < 1e6) {
-    if (v == 0.0) {
-      out += std::signbit(v) ? "-0" : "0";
-      return;
-    }
-    char buf[16];
-    auto r = std::to_chars(buf, buf + sizeof buf, static_cast<long>(v));
-    out.append(buf, r.ptr);
-    return;
-  }
-  if (std::isnan(v)) {
-    out += std::signbit(v) ? "-nan" : "nan";
-    return;
-  }
-  if (std::isinf(v)) {
-    out += v < 0 ? "-inf" : "inf";
-    return;
-  }
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  out.append(buf, r.ptr);
-}
-
-std::string DumpNumber(double v) {
-  std::string s;
-  AppendDumpNumber(s, v);
-  return s;
-}
-
 ModuleArgs BindModuleArgs(ModuleCall& call, std::span<const std::string_view> positional,
                           std::span<const std::string_view> namedOnly) {
   // OpenSCAD's Parameters::parse lets positional arguments run on into the named-only

@@ -1,0 +1,120 @@
+// The dump's numbers: C++ ostream's default output (printf's %g, 6 significant digits).
+//
+// A dump of a large tree prints millions of numbers, and std::to_chars with a precision runs
+// the general exact algorithm for each. Most of them are integers or have a magnitude in
+// [1e-4, 1e6), where %g prints fixed notation: there the six digits come from one scaling by
+// an exact power of ten (one rounding, an error far below the distance to a rounding
+// boundary except near ties, which go to to_chars), so the text is the same as to_chars'.
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+
+#include "module_support.h"
+
+namespace coons::io::scad {
+namespace {
+
+constexpr int kDigits = 6;
+
+// The kDigits significant digits of a (in [1e-4, 1e6), not an integer below 1e6 handled
+// earlier) as %g rounds them (to nearest, exact ties to even), as an integer in
+// [10^5, 10^6) and the decimal exponent of the first digit; false when the scaled value lies
+// too close to a rounding boundary to be sure (then to_chars decides).
+bool SixDigits(double a, std::int64_t& digits, int& exponent) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10};
+  int e = static_cast<int>(std::floor(std::log10(a)));
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const int k = kDigits - 1 - e;  // scaled = a * 10^k in [1e5, 1e6)
+    if (k < 0 || k > 10) return false;
+    const double scaled = a * kPow10[k];
+    if (scaled < 99999.5) {
+      --e;
+      continue;
+    }
+    if (scaled >= 999999.5) {
+      // Rounds to 10^6 (or past): the exponent is one more; let to_chars carry.
+      return false;
+    }
+    const double whole = std::floor(scaled);
+    const double frac = scaled - whole;
+    // The product's rounding error is below 2^-33 at this scale: a fraction this close to
+    // one half may be a tie or either side of one.
+    if (std::fabs(frac - 0.5) < 1e-6) return false;
+    std::int64_t n = static_cast<std::int64_t>(whole) + (frac > 0.5 ? 1 : 0);
+    if (n < 100000 || n > 999999) return false;
+    digits = n;
+    exponent = e;
+    return true;
+  }
+  return false;
+}
+
+// Fixed notation of digits * 10^(exponent - 5), exponent in [-4, 5], trailing zeros (and a
+// bare point) removed, as %g prints it.
+void AppendFixed(std::string& out, bool negative, std::int64_t digits, int exponent) {
+  char d[kDigits];
+  for (int i = kDigits - 1; i >= 0; --i, digits /= 10) d[i] = static_cast<char>('0' + digits % 10);
+  int count = kDigits;
+  while (count > 1 && d[count - 1] == '0') --count;
+  char buf[24];
+  char* o = buf;
+  if (negative) *o++ = '-';
+  if (exponent >= 0) {
+    const int intDigits = exponent + 1;
+    for (int i = 0; i < intDigits; ++i) *o++ = i < count ? d[i] : '0';
+    if (count > intDigits) {
+      *o++ = '.';
+      for (int i = intDigits; i < count; ++i) *o++ = d[i];
+    }
+  } else {
+    *o++ = '0';
+    *o++ = '.';
+    for (int i = 0; i < -exponent - 1; ++i) *o++ = '0';
+    for (int i = 0; i < count; ++i) *o++ = d[i];
+  }
+  out.append(buf, o);
+}
+
+}  // namespace
+
+void AppendDumpNumber(std::string& out, double v) {
+  // Small integers are most of a dump's numbers; %g prints them as plain integers.
+  if (v == std::trunc(v) && std::fabs(v) < 1e6) {
+    if (v == 0.0) {
+      out += std::signbit(v) ? "-0" : "0";
+      return;
+    }
+    char buf[16];
+    auto r = std::to_chars(buf, buf + sizeof buf, static_cast<long>(v));
+    out.append(buf, r.ptr);
+    return;
+  }
+  if (std::isnan(v)) {
+    out += std::signbit(v) ? "-nan" : "nan";
+    return;
+  }
+  if (std::isinf(v)) {
+    out += v < 0 ? "-inf" : "inf";
+    return;
+  }
+  const double a = std::fabs(v);
+  if (a >= 1e-4 && a < 1e6) {
+    std::int64_t digits = 0;
+    int exponent = 0;
+    if (SixDigits(a, digits, exponent) && exponent >= -4 && exponent <= 5) {
+      AppendFixed(out, v < 0, digits, exponent);
+      return;
+    }
+  }
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, kDigits);
+  out.append(buf, r.ptr);
+}
+
+std::string DumpNumber(double v) {
+  std::string s;
+  AppendDumpNumber(s, v);
+  return s;
+}
+
+}  // namespace coons::io::scad
