@@ -9,6 +9,8 @@
 // of the kernel, bit for bit.
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "coons/kernel/math.h"
 
@@ -20,7 +22,8 @@ namespace coons::io::scad {
 /// or the remainder less 360 when n is one too far, then tiny) is a multiple of ulp(x) and
 /// smaller than 360, so representable; so is the correction by 360 back to the remainder.
 inline double FmodDegrees(double x) {
-  const double n = std::trunc(x / 360.0);
+  // A conversion truncates like std::trunc, which is a library call without SSE4.1.
+  const double n = static_cast<double>(static_cast<std::int64_t>(x / 360.0));
   double r = x - n * 360.0;
   if (x > 0 ? r < 0 : r > 0) r += x > 0 ? 360.0 : -360.0;  // n was one too far
   if (r == 0) return std::copysign(0.0, x);                // fmod keeps the sign of x
@@ -32,10 +35,10 @@ inline double FmodDegrees(double x) {
 /// (huge or non-finite x, or a tiny negative x whose + 360 rounds to 360).
 inline double ReducedDegrees(double x) {
   if (x >= 0.0 && x < 360.0) return x;
-  if (!(std::fabs(x) < 0x1p52)) return std::nan("");
+  if (!(std::fabs(x) < 0x1p52)) return std::numeric_limits<double>::quiet_NaN();
   double r = FmodDegrees(x);
   if (r < 0.0) r += 360.0;
-  return r >= 0.0 && r < 360.0 ? r : std::nan("");
+  return r >= 0.0 && r < 360.0 ? r : std::numeric_limits<double>::quiet_NaN();
 }
 
 /// kernel::SinDegrees(x) and kernel::CosDegrees(x), bit for bit.

@@ -22,7 +22,11 @@ constexpr int kDigits = 6;
 // too close to a rounding boundary to be sure (then to_chars decides).
 bool SixDigits(double a, std::int64_t& digits, int& exponent) {
   static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10};
-  int e = static_cast<int>(std::floor(std::log10(a)));
+  // The exponent guess by comparisons (std::log10 and std::floor are library calls); an
+  // inexact power of ten (1e-4) may make it one too high, which the first attempt corrects.
+  static constexpr double kBounds[] = {1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5};
+  int e = -4;
+  while (e < 5 && a >= kBounds[e + 4]) ++e;
   for (int attempt = 0; attempt < 2; ++attempt) {
     const int k = kDigits - 1 - e;  // scaled = a * 10^k in [1e5, 1e6)
     if (k < 0 || k > 10) return false;
@@ -35,12 +39,13 @@ bool SixDigits(double a, std::int64_t& digits, int& exponent) {
       // Rounds to 10^6 (or past): the exponent is one more; let to_chars carry.
       return false;
     }
-    const double whole = std::floor(scaled);
-    const double frac = scaled - whole;
+    // scaled is positive and below 2^63: the conversion is its floor.
+    const auto whole = static_cast<std::int64_t>(scaled);
+    const double frac = scaled - static_cast<double>(whole);
     // The product's rounding error is below 2^-33 at this scale: a fraction this close to
     // one half may be a tie or either side of one.
     if (std::fabs(frac - 0.5) < 1e-6) return false;
-    std::int64_t n = static_cast<std::int64_t>(whole) + (frac > 0.5 ? 1 : 0);
+    const std::int64_t n = whole + (frac > 0.5 ? 1 : 0);
     if (n < 100000 || n > 999999) return false;
     digits = n;
     exponent = e;
@@ -79,7 +84,8 @@ void AppendFixed(std::string& out, bool negative, std::int64_t digits, int expon
 
 void AppendDumpNumber(std::string& out, double v) {
   // Small integers are most of a dump's numbers; %g prints them as plain integers.
-  if (v == std::trunc(v) && std::fabs(v) < 1e6) {
+  // (The conversion is defined: |v| < 1e6 is checked first, and is false for NaN.)
+  if (std::fabs(v) < 1e6 && static_cast<double>(static_cast<long>(v)) == v) {
     if (v == 0.0) {
       out += std::signbit(v) ? "-0" : "0";
       return;

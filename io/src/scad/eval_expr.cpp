@@ -451,14 +451,9 @@ void Evaluator::BindParams(const std::vector<Binding>& params,
   }
 }
 
-void Evaluator::CheckStack(const char* kind, Sym name, const Loc& loc) {
-  char here;
-  const std::size_t used =
-      static_cast<std::size_t>(stackBase_ > &here ? stackBase_ - &here : &here - stackBase_);
-  if (depth_ >= options_.limits.maxRecursionDepth || used > options_.limits.maxStackBytes) {
-    Abort(ErrorCode::kLimitExceeded,
-          std::string("Recursion detected calling ") + kind + " '" + Name(name) + "'", loc);
-  }
+void Evaluator::RecursionAbort(const char* kind, Sym name, const Loc& loc) {
+  Abort(ErrorCode::kLimitExceeded,
+        std::string("Recursion detected calling ") + kind + " '" + Name(name) + "'", loc);
 }
 
 Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure> closure,

@@ -274,7 +274,10 @@ InstancePtr Evaluator::CallUserModule(const ModuleDef* def, const FramePtr& env,
 
 InstancePtr Evaluator::CallBuiltinModule(ModuleHandler handler, const Statement& s,
                                          const FramePtr& f) {
-  std::vector<Argument> args = EvalBuiltinArgs(s.args, f);
+  // Recycled argument vectors and locations (see FillBuiltinArgs): no allocation for the
+  // arguments' names and files.
+  std::vector<Argument> args = TakeArgs();
+  FillBuiltinArgs(s.args, f, args);
   FramePtr cf = NewFrame(f, f.get());
   for (std::size_t i = 0; i < s.args.size(); ++i) {
     if (s.args[i].name != kNoSym && Special(s.args[i].name)) {
@@ -299,7 +302,7 @@ InstancePtr Evaluator::CallBuiltinModule(ModuleHandler handler, const Statement&
   }
   FrameSpecials specials(*this, prog_.symbols, *cf);
   ModuleCall call{Name(s.name),
-                  prog_.ToFileLoc(s.loc),
+                  TakeLoc(s.loc),
                   std::move(args),
                   specials,
                   std::move(kids),
@@ -308,6 +311,8 @@ InstancePtr Evaluator::CallBuiltinModule(ModuleHandler handler, const Statement&
                   settings_,
                   prog_.files[s.loc.file]->directory};
   Result<InstancePtr> r = handler(call);
+  ReturnArgs(std::move(call.args));
+  ReturnLoc(std::move(call.loc));
   for (Diagnostic& d : held.Take()) sink_->Add(std::move(d));
   if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(s.loc)), {}};
   return std::move(r).value();

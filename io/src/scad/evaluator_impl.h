@@ -273,7 +273,17 @@ class Evaluator {
   [[noreturn]] void Abort(ErrorCode code, std::string msg, const Loc& loc) {
     throw EvalAbort{MakeError(code, std::move(msg)).At(prog_.ToFileLoc(loc)), {}};
   }
-  void CheckStack(const char* kind, Sym name, const Loc& loc);
+  // Inline: a call's check is two comparisons; the error is built out of line.
+  void CheckStack(const char* kind, Sym name, const Loc& loc) {
+    char here;
+    const std::size_t used =
+        static_cast<std::size_t>(stackBase_ > &here ? stackBase_ - &here : &here - stackBase_);
+    if (depth_ >= options_.limits.maxRecursionDepth || used > options_.limits.maxStackBytes)
+        [[unlikely]]
+      RecursionAbort(kind, name, loc);
+  }
+  [[noreturn, gnu::noinline, gnu::cold]] void RecursionAbort(const char* kind, Sym name,
+                                                             const Loc& loc);
   // Logs an abort's trace lines (innermost first) folded as OpenSCAD folds them.
   void ReportTraces(const TraceLog& traces);
   const std::string& Name(Sym s) const { return prog_.symbols.Name(s); }
