@@ -9,8 +9,8 @@ namespace coons::io::scad {
 std::vector<char> MaybeFunctionNames(const Program& program) {
   const SymbolTable& symbols = program.symbols;
   std::vector<char> maybe(symbols.size(), 0);
-  auto mark = [&](Sym s) {
-    if (s != kNoSym && s < maybe.size()) maybe[s] = 1;
+  auto mark = [&](Sym s, char kind = kVariableName) {
+    if (s != kNoSym && s < maybe.size()) maybe[s] |= kind;
   };
   for (Sym s = 0; s < symbols.size(); ++s)
     if (symbols.IsSpecial(s)) mark(s);
@@ -52,7 +52,7 @@ std::vector<char> MaybeFunctionNames(const Program& program) {
       if (m->body) blocks.push_back(m->body.get());
     }
     for (const auto& f : b->functions) {
-      mark(f->name);
+      mark(f->name, kFunctionName);
       bindings(f->params);
       if (f->body) exprs.push_back(f->body.get());
     }

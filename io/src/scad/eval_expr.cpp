@@ -518,7 +518,7 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
   }
 }
 
-Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
+Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f, bool variables) {
   FoundFunction out;
   if (Special(name)) {
     if (const Value* v = FindSpecial(name, *f); v && v->IsFunction()) {
@@ -529,7 +529,7 @@ Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
   }
   const Frame* lastBlock = nullptr;
   for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get()) {
-    if (const Value* v = fr->FindLocal(name); v && v->IsFunction()) {
+    if (const Value* v = variables ? fr->FindLocal(name) : nullptr; v && v->IsFunction()) {
       out.closure = v->AsFunction();
       out.env = out.closure->env;
       return out;
@@ -616,7 +616,11 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
   if (callee.kind == ExprKind::kVariable) {
     const Sym name = callee.sym;
     FoundFunction ff;
-    if (name >= maybeFunction_.size() || maybeFunction_[name]) ff = FindFunction(name, f);
+    if (name >= maybeFunction_.size()) {
+      ff = FindFunction(name, f);
+    } else if (const char kinds = maybeFunction_[name]) {
+      ff = FindFunction(name, f, (kinds & kVariableName) != 0);
+    }
     if (ff.def || ff.closure) {
       auto args = EvalArgs(e.bindings, f);
       if (tail) {

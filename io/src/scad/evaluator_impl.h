@@ -89,6 +89,10 @@ struct TailCall {
 /// function definition or of a variable (assignment, parameter, let or for binding, named
 /// argument: a call's named arguments become variables of the callee's scope) anywhere in the
 /// program's files. A call of any other name can only be of a built-in function.
+/// The values are bits: kFunctionName for the name of a function definition, kVariableName
+/// for a variable's (only a scope's variable of such a name can hold a function literal).
+inline constexpr char kFunctionName = 1;
+inline constexpr char kVariableName = 2;
 std::vector<char> MaybeFunctionNames(const Program& program);
 
 /// The last definition called `name` in `defs` (a scope's modules or functions: the last one
@@ -119,7 +123,17 @@ class Evaluator {
   Result<EvalOutput> Run();
 
   // ---- expressions (eval_expr.cpp) ----
-  Value Eval(const Expr& e, const FramePtr& f) { return EvalTail(e, f, nullptr); }
+  // Literals and plain variables, most of the nodes an expression evaluates, are answered
+  // here without EvalTail's call frame; a variable that no scope holds goes on to EvalTail
+  // (Lookup warns).
+  Value Eval(const Expr& e, const FramePtr& f) {
+    if (e.kind == ExprKind::kLiteral) return e.value;
+    if (e.kind == ExprKind::kVariable && !Special(e.sym)) {
+      for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get())
+        if (const Value* v = fr->FindLocal(e.sym)) return *v;
+    }
+    return EvalTail(e, f, nullptr);
+  }
   Value EvalTail(const Expr& e, const FramePtr& f, TailCall* tail);
   // The cases of EvalTail with large frames, kept out of it so that the frames of deep
   // recursion stay small.
@@ -258,7 +272,9 @@ class Evaluator {
     std::shared_ptr<const Closure> closure;
     FramePtr env;
   };
-  FoundFunction FindFunction(Sym name, const FramePtr& f);
+  /// `variables` false: no scope can hold a variable called `name` (see MaybeFunctionNames),
+  /// only definitions are searched.
+  FoundFunction FindFunction(Sym name, const FramePtr& f, bool variables = true);
   FramePtr UsedFileFrame(std::uint32_t file);
   FramePtr NewFrame(FramePtr lex, Frame* dyn, const Block* block = nullptr) {
     FramePtr fr = MakeFrame(pool_);

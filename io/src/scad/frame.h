@@ -75,21 +75,12 @@ class SmallVars {
   Entry& operator[](std::size_t i) { return data_[i]; }
   void reserve(std::size_t) {}
   void emplace_back(Sym s, Value v) {
-    if (data_ == Inline()) {
-      if (size_ < kInline) {
-        new (data_ + size_) Entry(s, std::move(v));
-        ++size_;
-        return;
-      }
-      heap_.reserve(kInline * 2);
-      for (std::size_t i = 0; i < size_; ++i) {
-        heap_.push_back(std::move(data_[i]));
-        data_[i].~Entry();
-      }
+    if (data_ == Inline() && size_ < kInline) [[likely]] {
+      new (data_ + size_) Entry(s, std::move(v));
+      ++size_;
+      return;
     }
-    heap_.emplace_back(s, std::move(v));
-    data_ = heap_.data();
-    ++size_;
+    EmplaceBackSlow(s, std::move(v));
   }
   /// Destroys the variables (their values may release other frames).
   void Clear() noexcept {
@@ -108,6 +99,19 @@ class SmallVars {
   }
 
  private:
+  // Past the inline entries: the variables move to the heap.
+  [[gnu::noinline]] void EmplaceBackSlow(Sym s, Value v) {
+    if (data_ == Inline()) {
+      heap_.reserve(kInline * 2);
+      for (std::size_t i = 0; i < size_; ++i) {
+        heap_.push_back(std::move(data_[i]));
+        data_[i].~Entry();
+      }
+    }
+    heap_.emplace_back(s, std::move(v));
+    data_ = heap_.data();
+    ++size_;
+  }
   static constexpr std::size_t kInline = 4;
   Entry* Inline() { return reinterpret_cast<Entry*>(storage_); }
   alignas(Entry) unsigned char storage_[sizeof(Entry) * kInline];
