@@ -91,6 +91,7 @@ TEST(ScadNumberPaths, DumpNumberIsPrintfG) {
       0.000123456, 0.0001234565, 9.99999e-5, 9.999995e-5, 0.000099999951, 1e-4,     1e6,
       1e6 + 0.5,   3.14159265,   2.5,        0.125,       0.1 + 0.2,      1e-5,     1e-300,
       1e300,       5e-324,       -0.0,       0.0,         1234567.0,      7.0};
+  for (int i = -1000003; i <= 1000003; i += 7) values.push_back(i);
   for (int i = 1; i < 100000; ++i) {
     values.push_back(i / 100.0);
     values.push_back(0.25 + 0.01 * (i % 1000));

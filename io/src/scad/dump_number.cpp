@@ -83,17 +83,29 @@ void AppendFixed(std::string& out, bool negative, std::int64_t digits, int expon
 }  // namespace
 
 void AppendDumpNumber(std::string& out, double v) {
-  // Small integers are most of a dump's numbers; %g prints them as plain integers.
-  // (The conversion is defined: |v| < 1e6 is checked first, and is false for NaN.)
-  if (std::fabs(v) < 1e6 && static_cast<double>(static_cast<long>(v)) == v) {
-    if (v == 0.0) {
-      out += std::signbit(v) ? "-0" : "0";
+  // Small integers are most of a dump's numbers (a matrix's 0s and 1s most of all); %g
+  // prints them as plain integers. (The conversion is defined: |v| < 1e6 is checked first,
+  // and is false for NaN.)
+  if (std::fabs(v) < 1e6) {
+    const long n = static_cast<long>(v);
+    if (static_cast<double>(n) == v) {
+      if (n == 0) {
+        if (std::signbit(v)) out.push_back('-');
+        out.push_back('0');
+        return;
+      }
+      unsigned long u = static_cast<unsigned long>(n < 0 ? -n : n);
+      if (n < 0) out.push_back('-');
+      if (u < 10) {
+        out.push_back(static_cast<char>('0' + u));
+        return;
+      }
+      char buf[8];
+      char* p = buf + sizeof buf;
+      for (; u != 0; u /= 10) *--p = static_cast<char>('0' + u % 10);
+      out.append(p, static_cast<std::size_t>(buf + sizeof buf - p));
       return;
     }
-    char buf[16];
-    auto r = std::to_chars(buf, buf + sizeof buf, static_cast<long>(v));
-    out.append(buf, r.ptr);
-    return;
   }
   if (std::isnan(v)) {
     out += std::signbit(v) ? "-nan" : "nan";

@@ -126,13 +126,18 @@ class Evaluator {
   // Literals and plain variables, most of the nodes an expression evaluates, are answered
   // here without EvalTail's call frame; a variable that no scope holds goes on to EvalTail
   // (Lookup warns).
-  Value Eval(const Expr& e, const FramePtr& f) {
+  [[gnu::always_inline]] Value Eval(const Expr& e, const FramePtr& f) {
     if (e.kind == ExprKind::kLiteral) return e.value;
-    if (e.kind == ExprKind::kVariable && !Special(e.sym)) {
-      for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get())
+    if (e.kind == ExprKind::kVariable) return EvalVariable(e, *f);
+    return EvalTail(e, f, nullptr);
+  }
+  // A leaf function (few registers, no frame to speak of) for the common case.
+  [[gnu::noinline]] Value EvalVariable(const Expr& e, const Frame& f) {
+    if (!Special(e.sym)) [[likely]] {
+      for (const Frame* fr = &f; fr; fr = fr->lexParent.get())
         if (const Value* v = fr->FindLocal(e.sym)) return *v;
     }
-    return EvalTail(e, f, nullptr);
+    return Lookup(e.sym, f, e.loc);
   }
   Value EvalTail(const Expr& e, const FramePtr& f, TailCall* tail);
   // The cases of EvalTail with large frames, kept out of it so that the frames of deep
