@@ -459,20 +459,51 @@ void Evaluator::RecursionAbort(const char* kind, Sym name, const Loc& loc) {
 Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure> closure,
                           FramePtr env, std::vector<std::pair<Sym, Value>> args, Frame& caller,
                           const Loc& loc) {
-  const Sym name = def ? def->name : kNoSym;
-  CheckStack("function", name, loc);
+  CheckStack("function", def ? def->name : kNoSym, loc);
   ++depth_;
+  FramePtr frame = NewFrame(std::move(env), &caller);
+  BindParams(def ? def->params : closure->literal->bindings, args, frame, loc, true);
+  RecycleArgs(std::move(args));
+  return RunUserBody(def, std::move(closure), std::move(frame), caller, loc);
+}
+
+// The call f(a, b) with positional arguments only, no more than the parameters: each
+// argument is evaluated (in the caller's scope, which cannot see the new one) straight into
+// its parameter's place, as BindParams would put it, then the defaults of the others; no
+// argument list.
+Value Evaluator::CallUserPositional(const FunctionDef* def, std::shared_ptr<const Closure> closure,
+                                    FramePtr env, const Expr& call, const FramePtr& f) {
+  const std::vector<Binding>& params = def ? def->params : closure->literal->bindings;
+  const std::vector<Binding>& args = call.bindings;
+  FramePtr frame = NewFrame(std::move(env), f.get());
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    Value v = Eval(*args[i].expr, f);
+    frame->vars.emplace_back(params[i].name, std::move(v));
+  }
+  CheckStack("function", def ? def->name : kNoSym, call.loc);
+  ++depth_;
+  for (std::size_t p = args.size(); p < params.size(); ++p) {
+    if (params[p].expr) {
+      Value v = Eval(*params[p].expr, frame);
+      frame->vars.emplace_back(params[p].name, std::move(v));
+    } else {
+      frame->vars.emplace_back(params[p].name, Value());
+    }
+  }
+  return RunUserBody(def, std::move(closure), std::move(frame), *f, call.loc);
+}
+
+// Evaluates the body of a call whose frame is bound (depth_ already counts it), then the tail
+// calls it ends in, each in a new frame, as a loop.
+Value Evaluator::RunUserBody(const FunctionDef* def, std::shared_ptr<const Closure> closure,
+                             FramePtr frame, Frame& caller, const Loc& loc) {
   std::size_t iterations = 0;
   TailCall tc;
   // $-variables set between a tail call and its function's frame (let($x = 1) f(...)) stay
   // visible to the next iteration, as they would to a nested call.
   FramePtr carry;
   for (;;) {
-    const std::vector<Binding>& params = def ? def->params : closure->literal->bindings;
     const Expr& body = def ? *def->body : *closure->literal->kids[0];
-    FramePtr frame = NewFrame(std::move(env), carry ? carry.get() : &caller);
-    frame->vars.reserve(params.size());
-    BindParams(params, args, frame, loc, true);
     tc.pending = false;
     Value v;
     try {
@@ -485,7 +516,6 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
     }
     if (!tc.pending) {
       --depth_;
-      RecycleArgs(std::move(args));
       return v;
     }
     if (++iterations >= options_.limits.maxTailCalls) {
@@ -512,9 +542,10 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
     carry = std::move(nextCarry);
     def = tc.def;
     closure = std::move(tc.closure);
-    env = std::move(tc.env);
-    RecycleArgs(std::move(args));
-    args = std::move(tc.args);
+    frame = NewFrame(std::move(tc.env), carry ? carry.get() : &caller);
+    BindParams(def ? def->params : closure->literal->bindings, tc.args, frame, loc, true);
+    RecycleArgs(std::move(tc.args));
+    tc.args = {};
   }
 }
 
@@ -622,6 +653,10 @@ Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
       ff = FindFunction(name, f, (kinds & kVariableName) != 0);
     }
     if (ff.def || ff.closure) {
+      if (!tail &&
+          PositionalOnly(e.bindings, ff.def ? ff.def->params : ff.closure->literal->bindings)) {
+        return CallUserPositional(ff.def, std::move(ff.closure), std::move(ff.env), e, f);
+      }
       auto args = EvalArgs(e.bindings, f);
       if (tail) {
         tail->pending = true;

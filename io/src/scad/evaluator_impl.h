@@ -162,6 +162,17 @@ class Evaluator {
   const Value* FindVariable(Sym s, const Frame& f) const;
   const Value* FindSpecial(Sym s, const Frame& f) const;
   Value EvalCall(const Expr& e, const FramePtr& f, TailCall* tail);
+  [[gnu::noinline]] Value CallUserPositional(const FunctionDef* def,
+                                             std::shared_ptr<const Closure> closure, FramePtr env,
+                                             const Expr& call, const FramePtr& f);
+  Value RunUserBody(const FunctionDef* def, std::shared_ptr<const Closure> closure, FramePtr frame,
+                    Frame& caller, const Loc& loc);
+  static bool PositionalOnly(const std::vector<Binding>& args, const std::vector<Binding>& params) {
+    if (args.size() > params.size()) return false;
+    for (const Binding& b : args)
+      if (b.name != kNoSym) return false;
+    return true;
+  }
   Value CallUser(const FunctionDef* def, std::shared_ptr<const Closure> closure, FramePtr env,
                  std::vector<std::pair<Sym, Value>> args, Frame& caller, const Loc& loc);
   void BindParams(const std::vector<Binding>& params, std::vector<std::pair<Sym, Value>>& args,
