@@ -70,7 +70,16 @@ struct VectorDeleter {
       for (const Value& item : list) {
         if (!item.IsVector()) continue;
         auto& ptr = const_cast<Value::VectorPtr&>(item.u_.v);
-        if (ptr.use_count() == 1) pending.push_back(std::move(ptr));
+        if (ptr.use_count() != 1) continue;
+        // A vector of no vectors dies here, one level deep, without the work list (the
+        // rows of a list of points, most of what a large list holds).
+        bool flat = true;
+        for (const Value& inner : *ptr) flat = flat && !inner.IsVector();
+        if (flat) {
+          ptr.reset();
+        } else {
+          pending.push_back(std::move(ptr));
+        }
       }
     };
     harvest(items);
