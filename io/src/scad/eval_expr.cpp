@@ -151,7 +151,13 @@ Value Evaluator::EvalBinary(const Expr& e, const FramePtr& f) {
     Value v;
     if (ApplyNumbers(op, a.AsNumber(), b.AsNumber(), v)) return v;
   }
-  OpResult r = ApplyBinary(op, a, b);
+  return ApplyBinaryWarning(e, a, b);
+}
+
+// Out of EvalBinary: the OpResult and its warning text would make every arithmetic node pay
+// for their stack space and clean-up.
+Value Evaluator::ApplyBinaryWarning(const Expr& e, const Value& a, const Value& b) {
+  OpResult r = ApplyBinary(static_cast<BinaryOp>(e.op), a, b);
   if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
   return std::move(r.value);
 }

@@ -124,11 +124,14 @@ class Evaluator {
 
   // ---- expressions (eval_expr.cpp) ----
   // Literals and plain variables, most of the nodes an expression evaluates, are answered
-  // here without EvalTail's call frame; a variable that no scope holds goes on to EvalTail
-  // (Lookup warns).
+  // here without EvalTail's call frame; a variable that no scope holds goes on to Lookup,
+  // which warns.
   [[gnu::always_inline]] Value Eval(const Expr& e, const FramePtr& f) {
     if (e.kind == ExprKind::kLiteral) return e.value;
     if (e.kind == ExprKind::kVariable) return EvalVariable(e, *f);
+    // Operators and calls, the commonest inner nodes, skip EvalTail's dispatch (and frame).
+    if (e.kind == ExprKind::kBinary) return EvalBinary(e, f);
+    if (e.kind == ExprKind::kCall) return EvalCall(e, f, nullptr);
     return EvalTail(e, f, nullptr);
   }
   // A leaf function (few registers, no frame to speak of) for the common case.
@@ -145,6 +148,7 @@ class Evaluator {
   [[gnu::noinline]] Value EvalRange(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value EvalVector(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value EvalBinary(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value ApplyBinaryWarning(const Expr& e, const Value& a, const Value& b);
   [[gnu::noinline]] Value EvalUnary(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value EvalFunctionLiteral(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] FramePtr EvalLetFrame(const Expr& e, const FramePtr& f);
