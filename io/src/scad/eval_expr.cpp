@@ -133,6 +133,10 @@ Value Evaluator::EvalVector(const Expr& e, const FramePtr& f) {
   if (e.kids.empty()) return Value::Vec(Value::Vector{});
   Value::Vector out;
   out.reserve(e.kids.size());
+  if (!e.hasComprehension && e.kind == ExprKind::kVector) {
+    for (const ExprPtr& k : e.kids) out.push_back(Eval(*k, f));
+    return Value::Vec(std::move(out));
+  }
   for (const ExprPtr& k : e.kids) {
     if (IsLc(*k)) {
       AppendElement(*k, f, out);
@@ -141,6 +145,20 @@ Value Evaluator::EvalVector(const Expr& e, const FramePtr& f) {
     }
   }
   return Value::Vec(std::move(out));
+}
+
+Value Evaluator::EvalIndex(const Expr& e, const FramePtr& f) {
+  // v[i] of a variable indexes the variable's value in place: no copy of the vector's
+  // pointer (two atomic counts). Evaluating i cannot change a variable that exists.
+  if (const Expr& base = *e.kids[0]; base.kind == ExprKind::kVariable && !Special(base.sym)) {
+    if (const Value* v = FindVariable(base.sym, *f)) {
+      const Value i = Eval(*e.kids[1], f);
+      return Index(*v, i);
+    }
+  }
+  const Value a = Eval(*e.kids[0], f);
+  const Value i = Eval(*e.kids[1], f);
+  return Index(a, i);
 }
 
 Value Evaluator::EvalBinary(const Expr& e, const FramePtr& f) {
@@ -210,19 +228,8 @@ Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
       return EvalTail(*e.kids[Eval(*e.kids[0], f).Truthy() ? 1 : 2], f, tail);
     case ExprKind::kCall:
       return EvalCall(e, f, tail);
-    case ExprKind::kIndex: {
-      // v[i] of a variable indexes the variable's value in place: no copy of the vector's
-      // pointer (two atomic counts). Evaluating i cannot change a variable that exists.
-      if (const Expr& base = *e.kids[0]; base.kind == ExprKind::kVariable && !Special(base.sym)) {
-        if (const Value* v = FindVariable(base.sym, *f)) {
-          const Value i = Eval(*e.kids[1], f);
-          return Index(*v, i);
-        }
-      }
-      const Value a = Eval(*e.kids[0], f);
-      const Value i = Eval(*e.kids[1], f);
-      return Index(a, i);
-    }
+    case ExprKind::kIndex:
+      return EvalIndex(e, f);
     case ExprKind::kMember: {
       const Value a = Eval(*e.kids[0], f);
       return Member(a, Name(e.sym));

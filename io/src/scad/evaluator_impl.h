@@ -148,6 +148,7 @@ class Evaluator {
   [[gnu::noinline]] Value EvalRange(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value EvalVector(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value EvalBinary(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalIndex(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value ApplyBinaryWarning(const Expr& e, const Value& a, const Value& b);
   [[gnu::noinline]] Value EvalUnary(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value EvalFunctionLiteral(const Expr& e, const FramePtr& f);
