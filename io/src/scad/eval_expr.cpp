@@ -655,7 +655,7 @@ Value Evaluator::FinishBuiltinCall(FunctionHandler handler, const Expr& e,
   return std::move(r).value();
 }
 
-Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
+Value Evaluator::EvalCallGeneral(const Expr& e, const FramePtr& f, TailCall* tail) {
   const Expr& callee = *e.kids[0];
   if (callee.kind == ExprKind::kVariable) {
     const Sym name = callee.sym;

@@ -166,7 +166,18 @@ class Evaluator {
   /// The plain (not $) variable `s` as the scopes of `f` hold it, or nullptr.
   const Value* FindVariable(Sym s, const Frame& f) const;
   const Value* FindSpecial(Sym s, const Frame& f) const;
-  Value EvalCall(const Expr& e, const FramePtr& f, TailCall* tail);
+  // sin(x) and the like, when no user function can have the name, go straight to the number
+  // function, without the general path's frame (its found function, arguments, ...).
+  [[gnu::always_inline]] Value EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
+    if (const Expr& callee = *e.kids[0]; callee.kind == ExprKind::kVariable) {
+      const Sym name = callee.sym;
+      if (name < maybeFunction_.size() && !maybeFunction_[name] && builtinFunctions_[name] &&
+          numberFunctions_[name] && e.bindings.size() == 1)
+        return CallNumberFunction(builtinFunctions_[name], numberFunctions_[name], e, f);
+    }
+    return EvalCallGeneral(e, f, tail);
+  }
+  [[gnu::noinline]] Value EvalCallGeneral(const Expr& e, const FramePtr& f, TailCall* tail);
   [[gnu::noinline]] Value CallUserPositional(const FunctionDef* def,
                                              std::shared_ptr<const Closure> closure, FramePtr env,
                                              const Expr& call, const FramePtr& f);
