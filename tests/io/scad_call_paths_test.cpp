@@ -1,0 +1,73 @@
+// The evaluator's direct call paths keep OpenSCAD's rules: a call with positional arguments
+// only binds them straight into the callee's scope (arguments evaluated in the caller's
+// scope, defaults in the callee's, after the arguments), tail calls still loop, a one-number
+// built-in goes straight to its number function unless a user function has its name.
+// Expected values worked out by hand from OpenSCAD's rules.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "coons/io/scene_reader.h"
+
+namespace coons::io {
+namespace {
+
+std::vector<std::string> Log(const std::string& text) {
+  SceneReadOptions o;
+  o.buildCsg = false;
+  SceneReport r = EvaluateScene(text, "t.scad", o);
+  std::vector<std::string> out;
+  for (const SceneDiagnostic& d : r.log) out.push_back(FormatOpenScadLine(d));
+  return out;
+}
+
+using Lines = std::vector<std::string>;
+
+TEST(ScadCallPaths, PositionalArgumentsAreEvaluatedInTheCallersScope) {
+  // h(x + 1) with the caller's x = 5 binds the parameter x = 6; the default y = x reads the
+  // callee's x, 6.
+  EXPECT_EQ(Log("x = 5;\nfunction h(x, y = x) = [x, y];\necho(h(x + 1));\n"),
+            (Lines{"ECHO: [6, 6]"}));
+}
+
+TEST(ScadCallPaths, DefaultsSeeTheEarlierParameters) {
+  // g(3): b = 3 * 2 = 6, a + b = 9; g(3, 1) = 3 + 1 = 4.
+  const Lines log = Log("function g(a, b = a * 2) = a + b;\necho(g(3), g(3, 1));\n");
+  EXPECT_EQ(log, (Lines{"ECHO: 9, 4"}));
+}
+
+TEST(ScadCallPaths, TailCallsAfterADirectCallStillLoop) {
+  // 1 + 2 + ... + 100000 = 5000050000 (echoed to 6 digits, as OpenSCAD's development branch
+  // prints it, and as its 2021.01 output in ../shared/peers/scad-eval shows), 100000 calls
+  // deep: more than the stack would allow unrolled.
+  EXPECT_EQ(Log("function t(n, acc = 0) = n == 0 ? acc : t(n - 1, acc + n);\necho(t(100000));\n"),
+            (Lines{"ECHO: 5.00005e+9"}));
+}
+
+TEST(ScadCallPaths, DynamicVariablesOfTheCallerAreVisible) {
+  // $v is dynamically scoped: the callee sees the caller's let binding.
+  EXPECT_EQ(Log("function s(k) = $v * k;\necho(let($v = 3) s(2));\n"), (Lines{"ECHO: 6"}));
+}
+
+TEST(ScadCallPaths, RecursionThroughADefaultIsCaught) {
+  // d() evaluates its default d() before any body: the recursion limit stops it with an
+  // error, not a crash.
+  SceneReadOptions o;
+  o.buildCsg = false;
+  SceneReport r = EvaluateScene("function d(x = d()) = x;\necho(d());\n", "t.scad", o);
+  bool recursion = false;
+  for (const SceneDiagnostic& d : r.log)
+    recursion = recursion || FormatOpenScadLine(d).find(
+                                 "Recursion detected calling function 'd'") != std::string::npos;
+  EXPECT_TRUE(recursion);
+}
+
+TEST(ScadCallPaths, AUserFunctionNamedLikeABuiltinWins) {
+  // The user's sin, not the built-in; cos stays the built-in (cos(60) = 0.5 exactly).
+  EXPECT_EQ(Log("function sin(x) = 42 + x;\necho(sin(30), cos(60), sin(cos(0)));\n"),
+            (Lines{"ECHO: 72, 0.5, 43"}));
+}
+
+}  // namespace
+}  // namespace coons::io
