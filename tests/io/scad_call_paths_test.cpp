@@ -45,6 +45,21 @@ TEST(ScadCallPaths, TailCallsAfterADirectCallStillLoop) {
             (Lines{"ECHO: 5.00005e+9"}));
 }
 
+TEST(ScadCallPaths, ATailCallsDefaultsSeeTheDynamicVariablesAtItsSite) {
+  // c(3): k = $m = 10; then let($m = 3) c(2) in tail position: c(2)'s default k reads the
+  // $m of its call site, 3; so on down to c(0), called under $m = 1, which returns k = 1.
+  EXPECT_EQ(Log("$m = 10;\nfunction c(n, k = $m) = n == 0 ? k : let($m = n) c(n - 1);\n"
+                "echo(c(3));\n"),
+            (Lines{"ECHO: 1"}));
+}
+
+TEST(ScadCallPaths, NamedArgumentsInATailCall) {
+  // u(4): named arguments in any order: 4 + 3 + 2 + 1 = 10.
+  EXPECT_EQ(Log("function u(n, acc = 0) = n == 0 ? acc : u(acc = acc + n, n = n - 1);\n"
+                "echo(u(4));\n"),
+            (Lines{"ECHO: 10"}));
+}
+
 TEST(ScadCallPaths, DynamicVariablesOfTheCallerAreVisible) {
   // $v is dynamically scoped: the callee sees the caller's let binding.
   EXPECT_EQ(Log("function s(k) = $v * k;\necho(let($v = 3) s(2));\n"), (Lines{"ECHO: 6"}));

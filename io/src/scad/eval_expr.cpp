@@ -555,8 +555,23 @@ Value Evaluator::RunUserBody(const FunctionDef* def, std::shared_ptr<const Closu
     carry = std::move(nextCarry);
     def = tc.def;
     closure = std::move(tc.closure);
+    const std::vector<Binding>& params = def ? def->params : closure->literal->bindings;
+    if (tc.frame) {
+      // Bound by EvalCallGeneral: the first tc.bound parameters hold their arguments.
+      frame = std::move(tc.frame);
+      frame->dynParent = carry ? carry.get() : &caller;
+      for (std::size_t p = tc.bound; p < params.size(); ++p) {
+        if (params[p].expr) {
+          Value dv = Eval(*params[p].expr, frame);
+          frame->vars.emplace_back(params[p].name, std::move(dv));
+        } else {
+          frame->vars.emplace_back(params[p].name, Value());
+        }
+      }
+      continue;
+    }
     frame = NewFrame(std::move(tc.env), carry ? carry.get() : &caller);
-    BindParams(def ? def->params : closure->literal->bindings, tc.args, frame, loc, true);
+    BindParams(params, tc.args, frame, loc, true);
     RecycleArgs(std::move(tc.args));
     tc.args = {};
   }
@@ -666,9 +681,25 @@ Value Evaluator::EvalCallGeneral(const Expr& e, const FramePtr& f, TailCall* tai
       ff = FindFunction(name, f, (kinds & kVariableName) != 0);
     }
     if (ff.def || ff.closure) {
-      if (!tail &&
-          PositionalOnly(e.bindings, ff.def ? ff.def->params : ff.closure->literal->bindings)) {
-        return CallUserPositional(ff.def, std::move(ff.closure), std::move(ff.env), e, f);
+      const std::vector<Binding>& params = ff.def ? ff.def->params : ff.closure->literal->bindings;
+      if (PositionalOnly(e.bindings, params)) {
+        if (!tail)
+          return CallUserPositional(ff.def, std::move(ff.closure), std::move(ff.env), e, f);
+        // A tail call's arguments go straight into its frame too; RunUserBody links the
+        // frame to its dynamic parent and evaluates the defaults when the call runs.
+        FramePtr frame = NewFrame(std::move(ff.env), nullptr);
+        for (std::size_t i = 0; i < e.bindings.size(); ++i) {
+          Value v = Eval(*e.bindings[i].expr, f);
+          frame->vars.emplace_back(params[i].name, std::move(v));
+        }
+        tail->pending = true;
+        tail->def = ff.def;
+        tail->closure = std::move(ff.closure);
+        tail->frame = std::move(frame);
+        tail->bound = e.bindings.size();
+        tail->loc = e.loc;
+        tail->site = f;
+        return {};
       }
       auto args = EvalArgs(e.bindings, f);
       if (tail) {

@@ -81,6 +81,10 @@ struct TailCall {
   std::shared_ptr<const Closure> closure;
   FramePtr env;
   std::vector<std::pair<Sym, Value>> args;
+  /// Set instead of env and args for positional arguments only: the callee's frame with its
+  /// first `bound` parameters bound (its dynamic parent and defaults still to come).
+  FramePtr frame;
+  std::size_t bound = 0;
   Loc loc;
   FramePtr site;  ///< the frame the call was evaluated in
 };
