@@ -5,6 +5,8 @@
 // Expected values worked out by hand from OpenSCAD's rules.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -13,10 +15,10 @@
 namespace coons::io {
 namespace {
 
-std::vector<std::string> Log(const std::string& text) {
+std::vector<std::string> Log(const std::string& text, const std::string& path = "t.scad") {
   SceneReadOptions o;
   o.buildCsg = false;
-  SceneReport r = EvaluateScene(text, "t.scad", o);
+  SceneReport r = EvaluateScene(text, path, o);
   std::vector<std::string> out;
   for (const SceneDiagnostic& d : r.log) out.push_back(FormatOpenScadLine(d));
   return out;
@@ -82,6 +84,28 @@ TEST(ScadCallPaths, AUserFunctionNamedLikeABuiltinWins) {
   // The user's sin, not the built-in; cos stays the built-in (cos(60) = 0.5 exactly).
   EXPECT_EQ(Log("function sin(x) = 42 + x;\necho(sin(30), cos(60), sin(cos(0)));\n"),
             (Lines{"ECHO: 72, 0.5, 43"}));
+}
+
+TEST(ScadCallPaths, BuiltInWarningsNameTheFileOfEachCall) {
+  // The same built-in call at the same depth, from the main file, then from a use<>d file,
+  // then from the main file again: each warning names its own file and line (the recycled
+  // argument locations must not keep the previous call's file).
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "coons_scad_call_paths_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / "lib.scad") << "function lw() = cross([1], [2]);\n";
+  const std::string main = (dir / "main.scad").string();
+  const Lines log =
+      Log("use <lib.scad>\necho(cross([1], [2]));\necho(lw());\necho(cross([1], [2]));\n", main);
+  const std::string warning = "WARNING: Invalid vector size of parameter for cross() in file ";
+  ASSERT_EQ(log.size(), 6u);
+  EXPECT_EQ(log[0], warning + main + ", line 2");
+  EXPECT_EQ(log[1], "ECHO: undef");
+  EXPECT_EQ(log[2], warning + "lib.scad, line 1");
+  EXPECT_EQ(log[3], "ECHO: undef");
+  EXPECT_EQ(log[4], warning + main + ", line 4");
+  EXPECT_EQ(log[5], "ECHO: undef");
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -634,9 +634,53 @@ Value Evaluator::ParentModule(const std::vector<Argument>& args, const Loc& loc)
 Value Evaluator::CallBuiltinFunction(FunctionHandler handler, const Expr& e, const FramePtr& f) {
   const Sym name = e.kids[0]->sym;
   CheckStack("function", name, e.loc);
-  std::vector<Argument> args = TakeArgs();
-  FillBuiltinArgs(e.bindings, f, args);
-  return FinishBuiltinCall(handler, e, std::move(args));
+  // The slot of this call depth: its arguments' names and locations stay from the last call
+  // at the depth, most often the same call site, and are rewritten only where they differ.
+  if (argDepth_ == argSlots_.size()) argSlots_.emplace_back();
+  ArgSlot& slot = argSlots_[argDepth_];  // a deque: stays put as deeper calls add slots
+  struct Leave {
+    std::size_t& depth;
+    ~Leave() { --depth; }
+  } leave{++argDepth_};
+  const std::vector<Binding>& bindings = e.bindings;
+  const std::size_t n = bindings.size();
+  if (slot.args.size() != n) {
+    slot.args.resize(n);
+    slot.files.assign(n, kUnknownFile);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Binding& b = bindings[i];
+    Argument& a = slot.args[i];
+    if (b.name != kNoSym) {
+      a.name.assign(Name(b.name));
+    } else {
+      a.name.clear();
+    }
+    a.value = Eval(*b.expr, f);
+    if (slot.files[i] != b.loc.file) {
+      a.loc.file.assign(prog_.files[b.loc.file]->display);
+      slot.files[i] = b.loc.file;
+    }
+    a.loc.line = b.loc.line;
+    a.loc.column = b.loc.column;
+  }
+  if (slot.locFile != e.loc.file) {
+    slot.loc.file.assign(prog_.files[e.loc.file]->display);
+    slot.locFile = e.loc.file;
+  }
+  slot.loc.line = e.loc.line;
+  slot.loc.column = e.loc.column;
+  FunctionCall call{Name(name), std::move(slot.loc), std::move(slot.args), *sink_, randomState_};
+  // Unknown while the location is lent out (an exception would leave it moved from).
+  const std::uint32_t locFile = std::exchange(slot.locFile, kUnknownFile);
+  Result<Value> r = handler(call);
+  slot.args = std::move(call.args);
+  slot.loc = std::move(call.loc);
+  slot.locFile = locFile;
+  for (Argument& a : slot.args) a.value = Value();
+  if (slot.files.size() != slot.args.size()) slot.files.assign(slot.args.size(), kUnknownFile);
+  if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(e.loc)), {}};
+  return std::move(r).value();
 }
 
 Value Evaluator::CallNumberFunction(FunctionHandler handler, double (*fn)(double), const Expr& e,

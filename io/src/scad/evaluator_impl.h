@@ -365,6 +365,17 @@ class Evaluator {
   std::vector<ModuleHandler> builtinModules_;  ///< by symbol
   std::vector<Sym> moduleStack_;
   std::vector<std::vector<Argument>> argScratch_;
+  // Built-in function calls' arguments, by call depth (see CallBuiltinFunction); files[i] is
+  // the file whose display name args[i].loc holds, loc and locFile the same for the call.
+  static constexpr std::uint32_t kUnknownFile = 0xffffffffu;
+  struct ArgSlot {
+    std::vector<Argument> args;
+    std::vector<std::uint32_t> files;
+    FileLoc loc;
+    std::uint32_t locFile = kUnknownFile;
+  };
+  std::deque<ArgSlot> argSlots_;
+  std::size_t argDepth_ = 0;
   std::vector<FileLoc> locScratch_;
   std::vector<std::vector<std::pair<Sym, Value>>> userArgScratch_;
   void RecycleArgs(std::vector<std::pair<Sym, Value>>&& v) {
