@@ -68,6 +68,8 @@ Result<Value> BuiltinStr(FunctionCall& call) {
   for (const Argument& arg : call.args) {
     if (arg.value.IsString()) {
       out += arg.value.AsString();
+    } else if (arg.value.IsNumber()) {
+      out += FormatNumber(arg.value.AsNumber());  // ToStrString's text, without its work list
     } else {
       std::optional<std::string> text = arg.value.ToStrString(kMaxStringBytes - out.size());
       if (!text) return LimitError(call, "string length in bytes", kMaxStringBytes);
