@@ -301,15 +301,9 @@ InstancePtr Evaluator::CallBuiltinModule(ModuleHandler handler, const Statement&
     sink_ = outer;
   }
   FrameSpecials specials(*this, prog_.symbols, *cf);
-  ModuleCall call{Name(s.name),
-                  TakeLoc(s.loc),
-                  std::move(args),
-                  specials,
-                  std::move(kids),
-                  *sink_,
-                  builder_,
-                  settings_,
-                  prog_.files[s.loc.file]->directory};
+  ModuleCall call{Name(s.name), TakeLoc(s.loc),  std::move(args),
+                  specials,     std::move(kids), *sink_,
+                  builder_,     settings_,       prog_.files[s.loc.file]->directory};
   Result<InstancePtr> r = handler(call);
   ReturnArgs(std::move(call.args));
   ReturnLoc(std::move(call.loc));
