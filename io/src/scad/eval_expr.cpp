@@ -133,6 +133,10 @@ Value Evaluator::EvalVector(const Expr& e, const FramePtr& f) {
   if (e.kids.empty()) return Value::Vec(Value::Vector{});
   Value::Vector out;
   out.reserve(e.kids.size());
+  if (!e.hasComprehension && e.kind == ExprKind::kVector) {
+    for (const ExprPtr& k : e.kids) out.push_back(Eval(*k, f));
+    return Value::Vec(std::move(out));
+  }
   for (const ExprPtr& k : e.kids) {
     if (IsLc(*k)) {
       AppendElement(*k, f, out);
@@ -143,6 +147,20 @@ Value Evaluator::EvalVector(const Expr& e, const FramePtr& f) {
   return Value::Vec(std::move(out));
 }
 
+Value Evaluator::EvalIndex(const Expr& e, const FramePtr& f) {
+  // v[i] of a variable indexes the variable's value in place: no copy of the vector's
+  // pointer (two atomic counts). Evaluating i cannot change a variable that exists.
+  if (const Expr& base = *e.kids[0]; base.kind == ExprKind::kVariable && !Special(base.sym)) {
+    if (const Value* v = FindVariable(base.sym, *f)) {
+      const Value i = Eval(*e.kids[1], f);
+      return Index(*v, i);
+    }
+  }
+  const Value a = Eval(*e.kids[0], f);
+  const Value i = Eval(*e.kids[1], f);
+  return Index(a, i);
+}
+
 Value Evaluator::EvalBinary(const Expr& e, const FramePtr& f) {
   const Value a = Eval(*e.kids[0], f);
   const Value b = Eval(*e.kids[1], f);
@@ -151,7 +169,13 @@ Value Evaluator::EvalBinary(const Expr& e, const FramePtr& f) {
     Value v;
     if (ApplyNumbers(op, a.AsNumber(), b.AsNumber(), v)) return v;
   }
-  OpResult r = ApplyBinary(op, a, b);
+  return ApplyBinaryWarning(e, a, b);
+}
+
+// Out of EvalBinary: the OpResult and its warning text would make every arithmetic node pay
+// for their stack space and clean-up.
+Value Evaluator::ApplyBinaryWarning(const Expr& e, const Value& a, const Value& b) {
+  OpResult r = ApplyBinary(static_cast<BinaryOp>(e.op), a, b);
   if (r.undefinedOperation) Warn(std::move(r.warning), e.loc);
   return std::move(r.value);
 }
@@ -204,19 +228,8 @@ Value Evaluator::EvalTail(const Expr& e, const FramePtr& f, TailCall* tail) {
       return EvalTail(*e.kids[Eval(*e.kids[0], f).Truthy() ? 1 : 2], f, tail);
     case ExprKind::kCall:
       return EvalCall(e, f, tail);
-    case ExprKind::kIndex: {
-      // v[i] of a variable indexes the variable's value in place: no copy of the vector's
-      // pointer (two atomic counts). Evaluating i cannot change a variable that exists.
-      if (const Expr& base = *e.kids[0]; base.kind == ExprKind::kVariable && !Special(base.sym)) {
-        if (const Value* v = FindVariable(base.sym, *f)) {
-          const Value i = Eval(*e.kids[1], f);
-          return Index(*v, i);
-        }
-      }
-      const Value a = Eval(*e.kids[0], f);
-      const Value i = Eval(*e.kids[1], f);
-      return Index(a, i);
-    }
+    case ExprKind::kIndex:
+      return EvalIndex(e, f);
     case ExprKind::kMember: {
       const Value a = Eval(*e.kids[0], f);
       return Member(a, Name(e.sym));
@@ -451,33 +464,59 @@ void Evaluator::BindParams(const std::vector<Binding>& params,
   }
 }
 
-void Evaluator::CheckStack(const char* kind, Sym name, const Loc& loc) {
-  char here;
-  const std::size_t used =
-      static_cast<std::size_t>(stackBase_ > &here ? stackBase_ - &here : &here - stackBase_);
-  if (depth_ >= options_.limits.maxRecursionDepth || used > options_.limits.maxStackBytes) {
-    Abort(ErrorCode::kLimitExceeded,
-          std::string("Recursion detected calling ") + kind + " '" + Name(name) + "'", loc);
-  }
+void Evaluator::RecursionAbort(const char* kind, Sym name, const Loc& loc) {
+  Abort(ErrorCode::kLimitExceeded,
+        std::string("Recursion detected calling ") + kind + " '" + Name(name) + "'", loc);
 }
 
 Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure> closure,
                           FramePtr env, std::vector<std::pair<Sym, Value>> args, Frame& caller,
                           const Loc& loc) {
-  const Sym name = def ? def->name : kNoSym;
-  CheckStack("function", name, loc);
+  CheckStack("function", def ? def->name : kNoSym, loc);
   ++depth_;
+  FramePtr frame = NewFrame(std::move(env), &caller);
+  BindParams(def ? def->params : closure->literal->bindings, args, frame, loc, true);
+  RecycleArgs(std::move(args));
+  return RunUserBody(def, std::move(closure), std::move(frame), caller, loc);
+}
+
+// The call f(a, b) with positional arguments only, no more than the parameters: each
+// argument is evaluated (in the caller's scope, which cannot see the new one) straight into
+// its parameter's place, as BindParams would put it, then the defaults of the others; no
+// argument list.
+Value Evaluator::CallUserPositional(const FunctionDef* def, std::shared_ptr<const Closure> closure,
+                                    FramePtr env, const Expr& call, const FramePtr& f) {
+  const std::vector<Binding>& params = def ? def->params : closure->literal->bindings;
+  const std::vector<Binding>& args = call.bindings;
+  FramePtr frame = NewFrame(std::move(env), f.get());
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    Value v = Eval(*args[i].expr, f);
+    frame->vars.emplace_back(params[i].name, std::move(v));
+  }
+  CheckStack("function", def ? def->name : kNoSym, call.loc);
+  ++depth_;
+  for (std::size_t p = args.size(); p < params.size(); ++p) {
+    if (params[p].expr) {
+      Value v = Eval(*params[p].expr, frame);
+      frame->vars.emplace_back(params[p].name, std::move(v));
+    } else {
+      frame->vars.emplace_back(params[p].name, Value());
+    }
+  }
+  return RunUserBody(def, std::move(closure), std::move(frame), *f, call.loc);
+}
+
+// Evaluates the body of a call whose frame is bound (depth_ already counts it), then the tail
+// calls it ends in, each in a new frame, as a loop.
+Value Evaluator::RunUserBody(const FunctionDef* def, std::shared_ptr<const Closure> closure,
+                             FramePtr frame, Frame& caller, const Loc& loc) {
   std::size_t iterations = 0;
   TailCall tc;
   // $-variables set between a tail call and its function's frame (let($x = 1) f(...)) stay
   // visible to the next iteration, as they would to a nested call.
   FramePtr carry;
   for (;;) {
-    const std::vector<Binding>& params = def ? def->params : closure->literal->bindings;
     const Expr& body = def ? *def->body : *closure->literal->kids[0];
-    FramePtr frame = NewFrame(std::move(env), carry ? carry.get() : &caller);
-    frame->vars.reserve(params.size());
-    BindParams(params, args, frame, loc, true);
     tc.pending = false;
     Value v;
     try {
@@ -490,7 +529,6 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
     }
     if (!tc.pending) {
       --depth_;
-      RecycleArgs(std::move(args));
       return v;
     }
     if (++iterations >= options_.limits.maxTailCalls) {
@@ -517,13 +555,29 @@ Value Evaluator::CallUser(const FunctionDef* def, std::shared_ptr<const Closure>
     carry = std::move(nextCarry);
     def = tc.def;
     closure = std::move(tc.closure);
-    env = std::move(tc.env);
-    RecycleArgs(std::move(args));
-    args = std::move(tc.args);
+    const std::vector<Binding>& params = def ? def->params : closure->literal->bindings;
+    if (tc.frame) {
+      // Bound by EvalCallGeneral: the first tc.bound parameters hold their arguments.
+      frame = std::move(tc.frame);
+      frame->dynParent = carry ? carry.get() : &caller;
+      for (std::size_t p = tc.bound; p < params.size(); ++p) {
+        if (params[p].expr) {
+          Value dv = Eval(*params[p].expr, frame);
+          frame->vars.emplace_back(params[p].name, std::move(dv));
+        } else {
+          frame->vars.emplace_back(params[p].name, Value());
+        }
+      }
+      continue;
+    }
+    frame = NewFrame(std::move(tc.env), carry ? carry.get() : &caller);
+    BindParams(params, tc.args, frame, loc, true);
+    RecycleArgs(std::move(tc.args));
+    tc.args = {};
   }
 }
 
-Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
+Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f, bool variables) {
   FoundFunction out;
   if (Special(name)) {
     if (const Value* v = FindSpecial(name, *f); v && v->IsFunction()) {
@@ -534,7 +588,7 @@ Evaluator::FoundFunction Evaluator::FindFunction(Sym name, const FramePtr& f) {
   }
   const Frame* lastBlock = nullptr;
   for (const Frame* fr = f.get(); fr; fr = fr->lexParent.get()) {
-    if (const Value* v = fr->FindLocal(name); v && v->IsFunction()) {
+    if (const Value* v = variables ? fr->FindLocal(name) : nullptr; v && v->IsFunction()) {
       out.closure = v->AsFunction();
       out.env = out.closure->env;
       return out;
@@ -580,9 +634,53 @@ Value Evaluator::ParentModule(const std::vector<Argument>& args, const Loc& loc)
 Value Evaluator::CallBuiltinFunction(FunctionHandler handler, const Expr& e, const FramePtr& f) {
   const Sym name = e.kids[0]->sym;
   CheckStack("function", name, e.loc);
-  std::vector<Argument> args = TakeArgs();
-  FillBuiltinArgs(e.bindings, f, args);
-  return FinishBuiltinCall(handler, e, std::move(args));
+  // The slot of this call depth: its arguments' names and locations stay from the last call
+  // at the depth, most often the same call site, and are rewritten only where they differ.
+  if (argDepth_ == argSlots_.size()) argSlots_.emplace_back();
+  ArgSlot& slot = argSlots_[argDepth_];  // a deque: stays put as deeper calls add slots
+  struct Leave {
+    std::size_t& depth;
+    ~Leave() { --depth; }
+  } leave{++argDepth_};
+  const std::vector<Binding>& bindings = e.bindings;
+  const std::size_t n = bindings.size();
+  if (slot.args.size() != n) {
+    slot.args.resize(n);
+    slot.files.assign(n, kUnknownFile);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Binding& b = bindings[i];
+    Argument& a = slot.args[i];
+    if (b.name != kNoSym) {
+      a.name.assign(Name(b.name));
+    } else {
+      a.name.clear();
+    }
+    a.value = Eval(*b.expr, f);
+    if (slot.files[i] != b.loc.file) {
+      a.loc.file.assign(prog_.files[b.loc.file]->display);
+      slot.files[i] = b.loc.file;
+    }
+    a.loc.line = b.loc.line;
+    a.loc.column = b.loc.column;
+  }
+  if (slot.locFile != e.loc.file) {
+    slot.loc.file.assign(prog_.files[e.loc.file]->display);
+    slot.locFile = e.loc.file;
+  }
+  slot.loc.line = e.loc.line;
+  slot.loc.column = e.loc.column;
+  FunctionCall call{Name(name), std::move(slot.loc), std::move(slot.args), *sink_, randomState_};
+  // Unknown while the location is lent out (an exception would leave it moved from).
+  const std::uint32_t locFile = std::exchange(slot.locFile, kUnknownFile);
+  Result<Value> r = handler(call);
+  slot.args = std::move(call.args);
+  slot.loc = std::move(call.loc);
+  slot.locFile = locFile;
+  for (Argument& a : slot.args) a.value = Value();
+  if (slot.files.size() != slot.args.size()) slot.files.assign(slot.args.size(), kUnknownFile);
+  if (!r.ok()) throw EvalAbort{std::move(r).error().At(prog_.ToFileLoc(e.loc)), {}};
+  return std::move(r).value();
 }
 
 Value Evaluator::CallNumberFunction(FunctionHandler handler, double (*fn)(double), const Expr& e,
@@ -616,13 +714,37 @@ Value Evaluator::FinishBuiltinCall(FunctionHandler handler, const Expr& e,
   return std::move(r).value();
 }
 
-Value Evaluator::EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
+Value Evaluator::EvalCallGeneral(const Expr& e, const FramePtr& f, TailCall* tail) {
   const Expr& callee = *e.kids[0];
   if (callee.kind == ExprKind::kVariable) {
     const Sym name = callee.sym;
     FoundFunction ff;
-    if (name >= maybeFunction_.size() || maybeFunction_[name]) ff = FindFunction(name, f);
+    if (name >= maybeFunction_.size()) {
+      ff = FindFunction(name, f);
+    } else if (const char kinds = maybeFunction_[name]) {
+      ff = FindFunction(name, f, (kinds & kVariableName) != 0);
+    }
     if (ff.def || ff.closure) {
+      const std::vector<Binding>& params = ff.def ? ff.def->params : ff.closure->literal->bindings;
+      if (PositionalOnly(e.bindings, params)) {
+        if (!tail)
+          return CallUserPositional(ff.def, std::move(ff.closure), std::move(ff.env), e, f);
+        // A tail call's arguments go straight into its frame too; RunUserBody links the
+        // frame to its dynamic parent and evaluates the defaults when the call runs.
+        FramePtr frame = NewFrame(std::move(ff.env), nullptr);
+        for (std::size_t i = 0; i < e.bindings.size(); ++i) {
+          Value v = Eval(*e.bindings[i].expr, f);
+          frame->vars.emplace_back(params[i].name, std::move(v));
+        }
+        tail->pending = true;
+        tail->def = ff.def;
+        tail->closure = std::move(ff.closure);
+        tail->frame = std::move(frame);
+        tail->bound = e.bindings.size();
+        tail->loc = e.loc;
+        tail->site = f;
+        return {};
+      }
       auto args = EvalArgs(e.bindings, f);
       if (tail) {
         tail->pending = true;

@@ -82,6 +82,10 @@ struct TailCall {
   std::shared_ptr<const Closure> closure;
   FramePtr env;
   std::vector<std::pair<Sym, Value>> args;
+  /// Set instead of env and args for positional arguments only: the callee's frame with its
+  /// first `bound` parameters bound (its dynamic parent and defaults still to come).
+  FramePtr frame;
+  std::size_t bound = 0;
   Loc loc;
   FramePtr site;  ///< the frame the call was evaluated in
 };
@@ -90,6 +94,10 @@ struct TailCall {
 /// function definition or of a variable (assignment, parameter, let or for binding, named
 /// argument: a call's named arguments become variables of the callee's scope) anywhere in the
 /// program's files. A call of any other name can only be of a built-in function.
+/// The values are bits: kFunctionName for the name of a function definition, kVariableName
+/// for a variable's (only a scope's variable of such a name can hold a function literal).
+inline constexpr char kFunctionName = 1;
+inline constexpr char kVariableName = 2;
 std::vector<char> MaybeFunctionNames(const Program& program);
 
 /// The last definition called `name` in `defs` (a scope's modules or functions: the last one
@@ -120,13 +128,33 @@ class Evaluator {
   Result<EvalOutput> Run();
 
   // ---- expressions (eval_expr.cpp) ----
-  Value Eval(const Expr& e, const FramePtr& f) { return EvalTail(e, f, nullptr); }
+  // Literals and plain variables, most of the nodes an expression evaluates, are answered
+  // here without EvalTail's call frame; a variable that no scope holds goes on to Lookup,
+  // which warns.
+  [[gnu::always_inline]] Value Eval(const Expr& e, const FramePtr& f) {
+    if (e.kind == ExprKind::kLiteral) return e.value;
+    if (e.kind == ExprKind::kVariable) return EvalVariable(e, *f);
+    // Operators and calls, the commonest inner nodes, skip EvalTail's dispatch (and frame).
+    if (e.kind == ExprKind::kBinary) return EvalBinary(e, f);
+    if (e.kind == ExprKind::kCall) return EvalCall(e, f, nullptr);
+    return EvalTail(e, f, nullptr);
+  }
+  // A leaf function (few registers, no frame to speak of) for the common case.
+  [[gnu::noinline]] Value EvalVariable(const Expr& e, const Frame& f) {
+    if (!Special(e.sym)) [[likely]] {
+      for (const Frame* fr = &f; fr; fr = fr->lexParent.get())
+        if (const Value* v = fr->FindLocal(e.sym)) return *v;
+    }
+    return Lookup(e.sym, f, e.loc);
+  }
   Value EvalTail(const Expr& e, const FramePtr& f, TailCall* tail);
   // The cases of EvalTail with large frames, kept out of it so that the frames of deep
   // recursion stay small.
   [[gnu::noinline]] Value EvalRange(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value EvalVector(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value EvalBinary(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value EvalIndex(const Expr& e, const FramePtr& f);
+  [[gnu::noinline]] Value ApplyBinaryWarning(const Expr& e, const Value& a, const Value& b);
   [[gnu::noinline]] Value EvalUnary(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] Value EvalFunctionLiteral(const Expr& e, const FramePtr& f);
   [[gnu::noinline]] FramePtr EvalLetFrame(const Expr& e, const FramePtr& f);
@@ -143,7 +171,29 @@ class Evaluator {
   /// The plain (not $) variable `s` as the scopes of `f` hold it, or nullptr.
   const Value* FindVariable(Sym s, const Frame& f) const;
   const Value* FindSpecial(Sym s, const Frame& f) const;
-  Value EvalCall(const Expr& e, const FramePtr& f, TailCall* tail);
+  // sin(x) and the like, when no user function can have the name, go straight to the number
+  // function, without the general path's frame (its found function, arguments, ...).
+  [[gnu::always_inline]] Value EvalCall(const Expr& e, const FramePtr& f, TailCall* tail) {
+    if (const Expr& callee = *e.kids[0]; callee.kind == ExprKind::kVariable) {
+      const Sym name = callee.sym;
+      if (name < maybeFunction_.size() && !maybeFunction_[name] && builtinFunctions_[name] &&
+          numberFunctions_[name] && e.bindings.size() == 1)
+        return CallNumberFunction(builtinFunctions_[name], numberFunctions_[name], e, f);
+    }
+    return EvalCallGeneral(e, f, tail);
+  }
+  [[gnu::noinline]] Value EvalCallGeneral(const Expr& e, const FramePtr& f, TailCall* tail);
+  [[gnu::noinline]] Value CallUserPositional(const FunctionDef* def,
+                                             std::shared_ptr<const Closure> closure, FramePtr env,
+                                             const Expr& call, const FramePtr& f);
+  Value RunUserBody(const FunctionDef* def, std::shared_ptr<const Closure> closure, FramePtr frame,
+                    Frame& caller, const Loc& loc);
+  static bool PositionalOnly(const std::vector<Binding>& args, const std::vector<Binding>& params) {
+    if (args.size() > params.size()) return false;
+    for (const Binding& b : args)
+      if (b.name != kNoSym) return false;
+    return true;
+  }
   Value CallUser(const FunctionDef* def, std::shared_ptr<const Closure> closure, FramePtr env,
                  std::vector<std::pair<Sym, Value>> args, Frame& caller, const Loc& loc);
   void BindParams(const std::vector<Binding>& params, std::vector<std::pair<Sym, Value>>& args,
@@ -259,7 +309,9 @@ class Evaluator {
     std::shared_ptr<const Closure> closure;
     FramePtr env;
   };
-  FoundFunction FindFunction(Sym name, const FramePtr& f);
+  /// `variables` false: no scope can hold a variable called `name` (see MaybeFunctionNames),
+  /// only definitions are searched.
+  FoundFunction FindFunction(Sym name, const FramePtr& f, bool variables = true);
   FramePtr UsedFileFrame(std::uint32_t file);
   FramePtr NewFrame(FramePtr lex, Frame* dyn, const Block* block = nullptr) {
     FramePtr fr = MakeFrame(pool_);
@@ -274,7 +326,17 @@ class Evaluator {
   [[noreturn]] void Abort(ErrorCode code, std::string msg, const Loc& loc) {
     throw EvalAbort{MakeError(code, std::move(msg)).At(prog_.ToFileLoc(loc)), {}};
   }
-  void CheckStack(const char* kind, Sym name, const Loc& loc);
+  // Inline: a call's check is two comparisons; the error is built out of line.
+  void CheckStack(const char* kind, Sym name, const Loc& loc) {
+    char here;
+    const std::size_t used =
+        static_cast<std::size_t>(stackBase_ > &here ? stackBase_ - &here : &here - stackBase_);
+    if (depth_ >= options_.limits.maxRecursionDepth || used > options_.limits.maxStackBytes)
+        [[unlikely]]
+      RecursionAbort(kind, name, loc);
+  }
+  [[noreturn, gnu::noinline, gnu::cold]] void RecursionAbort(const char* kind, Sym name,
+                                                             const Loc& loc);
   // Logs an abort's trace lines (innermost first) folded as OpenSCAD folds them.
   void ReportTraces(const TraceLog& traces);
   const std::string& Name(Sym s) const { return prog_.symbols.Name(s); }
@@ -305,6 +367,17 @@ class Evaluator {
   std::vector<ModuleHandler> builtinModules_;  ///< by symbol
   std::vector<Sym> moduleStack_;
   std::vector<std::vector<Argument>> argScratch_;
+  // Built-in function calls' arguments, by call depth (see CallBuiltinFunction); files[i] is
+  // the file whose display name args[i].loc holds, loc and locFile the same for the call.
+  static constexpr std::uint32_t kUnknownFile = 0xffffffffu;
+  struct ArgSlot {
+    std::vector<Argument> args;
+    std::vector<std::uint32_t> files;
+    FileLoc loc;
+    std::uint32_t locFile = kUnknownFile;
+  };
+  std::deque<ArgSlot> argSlots_;
+  std::size_t argDepth_ = 0;
   std::vector<FileLoc> locScratch_;
   std::vector<std::vector<std::pair<Sym, Value>>> userArgScratch_;
   void RecycleArgs(std::vector<std::pair<Sym, Value>>&& v) {
