@@ -1,5 +1,4 @@
 // A door sign: two lines of text() extruded out of a plate with a raised rim.
-// (In examples/wip/ until linear_extrude lands: examples/ holds only scenes that evaluate.)
 //   coons render examples/sign.scad -o sign.png --ssaa 2
 //   coons export examples/sign.scad -o sign.stl
 //   coons dump examples/sign.scad
