@@ -46,17 +46,9 @@ std::vector<Figures> ReadFigures() {
 TEST(Scad2d, ScenesAgreeWithOpenScad) {
   const std::vector<Figures> all = ReadFigures();
   ASSERT_GE(all.size(), 40u);
-  std::size_t pending = 0;
   for (const Figures& f : all) {
     SCOPED_TRACE(f.name + ": " + f.scene);
     auto scene = ParseScene(std::string(kPrelude) + f.scene, "s.scad");
-    // The minkowski() and hull() modules are turned on by other changes; csg's tests cover
-    // the 2D sum meanwhile.
-    if (!scene.ok() && (scene.error().message() == "minkowski is not supported yet" ||
-                        scene.error().message() == "hull is not supported yet")) {
-      ++pending;
-      continue;
-    }
     if (!scene.ok()) {
       ADD_FAILURE() << scene.error().ToString();
       continue;
@@ -84,7 +76,6 @@ TEST(Scad2d, ScenesAgreeWithOpenScad) {
     for (int i = 0; i < 4; ++i)
       EXPECT_NEAR(got[i], f.box[i], 1e-5 * std::max(1.0, std::fabs(f.box[i])));
   }
-  EXPECT_LE(pending, 7u);
 }
 
 Result<csg::ShapeModel> Shape(const std::string& text) {
