@@ -23,16 +23,10 @@ Result<std::vector<kernel::Mesh>> ChildSolids(const Node& node, DerivedContext& 
   for (std::size_t i = 0; i < node.children().size(); ++i) {
     const NodePtr& c = node.children()[i];
     if (!c) continue;
-    const Dimension d =
-        ctx.shapes.dimensions ? DimensionOf(c, *ctx.shapes.dimensions) : DimensionOf(c);
+    const Dimension d = ctx.shapes.DimensionOfNode(c);
     if (d == Dimension::kNone) continue;
     if (d == Dimension::k2) {
-      if (ctx.shapes.warnings)
-        ctx.shapes.warnings->push_back(
-            MakeError(ErrorCode::kGeometry, "Mixing 2D and 3D objects is not supported: the 2D " +
-                                                c->Name() + " in 3D " + node.Name() +
-                                                " is left out")
-                .At(c->loc()));
+      if (ctx.shapes.warnings) ctx.shapes.warnings->push_back(MixedDimensions(*c, d, node));
       continue;
     }
     COONS_ASSIGN_OR_RETURN(kernel::Mesh m, ctx.shapes.solidOfChild(node, i));

@@ -20,6 +20,7 @@
 #include "coplanarity.h"
 #include "derived_solids.h"
 #include "evaluation_progress.h"
+#include "node_path.h"
 #include "postorder.h"
 #include "rounding_repair.h"
 
@@ -318,7 +319,7 @@ class Evaluator {
     const auto& children = parent.children();
     for (std::size_t i = 0; i < children.size(); ++i) {
       if (!children[i] || DimensionOf(children[i], dimensions_) != Dimension::k3) continue;
-      COONS_ASSIGN_OR_RETURN(Value v, Eval(children[i], ChildLabel(i, *children[i]),
+      COONS_ASSIGN_OR_RETURN(Value v, Eval(children[i], detail::ChildLabel(i, *children[i]),
                                            kernel::Transform(), Paint{}, path));
       if (!v.Empty()) values.push_back(std::move(v));
     }
@@ -335,7 +336,8 @@ class Evaluator {
   Result<kernel::Mesh> SolidOfChild(const Node& parent, std::size_t i,
                                     std::vector<std::string>& path) {
     const NodePtr& c = parent.children().at(i);
-    COONS_ASSIGN_OR_RETURN(Value v, Eval(c, ChildLabel(i, *c), kernel::Transform(), Paint{}, path));
+    COONS_ASSIGN_OR_RETURN(Value v,
+                           Eval(c, detail::ChildLabel(i, *c), kernel::Transform(), Paint{}, path));
     return MeshOf(std::move(v));
   }
 
@@ -350,10 +352,6 @@ class Evaluator {
     }
     COONS_ASSIGN_OR_RETURN(SolidPtr u, engine_.Boolean(BooleanOp::kUnion, solids, {}));
     return engine_.ToMesh(u);
-  }
-
-  static std::string ChildLabel(std::size_t i, const Node& child) {
-    return "[" + std::to_string(i) + "] " + child.Name();
   }
 
  public:
@@ -377,7 +375,7 @@ class Evaluator {
       return MakeError(ErrorCode::kGeometry, "operand " + std::to_string(index) + " (" +
                                                  child->Name() + ") of " + opName + " " + why)
           .At(child->loc())
-          .WithParent("[" + std::to_string(index) + "] " + child->Name());
+          .WithParent(detail::ChildLabel(index, *child));
     };
     if (!report.Closed()) {
       return fail("is not closed: " + std::to_string(report.boundaryEdgeCount) +
@@ -434,13 +432,9 @@ class Evaluator {
     std::vector<Value> values;
     std::vector<std::size_t> indices;
     for (std::size_t i = 0; i < children.size(); ++i) {
-      const std::string label = ChildLabel(i, *children[i]);
+      const std::string label = detail::ChildLabel(i, *children[i]);
       if (DimensionOf(children[i], dimensions_) == Dimension::k2) {
-        warnings_.push_back(
-            MakeError(ErrorCode::kGeometry, "Mixing 2D and 3D objects is not supported: the 2D " +
-                                                children[i]->Name() + " in 3D " + node->Name() +
-                                                " is left out")
-                .At(children[i]->loc()));
+        warnings_.push_back(detail::MixedDimensions(*children[i], Dimension::k2, *node));
         continue;
       }
       COONS_ASSIGN_OR_RETURN(Value v, Eval(children[i], label, xf, paint, path));

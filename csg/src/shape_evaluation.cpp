@@ -5,20 +5,12 @@
 #include "coons/csg/region_booleans.h"
 #include "coons/kernel/convex_hull.h"
 #include "coons/kernel/overloaded.h"
+#include "node_path.h"
 #include "projection.h"
 #include "region_minkowski.h"
 
 namespace coons::csg::detail {
 namespace {
-
-std::string Label(std::size_t index, const Node& child) {
-  return "[" + std::to_string(index) + "] " + child.Name();
-}
-
-Dimension DimOf(const NodePtr& n, ShapeContext& ctx) {
-  if (ctx.dimensions) return DimensionOf(n, *ctx.dimensions);
-  return DimensionOf(n);
-}
 
 // The regions of the 2D children under `xf`, 3D children left out with a warning.
 Result<std::vector<kernel::Region2>> ChildRegions(const Node& node, const kernel::Transform& xf,
@@ -28,18 +20,14 @@ Result<std::vector<kernel::Region2>> ChildRegions(const Node& node, const kernel
   for (std::size_t i = 0; i < children.size(); ++i) {
     const NodePtr& c = children[i];
     if (!c) continue;
-    const Dimension d = DimOf(c, ctx);
+    const Dimension d = ctx.DimensionOfNode(c);
     if (d == Dimension::kNone) continue;
     if (d == Dimension::k3) {
-      if (ctx.warnings)
-        ctx.warnings->push_back(MakeError(ErrorCode::kGeometry,
-                                          "Mixing 2D and 3D objects is not supported: the 3D " +
-                                              c->Name() + " in 2D " + node.Name() + " is left out")
-                                    .At(c->loc()));
+      if (ctx.warnings) ctx.warnings->push_back(MixedDimensions(*c, d, node));
       continue;
     }
     Result<kernel::Region2> r = EvaluateShape(c, xf, ctx);
-    if (!r.ok()) return std::move(r).error().At(c->loc()).WithParent(Label(i, *c));
+    if (!r.ok()) return std::move(r).error().At(c->loc()).WithParent(ChildLabel(i, *c));
     out.push_back(std::move(r).value());
   }
   return out;
@@ -60,11 +48,11 @@ Result<kernel::Region2> ProjectChildren(const Node& node, bool cut, ShapeContext
   const auto& children = node.children();
   for (std::size_t i = 0; i < children.size(); ++i) {
     const NodePtr& c = children[i];
-    if (!c || DimOf(c, ctx) != Dimension::k3) continue;
+    if (!c || ctx.DimensionOfNode(c) != Dimension::k3) continue;
     Result<kernel::Mesh> solid = ctx.solidOfChild(node, i);
     if (!solid.ok()) return std::move(solid).error();
     Result<kernel::Region2> r = Project(solid.value(), cut);
-    if (!r.ok()) return std::move(r).error().At(c->loc()).WithParent(Label(i, *c));
+    if (!r.ok()) return std::move(r).error().At(c->loc()).WithParent(ChildLabel(i, *c));
     if (!r->Empty()) regions.push_back(std::move(r).value());
   }
   return UnionOf(std::move(regions));
@@ -141,6 +129,15 @@ Result<kernel::Region2> EvaluateShape(const NodePtr& node, const kernel::Transfo
             return MakeError(ErrorCode::kInternal, "a 3D " + node->Name() + " in a 2D evaluation");
           }},
       node->kind());
+}
+
+Error MixedDimensions(const Node& child, Dimension childDimension, const Node& parent) {
+  const bool is3d = childDimension == Dimension::k3;
+  return MakeError(ErrorCode::kGeometry,
+                   std::string("Mixing 2D and 3D objects is not supported: the ") +
+                       (is3d ? "3D " : "2D ") + child.Name() + " in " + (is3d ? "2D " : "3D ") +
+                       parent.Name() + " is left out")
+      .At(child.loc());
 }
 
 kernel::Vec3 ResizeScale(const kernel::AABB& box, const ResizeNode& resize, int dims,

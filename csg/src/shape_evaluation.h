@@ -25,7 +25,17 @@ struct ShapeContext {
   std::vector<Error>* warnings = nullptr;
   /// Memo of DimensionOf for the tree.
   std::unordered_map<const Node*, Dimension>* dimensions = nullptr;
+
+  /// DimensionOf(node), through the memo when there is one.
+  Dimension DimensionOfNode(const NodePtr& node) const {
+    return dimensions ? DimensionOf(node, *dimensions) : DimensionOf(node);
+  }
 };
+
+/// OpenSCAD's warning for `child`, of dimension `childDimension`, left out of `parent`, an
+/// operation of the other dimension: "Mixing 2D and 3D objects is not supported: the 2D
+/// square in 3D union is left out", located at the child.
+Error MixedDimensions(const Node& child, Dimension childDimension, const Node& parent);
 
 /// The region of the 2D subtree `node` under `xf` (its 2D part, kernel::ToAffine2), sanitized.
 /// Errors carry the location and node path of the node that failed, relative to `node`.

@@ -9,6 +9,7 @@
 
 #include "coons/kernel/overloaded.h"
 #include "coons/tessellate/primitives.h"
+#include "node_path.h"
 #include "postorder.h"
 
 namespace coons::csg {
@@ -72,11 +73,6 @@ std::unordered_map<const Node*, Extent> Extents(const NodePtr& root) {
   std::unordered_map<const Node*, Extent> memo;
   detail::MemoizePostorder(root.get(), memo, ExtentOf);
   return memo;
-}
-
-// The label Evaluate gives a child in node paths.
-std::string ChildLabel(std::size_t index, const Node& child) {
-  return "[" + std::to_string(index) + "] " + child.Name();
 }
 
 std::string Num(double v) {
@@ -163,7 +159,7 @@ Status CheckTreeLimits(const NodePtr& root, std::uint64_t maxTriangles) {
       for (std::size_t i = 0; i < children.size(); ++i)
         if (children[i] && extents.at(children[i].get()).largestLeaf == all.largestLeaf) {
           n = children[i].get();
-          path.push_back(ChildLabel(i, *n));
+          path.push_back(detail::ChildLabel(i, *n));
           break;
         }
     }
