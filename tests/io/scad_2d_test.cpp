@@ -11,9 +11,12 @@
 
 #include "coons/csg/evaluate.h"
 #include "coons/io/scene_reader.h"
+#include "io/scene_text.h"
 
 namespace coons::io {
 namespace {
+
+using test::Shape;
 
 struct Figures {
   std::string name, scene;
@@ -76,12 +79,6 @@ TEST(Scad2d, ScenesAgreeWithOpenScad) {
     for (int i = 0; i < 4; ++i)
       EXPECT_NEAR(got[i], f.box[i], 1e-5 * std::max(1.0, std::fabs(f.box[i])));
   }
-}
-
-Result<csg::ShapeModel> Shape(const std::string& text) {
-  auto scene = ParseScene(text, "s.scad");
-  if (!scene.ok()) return std::move(scene).error();
-  return csg::EvaluateShape(scene->root);
 }
 
 TEST(Scad2d, CoordinatesBeyondTheGridAreLocatedErrors) {

@@ -16,29 +16,19 @@
 #include "coons/io/scene_reader.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
+#include "io/scene_text.h"
 #include "scad/builtins.h"
 #include "scad/curve_values.h"
 
 namespace coons::io {
 namespace {
 
+using test::Failure;
+using test::Render;
+
 using curves::BSplineCurve;
 using kernel::Vec3;
 using scad::Value;
-
-Result<kernel::Mesh> Render(const std::string& source) {
-  auto scene = ParseScene(source, "s.scad");
-  if (!scene.ok()) return std::move(scene).error();
-  auto model = csg::Evaluate(scene->root);
-  if (!model.ok()) return std::move(model).error();
-  return std::move(model->mesh);
-}
-
-Error Failure(const std::string& source) {
-  auto m = Render(source);
-  EXPECT_FALSE(m.ok()) << source;
-  return m.ok() ? Error(ErrorCode::kInternal, "no error") : std::move(m).error();
-}
 
 // The value a built-in function returns for `args` (positional), or its error.
 Result<Value> Call(std::string_view name, std::vector<Value> args) {

@@ -5,15 +5,12 @@
 
 #include "coons/csg/evaluate.h"
 #include "coons/io/scene_reader.h"
+#include "io/scene_text.h"
 
 namespace coons::io {
 namespace {
 
-Result<csg::ShapeModel> Shape(const std::string& text) {
-  auto scene = ParseScene(text, "s.scad");
-  if (!scene.ok()) return std::move(scene).error();
-  return csg::EvaluateShape(scene->root);
-}
+using test::Shape;
 
 TEST(ScadShapes, SquareAndItsTransforms) {
   auto r = Shape("translate([10, 0, 5]) square([2, 3], center = true);");

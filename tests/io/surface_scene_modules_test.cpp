@@ -10,24 +10,13 @@
 #include "coons/io/scene_reader.h"
 #include "coons/kernel/mesh_checks.h"
 #include "coons/kernel/mesh_measures.h"
+#include "io/scene_text.h"
 
 namespace coons::io {
 namespace {
 
-Result<kernel::Mesh> Render(const std::string& source) {
-  auto scene = ParseScene(source, "s.scad");
-  if (!scene.ok()) return std::move(scene).error();
-  auto model = csg::Evaluate(scene->root);
-  if (!model.ok()) return std::move(model).error();
-  return std::move(model->mesh);
-}
-
-// The error of a scene that fails to parse or to evaluate.
-Error Failure(const std::string& source) {
-  auto m = Render(source);
-  EXPECT_FALSE(m.ok());
-  return m.ok() ? Error(ErrorCode::kInternal, "no error") : std::move(m).error();
-}
+using test::Failure;
+using test::Render;
 
 // "[[x, y, 0], ...]" for an n x m grid over [0, 2] x [0, 3] (evenly spaced control points of
 // a flat patch, which is then the rectangle itself: area 6).
